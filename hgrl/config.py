@@ -1,0 +1,267 @@
+"""Typed, frozen configuration loaded from params.yaml; user mistakes raise ConfigError naming the key."""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+INTERSECTIONS = ("I", "II")
+CONTROLLERS = ("tl", "notl")
+CONFLICT_SOURCES = ("paper", "derived")
+TURNS = ("R", "S", "L")
+
+
+class ConfigError(ValueError):
+    """A parameter or argument given by the user is wrong; the message names it."""
+
+
+def _require(ok: bool, key: str, message: str) -> None:
+    if not ok:
+        raise ConfigError(f"{key}: {message}")
+
+
+@dataclass(frozen=True)
+class SumoConfig:
+    step_length_s: float = 0.5
+    emergency_brake_threshold: float = 0.5
+
+    def validate(self, key: str) -> None:
+        _require(0 < self.step_length_s <= 1.0, f"{key}.step_length_s", "must be in (0, 1]")
+        _require(
+            0 < self.emergency_brake_threshold <= 1.0,
+            f"{key}.emergency_brake_threshold",
+            "must be in (0, 1]",
+        )
+
+
+@dataclass(frozen=True)
+class ScenarioConfig:
+    intersections: tuple[str, ...] = INTERSECTIONS
+    demand_vph: dict[str, tuple[float, ...]] = field(
+        default_factory=lambda: {"I": (600.0, 900.0, 1200.0), "II": (900.0,)}
+    )
+    penetrations: tuple[float, ...] = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
+    turning_ratios: dict[str, float] | None = None
+
+    def validate(self, key: str) -> None:
+        for name in self.intersections:
+            check_intersection(name, f"{key}.intersections")
+        for name, levels in self.demand_vph.items():
+            check_intersection(name, f"{key}.demand_vph")
+            _require(len(levels) > 0, f"{key}.demand_vph.{name}", "needs at least one level")
+            for level in levels:
+                check_demand(level, f"{key}.demand_vph.{name}")
+        for name in self.intersections:
+            _require(name in self.demand_vph, f"{key}.demand_vph", f"missing intersection {name}")
+        for p in self.penetrations:
+            check_penetration(p, f"{key}.penetrations")
+        if self.turning_ratios is not None:
+            for turn, ratio in self.turning_ratios.items():
+                _require(turn in TURNS, f"{key}.turning_ratios", f"unknown turn {turn!r} (R, S, L)")
+                _require(ratio >= 0, f"{key}.turning_ratios.{turn}", "must be >= 0")
+            _require(sum(self.turning_ratios.values()) > 0, f"{key}.turning_ratios", "sum is 0")
+
+
+@dataclass(frozen=True)
+class VehiclesConfig:
+    accel_mps2: float = 2.6
+    decel_mps2: float = 4.5
+    emergency_decel_mps2: float = 9.0
+    max_speed_mps: float = 15.0
+    length_m: float = 5.0
+    min_gap_m: float = 2.5
+    tau_s: float = 1.0
+    emission_class: str = "HBEFA4/PC_petrol_Euro-4"
+
+    def validate(self, key: str) -> None:
+        for name in ("accel_mps2", "decel_mps2", "max_speed_mps", "length_m", "tau_s"):
+            _require(getattr(self, name) > 0, f"{key}.{name}", "must be > 0")
+        _require(self.min_gap_m >= 0, f"{key}.min_gap_m", "must be >= 0")
+        _require(
+            self.emergency_decel_mps2 >= self.decel_mps2,
+            f"{key}.emergency_decel_mps2",
+            "must be >= decel_mps2",
+        )
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    control_zone_m: float = 30.0
+    decision_interval_s: float = 1.0
+    right_turn_agents: bool = False
+    conflict_source: str = "paper"
+    stop_gap_m: float = 0.5
+    waiting_norm_s: float = 60.0
+    queue_norm_veh: float = 13.0
+    position_norm_m: float = 130.0
+
+    def validate(self, key: str) -> None:
+        _require(0 < self.control_zone_m <= 100, f"{key}.control_zone_m", "must be in (0, 100]")
+        _require(self.decision_interval_s > 0, f"{key}.decision_interval_s", "must be > 0")
+        _require(
+            self.conflict_source in CONFLICT_SOURCES,
+            f"{key}.conflict_source",
+            f"must be one of {', '.join(CONFLICT_SOURCES)}, got {self.conflict_source!r}",
+        )
+        _require(self.stop_gap_m >= 0, f"{key}.stop_gap_m", "must be >= 0")
+        for name in ("waiting_norm_s", "queue_norm_veh", "position_norm_m"):
+            _require(getattr(self, name) > 0, f"{key}.{name}", "must be > 0")
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    w_w: float = 1.0
+    w_v: float = 0.3
+    w_j: float = -1.0
+    jerk_norm_mps2: float = 7.1
+    conflict_penalty: float = -1.0
+
+    def validate(self, key: str) -> None:
+        _require(self.jerk_norm_mps2 > 0, f"{key}.jerk_norm_mps2", "must be > 0")
+        _require(self.conflict_penalty <= 0, f"{key}.conflict_penalty", "must be <= 0")
+
+
+@dataclass(frozen=True)
+class GraphConfig:
+    rho_c_m: float = 50.0
+
+    def validate(self, key: str) -> None:
+        _require(self.rho_c_m > 0, f"{key}.rho_c_m", "must be > 0")
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    horizon_s: float = 600.0
+    warmup_s: float = 60.0
+    drain_max_s: float = 600.0
+
+    def validate(self, key: str) -> None:
+        _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
+        _require(
+            0 <= self.warmup_s < self.horizon_s, f"{key}.warmup_s", "must be in [0, horizon_s)"
+        )
+        _require(self.drain_max_s >= 0, f"{key}.drain_max_s", "must be >= 0")
+
+
+@dataclass(frozen=True)
+class TLConfig:
+    green_s: float = 30.0
+    yellow_s: float = 3.0
+
+    def validate(self, key: str) -> None:
+        _require(self.green_s > 0, f"{key}.green_s", "must be > 0")
+        _require(self.yellow_s >= 0, f"{key}.yellow_s", "must be >= 0")
+
+
+@dataclass(frozen=True)
+class Config:
+    sumo: SumoConfig = field(default_factory=SumoConfig)
+    scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
+    vehicles: VehiclesConfig = field(default_factory=VehiclesConfig)
+    env: EnvConfig = field(default_factory=EnvConfig)
+    reward: RewardConfig = field(default_factory=RewardConfig)
+    graph: GraphConfig = field(default_factory=GraphConfig)
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+    tl: TLConfig = field(default_factory=TLConfig)
+
+    def validate(self, key: str = "") -> None:
+        for f in dataclasses.fields(self):
+            getattr(self, f.name).validate(f.name)
+
+    def replace(self, section: str, **changes: Any) -> Config:
+        """A copy with some keys of one section changed (validated)."""
+        new = dataclasses.replace(self, **{section: dataclasses.replace(getattr(self, section), **changes)})
+        new.validate()
+        return new
+
+    def to_dict(self) -> dict[str, Any]:
+        return _plain(dataclasses.asdict(self))
+
+
+def check_intersection(name: str, key: str = "intersection") -> str:
+    _require(name in INTERSECTIONS, key, f"unknown intersection {name!r} (one of {', '.join(INTERSECTIONS)})")
+    return name
+
+
+def check_demand(value: float, key: str = "demand") -> float:
+    _require(value > 0, key, f"demand must be > 0 veh/h, got {value}")
+    return value
+
+
+def check_penetration(value: float, key: str = "penetration") -> float:
+    _require(0.0 <= value <= 1.0, key, f"penetration must be in [0, 1], got {value}")
+    return value
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, tuple | list):
+        return [_plain(v) for v in value]
+    return value
+
+
+def _convert(value: Any, hint: Any, key: str) -> Any:
+    """Convert a YAML value to the annotated type, or raise ConfigError naming the key."""
+    origin = typing.get_origin(hint)
+    args = typing.get_args(hint)
+    if origin in (typing.Union, types.UnionType):
+        if value is None and type(None) in args:
+            return None
+        (inner,) = [a for a in args if a is not type(None)]
+        return _convert(value, inner, key)
+    if dataclasses.is_dataclass(hint):
+        return _build(hint, value, key)
+    if origin is tuple:
+        _require(isinstance(value, list), key, f"must be a list, got {value!r}")
+        return tuple(_convert(v, args[0], f"{key}[{i}]") for i, v in enumerate(value))
+    if origin is dict:
+        _require(isinstance(value, dict), key, f"must be a mapping, got {value!r}")
+        return {str(k): _convert(v, args[1], f"{key}.{k}") for k, v in value.items()}
+    if hint is bool:
+        _require(isinstance(value, bool), key, f"must be true or false, got {value!r}")
+        return value
+    if hint is float:
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        _require(ok, key, f"must be a number, got {value!r}")
+        return float(value)
+    if hint is str:
+        _require(isinstance(value, str), key, f"must be a string, got {value!r}")
+        return value
+    raise TypeError(f"unsupported config type {hint} at {key}")
+
+
+def _build(cls: type, data: Any, key: str) -> Any:
+    _require(isinstance(data, dict), key or "params", f"must be a mapping, got {data!r}")
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in dataclasses.fields(cls)}
+    for k in data:
+        where = f"{key}.{k}" if key else str(k)
+        _require(k in names, where, f"unknown key (known: {', '.join(sorted(names))})")
+    kwargs = {
+        k: _convert(v, hints[k], f"{key}.{k}" if key else k) for k, v in data.items()
+    }
+    return cls(**kwargs)
+
+
+def load(path: str | Path = "params.yaml") -> Config:
+    """Load params.yaml into a validated Config."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"params file not found: {path}")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path}: not valid YAML ({err})") from None
+    try:
+        config = _build(Config, data, "")
+        config.validate()
+    except ConfigError as err:
+        raise ConfigError(f"{path}: {err}") from None
+    return config

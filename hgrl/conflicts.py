@@ -1,0 +1,133 @@
+"""Movement conflict relation: the paper's table, and the one derived from the network's junction foes."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from functools import cache
+from pathlib import Path
+
+import sumolib
+
+from hgrl.config import ConfigError, check_intersection
+from hgrl.scenario import JUNCTION_ID, movements
+
+# Paper Table 1 (Intersection I), as printed. `X-L` is the left turn of the vehicles arriving
+# from X, `X-S` their through movement. Right turns are non-conflicting in the paper.
+PAPER_TABLE: dict[str, tuple[str, ...]] = {
+    "N-L": ("E-S", "E-L", "S-S", "W-L"),
+    "N-S": ("E-S", "W-L", "S-L", "W-S"),
+    "E-L": ("E-S", "N-L", "S-S", "W-S"),
+    "E-S": ("W-L", "N-S", "N-L", "S-S"),
+    "S-L": ("N-S", "E-L", "W-S", "W-L"),
+    "S-S": ("N-L", "E-S", "E-L", "W-S"),
+    "W-L": ("S-L", "N-S", "E-S", "N-L"),
+    "W-S": ("N-S", "E-L", "S-L", "S-S"),
+}
+
+Relation = frozenset[frozenset[str]]  # unordered pairs of movement names
+
+
+def symmetric(table: dict[str, tuple[str, ...]]) -> Relation:
+    """i conflicts with j if either row lists the other (the printed table is not symmetric)."""
+    return frozenset(frozenset((a, b)) for a, row in table.items() for b in row if a != b)
+
+
+def paper_relation() -> Relation:
+    return symmetric(PAPER_TABLE)
+
+
+def derived_relation(net_file: str | Path) -> Relation:
+    """Movements i, j conflict if SUMO's junction logic marks their links as foes (paths that
+    cross or merge), read from the `<request foes=...>` rows of the network via sumolib."""
+    return _derived(str(net_file))
+
+
+@cache
+def _derived(net_file: str) -> Relation:
+    node = sumolib.net.readNet(net_file, withFoes=True).getNode(JUNCTION_ID)
+    moves = movements(net_file)
+    return frozenset(
+        frozenset((a.name, b.name))
+        for a in moves
+        for b in moves
+        if a.link_index < b.link_index and node.areFoes(a.link_index, b.link_index)
+    )
+
+
+def relation(source: str, net_file: str | Path) -> Relation:
+    if source == "paper":
+        return paper_relation()
+    if source == "derived":
+        return derived_relation(net_file)
+    raise ConfigError(f"env.conflict_source: unknown source {source!r} (paper, derived)")
+
+
+def conflict_map(rel: Relation, names: list[str] | tuple[str, ...]) -> dict[str, frozenset[str]]:
+    """movement -> the movements it conflicts with (every name gets an entry)."""
+    out: dict[str, set[str]] = {n: set() for n in names}
+    for pair in rel:
+        a, b = tuple(pair)
+        out.setdefault(a, set()).add(b)
+        out.setdefault(b, set()).add(a)
+    return {k: frozenset(v) for k, v in out.items()}
+
+
+def differences(a: Relation, b: Relation) -> tuple[set[frozenset[str]], set[frozenset[str]]]:
+    """(pairs only in a, pairs only in b)."""
+    return set(a - b), set(b - a)
+
+
+def _pair(p: frozenset[str]) -> str:
+    return " x ".join(sorted(p))
+
+
+def format_relation(rel: Relation, names: list[str]) -> str:
+    cmap = conflict_map(rel, names)
+    width = max(len(n) for n in names)
+    return "\n".join(
+        f"  {n:<{width}} | {', '.join(sorted(cmap[n])) or '-'}" for n in names
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m hgrl.conflicts",
+        description="Print the movement conflict relations of an intersection and their differences.",
+    )
+    parser.add_argument("--intersection", required=True)
+    parser.add_argument("--params", default="params.yaml")
+    parser.add_argument("--out-dir", default="data/scenarios", help="where the network is built")
+    args = parser.parse_args(argv)
+    from hgrl import config, scenario
+
+    try:
+        check_intersection(args.intersection, "--intersection")
+        cfg = config.load(args.params)
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    net_file = scenario.build_network(cfg, args.intersection, signalized=False, out_dir=args.out_dir)
+    names = [m.name for m in movements(net_file)]
+    derived = derived_relation(net_file)
+    print(f"Intersection {args.intersection}: movements {', '.join(names)}")
+    print(f"\nDerived from the junction foes of {net_file} ({len(derived)} pairs):")
+    print(format_relation(derived, names))
+    if args.intersection == "I":
+        paper = paper_relation()
+        print(f"\nPaper Table 1, used symmetrically ({len(paper)} pairs):")
+        print(format_relation(paper, names))
+        only_paper, only_derived = differences(paper, derived)
+        print(f"\nIn the paper table only ({len(only_paper)}):")
+        for p in sorted(only_paper, key=_pair):
+            print(f"  {_pair(p)}")
+        print(f"\nIn the derived relation only ({len(only_derived)}):")
+        for p in sorted(only_derived, key=_pair):
+            print(f"  {_pair(p)}")
+    else:
+        print("\nThe paper gives no conflict table for this intersection.")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,448 @@
+"""PettingZoo ParallelEnv of one intersection: agents are the CAVs in the control zone (SPEC section 3)."""
+
+from __future__ import annotations
+
+import functools
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from hgrl import conflicts, scenario
+from hgrl.config import Config
+from hgrl.sim import (
+    SPEED_MODE_GO,
+    SPEED_MODE_STOP,
+    Simulation,
+    SumoOutputs,
+    sumo_args,
+)
+from libsumo import constants as tc  # noqa: I001  (constants only; the simulation lives in hgrl.sim)
+
+STOP, GO = 0, 1
+HALTING_SPEED_MPS = 0.1  # SUMO's threshold for "halting" and for waiting time
+BOX_PREFIX = f":{scenario.JUNCTION_ID}_"  # internal lanes of the junction = the box
+SUBSCRIPTION_RADIUS_M = 150.0  # approach (100 m) + half box (15 m) + margin
+LANE_LENGTH_M = 100.0
+SPEED_LIMIT_MPS = 13.89
+
+# Override reasons of the execution-level conflict resolver.
+BOX_OCCUPIED = "box_occupied"  # a conflicting movement is in the box (or committed to it)
+YIELD_PRIORITY = "yield_priority"  # a conflicting movement with a longer wait goes first
+
+
+class VehicleState(NamedTuple):
+    """One vehicle near the junction at one simulation step."""
+
+    movement: str  # route id = movement name, e.g. "N-L"
+    is_cav: bool
+    x_m: float  # relative to the junction centre
+    y_m: float
+    speed_mps: float
+    acc_mps2: float
+    lane: str
+    dist_m: float  # distance from the front bumper to the stop line (inbound lanes), else 0
+    waiting_s: float
+    in_box: bool
+    inbound: bool  # on an inbound lane of the junction
+
+
+@dataclass
+class Snapshot:
+    """Traffic around the junction at one time: what observations, rewards and graphs are built from."""
+
+    time_s: float
+    vehicles: dict[str, VehicleState]
+    queue_veh: dict[str, int]  # inbound lane -> halting vehicles
+    queue_wait_s: dict[str, float]  # inbound lane -> mean waiting time of the halting vehicles
+
+
+@dataclass
+class StepCounters:
+    decisions: int = 0
+    overrides: int = 0
+    overrides_by_reason: dict[str, int] = field(default_factory=dict)
+
+
+class IntersectionEnv(ParallelEnv):
+    """Stop/Go decisions of the CAVs in the control zone of one SUMO intersection.
+
+    With `control=False` no vehicle is an agent: SUMO drives everything (the TL and NoTL
+    baselines run through the same episode loop). Steps in which no CAV is in the control
+    zone are simulated inside `reset`/`step` without returning, so every returned step has
+    at least one agent or ends the episode.
+    """
+
+    metadata = {"name": "hgrl_intersection_v0", "render_modes": []}
+
+    def __init__(
+        self,
+        cfg: Config,
+        scn: scenario.Scenario,
+        output_dir: str | Path,
+        control: bool = True,
+    ):
+        self.cfg = cfg
+        self.scn = scn
+        self.output_dir = Path(output_dir)
+        self.control = control
+        self.moves = scenario.movements(scn.net_file)
+        self.move_by_name = {m.name: m for m in self.moves}
+        self.inbound_lanes = [m.lane_id for m in self.moves]
+        self.lane_movement = {m.lane_id: m.name for m in self.moves}
+        self.agent_movements = {
+            m.name for m in self.moves if m.turn != "R" or cfg.env.right_turn_agents
+        }
+        rel = conflicts.relation(cfg.env.conflict_source, scn.net_file)
+        self.conflicts = conflicts.conflict_map(rel, [m.name for m in self.moves])
+        self.obs_dim = 4 + 2 * len(self.inbound_lanes)
+        self._obs_space = spaces.Box(-np.inf, np.inf, shape=(self.obs_dim,), dtype=np.float32)
+        self._act_space = spaces.Discrete(2)
+        self.sim: Simulation | None = None
+        self.agents: list[str] = []
+        self.possible_agents = self._read_possible_agents()
+
+    # -- PettingZoo API -------------------------------------------------------------------
+
+    @functools.lru_cache(maxsize=None)  # noqa: B019  (one space object per agent, as PettingZoo asks)
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self._obs_space
+
+    @functools.lru_cache(maxsize=None)  # noqa: B019
+    def action_space(self, agent: str) -> spaces.Discrete:
+        return self._act_space
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if seed is not None and seed != self.scn.seed:
+            s = self.scn
+            self.scn = scenario.build(
+                self.cfg, s.intersection, s.demand_vph, s.penetration, seed,
+                signalized=s.signalized, horizon_s=s.horizon_s,
+                out_dir=s.route_file.parent.parent,
+            )
+            self.possible_agents = self._read_possible_agents()
+        self.close()
+        self.output_dir.mkdir(parents=True, exist_ok=True)
+        self.outputs = SumoOutputs(
+            tripinfo=self.output_dir / "tripinfo.xml",
+            collisions=self.output_dir / "collisions.xml",
+            statistics=self.output_dir / "statistics.xml",
+        )
+        args = sumo_args(
+            self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs
+        )
+        self.sim = Simulation(args)
+        self.counters = StepCounters()
+        self.done = False
+        self.agents = []
+        self._finished: set[str] = set()  # agents whose trajectory has ended
+        self._executed: dict[str, int] = {}  # agent -> action executed in its last step
+        self._last_acc: dict[str, float] = {}
+        self._released: set[str] = set()
+        self.end_s = self.scn.horizon_s + self.cfg.episode.drain_max_s
+        if not self.control:
+            self._run_uncontrolled()
+            return {}, {}
+        self.sim.subscribe_junction(SUBSCRIPTION_RADIUS_M)
+        self.sim.step()
+        self.snapshot = self._observe()
+        self._advance_until_agents()
+        return self._observations(self.agents), {a: self._agent_info(a) for a in self.agents}
+
+    def step(self, actions: dict[str, int]):
+        if self.done or self.sim is None:
+            raise RuntimeError("step() called on a finished episode; call reset()")
+        acting = list(self.agents)
+        before = self.snapshot
+        executed, reasons = self.resolve(actions, acting, before)
+        self.counters.decisions += len(acting)
+        for a in acting:
+            if reasons[a] is not None:
+                self.counters.overrides += 1
+                r = reasons[a]
+                self.counters.overrides_by_reason[r] = self.counters.overrides_by_reason.get(r, 0) + 1
+        n_sub = max(1, round(self.cfg.env.decision_interval_s / self.cfg.sumo.step_length_s))
+        for _ in range(n_sub):
+            self._command(executed)
+            self.sim.step()
+            self.snapshot = self._observe()
+            self._release_entered(acting)
+        after = self.snapshot
+
+        rewards, terms, infos, ended = {}, {}, {}, []
+        for a in acting:
+            st = after.vehicles.get(a)
+            entered = st is None or not self._in_zone(st)
+            r, parts = self._reward(a, actions.get(a, STOP), executed[a], reasons[a], before, after)
+            rewards[a] = r
+            terms[a] = entered
+            infos[a] = {
+                **self._agent_info(a),
+                "chosen": int(actions.get(a, STOP)),
+                "executed": executed[a],
+                "override": reasons[a],
+                "reward_terms": parts,
+            }
+            if entered:
+                ended.append(a)
+            self._executed[a] = executed[a]
+        obs = self._observations(acting)  # final observation of the agents that ended, too
+        self._finished.update(ended)
+        self.agents = [a for a in acting if a not in ended]
+        self._add_new_agents()
+        if not self.agents:
+            self._advance_until_agents()
+        obs.update(self._observations([a for a in self.agents if a not in obs]))
+        truncs = {a: False for a in obs}
+        if self.done:
+            for a in self.agents:
+                truncs[a] = True
+            self.agents = []
+        for a in obs:
+            if a not in rewards:  # a new agent: first observation, nothing earned yet
+                rewards[a] = 0.0
+                terms[a] = False
+                infos[a] = self._agent_info(a)
+        return obs, rewards, terms, truncs, infos
+
+    def close(self) -> None:
+        if self.sim is not None:
+            self.sim.close()
+            self.sim = None
+
+    # -- the conflict resolver (execution level, not part of the learning objective) --------
+
+    def resolve(
+        self, actions: dict[str, int], acting: list[str], snap: Snapshot
+    ) -> tuple[dict[str, int], dict[str, str | None]]:
+        """Executed action and override reason per agent.
+
+        A Go is executed only if the box holds no vehicle of a conflicting movement. Agents
+        that chose Go earlier and can no longer stop before the line with `decel` count as
+        already in the box. Among agents of mutually conflicting movements that choose Go in
+        the same step, the movement with the longest mean queue wait goes first (ties: the
+        agent nearer the line, then the id); the others Stop. Same-movement agents never
+        conflict.
+        """
+        occupied = {v.movement for v in snap.vehicles.values() if v.in_box}
+        committed = [a for a in acting if self._committed(a, snap)]
+        occupied |= {snap.vehicles[a].movement for a in committed}
+        executed = {a: STOP for a in acting}
+        reasons: dict[str, str | None] = {a: None for a in acting}
+        for a in committed:
+            if actions.get(a, STOP) == GO:
+                executed[a] = GO
+        granted: set[str] = set()
+        candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
+        candidates.sort(key=lambda a: (-self.movement_wait_s(snap.vehicles[a].movement, snap),
+                                       snap.vehicles[a].dist_m, a))
+        for a in candidates:
+            m = snap.vehicles[a].movement
+            foes = self.conflicts[m]
+            if foes & occupied:
+                reasons[a] = BOX_OCCUPIED
+            elif foes & granted:
+                reasons[a] = YIELD_PRIORITY
+            else:
+                executed[a] = GO
+                granted.add(m)
+        return executed, reasons
+
+    def _committed(self, agent: str, snap: Snapshot) -> bool:
+        if self._executed.get(agent) != GO:
+            return False
+        st = snap.vehicles[agent]
+        stopping_m = st.speed_mps**2 / (2.0 * self.cfg.vehicles.decel_mps2)
+        return stopping_m > st.dist_m - self.cfg.env.stop_gap_m
+
+    def movement_wait_s(self, movement: str, snap: Snapshot) -> float:
+        return snap.queue_wait_s[self.move_by_name[movement].lane_id]
+
+    # -- simulation ----------------------------------------------------------------------
+
+    def _read_possible_agents(self) -> list[str]:
+        root = ET.parse(self.scn.route_file).getroot()
+        if not self.control:
+            return []
+        return [
+            v.get("id")
+            for v in root.iter("vehicle")
+            if v.get("type") == "cav" and v.get("route") in self.agent_movements
+        ]
+
+    def _run_uncontrolled(self) -> None:
+        """TL / NoTL: SUMO drives every vehicle until the measured vehicles have left."""
+        self.sim.step(self.scn.horizon_s)
+        while self.sim.time_s() < self.end_s and self.sim.min_expected() > 0:
+            self.sim.step(min(self.sim.time_s() + 10.0, self.end_s))
+        self.done = True
+
+    def _episode_over(self) -> bool:
+        t = self.sim.time_s()
+        return t >= self.end_s or (t >= self.scn.horizon_s and self.sim.min_expected() == 0)
+
+    def _advance_until_agents(self) -> None:
+        """Simulate the steps in which no CAV is in the control zone."""
+        while True:
+            self._add_new_agents()
+            if self.agents:
+                return
+            if self._episode_over():
+                self.done = True
+                return
+            self.sim.step()
+            self.snapshot = self._observe()
+
+    def _observe(self) -> Snapshot:
+        raw = self.sim.junction_vehicles()
+        vehicles = {}
+        queue = dict.fromkeys(self.inbound_lanes, 0)
+        wait = dict.fromkeys(self.inbound_lanes, 0.0)
+        for vid, d in raw.items():
+            lane = d[tc.VAR_LANE_ID]
+            x, y = d[tc.VAR_POSITION]
+            speed = d[tc.VAR_SPEED]
+            inbound = lane in queue
+            dist = LANE_LENGTH_M - d[tc.VAR_LANEPOSITION] if inbound else 0.0
+            st = VehicleState(
+                movement=d[tc.VAR_ROUTE_ID],
+                is_cav=d[tc.VAR_TYPE] == "cav",
+                x_m=x,
+                y_m=y,
+                speed_mps=speed,
+                acc_mps2=d[tc.VAR_ACCELERATION],
+                lane=lane,
+                dist_m=dist,
+                waiting_s=d[tc.VAR_WAITING_TIME],
+                in_box=lane.startswith(BOX_PREFIX),
+                inbound=inbound,
+            )
+            vehicles[vid] = st
+            if inbound and speed < HALTING_SPEED_MPS:
+                queue[lane] += 1
+                wait[lane] += st.waiting_s
+        for lane, n in queue.items():
+            if n:
+                wait[lane] /= n
+        return Snapshot(self.sim.time_s(), vehicles, queue, wait)
+
+    def _in_zone(self, st: VehicleState) -> bool:
+        return st.inbound and st.dist_m <= self.cfg.env.control_zone_m
+
+    def _add_new_agents(self) -> None:
+        current = set(self.agents)
+        for vid, st in self.snapshot.vehicles.items():
+            if (
+                st.is_cav
+                and vid not in current
+                and vid not in self._finished
+                and st.movement in self.agent_movements
+                and self._in_zone(st)
+            ):
+                self.agents.append(vid)
+                self._last_acc[vid] = st.acc_mps2
+                self.sim.vehicle.setSpeedMode(vid, SPEED_MODE_STOP)
+                current.add(vid)
+
+    def _command(self, executed: dict[str, int]) -> None:
+        """Speed commands of one simulation step for the agents still in the zone."""
+        dt = self.cfg.sumo.step_length_s
+        for a, action in executed.items():
+            if a in self._released:
+                continue
+            st = self.snapshot.vehicles.get(a)
+            if st is None:
+                continue
+            if action == GO:
+                # accelerate at a_max towards the speed limit; SUMO's safe speed still applies
+                self.sim.vehicle.setSpeedMode(a, SPEED_MODE_GO)
+                self.sim.vehicle.setSpeed(a, SPEED_LIMIT_MPS)
+            else:
+                self.sim.vehicle.setSpeedMode(a, SPEED_MODE_STOP)
+                self.sim.vehicle.setSpeed(a, max(0.0, st.speed_mps + self._stop_acc(st) * dt))
+
+    def _stop_acc(self, st: VehicleState) -> float:
+        """IDM acceleration towards a standing virtual leader at the stop line."""
+        v = self.cfg.vehicles
+        gap = max(st.dist_m, 0.01)
+        s_star = (
+            self.cfg.env.stop_gap_m
+            + st.speed_mps * v.tau_s
+            + st.speed_mps**2 / (2.0 * math.sqrt(v.accel_mps2 * v.decel_mps2))
+        )
+        acc = v.accel_mps2 * (1.0 - (st.speed_mps / SPEED_LIMIT_MPS) ** 4 - (s_star / gap) ** 2)
+        return max(acc, -v.emergency_decel_mps2)
+
+    def _release_entered(self, acting: list[str]) -> None:
+        """Hand a CAV that has entered the box back to car following (right of way stays off)."""
+        for a in acting:
+            if a in self._released:
+                continue
+            st = self.snapshot.vehicles.get(a)
+            if st is not None and not self._in_zone(st):
+                self.sim.vehicle.setSpeedMode(a, SPEED_MODE_GO)
+                self.sim.vehicle.setSpeed(a, -1.0)
+                self._released.add(a)
+
+    # -- observation and reward ----------------------------------------------------------
+
+    def lane_features(self, snap: Snapshot) -> np.ndarray:
+        e = self.cfg.env
+        out = np.empty(2 * len(self.inbound_lanes), dtype=np.float32)
+        for i, lane in enumerate(self.inbound_lanes):
+            out[2 * i] = snap.queue_veh[lane] / e.queue_norm_veh
+            out[2 * i + 1] = min(snap.queue_wait_s[lane] / e.waiting_norm_s, 1.0)
+        return out
+
+    def ego_features(self, st: VehicleState) -> np.ndarray:
+        e, v = self.cfg.env, self.cfg.vehicles
+        return np.array(
+            [
+                st.x_m / e.position_norm_m,
+                st.y_m / e.position_norm_m,
+                st.speed_mps / SPEED_LIMIT_MPS,
+                st.acc_mps2 / v.accel_mps2,
+            ],
+            dtype=np.float32,
+        )
+
+    def _observations(self, agents: list[str]) -> dict[str, np.ndarray]:
+        lanes = self.lane_features(self.snapshot)
+        obs = {}
+        for a in agents:
+            st = self.snapshot.vehicles.get(a)
+            ego = self.ego_features(st) if st is not None else np.zeros(4, dtype=np.float32)
+            obs[a] = np.concatenate([ego, lanes])
+        return obs
+
+    def _agent_info(self, agent: str) -> dict:
+        st = self.snapshot.vehicles.get(agent)
+        return {"movement": st.movement if st else None, "time_s": self.snapshot.time_s}
+
+    def _reward(
+        self,
+        agent: str,
+        chosen: int,
+        executed: int,
+        reason: str | None,
+        before: Snapshot,
+        after: Snapshot,
+    ) -> tuple[float, dict[str, float]]:
+        """eq. 4-7. r_w takes the sign of the executed action and the agent's lane wait at the
+        decision; r_v and the jerk term use the state at the end of the step."""
+        rc = self.cfg.reward
+        st0 = before.vehicles[agent]
+        st1 = after.vehicles.get(agent, st0)
+        w_lane = min(self.movement_wait_s(st0.movement, before) / self.cfg.env.waiting_norm_s, 1.0)
+        r_w = w_lane if executed == GO else -w_lane  # eq. 5
+        r_v = st1.speed_mps / SPEED_LIMIT_MPS  # eq. 6
+        p_j = abs(st1.acc_mps2 - self._last_acc.get(agent, st0.acc_mps2)) / rc.jerk_norm_mps2  # eq. 7
+        p_c = rc.conflict_penalty if reason is not None else 0.0
+        self._last_acc[agent] = st1.acc_mps2
+        total = rc.w_w * r_w + rc.w_v * r_v + rc.w_j * p_j + p_c  # eq. 4
+        return float(total), {"r_w": float(r_w), "r_v": float(r_v), "p_j": float(p_j), "p_c": float(p_c)}

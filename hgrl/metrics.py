@@ -1,0 +1,132 @@
+"""SUMO outputs -> tidy per-vehicle rows and per-episode metrics (SPEC section 8).
+
+The measured window is every vehicle whose *scheduled* departure lies in
+[warmup_s, horizon_s). Vehicles of the window are never dropped: a vehicle still in the
+network at the end is unfinished (its partial duration counts), and a vehicle that was
+never inserted counts as unfinished with its depart delay running to the end of the episode.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+
+VEHICLE_COLUMNS = [
+    "vehicle",
+    "vtype",
+    "movement",
+    "scheduled_s",
+    "inserted",
+    "arrived",
+    "depart_s",
+    "depart_delay_s",
+    "arrival_s",
+    "duration_s",
+    "waiting_time_s",
+    "time_loss_s",
+    "fuel_ml",
+    "route_length_m",
+]
+
+
+def read_schedule(route_file: str | Path) -> pd.DataFrame:
+    """Every vehicle of a route file with its scheduled departure."""
+    rows = [
+        {
+            "vehicle": v.get("id"),
+            "vtype": v.get("type"),
+            "movement": v.get("route"),
+            "scheduled_s": float(v.get("depart")),
+        }
+        for v in ET.parse(route_file).getroot().iter("vehicle")
+    ]
+    return pd.DataFrame(rows, columns=["vehicle", "vtype", "movement", "scheduled_s"])
+
+
+def read_tripinfo(tripinfo_file: str | Path) -> pd.DataFrame:
+    """One row per vehicle SUMO reported (arrived, or unfinished with write-unfinished)."""
+    rows = []
+    for t in ET.parse(tripinfo_file).getroot().iter("tripinfo"):
+        em = t.find("emissions")
+        arrival = float(t.get("arrival"))
+        rows.append(
+            {
+                "vehicle": t.get("id"),
+                "depart_s": float(t.get("depart")),
+                "depart_delay_s": float(t.get("departDelay")),
+                "arrival_s": arrival if arrival >= 0 else math.nan,
+                "arrived": arrival >= 0,
+                "duration_s": float(t.get("duration")),
+                "waiting_time_s": float(t.get("waitingTime")),
+                "time_loss_s": float(t.get("timeLoss")),
+                "fuel_ml": float(em.get("fuel_abs")) if em is not None else math.nan,
+                "route_length_m": float(t.get("routeLength")),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def vehicle_table(route_file: str | Path, tripinfo_file: str | Path, end_s: float) -> pd.DataFrame:
+    """Scheduled vehicles joined with their trip info; never-inserted vehicles kept."""
+    sched = read_schedule(route_file)
+    trips = read_tripinfo(tripinfo_file)
+    df = sched.merge(trips, on="vehicle", how="left", validate="one_to_one")
+    df["inserted"] = df["depart_s"].notna() & (df["depart_s"] >= 0)
+    df["arrived"] = df["arrived"].astype("boolean").fillna(False).astype(bool)
+    missing = ~df["inserted"]
+    # Not inserted by the end: the backlog has waited from the scheduled departure until the end.
+    df.loc[missing, "depart_delay_s"] = end_s - df.loc[missing, "scheduled_s"]
+    df.loc[missing, ["depart_s", "duration_s", "waiting_time_s", "time_loss_s", "fuel_ml",
+                     "route_length_m"]] = math.nan
+    return df[VEHICLE_COLUMNS].sort_values("vehicle", kind="stable").reset_index(drop=True)
+
+
+def count_collisions(collision_file: str | Path) -> int:
+    """Distinct colliding pairs (with collision.action=warn a pair may be reported repeatedly)."""
+    pairs = {
+        frozenset((c.get("collider"), c.get("victim")))
+        for c in ET.parse(collision_file).getroot().iter("collision")
+    }
+    return len(pairs)
+
+
+def read_statistics(statistics_file: str | Path) -> dict[str, int]:
+    root = ET.parse(statistics_file).getroot()
+    safety = root.find("safety")
+    teleports = root.find("teleports")
+    return {
+        "emergency_brakes": int(safety.get("emergencyBraking")),
+        "emergency_stops": int(safety.get("emergencyStops")),
+        "teleports": int(teleports.get("total")),
+        "sim_end_s": float(root.find("performance").get("end")),
+    }
+
+
+def _mean(series: pd.Series) -> float:
+    values = series.dropna()
+    return float(values.mean()) if len(values) else math.nan
+
+
+def episode_metrics(vehicles: pd.DataFrame, warmup_s: float, horizon_s: float) -> dict[str, float | int]:
+    """Averages over the vehicles of the measured window, CAVs and HDVs alike."""
+    w = vehicles[(vehicles["scheduled_s"] >= warmup_s) & (vehicles["scheduled_s"] < horizon_s)]
+    inserted = w[w["inserted"]]
+    total = w["depart_delay_s"] + w["duration_s"].fillna(0.0)
+    return {
+        "travel_time_s": _mean(inserted["duration_s"]),
+        "waiting_time_s": _mean(inserted["waiting_time_s"]),
+        "fuel_ml": _mean(inserted["fuel_ml"]),
+        "time_loss_s": _mean(inserted["time_loss_s"]),
+        "depart_delay_s": _mean(w["depart_delay_s"]),
+        # Depart delay plus travel time: a controller cannot gain by keeping vehicles out.
+        "travel_time_incl_delay_s": _mean(total),
+        "n_vehicles": int(len(w)),
+        "n_cav": int((w["vtype"] == "cav").sum()),
+        "n_arrived": int(w["arrived"].sum()),
+        "n_unfinished": int((~w["arrived"]).sum()),
+        "n_not_inserted": int((~w["inserted"]).sum()),
+    }
+

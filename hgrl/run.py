@@ -1,0 +1,152 @@
+"""Run one evaluation episode of a controller and write its metrics as JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from hgrl import __version__, config, metrics, scenario
+from hgrl.baselines import CONTROLLERS, Controller
+from hgrl.config import Config, ConfigError
+from hgrl.env import IntersectionEnv
+
+CLI_CONTROLLERS = ("tl", "notl")
+
+
+def run_episode(
+    cfg: Config,
+    controller: Controller,
+    intersection: str,
+    demand_vph: float,
+    penetration: float,
+    seed: int,
+    horizon_s: float | None = None,
+    scenario_dir: str | Path = "data/scenarios",
+    sumo_dir: str | Path | None = None,
+) -> tuple[dict, "metrics.pd.DataFrame"]:
+    """One episode; returns (result row, per-vehicle table)."""
+    scn = scenario.build(
+        cfg, intersection, demand_vph, penetration, seed,
+        signalized=controller.signalized, horizon_s=horizon_s, out_dir=scenario_dir,
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
+        env = IntersectionEnv(cfg, scn, output_dir=out_dir, control=controller.controls_cavs)
+        try:
+            obs, infos = env.reset()
+            while not env.done:
+                obs, _, _, _, infos = env.step(controller.act(obs, infos))
+        finally:
+            env.close()
+        stats = metrics.read_statistics(env.outputs.statistics)
+        vehicles = metrics.vehicle_table(scn.route_file, env.outputs.tripinfo, stats["sim_end_s"])
+        row = metrics.episode_metrics(vehicles, cfg.episode.warmup_s, scn.horizon_s)
+        row.update(
+            collisions=metrics.count_collisions(env.outputs.collisions),
+            emergency_brakes=stats["emergency_brakes"],
+            teleports=stats["teleports"],
+            overrides=env.counters.overrides,
+            decisions=env.counters.decisions,
+            override_rate=env.counters.overrides / env.counters.decisions
+            if env.counters.decisions else 0.0,
+            sim_end_s=stats["sim_end_s"],
+        )
+    row.update(
+        controller=controller.name,
+        intersection=intersection,
+        demand_vph=demand_vph,
+        penetration=penetration,
+        seed=seed,
+        horizon_s=scn.horizon_s,
+        warmup_s=cfg.episode.warmup_s,
+        drain_max_s=cfg.episode.drain_max_s,
+        step_length_s=cfg.sumo.step_length_s,
+        conflict_source=cfg.env.conflict_source,
+        sumo_version=scenario.sumo_version(),
+        hgrl_version=__version__,
+    )
+    return row, vehicles
+
+
+def write_json_atomic(path: Path, data: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            json.dump(data, f, indent=2, sort_keys=True)
+            f.write("\n")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def check_output_path(path: Path, key: str = "--out") -> None:
+    if path.is_dir():
+        raise ConfigError(f"{key}: {path} is a directory")
+    parent = path.parent
+    while not parent.exists():
+        parent = parent.parent
+    if not os.access(parent, os.W_OK):
+        raise ConfigError(f"{key}: {path.parent} is not writable")
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="python -m hgrl.run", description=__doc__)
+    p.add_argument("--controller", required=True, help=f"one of {', '.join(CLI_CONTROLLERS)}")
+    p.add_argument("--intersection", required=True, help="I or II")
+    p.add_argument("--demand", type=float, required=True, help="veh/h per entrance")
+    p.add_argument("--penetration", type=float, required=True, help="CAV share in [0, 1]")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--horizon-s", type=float, default=None, help="default: episode.horizon_s")
+    p.add_argument("--out", type=Path, required=True, help="metrics JSON to write")
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--scenario-dir", default="data/scenarios")
+    return p.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    try:
+        if args.controller not in CLI_CONTROLLERS:
+            raise ConfigError(
+                f"--controller: unknown controller {args.controller!r} "
+                f"(one of {', '.join(CLI_CONTROLLERS)})"
+            )
+        config.check_intersection(args.intersection, "--intersection")
+        config.check_demand(args.demand, "--demand")
+        config.check_penetration(args.penetration, "--penetration")
+        if args.seed < 0:
+            raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
+        cfg = config.load(args.params)
+        if args.horizon_s is not None and args.horizon_s <= cfg.episode.warmup_s:
+            raise ConfigError(
+                f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}"
+            )
+        check_output_path(args.out)
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    start = time.perf_counter()
+    row, _ = run_episode(
+        cfg, CONTROLLERS[args.controller](), args.intersection, args.demand, args.penetration,
+        args.seed, args.horizon_s, args.scenario_dir,
+    )
+    write_json_atomic(args.out, row)
+    wall = time.perf_counter() - start
+    keys = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_vehicles",
+            "n_unfinished", "collisions", "emergency_brakes", "teleports", "overrides")
+    for k in keys:
+        v = row[k]
+        print(f"{k:>18}: {v:.2f}" if isinstance(v, float) else f"{k:>18}: {v}")
+    print(f"wrote {args.out} ({wall:.1f} s wall)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

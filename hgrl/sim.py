@@ -1,0 +1,119 @@
+"""The only module that imports libsumo: start, step, subscriptions and close of one simulation."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo
+from libsumo import constants as tc
+
+from hgrl.scenario import JUNCTION_ID, Scenario, sumo_binary
+
+# Speed modes (SUMO TraCI "speed mode" bit set): bit0 safe speed, bit1 max accel, bit2 max decel,
+# bit3 right of way at intersections, bit4 brake hard for red lights.
+SPEED_MODE_DEFAULT = 31
+SPEED_MODE_GO = 0b10111  # safe speed, accel/decel limits kept; junction right of way ignored
+SPEED_MODE_STOP = 0b10011  # as GO, and a commanded stop may brake harder than `decel`
+
+# Vehicle variables subscribed around the junction every step.
+VEHICLE_VARS = (
+    tc.VAR_LANE_ID,
+    tc.VAR_LANEPOSITION,
+    tc.VAR_SPEED,
+    tc.VAR_ACCELERATION,
+    tc.VAR_POSITION,
+    tc.VAR_WAITING_TIME,
+    tc.VAR_TYPE,
+    tc.VAR_ROUTE_ID,
+)
+
+_active: Simulation | None = None
+
+
+class SimulationAlreadyRunning(RuntimeError):
+    """libsumo holds one simulation per process; a second start would silently replace the first."""
+
+
+@dataclass(frozen=True)
+class SumoOutputs:
+    tripinfo: Path
+    collisions: Path
+    statistics: Path
+
+
+def sumo_args(scn: Scenario, step_length_s: float, emergency_threshold: float, out: SumoOutputs) -> list[str]:
+    """SUMO command line for one episode (SPEC section 2)."""
+    return [
+        sumo_binary("sumo"),
+        "--net-file", str(scn.net_file),
+        "--route-files", str(scn.route_file),
+        "--step-length", str(step_length_s),
+        "--seed", str(scn.seed),
+        "--time-to-teleport", "-1",
+        "--collision.check-junctions", "true",
+        "--collision.action", "warn",
+        "--collision-output", str(out.collisions),
+        "--device.emissions.probability", "1",
+        "--emissions.volumetric-fuel", "true",  # fuel in mL
+        "--tripinfo-output", str(out.tripinfo),
+        "--tripinfo-output.write-unfinished", "true",
+        "--statistic-output", str(out.statistics),
+        "--emergencydecel.warning-threshold", str(emergency_threshold),
+        "--no-step-log", "true",
+        "--no-warnings", "true",
+        "--duration-log.disable", "true",
+    ]
+
+
+class Simulation:
+    """One running SUMO simulation in this process, through libsumo."""
+
+    vehicle = libsumo.vehicle
+    lane = libsumo.lane
+    simulation = libsumo.simulation
+    trafficlight = libsumo.trafficlight
+
+    def __init__(self, args: list[str]):
+        global _active
+        if _active is not None:
+            raise SimulationAlreadyRunning(
+                "a SUMO simulation is already running in this process; libsumo holds only one. "
+                "Close it first, or run parallel environments in subprocesses."
+            )
+        libsumo.start(args)
+        _active = self
+        self.closed = False
+
+    def subscribe_junction(self, radius_m: float) -> None:
+        """Subscribe the vehicle variables of every vehicle within radius_m of the junction."""
+        libsumo.junction.subscribeContext(
+            JUNCTION_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS)
+        )
+
+    def junction_vehicles(self) -> dict[str, dict[int, object]]:
+        return libsumo.junction.getContextSubscriptionResults(JUNCTION_ID)
+
+    def step(self, until_s: float = 0.0) -> None:
+        libsumo.simulationStep(until_s)
+
+    def time_s(self) -> float:
+        return libsumo.simulation.getTime()
+
+    def min_expected(self) -> int:
+        """Vehicles in the network plus those still waiting to be inserted."""
+        return libsumo.simulation.getMinExpectedNumber()
+
+    def close(self) -> None:
+        global _active
+        if not self.closed:
+            libsumo.close()
+            self.closed = True
+            if _active is self:
+                _active = None
+
+    def __enter__(self) -> Simulation:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

@@ -1,0 +1,46 @@
+# Every parameter of hgrl. Stage command lines carry only paths, ids and seeds.
+sumo:
+  step_length_s: 0.5            # simulation step [s]
+  emergency_brake_threshold: 0.5  # fraction of emergencyDecel that SUMO reports as emergency braking
+                                  # (0.5 x 9.0 = 4.5 m/s^2, the vehicles' normal maximum decel)
+scenario:
+  intersections: [I, II]
+  demand_vph:                   # vehicles per hour per entrance
+    I: [600, 900, 1200]
+    II: [900]
+  penetrations: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+  turning_ratios: null          # null: demand split equally over an entrance's movements;
+                                # else e.g. {R: 0.2, S: 0.6, L: 0.2} (renormalised per entrance)
+vehicles:
+  accel_mps2: 2.6               # a_max, IDM maximum acceleration
+  decel_mps2: 4.5               # IDM comfortable / normal maximum deceleration
+  emergency_decel_mps2: 9.0
+  max_speed_mps: 15.0           # vehicle limit; the lanes' limit is 13.89 m/s (50 km/h)
+  length_m: 5.0
+  min_gap_m: 2.5
+  tau_s: 1.0                    # IDM desired time headway
+  emission_class: HBEFA4/PC_petrol_Euro-4
+env:
+  control_zone_m: 30.0          # last metres before the stop line where CAVs are agents
+  decision_interval_s: 1.0      # one decision step = this many simulated seconds
+  right_turn_agents: false      # right-turning CAVs are not agents (paper: non-conflicting)
+  conflict_source: paper        # paper | derived
+  stop_gap_m: 0.5               # IDM jam distance to the stop line when stopping
+  waiting_norm_s: 60.0          # waiting times are divided by this (and clipped to 1) in obs/reward
+  queue_norm_veh: 13.0          # queue lengths are divided by this (100 m lane / 7.5 m per vehicle)
+  position_norm_m: 130.0        # x, y relative to the junction centre are divided by this
+reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
+  w_w: 1.0
+  w_v: 0.3
+  w_j: -1.0
+  jerk_norm_mps2: 7.1           # J_max: |a_t - a_{t-1}| is divided by this (accel + decel)
+  conflict_penalty: -1.0        # p_c when the resolver overrides the agent's Go
+graph:
+  rho_c_m: 50.0                 # cooperative edge range
+episode:
+  horizon_s: 600.0              # demand is inserted during [0, horizon_s)
+  warmup_s: 60.0                # vehicles scheduled before this are not measured
+  drain_max_s: 600.0            # after the horizon, run until the measured vehicles leave, at most this
+tl:
+  green_s: 30.0
+  yellow_s: 3.0

@@ -1,0 +1,13 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Intersection I: three lanes per approach (0 right, 1 through, 2 left), three per exit.
+     W-E is the major road of the unsignalized (priority) junction. -->
+<edges>
+    <edge id="N_in" from="N" to="C" numLanes="3" speed="13.89" priority="1"/>
+    <edge id="N_out" from="C" to="N" numLanes="3" speed="13.89" priority="1"/>
+    <edge id="E_in" from="E" to="C" numLanes="3" speed="13.89" priority="2"/>
+    <edge id="E_out" from="C" to="E" numLanes="3" speed="13.89" priority="2"/>
+    <edge id="S_in" from="S" to="C" numLanes="3" speed="13.89" priority="1"/>
+    <edge id="S_out" from="C" to="S" numLanes="3" speed="13.89" priority="1"/>
+    <edge id="W_in" from="W" to="C" numLanes="3" speed="13.89" priority="2"/>
+    <edge id="W_out" from="C" to="W" numLanes="3" speed="13.89" priority="2"/>
+</edges>
