@@ -143,9 +143,7 @@ class EpisodeConfig:
 
     def validate(self, key: str) -> None:
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
-        _require(
-            0 <= self.warmup_s < self.horizon_s, f"{key}.warmup_s", "must be in [0, horizon_s)"
-        )
+        _require(0 <= self.warmup_s < self.horizon_s, f"{key}.warmup_s", "must be in [0, horizon_s)")
         _require(self.drain_max_s >= 0, f"{key}.drain_max_s", "must be >= 0")
 
 
@@ -244,9 +242,7 @@ def _build(cls: type, data: Any, key: str) -> Any:
     for k in data:
         where = f"{key}.{k}" if key else str(k)
         _require(k in names, where, f"unknown key (known: {', '.join(sorted(names))})")
-    kwargs = {
-        k: _convert(v, hints[k], f"{key}.{k}" if key else k) for k, v in data.items()
-    }
+    kwargs = {k: _convert(v, hints[k], f"{key}.{k}" if key else k) for k, v in data.items()}
     return cls(**kwargs)
 
 

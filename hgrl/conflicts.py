@@ -85,9 +85,7 @@ def _pair(p: frozenset[str]) -> str:
 def format_relation(rel: Relation, names: list[str]) -> str:
     cmap = conflict_map(rel, names)
     width = max(len(n) for n in names)
-    return "\n".join(
-        f"  {n:<{width}} | {', '.join(sorted(cmap[n])) or '-'}" for n in names
-    )
+    return "\n".join(f"  {n:<{width}} | {', '.join(sorted(cmap[n])) or '-'}" for n in names)
 
 
 def main(argv: list[str] | None = None) -> int:

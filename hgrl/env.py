@@ -11,10 +11,11 @@ from typing import NamedTuple
 
 import numpy as np
 from gymnasium import spaces
+from libsumo import constants as tc  # constants only; the simulation lives in hgrl.sim
 from pettingzoo import ParallelEnv
 
 from hgrl import conflicts, scenario
-from hgrl.config import Config
+from hgrl.config import Config, RewardConfig
 from hgrl.sim import (
     SPEED_MODE_GO,
     SPEED_MODE_STOP,
@@ -22,7 +23,6 @@ from hgrl.sim import (
     SumoOutputs,
     sumo_args,
 )
-from libsumo import constants as tc  # noqa: I001  (constants only; the simulation lives in hgrl.sim)
 
 STOP, GO = 0, 1
 HALTING_SPEED_MPS = 0.1  # SUMO's threshold for "halting" and for waiting time
@@ -95,25 +95,32 @@ class IntersectionEnv(ParallelEnv):
         self.move_by_name = {m.name: m for m in self.moves}
         self.inbound_lanes = [m.lane_id for m in self.moves]
         self.lane_movement = {m.lane_id: m.name for m in self.moves}
-        self.agent_movements = {
-            m.name for m in self.moves if m.turn != "R" or cfg.env.right_turn_agents
-        }
+        self.agent_movements = {m.name for m in self.moves if m.turn != "R" or cfg.env.right_turn_agents}
         rel = conflicts.relation(cfg.env.conflict_source, scn.net_file)
         self.conflicts = conflicts.conflict_map(rel, [m.name for m in self.moves])
         self.obs_dim = 4 + 2 * len(self.inbound_lanes)
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(self.obs_dim,), dtype=np.float32)
         self._act_space = spaces.Discrete(2)
         self.sim: Simulation | None = None
-        self.agents: list[str] = []
         self.possible_agents = self._read_possible_agents()
+        self._clear_episode_state()
+
+    def _clear_episode_state(self) -> None:
+        self.counters = StepCounters()
+        self.done = False
+        self.agents: list[str] = []
+        self._finished: set[str] = set()  # agents whose trajectory has ended
+        self._executed: dict[str, int] = {}  # agent -> action executed in its last step
+        self._last_acc: dict[str, float] = {}
+        self._released: set[str] = set()  # agents handed back to car following in the box
 
     # -- PettingZoo API -------------------------------------------------------------------
 
-    @functools.lru_cache(maxsize=None)  # noqa: B019  (one space object per agent, as PettingZoo asks)
+    @functools.cache  # noqa: B019  (one space object per agent, as PettingZoo asks)
     def observation_space(self, agent: str) -> spaces.Box:
         return self._obs_space
 
-    @functools.lru_cache(maxsize=None)  # noqa: B019
+    @functools.cache  # noqa: B019
     def action_space(self, agent: str) -> spaces.Discrete:
         return self._act_space
 
@@ -121,8 +128,13 @@ class IntersectionEnv(ParallelEnv):
         if seed is not None and seed != self.scn.seed:
             s = self.scn
             self.scn = scenario.build(
-                self.cfg, s.intersection, s.demand_vph, s.penetration, seed,
-                signalized=s.signalized, horizon_s=s.horizon_s,
+                self.cfg,
+                s.intersection,
+                s.demand_vph,
+                s.penetration,
+                seed,
+                signalized=s.signalized,
+                horizon_s=s.horizon_s,
                 out_dir=s.route_file.parent.parent,
             )
             self.possible_agents = self._read_possible_agents()
@@ -137,13 +149,7 @@ class IntersectionEnv(ParallelEnv):
             self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs
         )
         self.sim = Simulation(args)
-        self.counters = StepCounters()
-        self.done = False
-        self.agents = []
-        self._finished: set[str] = set()  # agents whose trajectory has ended
-        self._executed: dict[str, int] = {}  # agent -> action executed in its last step
-        self._last_acc: dict[str, float] = {}
-        self._released: set[str] = set()
+        self._clear_episode_state()
         self.end_s = self.scn.horizon_s + self.cfg.episode.drain_max_s
         if not self.control:
             self._run_uncontrolled()
@@ -178,7 +184,7 @@ class IntersectionEnv(ParallelEnv):
         for a in acting:
             st = after.vehicles.get(a)
             entered = st is None or not self._in_zone(st)
-            r, parts = self._reward(a, actions.get(a, STOP), executed[a], reasons[a], before, after)
+            r, parts = self._reward(a, executed[a], reasons[a], before, after)
             rewards[a] = r
             terms[a] = entered
             infos[a] = {
@@ -239,8 +245,9 @@ class IntersectionEnv(ParallelEnv):
                 executed[a] = GO
         granted: set[str] = set()
         candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
-        candidates.sort(key=lambda a: (-self.movement_wait_s(snap.vehicles[a].movement, snap),
-                                       snap.vehicles[a].dist_m, a))
+        candidates.sort(
+            key=lambda a: (-self.movement_wait_s(snap.vehicles[a].movement, snap), snap.vehicles[a].dist_m, a)
+        )
         for a in candidates:
             m = snap.vehicles[a].movement
             foes = self.conflicts[m]
@@ -425,24 +432,39 @@ class IntersectionEnv(ParallelEnv):
         return {"movement": st.movement if st else None, "time_s": self.snapshot.time_s}
 
     def _reward(
-        self,
-        agent: str,
-        chosen: int,
-        executed: int,
-        reason: str | None,
-        before: Snapshot,
-        after: Snapshot,
+        self, agent: str, executed: int, reason: str | None, before: Snapshot, after: Snapshot
     ) -> tuple[float, dict[str, float]]:
-        """eq. 4-7. r_w takes the sign of the executed action and the agent's lane wait at the
-        decision; r_v and the jerk term use the state at the end of the step."""
-        rc = self.cfg.reward
+        """r_w takes the sign of the executed action and the agent's lane wait at the decision;
+        r_v and the jerk term use the state at the end of the step."""
         st0 = before.vehicles[agent]
         st1 = after.vehicles.get(agent, st0)
         w_lane = min(self.movement_wait_s(st0.movement, before) / self.cfg.env.waiting_norm_s, 1.0)
-        r_w = w_lane if executed == GO else -w_lane  # eq. 5
-        r_v = st1.speed_mps / SPEED_LIMIT_MPS  # eq. 6
-        p_j = abs(st1.acc_mps2 - self._last_acc.get(agent, st0.acc_mps2)) / rc.jerk_norm_mps2  # eq. 7
-        p_c = rc.conflict_penalty if reason is not None else 0.0
+        prev_acc = self._last_acc.get(agent, st0.acc_mps2)
         self._last_acc[agent] = st1.acc_mps2
-        total = rc.w_w * r_w + rc.w_v * r_v + rc.w_j * p_j + p_c  # eq. 4
-        return float(total), {"r_w": float(r_w), "r_v": float(r_v), "p_j": float(p_j), "p_c": float(p_c)}
+        terms = reward_terms(
+            self.cfg.reward, w_lane, executed, reason is not None, st1.speed_mps, st1.acc_mps2, prev_acc
+        )
+        return total_reward(self.cfg.reward, terms), terms
+
+
+def reward_terms(
+    rc: RewardConfig,
+    w_lane: float,
+    executed: int,
+    overridden: bool,
+    speed_mps: float,
+    acc_mps2: float,
+    prev_acc_mps2: float,
+) -> dict[str, float]:
+    """The named terms of eq. 4-7 for one agent and step (before weighting)."""
+    return {
+        "r_w": float(w_lane if executed == GO else -w_lane),  # eq. 5: +wait if Go, -wait if Stop
+        "r_v": float(speed_mps / SPEED_LIMIT_MPS),  # eq. 6
+        "p_j": float(abs(acc_mps2 - prev_acc_mps2) / rc.jerk_norm_mps2),  # eq. 7
+        "p_c": float(rc.conflict_penalty if overridden else 0.0),  # Go into a conflict
+    }
+
+
+def total_reward(rc: RewardConfig, terms: dict[str, float]) -> float:
+    """eq. 4: r = w_w r_w + w_v r_v + w_j p_j + p_c."""
+    return float(rc.w_w * terms["r_w"] + rc.w_v * terms["r_v"] + rc.w_j * terms["p_j"] + terms["p_c"])

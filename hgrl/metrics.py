@@ -79,8 +79,9 @@ def vehicle_table(route_file: str | Path, tripinfo_file: str | Path, end_s: floa
     missing = ~df["inserted"]
     # Not inserted by the end: the backlog has waited from the scheduled departure until the end.
     df.loc[missing, "depart_delay_s"] = end_s - df.loc[missing, "scheduled_s"]
-    df.loc[missing, ["depart_s", "duration_s", "waiting_time_s", "time_loss_s", "fuel_ml",
-                     "route_length_m"]] = math.nan
+    df.loc[
+        missing, ["depart_s", "duration_s", "waiting_time_s", "time_loss_s", "fuel_ml", "route_length_m"]
+    ] = math.nan
     return df[VEHICLE_COLUMNS].sort_values("vehicle", kind="stable").reset_index(drop=True)
 
 
@@ -129,4 +130,3 @@ def episode_metrics(vehicles: pd.DataFrame, warmup_s: float, horizon_s: float) -
         "n_unfinished": int((~w["arrived"]).sum()),
         "n_not_inserted": int((~w["inserted"]).sum()),
     }
-

@@ -28,11 +28,17 @@ def run_episode(
     horizon_s: float | None = None,
     scenario_dir: str | Path = "data/scenarios",
     sumo_dir: str | Path | None = None,
-) -> tuple[dict, "metrics.pd.DataFrame"]:
+) -> tuple[dict, metrics.pd.DataFrame]:
     """One episode; returns (result row, per-vehicle table)."""
     scn = scenario.build(
-        cfg, intersection, demand_vph, penetration, seed,
-        signalized=controller.signalized, horizon_s=horizon_s, out_dir=scenario_dir,
+        cfg,
+        intersection,
+        demand_vph,
+        penetration,
+        seed,
+        signalized=controller.signalized,
+        horizon_s=horizon_s,
+        out_dir=scenario_dir,
     )
     with tempfile.TemporaryDirectory() as tmp:
         out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
@@ -52,8 +58,7 @@ def run_episode(
             teleports=stats["teleports"],
             overrides=env.counters.overrides,
             decisions=env.counters.decisions,
-            override_rate=env.counters.overrides / env.counters.decisions
-            if env.counters.decisions else 0.0,
+            override_rate=env.counters.overrides / env.counters.decisions if env.counters.decisions else 0.0,
             sim_end_s=stats["sim_end_s"],
         )
     row.update(
@@ -115,8 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.controller not in CLI_CONTROLLERS:
             raise ConfigError(
-                f"--controller: unknown controller {args.controller!r} "
-                f"(one of {', '.join(CLI_CONTROLLERS)})"
+                f"--controller: unknown controller {args.controller!r} (one of {', '.join(CLI_CONTROLLERS)})"
             )
         config.check_intersection(args.intersection, "--intersection")
         config.check_demand(args.demand, "--demand")
@@ -134,13 +138,29 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     start = time.perf_counter()
     row, _ = run_episode(
-        cfg, CONTROLLERS[args.controller](), args.intersection, args.demand, args.penetration,
-        args.seed, args.horizon_s, args.scenario_dir,
+        cfg,
+        CONTROLLERS[args.controller](),
+        args.intersection,
+        args.demand,
+        args.penetration,
+        args.seed,
+        args.horizon_s,
+        args.scenario_dir,
     )
     write_json_atomic(args.out, row)
     wall = time.perf_counter() - start
-    keys = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_vehicles",
-            "n_unfinished", "collisions", "emergency_brakes", "teleports", "overrides")
+    keys = (
+        "travel_time_s",
+        "waiting_time_s",
+        "fuel_ml",
+        "depart_delay_s",
+        "n_vehicles",
+        "n_unfinished",
+        "collisions",
+        "emergency_brakes",
+        "teleports",
+        "overrides",
+    )
     for k in keys:
         v = row[k]
         print(f"{k:>18}: {v:.2f}" if isinstance(v, float) else f"{k:>18}: {v}")

@@ -125,12 +125,18 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
     net_file = Path(out_dir) / "nets" / f"{intersection}.{kind}.net.xml"
     args = [
         sumo_binary("netconvert"),
-        "--edge-files", str(src / f"{intersection}.edg.xml"),
-        "--connection-files", str(src / f"{intersection}.con.xml"),
-        "--no-turnarounds", "true",
-        "--default.lanewidth", "3.5",
-        "--offset.disable-normalization", "true",  # keep the junction centre at (0, 0)
-        "--no-warnings", "true",
+        "--edge-files",
+        str(src / f"{intersection}.edg.xml"),
+        "--connection-files",
+        str(src / f"{intersection}.con.xml"),
+        "--no-turnarounds",
+        "true",
+        "--default.lanewidth",
+        "3.5",
+        "--offset.disable-normalization",
+        "true",  # keep the junction centre at (0, 0)
+        "--no-warnings",
+        "true",
     ]
     with tempfile.TemporaryDirectory() as tmp:
         nodes = ET.parse(src / f"{intersection}.nod.xml").getroot()
@@ -291,9 +297,5 @@ def build(
     horizon_s = cfg.episode.horizon_s if horizon_s is None else horizon_s
     out_dir = Path(out_dir)
     net_file = build_network(cfg, intersection, signalized, out_dir)
-    route_file = build_routes(
-        cfg, net_file, intersection, demand_vph, penetration, seed, horizon_s, out_dir
-    )
-    return Scenario(
-        intersection, demand_vph, penetration, seed, horizon_s, signalized, net_file, route_file
-    )
+    route_file = build_routes(cfg, net_file, intersection, demand_vph, penetration, seed, horizon_s, out_dir)
+    return Scenario(intersection, demand_vph, penetration, seed, horizon_s, signalized, net_file, route_file)

@@ -1,0 +1,151 @@
+"""Episodes through the runner: determinism, the metrics JSON, and user mistakes."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hgrl.baselines import AlwaysGo, FixedTimeSignal, Unsignalized
+from hgrl.run import run_episode
+
+ROOT = Path(__file__).resolve().parent.parent
+REQUIRED = {
+    "travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_vehicles", "n_unfinished",
+    "collisions", "emergency_brakes", "teleports", "overrides", "sumo_version", "seed",
+    "intersection", "demand_vph", "penetration", "horizon_s", "controller",
+}
+
+
+@pytest.mark.parametrize("controller", [Unsignalized, FixedTimeSignal, AlwaysGo])
+def test_same_seed_same_metrics(cfg, scenario_dir, controller):
+    a, va = run_episode(cfg, controller(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
+    b, vb = run_episode(cfg, controller(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
+    assert a == b
+    assert va.equals(vb)
+    assert a["n_vehicles"] > 50 and a["travel_time_s"] > 10
+
+
+def test_other_seed_other_episode(cfg, scenario_dir):
+    a, va = run_episode(cfg, AlwaysGo(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
+    b, vb = run_episode(cfg, AlwaysGo(), "I", 900, 0.6, seed=6, scenario_dir=scenario_dir)
+    assert list(va["scheduled_s"]) != list(vb["scheduled_s"])
+    assert a["travel_time_s"] != b["travel_time_s"]
+
+
+def test_episode_row_is_complete_and_consistent(cfg, scenario_dir):
+    row, vehicles = run_episode(cfg, AlwaysGo(), "II", 900, 1.0, seed=0, scenario_dir=scenario_dir)
+    assert REQUIRED <= set(row)
+    assert row["sumo_version"] == "1.28.0"
+    measured = vehicles[(vehicles.scheduled_s >= 10.0) & (vehicles.scheduled_s < 120.0)]
+    assert row["n_vehicles"] == len(measured)
+    assert row["n_unfinished"] == int((~measured.arrived).sum())
+    assert row["decisions"] > 0 and 0 <= row["override_rate"] <= 1
+    assert row["teleports"] == 0
+
+
+def _run_cli(args, cwd=ROOT):
+    return subprocess.run(
+        [sys.executable, "-m", "hgrl.run", *args], capture_output=True, text=True, cwd=cwd
+    )
+
+
+BASE = ["--controller", "tl", "--intersection", "I", "--demand", "600", "--penetration", "1.0",
+        "--seed", "0", "--horizon-s", "120"]
+
+
+def test_cli_writes_the_metrics_json(tmp_path):
+    out = tmp_path / "runs" / "x.json"
+    done = _run_cli([*BASE, "--out", str(out), "--scenario-dir", str(tmp_path / "scn")])
+    assert done.returncode == 0, done.stderr
+    row = json.loads(out.read_text())
+    assert REQUIRED <= set(row)
+    assert row["controller"] == "tl" and row["seed"] == 0 and row["horizon_s"] == 120.0
+    assert "travel_time_s" in done.stdout
+    assert list(out.parent.iterdir()) == [out]  # no temporary file left beside it
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (("--controller", "hgrl2"), "--controller: unknown controller 'hgrl2'"),
+        (("--intersection", "III"), "--intersection: unknown intersection 'III'"),
+        (("--penetration", "1.5"), "--penetration: penetration must be in [0, 1], got 1.5"),
+        (("--demand", "-100"), "--demand: demand must be > 0"),
+        (("--seed", "-1"), "--seed: must be >= 0"),
+        (("--horizon-s", "5"), "--horizon-s: must be > episode.warmup_s"),
+        (("--seed", "zero"), "argument --seed: invalid int value: 'zero'"),
+    ],
+)
+def test_cli_rejects_bad_arguments(tmp_path, change, message):
+    args = list(BASE)
+    i = args.index(change[0])
+    args[i + 1] = change[1]
+    out = tmp_path / "x.json"
+    done = _run_cli([*args, "--out", str(out)])
+    assert done.returncode == 2
+    assert message in done.stderr
+    assert "Traceback" not in done.stderr
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (("  penetrations: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]", "  penetrations: [0.5, 1.5]"),
+         "scenario.penetrations: penetration must be in [0, 1], got 1.5"),
+        (("    I: [600, 900, 1200]", "    I: [600, -900]"), "scenario.demand_vph.I: demand must be > 0"),
+        (("  conflict_source: paper", "  conflict_source: magic"), "env.conflict_source: must be one of"),
+        (("  w_v: 0.3", "  w_v: 0.3\n  w_x: 1.0"), "reward.w_x: unknown key"),
+        (("  intersections: [I, II]", "  intersections: [I, III]"), "unknown intersection 'III'"),
+        (("  control_zone_m: 30.0", "  control_zone_m: thirty"), "env.control_zone_m: must be a number"),
+    ],
+)
+def test_cli_rejects_bad_params(tmp_path, edit, message):
+    text = (ROOT / "params.yaml").read_text()
+    assert edit[0] in text
+    params = tmp_path / "params.yaml"
+    params.write_text(text.replace(edit[0], edit[1]))
+    out = tmp_path / "x.json"
+    done = _run_cli([*BASE, "--out", str(out), "--params", str(params)])
+    assert done.returncode == 2
+    assert message in done.stderr and str(params) in done.stderr
+    assert "Traceback" not in done.stderr
+    assert not out.exists()
+
+
+def test_cli_rejects_an_unwritable_or_directory_out(tmp_path):
+    done = _run_cli([*BASE, "--out", str(tmp_path)])
+    assert done.returncode == 2 and "is a directory" in done.stderr
+
+
+@pytest.mark.parametrize("controller", [Unsignalized, AlwaysGo])
+@pytest.mark.parametrize("intersection", ["I", "II"])
+def test_unsignalized_junction_runs_the_full_horizon_at_1200_without_deadlock(
+    scenario_dir, controller, intersection
+):
+    from hgrl import config
+
+    full = config.load(ROOT / "params.yaml")  # the default (longest) episode, not the tiny one
+    row, _ = run_episode(full, controller(), intersection, 1200, 1.0, seed=0, scenario_dir=scenario_dir)
+    assert row["horizon_s"] == full.episode.horizon_s
+    assert row["teleports"] == 0
+    # with --time-to-teleport -1 a deadlock would keep vehicles in the network until the drain
+    # limit; every measured vehicle has left instead
+    assert row["n_unfinished"] == 0
+    assert row["sim_end_s"] < full.episode.horizon_s + full.episode.drain_max_s
+
+
+def test_episode_metrics_regression(cfg, scenario_dir, data_regression):
+    rows = {}
+    for controller in (Unsignalized, FixedTimeSignal, AlwaysGo):
+        row, _ = run_episode(cfg, controller(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
+        rows[controller.name] = {
+            k: round(v, 6) if isinstance(v, float) else v
+            for k, v in row.items()
+            if k not in ("sumo_version", "hgrl_version")
+        }
+    data_regression.check(rows)
