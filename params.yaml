@@ -11,6 +11,7 @@ scenario:
   penetrations: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   turning_ratios: null          # null: demand split equally over an entrance's movements;
                                 # else e.g. {R: 0.2, S: 0.6, L: 0.2} (renormalised per entrance)
+  junction_type: priority        # SUMO type of the unsignalized junction: priority | allway_stop
 vehicles:
   accel_mps2: 2.6               # a_max, IDM maximum acceleration
   decel_mps2: 4.5               # IDM comfortable / normal maximum deceleration

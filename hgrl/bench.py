@@ -78,12 +78,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     r = bench_env(cfg, args.intersection, args.demand, args.penetration, args.seed)
     print(f"scenario: {r['scenario']}, {r['simulated_s']:.0f} simulated s, {r['sim_steps']} SUMO steps")
-    print(
-        f"  raw libsumo          {r['raw_steps_per_s']:9.0f} steps/s  {r['raw_sim_s_per_wall_s']:7.0f} sim s/wall s"
-    )
-    print(
-        f"  environment (all Go) {r['env_sim_steps_per_s']:9.0f} steps/s  {r['env_sim_s_per_wall_s']:7.0f} sim s/wall s"
-    )
+    for label, key in (("raw libsumo         ", "raw"), ("environment (all Go)", "env")):
+        steps = r["raw_steps_per_s"] if key == "raw" else r["env_sim_steps_per_s"]
+        print(f"  {label} {steps:9.0f} steps/s  {r[f'{key}_sim_s_per_wall_s']:7.0f} sim s/wall s")
     print(f"    env steps/s {r['env_steps_per_s']:.0f}, decisions/s {r['decisions_per_s']:.0f}")
     print(f"  ratio env/raw        {r['ratio_env_to_raw']:.2f}")
     return 0

@@ -15,6 +15,9 @@ INTERSECTIONS = ("I", "II")
 CONTROLLERS = ("tl", "notl")
 CONFLICT_SOURCES = ("paper", "derived")
 TURNS = ("R", "S", "L")
+# SUMO junction types offered for the unsignalized junction (right_before_left deadlocks at
+# high demand with --time-to-teleport -1).
+JUNCTION_TYPES = ("priority", "allway_stop")
 
 
 class ConfigError(ValueError):
@@ -48,8 +51,14 @@ class ScenarioConfig:
     )
     penetrations: tuple[float, ...] = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
     turning_ratios: dict[str, float] | None = None
+    junction_type: str = "priority"
 
     def validate(self, key: str) -> None:
+        _require(
+            self.junction_type in JUNCTION_TYPES,
+            f"{key}.junction_type",
+            f"must be one of {', '.join(JUNCTION_TYPES)}, got {self.junction_type!r}",
+        )
         for name in self.intersections:
             check_intersection(name, f"{key}.intersections")
         for name, levels in self.demand_vph.items():

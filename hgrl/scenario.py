@@ -140,15 +140,12 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
     ]
     with tempfile.TemporaryDirectory() as tmp:
         nodes = ET.parse(src / f"{intersection}.nod.xml").getroot()
-        if signalized:
-            for node in nodes.iter("node"):
-                if node.get("id") == JUNCTION_ID:
-                    node.set("type", "traffic_light")
-            nod = os.path.join(tmp, "nodes.nod.xml")
-            _write_xml(nodes, nod)
-            args += ["--node-files", nod]
-        else:
-            args += ["--node-files", str(src / f"{intersection}.nod.xml")]
+        for node in nodes.iter("node"):
+            if node.get("id") == JUNCTION_ID:
+                node.set("type", "traffic_light" if signalized else cfg.scenario.junction_type)
+        nod = os.path.join(tmp, "nodes.nod.xml")
+        _write_xml(nodes, nod)
+        args += ["--node-files", nod]
         if signalized:
             plan = ET.parse(src / f"{intersection}.tll.xml").getroot()
             for phase in plan.iter("phase"):

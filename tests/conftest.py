@@ -27,8 +27,14 @@ def scenario_dir(tmp_path_factory) -> Path:
 def build(cfg, scenario_dir):
     def _build(intersection="I", demand=900.0, penetration=1.0, seed=0, signalized=False, horizon_s=None):
         return scenario.build(
-            cfg, intersection, demand, penetration, seed,
-            signalized=signalized, horizon_s=horizon_s, out_dir=scenario_dir,
+            cfg,
+            intersection,
+            demand,
+            penetration,
+            seed,
+            signalized=signalized,
+            horizon_s=horizon_s,
+            out_dir=scenario_dir,
         )
 
     return _build

@@ -72,12 +72,14 @@ def _conflicting_pairs_in_box(env):
 
 
 @pytest.mark.parametrize(("intersection", "source"), [("I", "paper"), ("I", "derived"), ("II", "derived")])
-def test_resolver_keeps_conflicting_movements_apart_when_everyone_goes(
-    cfg, make_env, intersection, source
-):
+def test_resolver_keeps_conflicting_movements_apart_when_everyone_goes(cfg, make_env, intersection, source):
     env = make_env(
         cfg=cfg.replace("env", conflict_source=source),
-        intersection=intersection, demand=1200, penetration=1.0, seed=0, horizon_s=300,
+        intersection=intersection,
+        demand=1200,
+        penetration=1.0,
+        seed=0,
+        horizon_s=300,
     )
     env.reset()
     seen_box, violations, overrides = set(), [], 0
@@ -93,9 +95,17 @@ def test_resolver_keeps_conflicting_movements_apart_when_everyone_goes(
 
 def _state(movement, dist_m, speed=0.0, waiting=0.0, in_box=False, acc=0.0):
     return VehicleState(
-        movement=movement, is_cav=True, x_m=0.0, y_m=0.0, speed_mps=speed, acc_mps2=acc,
-        lane="" if in_box else f"{movement[0]}_in_x", dist_m=dist_m, waiting_s=waiting,
-        in_box=in_box, inbound=not in_box,
+        movement=movement,
+        is_cav=True,
+        x_m=0.0,
+        y_m=0.0,
+        speed_mps=speed,
+        acc_mps2=acc,
+        lane="" if in_box else f"{movement[0]}_in_x",
+        dist_m=dist_m,
+        waiting_s=waiting,
+        in_box=in_box,
+        inbound=not in_box,
     )
 
 

@@ -76,26 +76,33 @@ def test_episode_metrics_by_hand(vehicles):
 
 def test_collisions_are_counted_once_per_pair(tmp_path):
     path = tmp_path / "collisions.xml"
-    path.write_text(textwrap.dedent("""\
+    path.write_text(
+        textwrap.dedent("""\
         <collisions>
           <collision time="10.0" collider="a" victim="b"/>
           <collision time="10.5" collider="a" victim="b"/>
           <collision time="11.0" collider="b" victim="a"/>
           <collision time="30.0" collider="c" victim="d"/>
         </collisions>
-    """))
+    """)
+    )
     assert metrics.count_collisions(path) == 2
 
 
 def test_statistics(tmp_path):
     path = tmp_path / "statistics.xml"
-    path.write_text(textwrap.dedent("""\
+    path.write_text(
+        textwrap.dedent("""\
         <statistics>
           <performance end="646.00"/>
           <teleports total="2" jam="2" yield="0" wrongLane="0"/>
           <safety collisions="0" emergencyStops="1" emergencyBraking="11"/>
         </statistics>
-    """))
+    """)
+    )
     assert metrics.read_statistics(path) == {
-        "emergency_brakes": 11, "emergency_stops": 1, "teleports": 2, "sim_end_s": 646.0,
+        "emergency_brakes": 11,
+        "emergency_stops": 1,
+        "teleports": 2,
+        "sim_end_s": 646.0,
     }

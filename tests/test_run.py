@@ -14,9 +14,23 @@ from hgrl.run import run_episode
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRED = {
-    "travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_vehicles", "n_unfinished",
-    "collisions", "emergency_brakes", "teleports", "overrides", "sumo_version", "seed",
-    "intersection", "demand_vph", "penetration", "horizon_s", "controller",
+    "travel_time_s",
+    "waiting_time_s",
+    "fuel_ml",
+    "depart_delay_s",
+    "n_vehicles",
+    "n_unfinished",
+    "collisions",
+    "emergency_brakes",
+    "teleports",
+    "overrides",
+    "sumo_version",
+    "seed",
+    "intersection",
+    "demand_vph",
+    "penetration",
+    "horizon_s",
+    "controller",
 }
 
 
@@ -48,13 +62,23 @@ def test_episode_row_is_complete_and_consistent(cfg, scenario_dir):
 
 
 def _run_cli(args, cwd=ROOT):
-    return subprocess.run(
-        [sys.executable, "-m", "hgrl.run", *args], capture_output=True, text=True, cwd=cwd
-    )
+    return subprocess.run([sys.executable, "-m", "hgrl.run", *args], capture_output=True, text=True, cwd=cwd)
 
 
-BASE = ["--controller", "tl", "--intersection", "I", "--demand", "600", "--penetration", "1.0",
-        "--seed", "0", "--horizon-s", "120"]
+BASE = [
+    "--controller",
+    "tl",
+    "--intersection",
+    "I",
+    "--demand",
+    "600",
+    "--penetration",
+    "1.0",
+    "--seed",
+    "0",
+    "--horizon-s",
+    "120",
+]
 
 
 def test_cli_writes_the_metrics_json(tmp_path):
@@ -95,13 +119,19 @@ def test_cli_rejects_bad_arguments(tmp_path, change, message):
 @pytest.mark.parametrize(
     ("edit", "message"),
     [
-        (("  penetrations: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]", "  penetrations: [0.5, 1.5]"),
-         "scenario.penetrations: penetration must be in [0, 1], got 1.5"),
+        (
+            ("  penetrations: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]", "  penetrations: [0.5, 1.5]"),
+            "scenario.penetrations: penetration must be in [0, 1], got 1.5",
+        ),
         (("    I: [600, 900, 1200]", "    I: [600, -900]"), "scenario.demand_vph.I: demand must be > 0"),
         (("  conflict_source: paper", "  conflict_source: magic"), "env.conflict_source: must be one of"),
         (("  w_v: 0.3", "  w_v: 0.3\n  w_x: 1.0"), "reward.w_x: unknown key"),
         (("  intersections: [I, II]", "  intersections: [I, III]"), "unknown intersection 'III'"),
         (("  control_zone_m: 30.0", "  control_zone_m: thirty"), "env.control_zone_m: must be a number"),
+        (
+            ("  junction_type: priority", "  junction_type: right_before_left"),
+            "scenario.junction_type: must be one of priority, allway_stop",
+        ),
     ],
 )
 def test_cli_rejects_bad_params(tmp_path, edit, message):

@@ -131,3 +131,13 @@ def test_route_file_holds_the_seeded_vehicles(cfg, build):
     moves = scenario.movements(scn.net_file)
     expected = scenario.demand(cfg, moves, 900, 0.5, 2, 300)
     assert [(float(r.depart), r.type) for r in rows] == [(t, k) for t, _, k in expected]
+
+
+@pytest.mark.parametrize("junction_type", ["priority", "allway_stop"])
+def test_junction_type_of_the_unsignalized_network(cfg, scenario_dir, junction_type):
+    net_file = scenario.build_network(
+        cfg.replace("scenario", junction_type=junction_type), "I", False, scenario_dir / junction_type
+    )
+    assert _net(net_file).getNode(scenario.JUNCTION_ID).getType() == junction_type
+    tl_file = scenario.build_network(cfg, "I", True, scenario_dir / junction_type)
+    assert _net(tl_file).getNode(scenario.JUNCTION_ID).getType() == "traffic_light"
