@@ -11,7 +11,6 @@ from typing import NamedTuple
 
 import numpy as np
 from gymnasium import spaces
-from libsumo import constants as tc  # constants only; the simulation lives in hgrl.sim
 from pettingzoo import ParallelEnv
 
 from hgrl import conflicts, scenario
@@ -22,6 +21,7 @@ from hgrl.sim import (
     Simulation,
     SumoOutputs,
     sumo_args,
+    tc,
 )
 
 STOP, GO = 0, 1

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import libsumo
-from libsumo import constants as tc
+from libsumo import constants as tc  # re-exported: the variable ids of subscription results
 
 from hgrl.scenario import JUNCTION_ID, Scenario, sumo_binary
 
