@@ -45,3 +45,28 @@ episode:
 tl:
   green_s: 30.0
   yellow_s: 3.0
+model:                          # SPEC section 5; the variant (hgrl, drl, gnn, grl, grl_a, grl_sat) is --method
+  hidden_dim: 128               # H-GAT output
+  attention_dim: 32             # Top-K attention output / pooled z
+  fc_dim: 64                    # policy network FC
+  top_k: 4                      # conflict neighbours kept per node by the sparse attention
+  gat_heads: 1
+ppo:                            # SPEC section 6
+  iterations: 40                # training budget: PPO updates
+  workers: 2                    # rollout subprocesses (one libsumo each)
+  episodes_per_worker: 1        # episodes per worker per update
+  horizon_s: 600.0              # demand horizon of a training episode (demand level drawn per episode)
+  learning_rate: 3.0e-4
+  anneal_lr: true
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_coef: 0.2
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  update_epochs: 4
+  minibatches: 4
+  norm_adv: true
+  torch_threads: 2
+eval:
+  greedy: true                  # learned policies take the most probable action in evaluation

@@ -167,6 +167,59 @@ class TLConfig:
 
 
 @dataclass(frozen=True)
+class ModelConfig:
+    hidden_dim: int = 128  # H-GAT output (H in R^{N x 128})
+    attention_dim: int = 32  # Top-K attention output and pooled z
+    fc_dim: int = 64  # policy network FC layer
+    top_k: int = 4  # conflict neighbours kept per node
+    gat_heads: int = 1
+
+    def validate(self, key: str) -> None:
+        for name in ("hidden_dim", "attention_dim", "fc_dim", "top_k", "gat_heads"):
+            _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
+        _require(self.hidden_dim % self.gat_heads == 0, f"{key}.gat_heads", "must divide hidden_dim")
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    iterations: int = 40  # training budget: updates; each runs workers x episodes_per_worker episodes
+    workers: int = 2  # rollout subprocesses, one libsumo each (0: in the training process)
+    episodes_per_worker: int = 1
+    horizon_s: float = 600.0  # demand horizon of a training episode
+    learning_rate: float = 3.0e-4
+    anneal_lr: bool = True
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    clip_coef: float = 0.2
+    ent_coef: float = 0.01
+    vf_coef: float = 0.5
+    max_grad_norm: float = 0.5
+    update_epochs: int = 4
+    minibatches: int = 4
+    norm_adv: bool = True
+    torch_threads: int = 2  # threads of the update in the training process
+
+    def validate(self, key: str) -> None:
+        for name in ("iterations", "episodes_per_worker", "update_epochs", "minibatches", "torch_threads"):
+            _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
+        _require(self.workers >= 0, f"{key}.workers", "must be >= 0")
+        _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
+        _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
+        for name in ("gamma", "gae_lambda"):
+            _require(0 <= getattr(self, name) <= 1, f"{key}.{name}", "must be in [0, 1]")
+        for name in ("clip_coef", "ent_coef", "vf_coef", "max_grad_norm"):
+            _require(getattr(self, name) >= 0, f"{key}.{name}", "must be >= 0")
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    greedy: bool = True  # learned policies act by argmax in evaluation
+
+    def validate(self, key: str) -> None:
+        pass
+
+
+@dataclass(frozen=True)
 class Config:
     sumo: SumoConfig = field(default_factory=SumoConfig)
     scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
@@ -176,6 +229,9 @@ class Config:
     graph: GraphConfig = field(default_factory=GraphConfig)
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
     tl: TLConfig = field(default_factory=TLConfig)
+    model: ModelConfig = field(default_factory=ModelConfig)
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+    eval: EvalConfig = field(default_factory=EvalConfig)
 
     def validate(self, key: str = "") -> None:
         for f in dataclasses.fields(self):
@@ -234,6 +290,10 @@ def _convert(value: Any, hint: Any, key: str) -> Any:
     if hint is bool:
         _require(isinstance(value, bool), key, f"must be true or false, got {value!r}")
         return value
+    if hint is int:
+        ok = isinstance(value, int) and not isinstance(value, bool)
+        _require(ok, key, f"must be an integer, got {value!r}")
+        return value
     if hint is float:
         ok = isinstance(value, int | float) and not isinstance(value, bool)
         _require(ok, key, f"must be a number, got {value!r}")
@@ -253,6 +313,13 @@ def _build(cls: type, data: Any, key: str) -> Any:
         _require(k in names, where, f"unknown key (known: {', '.join(sorted(names))})")
     kwargs = {k: _convert(v, hints[k], f"{key}.{k}" if key else k) for k, v in data.items()}
     return cls(**kwargs)
+
+
+def from_dict(data: dict[str, Any]) -> Config:
+    """A validated Config from the plain dict of `Config.to_dict` (e.g. read from a checkpoint)."""
+    config = _build(Config, data, "")
+    config.validate()
+    return config
 
 
 def load(path: str | Path = "params.yaml") -> Config:

@@ -145,9 +145,7 @@ class IntersectionEnv(ParallelEnv):
             collisions=self.output_dir / "collisions.xml",
             statistics=self.output_dir / "statistics.xml",
         )
-        args = sumo_args(
-            self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs
-        )
+        args = sumo_args(self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs)
         self.sim = Simulation(args)
         self._clear_episode_state()
         self.end_s = self.scn.horizon_s + self.cfg.episode.drain_max_s
@@ -203,6 +201,8 @@ class IntersectionEnv(ParallelEnv):
         self._add_new_agents()
         if not self.agents:
             self._advance_until_agents()
+        elif self.sim.time_s() >= self.end_s:
+            self.done = True  # the drain limit ends the episode even with agents still waiting
         obs.update(self._observations([a for a in self.agents if a not in obs]))
         truncs = {a: False for a in obs}
         if self.done:
@@ -426,6 +426,31 @@ class IntersectionEnv(ParallelEnv):
             ego = self.ego_features(st) if st is not None else np.zeros(4, dtype=np.float32)
             obs[a] = np.concatenate([ego, lanes])
         return obs
+
+    def graph_input(self, agents: list[str] | None = None):
+        """The CAVs in the driving loop (inbound lanes or the box), the given agents (default:
+        the current ones) first, then the other CAVs by id; node features = observations."""
+        from hgrl.graph import GraphInput  # noqa: PLC0415  (torch only where graphs are built)
+
+        agents = list(self.agents if agents is None else agents)
+        snap = self.snapshot
+        chosen = set(agents)
+        others = sorted(
+            vid for vid, st in snap.vehicles.items() if st.is_cav and (st.inbound or st.in_box) and vid not in chosen
+        )
+        ids = [a for a in agents if a in snap.vehicles] + others
+        lanes = self.lane_features(snap)
+        features = np.empty((len(ids), self.obs_dim), dtype=np.float32)
+        for i, vid in enumerate(ids):
+            features[i, :4] = self.ego_features(snap.vehicles[vid])
+            features[i, 4:] = lanes
+        return GraphInput(
+            ids=tuple(ids),
+            movements=tuple(snap.vehicles[v].movement for v in ids),
+            xy_m=np.array([(snap.vehicles[v].x_m, snap.vehicles[v].y_m) for v in ids]).reshape(-1, 2),
+            features=features,
+            agent=np.array([v in chosen for v in ids], dtype=bool),
+        )
 
     def _agent_info(self, agent: str) -> dict:
         st = self.snapshot.vehicles.get(agent)

@@ -79,17 +79,14 @@ def vehicle_table(route_file: str | Path, tripinfo_file: str | Path, end_s: floa
     missing = ~df["inserted"]
     # Not inserted by the end: the backlog has waited from the scheduled departure until the end.
     df.loc[missing, "depart_delay_s"] = end_s - df.loc[missing, "scheduled_s"]
-    df.loc[
-        missing, ["depart_s", "duration_s", "waiting_time_s", "time_loss_s", "fuel_ml", "route_length_m"]
-    ] = math.nan
+    df.loc[missing, ["depart_s", "duration_s", "waiting_time_s", "time_loss_s", "fuel_ml", "route_length_m"]] = math.nan
     return df[VEHICLE_COLUMNS].sort_values("vehicle", kind="stable").reset_index(drop=True)
 
 
 def count_collisions(collision_file: str | Path) -> int:
     """Distinct colliding pairs (with collision.action=warn a pair may be reported repeatedly)."""
     pairs = {
-        frozenset((c.get("collider"), c.get("victim")))
-        for c in ET.parse(collision_file).getroot().iter("collision")
+        frozenset((c.get("collider"), c.get("victim"))) for c in ET.parse(collision_file).getroot().iter("collision")
     }
     return len(pairs)
 

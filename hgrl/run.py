@@ -14,8 +14,9 @@ from hgrl import __version__, config, metrics, scenario
 from hgrl.baselines import CONTROLLERS, Controller
 from hgrl.config import Config, ConfigError
 from hgrl.env import IntersectionEnv
+from hgrl.variants import METHODS
 
-CLI_CONTROLLERS = ("tl", "notl")
+BASELINES = ("tl", "notl")
 
 
 def run_episode(
@@ -44,9 +45,12 @@ def run_episode(
         out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
         env = IntersectionEnv(cfg, scn, output_dir=out_dir, control=controller.controls_cavs)
         try:
-            obs, infos = env.reset()
+            env.reset()
+            observe = getattr(controller, "observe", None)
             while not env.done:
-                obs, _, _, _, infos = env.step(controller.act(obs, infos))
+                result = env.step(controller.act(env))
+                if observe is not None:
+                    observe(env, result)
         finally:
             env.close()
         stats = metrics.read_statistics(env.outputs.statistics)
@@ -78,6 +82,20 @@ def run_episode(
     return row, vehicles
 
 
+def make_controller(
+    cfg: Config, name: str, checkpoint_dir: Path | None, intersection: str, scenario_dir: str | Path
+) -> Controller:
+    """A baseline by name, or a learned controller from its checkpoint, checked against the scenario."""
+    if name in METHODS:
+        from hgrl.policy import LearnedController  # noqa: PLC0415  (torch only for learned ones)
+        from hgrl.train import obs_dim_of  # noqa: PLC0415
+
+        controller = LearnedController(checkpoint_dir, greedy=cfg.eval.greedy)
+        controller.check(intersection, obs_dim_of(cfg, intersection, scenario_dir))
+        return controller
+    return CONTROLLERS[name]()
+
+
 def write_json_atomic(path: Path, data: dict) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
@@ -102,8 +120,10 @@ def check_output_path(path: Path, key: str = "--out") -> None:
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    names = BASELINES + tuple(METHODS)
     p = argparse.ArgumentParser(prog="python -m hgrl.run", description=__doc__)
-    p.add_argument("--controller", required=True, help=f"one of {', '.join(CLI_CONTROLLERS)}")
+    p.add_argument("--controller", required=True, help=f"one of {', '.join(names)}")
+    p.add_argument("--checkpoint", type=Path, default=None, help="model folder of a learned controller")
     p.add_argument("--intersection", required=True, help="I or II")
     p.add_argument("--demand", type=float, required=True, help="veh/h per entrance")
     p.add_argument("--penetration", type=float, required=True, help="CAV share in [0, 1]")
@@ -117,11 +137,12 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
+    names = BASELINES + tuple(METHODS)
     try:
-        if args.controller not in CLI_CONTROLLERS:
-            raise ConfigError(
-                f"--controller: unknown controller {args.controller!r} (one of {', '.join(CLI_CONTROLLERS)})"
-            )
+        if args.controller not in names:
+            raise ConfigError(f"--controller: unknown controller {args.controller!r} (one of {', '.join(names)})")
+        if args.controller in METHODS and args.checkpoint is None:
+            raise ConfigError(f"--checkpoint: required for the learned controller {args.controller!r}")
         config.check_intersection(args.intersection, "--intersection")
         config.check_demand(args.demand, "--demand")
         config.check_penetration(args.penetration, "--penetration")
@@ -129,17 +150,16 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
         cfg = config.load(args.params)
         if args.horizon_s is not None and args.horizon_s <= cfg.episode.warmup_s:
-            raise ConfigError(
-                f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}"
-            )
+            raise ConfigError(f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}")
         check_output_path(args.out)
+        controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     start = time.perf_counter()
     row, _ = run_episode(
         cfg,
-        CONTROLLERS[args.controller](),
+        controller,
         args.intersection,
         args.demand,
         args.penetration,
@@ -147,6 +167,8 @@ def main(argv: list[str] | None = None) -> int:
         args.horizon_s,
         args.scenario_dir,
     )
+    if args.checkpoint is not None:
+        row["checkpoint"] = str(args.checkpoint)
     write_json_atomic(args.out, row)
     wall = time.perf_counter() - start
     keys = (

@@ -104,9 +104,7 @@ class Simulation:
 
     def subscribe_junction(self, radius_m: float) -> None:
         """Subscribe the vehicle variables of every vehicle within radius_m of the junction."""
-        libsumo.junction.subscribeContext(
-            JUNCTION_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS)
-        )
+        libsumo.junction.subscribeContext(JUNCTION_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS))
 
     def junction_vehicles(self) -> dict[str, dict[int, object]]:
         return libsumo.junction.getContextSubscriptionResults(JUNCTION_ID)

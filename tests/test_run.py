@@ -154,9 +154,7 @@ def test_cli_rejects_an_unwritable_or_directory_out(tmp_path):
 
 @pytest.mark.parametrize("controller", [Unsignalized, AlwaysGo])
 @pytest.mark.parametrize("intersection", ["I", "II"])
-def test_unsignalized_junction_runs_the_full_horizon_at_1200_without_deadlock(
-    scenario_dir, controller, intersection
-):
+def test_unsignalized_junction_runs_the_full_horizon_at_1200_without_deadlock(scenario_dir, controller, intersection):
     from hgrl import config
 
     full = config.load(ROOT / "params.yaml")  # the default (longest) episode, not the tiny one

@@ -4,9 +4,7 @@ from __future__ import annotations
 
 from typing import Protocol
 
-import numpy as np
-
-from hgrl.env import GO
+from hgrl.env import GO, IntersectionEnv
 
 
 class Controller(Protocol):
@@ -14,7 +12,9 @@ class Controller(Protocol):
     signalized: bool  # runs on the network with the fixed-time signal plan
     controls_cavs: bool  # CAVs in the control zone are agents of this controller
 
-    def act(self, obs: dict[str, np.ndarray], infos: dict[str, dict]) -> dict[str, int]: ...
+    def act(self, env: IntersectionEnv) -> dict[str, int]:
+        """Actions of env.agents at the current step."""
+        ...
 
 
 class FixedTimeSignal:
@@ -25,7 +25,7 @@ class FixedTimeSignal:
     signalized = True
     controls_cavs = False
 
-    def act(self, obs, infos):
+    def act(self, env):
         return {}
 
 
@@ -37,7 +37,7 @@ class Unsignalized:
     signalized = False
     controls_cavs = False
 
-    def act(self, obs, infos):
+    def act(self, env):
         return {}
 
 
@@ -48,8 +48,8 @@ class AlwaysGo:
     signalized = False
     controls_cavs = True
 
-    def act(self, obs, infos):
-        return dict.fromkeys(obs, GO)
+    def act(self, env):
+        return dict.fromkeys(env.agents, GO)
 
 
 CONTROLLERS = {c.name: c for c in (FixedTimeSignal, Unsignalized, AlwaysGo)}

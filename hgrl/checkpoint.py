@@ -1,0 +1,66 @@
+"""Training checkpoints: written atomically, read back with clear errors, matched to the scenario."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from hgrl.config import ConfigError
+
+FORMAT = 1
+FILE = "checkpoint.pt"
+LOG_FILE = "train_log.csv"
+
+
+class CheckpointError(ConfigError):
+    """A checkpoint is missing, corrupted, or does not fit the scenario it is asked to drive."""
+
+
+def save_atomic(path: Path, payload: dict[str, Any]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        torch.save(payload, tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def load(directory: str | Path) -> dict[str, Any]:
+    path = Path(directory)
+    if path.is_dir():
+        path = path / FILE
+    if not path.is_file():
+        raise CheckpointError(f"--checkpoint: no checkpoint at {path}")
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # noqa: BLE001  (any failure to read means the file is unusable)
+        raise CheckpointError(f"--checkpoint: {path} is corrupted or not a checkpoint ({err})") from None
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise CheckpointError(f"--checkpoint: {path} is not an hgrl checkpoint (format {FORMAT})")
+    return payload
+
+
+def check_matches(payload: dict[str, Any], method: str, intersection: str, obs_dim: int) -> None:
+    meta = payload["meta"]
+    if meta["method"] != method:
+        raise CheckpointError(f"--checkpoint: the checkpoint holds a {meta['method']!r} model, not {method!r}")
+    if meta["intersection"] != intersection:
+        raise CheckpointError(
+            f"--checkpoint: trained for intersection {meta['intersection']}, asked to drive {intersection}"
+        )
+    if meta["obs_dim"] != obs_dim:
+        raise CheckpointError(
+            f"--checkpoint: the model takes {meta['obs_dim']} observation features, the scenario gives {obs_dim}"
+        )
+    if not payload.get("complete", False):
+        raise CheckpointError(
+            f"--checkpoint: training stopped at update {payload['iteration']} of "
+            f"{meta['iterations']}; finish it first (run the same train command again)"
+        )

@@ -1,0 +1,47 @@
+"""A trained checkpoint as a controller: the greedy (or sampled) shared policy over the graph."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+from torch_geometric.data import Batch
+
+from hgrl import checkpoint
+from hgrl.env import IntersectionEnv
+from hgrl.model import ActorCritic, ModelDims
+from hgrl.ppo import graph_of
+
+
+class LearnedController:
+    signalized = False
+    controls_cavs = True
+
+    def __init__(self, directory: str | Path, greedy: bool = True, seed: int = 0):
+        self.payload = checkpoint.load(directory)
+        meta = self.payload["meta"]
+        self.name = meta["method"]
+        self.meta = meta
+        m = meta["config"]["model"]
+        dims = ModelDims(meta["obs_dim"], m["hidden_dim"], m["attention_dim"], m["fc_dim"], m["top_k"], m["gat_heads"])
+        self.model = ActorCritic(meta["method"], dims)
+        try:
+            self.model.load_state_dict(self.payload["model"])
+        except RuntimeError as err:
+            raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
+        self.model.eval()
+        self.greedy = greedy
+        self.generator = torch.Generator().manual_seed(seed)
+        self.last: dict = {}  # the latest step's graph, probabilities and attention, for recordings
+
+    def check(self, intersection: str, obs_dim: int) -> None:
+        checkpoint.check_matches(self.payload, self.name, intersection, obs_dim)
+
+    def act(self, env: IntersectionEnv) -> dict[str, int]:
+        data = graph_of(env, self.model.variant.heterogeneous)
+        with torch.no_grad():
+            action, _, _, value, probs, extras = self.model.get_action_and_value(
+                Batch.from_data_list([data]), generator=self.generator, greedy=self.greedy
+            )
+        self.last = {"graph": data, "go_prob": probs[:, 1], "value": value, **extras}
+        return dict(zip(env.agents, action.tolist(), strict=True))

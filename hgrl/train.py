@@ -1,0 +1,237 @@
+"""Train one shared-parameter policy with PPO for one intersection and CAV penetration rate."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch_geometric
+
+from hgrl import __version__, checkpoint, config, scenario
+from hgrl.config import Config, ConfigError
+from hgrl.model import ActorCritic, ModelDims
+from hgrl.ppo import REWARD_TERMS, EpisodeJob, RolloutWorkers, ppo_update
+from hgrl.variants import METHODS
+
+# Training episodes use scenario seeds far from the evaluation seeds (0-9999).
+TRAIN_SEED_BASE = 1_000_000
+
+
+def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int) -> list[EpisodeJob]:
+    """The episodes of one update: a pure function of (seed, iteration), so a resumed run
+    replays exactly what an uninterrupted one would. The demand level of each episode is drawn
+    from the intersection's demand set (SPEC section 6)."""
+    n = max(cfg.ppo.workers, 1) * cfg.ppo.episodes_per_worker
+    levels = cfg.scenario.demand_vph[intersection]
+    jobs = []
+    for k in range(n):
+        rng = np.random.default_rng([seed, iteration, k])
+        jobs.append(
+            EpisodeJob(
+                seed=TRAIN_SEED_BASE + seed * 100_000 + iteration * n + k,
+                demand_vph=float(levels[rng.integers(len(levels))]),
+                sample_seed=int(rng.integers(2**31)),
+            )
+        )
+    return jobs
+
+
+def model_dims(cfg: Config, obs_dim: int) -> ModelDims:
+    m = cfg.model
+    return ModelDims(obs_dim, m.hidden_dim, m.attention_dim, m.fc_dim, m.top_k, m.gat_heads)
+
+
+def obs_dim_of(cfg: Config, intersection: str, scenario_dir: str | Path) -> int:
+    net = scenario.build_network(cfg, intersection, signalized=False, out_dir=scenario_dir)
+    return 4 + 2 * len(scenario.movements(net))
+
+
+def versions() -> dict[str, str]:
+    return {
+        "hgrl": __version__,
+        "torch": torch.__version__,
+        "torch_geometric": torch_geometric.__version__,
+        "sumo": scenario.sumo_version(),
+    }
+
+
+def _write_log(path: Path, rows: list[dict]) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", newline="") as f:
+            if rows:
+                writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+                writer.writeheader()
+                writer.writerows(rows)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _comparable(cfg_dict: dict) -> dict:
+    """The config of a run, less the budget (a finished run may be extended)."""
+    d = {k: dict(v) for k, v in cfg_dict.items()}
+    d["ppo"].pop("iterations", None)
+    return d
+
+
+def train(
+    cfg: Config,
+    intersection: str,
+    penetration: float,
+    method: str,
+    seed: int,
+    out: Path,
+    scenario_dir: str | Path = "data/scenarios",
+    log=print,
+) -> dict:
+    """Train (or resume) into `out`; returns the final checkpoint payload."""
+    out.mkdir(parents=True, exist_ok=True)
+    ckpt_path = out / checkpoint.FILE
+    obs_dim = obs_dim_of(cfg, intersection, scenario_dir)
+    dims = model_dims(cfg, obs_dim)
+    torch.manual_seed(seed)
+    torch.set_num_threads(cfg.ppo.torch_threads)
+    model = ActorCritic(method, dims)
+    optimizer = torch.optim.Adam(model.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
+    meta = {
+        "method": method,
+        "intersection": intersection,
+        "penetration": penetration,
+        "seed": seed,
+        "obs_dim": obs_dim,
+        "iterations": cfg.ppo.iterations,
+        "config": cfg.to_dict(),
+        "versions": versions(),
+    }
+    start_it, rows, wall_s = 0, [], 0.0
+    if ckpt_path.exists():
+        payload = checkpoint.load(ckpt_path)
+        old = payload["meta"]
+        for key in ("method", "intersection", "penetration", "seed", "obs_dim"):
+            if old[key] != meta[key]:
+                raise ConfigError(f"--out: {out} holds a run with {key}={old[key]!r}, not {meta[key]!r}")
+        if _comparable(old["config"]) != _comparable(meta["config"]):
+            raise ConfigError(f"--out: {out} holds a run trained with other params; use another --out or remove it")
+        model.load_state_dict(payload["model"])
+        optimizer.load_state_dict(payload["optimizer"])
+        start_it, rows, wall_s = payload["iteration"], list(payload["log"]), payload["wall_s"]
+        if start_it >= cfg.ppo.iterations:
+            log(f"{out}: already trained ({start_it} updates)")
+            _write_log(out / checkpoint.LOG_FILE, rows)
+            return payload
+        log(f"{out}: resuming after update {start_it} of {cfg.ppo.iterations}")
+
+    workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
+    payload, session_s = {}, 0.0
+    total_decisions = int(rows[-1]["global_step"]) if rows else 0
+    total_episodes = int(rows[-1]["episodes"]) if rows else 0
+    try:
+        for it in range(start_it, cfg.ppo.iterations):
+            t0 = time.perf_counter()
+            lr = cfg.ppo.learning_rate * (1.0 - it / cfg.ppo.iterations if cfg.ppo.anneal_lr else 1.0)
+            for group in optimizer.param_groups:
+                group["lr"] = lr
+            results = workers.run(model, episode_jobs(cfg, intersection, seed, it))
+            t1 = time.perf_counter()
+            steps = [s for r in results for s in r["steps"]]
+            generator = torch.Generator().manual_seed(seed * 1_000_003 + it)
+            stats = ppo_update(model, optimizer, steps, cfg.ppo, generator)
+            t2 = time.perf_counter()
+            decisions = sum(len(s.agents) for s in steps)
+            total_decisions += decisions
+            total_episodes += len(results)
+            terms = np.concatenate([s.terms for s in steps]) if steps else np.zeros((0, 4))
+            returns = [x for r in results for x in r["agent_returns"]]
+            rows.append(
+                {
+                    "iteration": it + 1,
+                    "global_step": total_decisions,
+                    "episodes": total_episodes,
+                    "charts/episodic_return": float(np.mean(returns)) if returns else float("nan"),
+                    "charts/mean_reward": float(np.mean([x for s in steps for x in s.rewards])),
+                    **{f"reward/{k}": float(terms[:, i].mean()) for i, k in enumerate(REWARD_TERMS)},
+                    **stats,
+                    "charts/learning_rate": lr,
+                    "train/demand_vph": float(np.mean([r["metrics"]["demand_vph"] for r in results])),
+                    "train/travel_time_s": float(np.mean([r["metrics"]["travel_time_s"] for r in results])),
+                    "train/waiting_time_s": float(np.mean([r["metrics"]["waiting_time_s"] for r in results])),
+                    "train/override_rate": float(np.mean([r["metrics"]["override_rate"] for r in results])),
+                }
+            )
+            wall_s += t2 - t0
+            payload = {
+                "format": checkpoint.FORMAT,
+                "meta": meta,
+                "iteration": it + 1,
+                "complete": it + 1 >= cfg.ppo.iterations,
+                "model": model.state_dict(),
+                "optimizer": optimizer.state_dict(),
+                "log": rows,
+                "wall_s": wall_s,
+            }
+            _write_log(out / checkpoint.LOG_FILE, rows)
+            checkpoint.save_atomic(ckpt_path, payload)
+            session_s += t2 - t0
+            left = (cfg.ppo.iterations - it - 1) * session_s / (it + 1 - start_it)
+            r = rows[-1]
+            log(
+                f"update {it + 1}/{cfg.ppo.iterations} | episodes {total_episodes} | decisions "
+                f"{total_decisions} | return {r['charts/episodic_return']:.2f} | travel "
+                f"{r['train/travel_time_s']:.1f} s | pg {r['losses/policy_loss']:.3f} v "
+                f"{r['losses/value_loss']:.3f} ent {r['losses/entropy']:.3f} kl {r['losses/approx_kl']:.4f}"
+                f" | rollout {t1 - t0:.1f} s update {t2 - t1:.1f} s | left {left / 60:.1f} min"
+            )
+    finally:
+        workers.close()
+    return payload
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m hgrl.train", description=__doc__)
+    p.add_argument("--intersection", required=True)
+    p.add_argument("--penetration", type=float, required=True)
+    p.add_argument("--method", required=True, help=f"one of {', '.join(METHODS)}")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint + training log)")
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--scenario-dir", default="data/scenarios")
+    args = p.parse_args(argv)
+    try:
+        config.check_intersection(args.intersection, "--intersection")
+        config.check_penetration(args.penetration, "--penetration")
+        if args.method not in METHODS:
+            raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(METHODS)})")
+        if args.seed < 0:
+            raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
+        if args.out.exists() and not args.out.is_dir():
+            raise ConfigError(f"--out: {args.out} exists and is not a folder")
+        cfg = config.load(args.params)
+        start = time.perf_counter()
+        payload = train(
+            cfg,
+            args.intersection,
+            args.penetration,
+            args.method,
+            args.seed,
+            args.out,
+            args.scenario_dir,
+            log=lambda s: print(s, flush=True),
+        )
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"wrote {args.out} ({payload['iteration']} updates, {time.perf_counter() - start:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
