@@ -38,6 +38,7 @@ reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
   conflict_penalty: -1.0        # p_c when the resolver overrides the agent's Go
 graph:
   rho_c_m: 50.0                 # cooperative edge range
+  node_range_m: 30.0            # graph nodes: CAVs in the box and in the last this-many metres of the approaches
 episode:
   horizon_s: 600.0              # demand is inserted during [0, horizon_s)
   warmup_s: 60.0                # vehicles scheduled before this are not measured
@@ -65,7 +66,7 @@ ppo:                            # SPEC section 6
   vf_coef: 0.5
   max_grad_norm: 0.5
   update_epochs: 4
-  minibatches: 4
+  minibatches: 8
   norm_adv: true
   torch_threads: 2
 eval:

@@ -139,9 +139,11 @@ class RewardConfig:
 @dataclass(frozen=True)
 class GraphConfig:
     rho_c_m: float = 50.0
+    node_range_m: float = 30.0
 
     def validate(self, key: str) -> None:
         _require(self.rho_c_m > 0, f"{key}.rho_c_m", "must be > 0")
+        _require(self.node_range_m > 0, f"{key}.node_range_m", "must be > 0")
 
 
 @dataclass(frozen=True)
@@ -195,7 +197,7 @@ class PPOConfig:
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
     update_epochs: int = 4
-    minibatches: int = 4
+    minibatches: int = 8
     norm_adv: bool = True
     torch_threads: int = 2  # threads of the update in the training process
 

@@ -428,15 +428,23 @@ class IntersectionEnv(ParallelEnv):
         return obs
 
     def graph_input(self, agents: list[str] | None = None):
-        """The CAVs in the driving loop (inbound lanes or the box), the given agents (default:
-        the current ones) first, then the other CAVs by id; node features = observations."""
+        """The CAVs in the driving loop, the given agents (default: the current ones) first, then
+        the other CAVs by id; node features = observations.
+
+        Decision: the driving loop is the box plus the last `graph.node_range_m` metres of the
+        inbound lanes. Vehicles queued further back are summarised by the lane features; with
+        whole 100 m approaches a jammed junction holds over a hundred CAVs, and the conflict
+        relation alone then gives thousands of edges per step."""
         from hgrl.graph import GraphInput  # noqa: PLC0415  (torch only where graphs are built)
 
         agents = list(self.agents if agents is None else agents)
         snap = self.snapshot
         chosen = set(agents)
+        near = self.cfg.graph.node_range_m
         others = sorted(
-            vid for vid, st in snap.vehicles.items() if st.is_cav and (st.inbound or st.in_box) and vid not in chosen
+            vid
+            for vid, st in snap.vehicles.items()
+            if st.is_cav and (st.in_box or (st.inbound and st.dist_m <= near)) and vid not in chosen
         )
         ids = [a for a in agents if a in snap.vehicles] + others
         lanes = self.lane_features(snap)

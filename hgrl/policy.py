@@ -34,8 +34,8 @@ class LearnedController:
         self.generator = torch.Generator().manual_seed(seed)
         self.last: dict = {}  # the latest step's graph, probabilities and attention, for recordings
 
-    def check(self, intersection: str, obs_dim: int) -> None:
-        checkpoint.check_matches(self.payload, self.name, intersection, obs_dim)
+    def check(self, method: str, intersection: str, obs_dim: int) -> None:
+        checkpoint.check_matches(self.payload, method, intersection, obs_dim)
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         data = graph_of(env, self.model.variant.heterogeneous)

@@ -91,7 +91,7 @@ def make_controller(
         from hgrl.train import obs_dim_of  # noqa: PLC0415
 
         controller = LearnedController(checkpoint_dir, greedy=cfg.eval.greedy)
-        controller.check(intersection, obs_dim_of(cfg, intersection, scenario_dir))
+        controller.check(name, intersection, obs_dim_of(cfg, intersection, scenario_dir))
         return controller
     return CONTROLLERS[name]()
 

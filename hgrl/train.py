@@ -56,8 +56,8 @@ def obs_dim_of(cfg: Config, intersection: str, scenario_dir: str | Path) -> int:
 def versions() -> dict[str, str]:
     return {
         "hgrl": __version__,
-        "torch": torch.__version__,
-        "torch_geometric": torch_geometric.__version__,
+        "torch": str(torch.__version__),
+        "torch_geometric": str(torch_geometric.__version__),
         "sumo": scenario.sumo_version(),
     }
 

@@ -1,0 +1,106 @@
+"""Top-K conflict attention and the actor-critic variants."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from torch_geometric.data import Batch
+
+from hgrl.conflicts import conflict_map, paper_relation
+from hgrl.graph import GraphInput, build_graph
+from hgrl.model import ActorCritic, ModelDims, TopKConflictAttention, topk_mask
+from hgrl.variants import METHODS
+
+CMAP = conflict_map(paper_relation(), [f"{leg}-{t}" for leg in "NESW" for t in "RSL"])
+
+
+def _random_edges(n, e, seed):
+    g = torch.Generator().manual_seed(seed)
+    src = torch.randint(0, n, (e,), generator=g)
+    dst = torch.randint(0, n, (e,), generator=g)
+    keep = src != dst
+    pairs = torch.unique(torch.stack([src[keep], dst[keep]]), dim=1)
+    return pairs
+
+
+def test_topk_mask_keeps_min_k_degree_per_node_and_the_best():
+    edges = _random_edges(30, 400, 0)
+    score = torch.randn(edges.size(1), generator=torch.Generator().manual_seed(1))
+    for k in (1, 3, 8, 100):
+        mask = topk_mask(score, edges[1], k)
+        for node in range(30):
+            incoming = edges[1] == node
+            degree = int(incoming.sum())
+            assert int((mask & incoming).sum()) == min(k, degree)
+            if degree:
+                kept = score[mask & incoming]
+                dropped = score[~mask & incoming]
+                assert dropped.numel() == 0 or kept.min() >= dropped.max()
+
+
+@pytest.mark.parametrize("k", [2, 5, 50])
+def test_sparse_attention_equals_the_dense_reference(k):
+    torch.manual_seed(0)
+    n = 25
+    att = TopKConflictAttention(16, 8, k)
+    h = torch.randn(n, 16)
+    edges = _random_edges(n, 120, 3)
+    adjacency = torch.zeros(n, n, dtype=torch.bool)
+    adjacency[edges[1], edges[0]] = True  # row = target, column = source
+    sparse, kept, alpha = att(h, edges)
+    dense = att.dense(h, adjacency)
+    assert torch.allclose(sparse, dense, atol=1e-5)
+    degree = adjacency.sum(1)
+    assert kept.size(1) == int(torch.clamp(degree, max=k).sum())
+    # weights of each node's kept edges sum to 1
+    sums = torch.zeros(n).index_add_(0, kept[1], alpha)
+    assert torch.allclose(sums[degree > 0], torch.ones(int((degree > 0).sum())), atol=1e-6)
+
+
+def _graphs(n_nodes, heterogeneous, seed=0):
+    rng = np.random.default_rng(seed)
+    out = []
+    for n in n_nodes:
+        inp = GraphInput(
+            ids=tuple(str(i) for i in range(n)),
+            movements=tuple(rng.choice(sorted(CMAP), n)),
+            xy_m=rng.uniform(-60, 60, (n, 2)),
+            features=rng.normal(size=(n, 28)).astype(np.float32),
+            agent=np.arange(n) < max(1, n // 2),
+        )
+        out.append(build_graph(inp, CMAP, 50.0, heterogeneous=heterogeneous))
+    return out
+
+
+@pytest.mark.parametrize("method", sorted(METHODS))
+def test_every_variant_gives_per_agent_outputs(method):
+    torch.manual_seed(0)
+    model = ActorCritic(method, ModelDims(obs_dim=28))
+    graphs = _graphs([1, 4, 12], METHODS[method].graph != "homogeneous")
+    batch = Batch.from_data_list(graphs)
+    n_agents = 1 + 2 + 6
+    logits, value, extras = model(batch)
+    assert logits.shape == (n_agents, 2) and value.shape == (n_agents,)
+    action, logp, entropy, value2, probs, _ = model.get_action_and_value(batch)
+    assert action.shape == logp.shape == entropy.shape == (n_agents,)
+    assert torch.allclose(probs.sum(-1), torch.ones(n_agents))
+    assert torch.equal(value, value2)
+    assert ("attention" in extras) == METHODS[method].sparse_attention
+    # a graph's agents do not depend on the other graphs of the batch
+    alone, _, _ = model(Batch.from_data_list(graphs[2:]))
+    assert torch.allclose(alone, logits[3:], atol=1e-5)
+
+
+def test_unknown_method_is_refused():
+    with pytest.raises(ValueError, match="unknown method 'hgrl2'"):
+        ActorCritic("hgrl2", ModelDims(obs_dim=28))
+
+
+def test_variants_differ_as_the_ablation_table_says():
+    assert METHODS["hgrl"].encoder == "gat" and METHODS["hgrl"].sparse_attention
+    assert METHODS["grl_a"].encoder == "gat" and not METHODS["grl_a"].sparse_attention
+    assert METHODS["grl_sat"].encoder == "gcn" and METHODS["grl_sat"].sparse_attention
+    assert METHODS["gnn"].graph == "homogeneous" and METHODS["drl"].graph == "none"
+    params = {m: sum(p.numel() for p in ActorCritic(m, ModelDims(28)).parameters()) for m in METHODS}
+    assert len(set(params.values())) == len(params)  # six different networks from one class

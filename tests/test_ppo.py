@@ -1,0 +1,105 @@
+"""GAE against closed-form values, per-agent trajectories."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from hgrl.ppo import StepRecord, add_advantages, compute_gae
+
+
+def test_gae_terminated_trajectory_closed_form():
+    r = np.array([1.0, 0.0, 2.0])
+    v = np.array([0.5, 1.0, 1.5])
+    g, lam = 0.9, 0.8
+    adv, ret = compute_gae(r, v, last_value=99.0, terminated=True, gamma=g, lam=lam)
+    d2 = 2.0 - 1.5  # the last value is ignored: nothing follows the box entry
+    d1 = 0.0 + g * 1.5 - 1.0
+    d0 = 1.0 + g * 1.0 - 0.5
+    expected = [d0 + g * lam * (d1 + g * lam * d2), d1 + g * lam * d2, d2]
+    assert adv == pytest.approx(expected)
+    assert ret == pytest.approx(np.array(expected) + v)
+
+
+def test_gae_cut_trajectory_bootstraps():
+    adv, ret = compute_gae(np.array([1.0]), np.array([2.0]), last_value=3.0, terminated=False, gamma=0.5, lam=1.0)
+    assert adv == pytest.approx([1.0 + 0.5 * 3.0 - 2.0])
+    assert ret == pytest.approx([1.0 + 0.5 * 3.0])
+
+
+def test_lambda_one_gives_discounted_returns():
+    r = np.array([1.0, 2.0, 3.0, 4.0])
+    v = np.array([0.3, -0.2, 0.9, 0.1])
+    _, ret = compute_gae(r, v, 0.0, True, gamma=0.9, lam=1.0)
+    assert ret == pytest.approx([1 + 0.9 * 2 + 0.81 * 3 + 0.729 * 4, 2 + 0.9 * 3 + 0.81 * 4, 3 + 0.9 * 4, 4])
+
+
+def _step(agents, rewards, values, terminated):
+    return StepRecord(
+        graph=None,
+        agents=agents,
+        actions=np.zeros(len(agents), dtype=np.int64),
+        logprobs=np.zeros(len(agents)),
+        values=np.array(values, dtype=float),
+        rewards=np.array(rewards, dtype=float),
+        terminated=np.array(terminated),
+        terms=np.zeros((len(agents), 4)),
+    )
+
+
+def test_advantages_follow_each_agent_through_the_steps():
+    # a: steps 0-2, enters the box at step 2; b: steps 1-2, cut by the episode end
+    steps = [
+        _step(["a"], [1.0], [0.0], [False]),
+        _step(["a", "b"], [1.0, 5.0], [0.0, 0.0], [False, False]),
+        _step(["b", "a"], [6.0, 1.0], [0.0, 0.0], [False, True]),
+    ]
+    returns = add_advantages(steps, bootstrap={"b": 10.0}, gamma=1.0, lam=1.0)
+    assert sorted(returns) == [3.0, 11.0]
+    assert steps[0].returns.tolist() == [3.0]
+    assert steps[1].returns.tolist() == [2.0, 5.0 + 6.0 + 10.0]
+    assert steps[2].returns.tolist() == [6.0 + 10.0, 1.0]
+    assert steps[2].advantages.tolist() == [16.0, 1.0]
+
+
+def test_update_moves_the_policy_towards_positive_advantages():
+    from torch_geometric.data import Batch  # noqa: F401  (the update batches graphs)
+
+    from hgrl.config import PPOConfig
+    from hgrl.model import ActorCritic, ModelDims
+    from hgrl.ppo import ppo_update
+    from tests.test_model import _graphs
+
+    torch.manual_seed(0)
+    model = ActorCritic("hgrl", ModelDims(28))
+    graphs = _graphs([6] * 16, True)
+    steps = []
+    for g in graphs:
+        with torch.no_grad():
+            logits, value, _ = model(g)
+        n = logits.size(0)
+        go = torch.ones(n, dtype=torch.long)
+        logp = torch.distributions.Categorical(logits=logits).log_prob(go)
+        steps.append(
+            StepRecord(
+                g,
+                [str(i) for i in range(n)],
+                go.numpy(),
+                logp.numpy(),
+                value.numpy(),
+                advantages=np.ones(n),
+                returns=value.numpy() + 1.0,
+            )
+        )
+    before = torch.softmax(model(graphs[0])[0], -1)[:, 1].mean()
+    stats = ppo_update(
+        model,
+        torch.optim.Adam(model.parameters(), lr=1e-3),
+        steps,
+        PPOConfig(update_epochs=4, minibatches=4, norm_adv=False),
+        torch.Generator().manual_seed(0),
+    )
+    after = torch.softmax(model(graphs[0])[0], -1)[:, 1].mean()
+    assert after > before  # Go had positive advantage everywhere
+    assert stats["losses/approx_kl"] > 0 and 0 <= stats["losses/clipfrac"] <= 1

@@ -1,0 +1,218 @@
+"""Training end to end on a tiny budget: determinism, kill-and-resume, checkpoints in evaluation."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import torch
+import yaml
+
+from hgrl import checkpoint, config
+from hgrl.train import train
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory) -> tuple[config.Config, Path]:
+    """A budget of two updates of two 40 s episodes, written as a params file too."""
+    cfg = config.load(ROOT / "params.yaml")
+    cfg = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
+    cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
+    cfg = cfg.replace(
+        "ppo", iterations=2, workers=2, episodes_per_worker=1, horizon_s=40.0, update_epochs=2, minibatches=2
+    )
+    path = tmp_path_factory.mktemp("params") / "params.yaml"
+    path.write_text(yaml.safe_dump(cfg.to_dict()))
+    assert config.load(path) == cfg
+    return cfg, path
+
+
+@pytest.fixture(scope="module")
+def trained(tiny, tmp_path_factory) -> Path:
+    cfg, _ = tiny
+    out = tmp_path_factory.mktemp("models") / "I-p1.0-hgrl-s0"
+    train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path_factory.mktemp("scn"), log=lambda s: None)
+    return out
+
+
+def _train_cli(params: Path, out: Path, scenario_dir: Path, **popen):
+    cmd = [
+        sys.executable,
+        "-m",
+        "hgrl.train",
+        "--intersection",
+        "I",
+        "--penetration",
+        "1.0",
+        "--method",
+        "hgrl",
+        "--seed",
+        "0",
+        "--out",
+        str(out),
+        "--params",
+        str(params),
+        "--scenario-dir",
+        str(scenario_dir),
+    ]
+    return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
+
+
+def test_training_writes_checkpoint_and_log(trained, tiny):
+    cfg, _ = tiny
+    log = pd.read_csv(trained / checkpoint.LOG_FILE)
+    assert list(log["iteration"]) == [1, 2]
+    for col in (
+        "global_step",
+        "charts/episodic_return",
+        "reward/r_w",
+        "reward/r_v",
+        "reward/p_j",
+        "reward/p_c",
+        "losses/policy_loss",
+        "losses/value_loss",
+        "losses/entropy",
+        "losses/approx_kl",
+        "losses/clipfrac",
+    ):
+        assert col in log.columns and log[col].notna().all()
+    assert (log["global_step"].diff().dropna() > 0).all()
+    payload = checkpoint.load(trained)
+    assert payload["complete"] and payload["iteration"] == 2
+    assert payload["meta"]["config"] == cfg.to_dict()
+    assert payload["meta"]["versions"]["sumo"] == "1.28.0" and "torch" in payload["meta"]["versions"]
+    assert payload["meta"]["obs_dim"] == 28
+
+
+def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tiny, tmp_path):
+    _, params = tiny
+    reference = pd.read_csv(trained / checkpoint.LOG_FILE)
+    # kill a second run of the same seed as soon as its first update is on disk
+    out = tmp_path / "killed"
+    proc = _train_cli(params, out, tmp_path / "scn", start_new_session=True)
+    deadline = time.time() + 300
+    while not (out / checkpoint.FILE).exists():
+        assert proc.poll() is None, proc.communicate()
+        assert time.time() < deadline
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    partial = checkpoint.load(out)
+    assert partial["iteration"] == 1 and not partial["complete"]
+    assert pd.read_csv(out / checkpoint.LOG_FILE).equals(reference.iloc[:1])
+    # a half-trained model is not offered for evaluation
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "hgrl.run",
+            "--controller",
+            "hgrl",
+            "--checkpoint",
+            str(out),
+            "--intersection",
+            "I",
+            "--demand",
+            "600",
+            "--penetration",
+            "1.0",
+            "--seed",
+            "100",
+            "--out",
+            str(tmp_path / "x.json"),
+            "--params",
+            str(params),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert run.returncode == 2 and "training stopped at update 1 of 2" in run.stderr
+    # the same command again resumes and ends exactly where an uninterrupted run ends
+    proc = _train_cli(params, out, tmp_path / "scn")
+    stdout, stderr = proc.communicate(timeout=300)
+    assert proc.returncode == 0, stderr
+    assert "resuming after update 1 of 2" in stdout
+    pd.testing.assert_frame_equal(pd.read_csv(out / checkpoint.LOG_FILE), reference)
+    resumed, uninterrupted = checkpoint.load(out)["model"], checkpoint.load(trained)["model"]
+    assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
+
+
+def _run(args, tmp_path, params):
+    out = tmp_path / "x.json"
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "hgrl.run",
+            *args,
+            "--demand",
+            "600",
+            "--penetration",
+            "1.0",
+            "--seed",
+            "100",
+            "--horizon-s",
+            "60",
+            "--out",
+            str(out),
+            "--params",
+            str(params),
+            "--scenario-dir",
+            str(tmp_path / "scn"),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    return done, out
+
+
+def test_evaluate_a_checkpoint(trained, tiny, tmp_path):
+    _, params = tiny
+    done, out = _run(["--controller", "hgrl", "--checkpoint", str(trained), "--intersection", "I"], tmp_path, params)
+    assert done.returncode == 0, done.stderr
+    row = json.loads(out.read_text())
+    assert row["controller"] == "hgrl" and row["decisions"] > 0 and row["n_vehicles"] > 0
+    assert row["checkpoint"] == str(trained)
+
+
+def test_checkpoint_that_does_not_fit_is_refused(trained, tiny, tmp_path):
+    _, params = tiny
+    done, out = _run(["--controller", "hgrl", "--checkpoint", str(trained), "--intersection", "II"], tmp_path, params)
+    assert done.returncode == 2 and "trained for intersection I, asked to drive II" in done.stderr
+    assert not out.exists()
+    done, _ = _run(["--controller", "drl", "--checkpoint", str(trained), "--intersection", "I"], tmp_path, params)
+    assert done.returncode == 2 and "holds a 'hgrl' model, not 'drl'" in done.stderr
+    # other feature size: the same weights labelled for the T (16 features)
+    payload = checkpoint.load(trained)
+    payload["meta"]["intersection"] = "II"
+    relabelled = tmp_path / "relabelled"
+    checkpoint.save_atomic(relabelled / checkpoint.FILE, payload)
+    done, _ = _run(["--controller", "hgrl", "--checkpoint", str(relabelled), "--intersection", "II"], tmp_path, params)
+    assert done.returncode == 2 and "takes 28 observation features, the scenario gives 16" in done.stderr
+    # a corrupted file
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    data = (trained / checkpoint.FILE).read_bytes()
+    (broken / checkpoint.FILE).write_bytes(data[: len(data) // 2])
+    done, _ = _run(["--controller", "hgrl", "--checkpoint", str(broken), "--intersection", "I"], tmp_path, params)
+    assert done.returncode == 2 and "is corrupted or not a checkpoint" in done.stderr
+    assert "Traceback" not in done.stderr
+    done, _ = _run(["--controller", "hgrl", "--intersection", "I"], tmp_path, params)
+    assert done.returncode == 2 and "--checkpoint: required" in done.stderr
+
+
+def test_other_params_in_the_same_folder_are_refused(trained, tiny):
+    cfg, _ = tiny
+    with pytest.raises(config.ConfigError, match="trained with other params"):
+        train(cfg.replace("reward", w_v=0.5), "I", 1.0, "hgrl", 0, trained, log=lambda s: None)
