@@ -74,3 +74,27 @@ def build_graph(
         src, tgt = _pairs(coop | conf)
         data[HOMO].edge_index = torch.as_tensor(np.stack([src, tgt]), dtype=torch.long).reshape(2, -1)
     return data
+
+
+def to_arrays(data: HeteroData) -> dict[str, np.ndarray]:
+    """The graph as plain numpy arrays: compact to store and to send between processes."""
+    out = {"x": data[NODE].x.numpy(), "agent": data[NODE].agent.numpy()}
+    for rel in data.edge_types:
+        name = rel[1]
+        out[f"{name}.edge_index"] = data[rel].edge_index.numpy()
+        if "edge_attr" in data[rel]:
+            out[f"{name}.edge_attr"] = data[rel].edge_attr.numpy()
+    return out
+
+
+def from_arrays(arrays: dict[str, np.ndarray]) -> HeteroData:
+    data = HeteroData()
+    data[NODE].x = torch.from_numpy(arrays["x"])
+    data[NODE].agent = torch.from_numpy(arrays["agent"])
+    for rel in (COOP, CONF, HOMO):
+        key = f"{rel[1]}.edge_index"
+        if key in arrays:
+            data[rel].edge_index = torch.from_numpy(arrays[key])
+            if f"{rel[1]}.edge_attr" in arrays:
+                data[rel].edge_attr = torch.from_numpy(arrays[f"{rel[1]}.edge_attr"])
+    return data

@@ -14,7 +14,7 @@ from torch_geometric.data import Batch, HeteroData
 from hgrl import config as config_mod
 from hgrl.config import Config, PPOConfig
 from hgrl.env import IntersectionEnv
-from hgrl.graph import build_graph
+from hgrl.graph import build_graph, from_arrays, to_arrays
 from hgrl.model import ActorCritic, ModelDims
 
 REWARD_TERMS = ("r_w", "r_v", "p_j", "p_c")
@@ -49,7 +49,7 @@ def compute_gae(
 class StepRecord:
     """One decision step of one episode: the graph and, per agent (node order), what happened."""
 
-    graph: HeteroData
+    graph: dict[str, np.ndarray]  # hgrl.graph.to_arrays of the step's graph
     agents: list[str]
     actions: np.ndarray
     logprobs: np.ndarray
@@ -87,7 +87,7 @@ class RolloutCollector:
                 Batch.from_data_list([data]), generator=self.generator
             )
         agents = list(env.agents)  # node order: the agents come first, in env.agents order
-        self._pending = StepRecord(data, agents, action.numpy(), logp.numpy(), value.numpy())
+        self._pending = StepRecord(to_arrays(data), agents, action.numpy(), logp.numpy(), value.numpy())
         return dict(zip(agents, action.tolist(), strict=True))
 
     def observe(self, env: IntersectionEnv, result) -> None:
@@ -254,7 +254,7 @@ def ppo_update(
         perm = torch.randperm(n, generator=generator).tolist()
         for mb in np.array_split(np.array(perm), mb_count):
             recs = [steps[i] for i in mb]
-            batch = Batch.from_data_list([r.graph for r in recs])
+            batch = Batch.from_data_list([from_arrays(r.graph) for r in recs])
             actions = torch.as_tensor(np.concatenate([r.actions for r in recs]), dtype=torch.long)
             old_logp = torch.as_tensor(np.concatenate([r.logprobs for r in recs]), dtype=torch.float32)
             adv = torch.as_tensor(np.concatenate([r.advantages for r in recs]), dtype=torch.float32)

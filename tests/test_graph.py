@@ -71,3 +71,15 @@ def test_single_node_graph():
     inp = GraphInput(("a",), ("N-L",), np.zeros((1, 2)), np.ones((1, 6), np.float32), np.array([True]))
     data = build_graph(inp, CMAP, 50.0)
     assert data[COOP].edge_index.shape == (2, 0) and data[CONF].edge_attr.shape == (0, 4)
+
+
+@pytest.mark.parametrize("heterogeneous", [True, False])
+def test_arrays_round_trip(heterogeneous):
+    from hgrl.graph import from_arrays, to_arrays
+
+    data = build_graph(_input(), CMAP, rho_c_m=50.0, heterogeneous=heterogeneous)
+    back = from_arrays(to_arrays(data))
+    assert set(back.edge_types) == set(data.edge_types)
+    for rel in data.edge_types:
+        assert torch.equal(back[rel].edge_index, data[rel].edge_index)
+    assert torch.equal(back[NODE].x, data[NODE].x) and torch.equal(back[NODE].agent, data[NODE].agent)

@@ -67,6 +67,7 @@ def test_update_moves_the_policy_towards_positive_advantages():
     from torch_geometric.data import Batch  # noqa: F401  (the update batches graphs)
 
     from hgrl.config import PPOConfig
+    from hgrl.graph import to_arrays
     from hgrl.model import ActorCritic, ModelDims
     from hgrl.ppo import ppo_update
     from tests.test_model import _graphs
@@ -83,7 +84,7 @@ def test_update_moves_the_policy_towards_positive_advantages():
         logp = torch.distributions.Categorical(logits=logits).log_prob(go)
         steps.append(
             StepRecord(
-                g,
+                to_arrays(g),
                 [str(i) for i in range(n)],
                 go.numpy(),
                 logp.numpy(),
