@@ -66,8 +66,9 @@ ppo:                            # SPEC section 6
   vf_coef: 0.5
   max_grad_norm: 0.5
   update_epochs: 4
-  minibatches: 8
+  minibatches: 16
   norm_adv: true
+  reward_scale: 0.1             # rewards x this for the critic and GAE (returns of -30 would swamp the update)
   torch_threads: 2
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation

@@ -58,6 +58,80 @@ def bench_env(cfg: config.Config, intersection: str, demand: float, penetration:
     }
 
 
+def bench_train(cfg: config.Config, intersection: str, penetration: float, method: str, seed: int) -> dict:
+    """Rollout collection with the (untrained) policy in the worker subprocesses, then one PPO update."""
+    import torch  # noqa: PLC0415  (torch only for the learning benchmarks)
+
+    from hgrl.model import ActorCritic  # noqa: PLC0415
+    from hgrl.ppo import RolloutWorkers, ppo_update  # noqa: PLC0415
+    from hgrl.train import episode_jobs, model_dims, obs_dim_of  # noqa: PLC0415
+
+    with tempfile.TemporaryDirectory() as tmp:
+        dims = model_dims(cfg, obs_dim_of(cfg, intersection, tmp))
+    torch.manual_seed(seed)
+    torch.set_num_threads(cfg.ppo.torch_threads)
+    model = ActorCritic(method, dims)
+    workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
+    try:
+        workers.run(model, episode_jobs(cfg, intersection, seed, 0)[: max(cfg.ppo.workers, 1)])  # warm-up
+        jobs = episode_jobs(cfg, intersection, seed, 1)
+        start = time.perf_counter()
+        results = workers.run(model, jobs)
+        rollout_s = time.perf_counter() - start
+    finally:
+        workers.close()
+    steps = [s for r in results for s in r["steps"]]
+    decisions = sum(len(s.agents) for s in steps)
+    simulated_s = sum(r["metrics"]["sim_end_s"] for r in results)
+    optimizer = torch.optim.Adam(model.parameters(), lr=cfg.ppo.learning_rate)
+    start = time.perf_counter()
+    ppo_update(model, optimizer, steps, cfg.ppo, torch.Generator().manual_seed(seed))
+    update_s = time.perf_counter() - start
+    return {
+        "episodes": len(results),
+        "workers": cfg.ppo.workers,
+        "decisions": decisions,
+        "decisions_per_s": decisions / rollout_s,
+        "sim_s_per_wall_s": simulated_s / rollout_s,
+        "rollout_s": rollout_s,
+        "update_s": update_s,
+        "update_ms_per_sample": 1000 * update_s / decisions,
+        "update_ms_per_sample_epoch": 1000 * update_s / (decisions * cfg.ppo.update_epochs),
+    }
+
+
+def _timed(fn, repeats: int) -> float:
+    fn()  # warm-up
+    start = time.perf_counter()
+    for _ in range(repeats):
+        fn()
+    return (time.perf_counter() - start) / repeats
+
+
+def bench_attention(sizes=(10, 100, 1000, 10000), degree: int = 8, k: int = 4, repeats: int = 5) -> list[dict]:
+    """Forward time of the Top-K sparse conflict attention against the dense N x N reference on
+    random conflict graphs with `degree` incoming edges per node."""
+    import torch  # noqa: PLC0415
+
+    from hgrl.model import TopKConflictAttention  # noqa: PLC0415
+
+    torch.manual_seed(0)
+    att = TopKConflictAttention(128, 32, k)
+    rows = []
+    for n in sizes:
+        dst = torch.arange(n).repeat_interleave(degree)
+        src = (dst + torch.randint(1, n, (n * degree,))) % n if n > 1 else dst
+        edges = torch.stack([src, dst])
+        h = torch.randn(n, 128)
+        adjacency = torch.zeros(n, n, dtype=torch.bool)
+        adjacency[dst, src] = True
+        with torch.no_grad():
+            sparse_s = _timed(lambda: att(h, edges), repeats)  # noqa: B023  (called right here)
+            dense_s = _timed(lambda: att.dense(h, adjacency), repeats)  # noqa: B023
+        rows.append({"n": n, "edges": int(edges.size(1)), "sparse_ms": 1000 * sparse_s, "dense_ms": 1000 * dense_s})
+    return rows
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m hgrl.bench", description=__doc__)
     sub = p.add_subparsers(dest="what", required=True)
@@ -67,15 +141,48 @@ def main(argv: list[str] | None = None) -> int:
     e.add_argument("--penetration", type=float, default=1.0)
     e.add_argument("--seed", type=int, default=0)
     e.add_argument("--params", default="params.yaml")
+    t = sub.add_parser("train", help="rollout decisions/s and PPO update time per sample")
+    t.add_argument("--intersection", default="I")
+    t.add_argument("--penetration", type=float, default=1.0)
+    t.add_argument("--method", default="hgrl")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--params", default="params.yaml")
+    a = sub.add_parser("attention", help="Top-K sparse vs dense attention forward time")
+    a.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
+    a.add_argument("--degree", type=int, default=8)
+    a.add_argument("--k", type=int, default=4)
     args = p.parse_args(argv)
+    if args.what == "attention":
+        print(f"conflict attention forward, {args.degree} conflict neighbours per node, K = {args.k}")
+        print(f"{'N':>7} {'|E_conf|':>9} {'sparse ms':>10} {'dense ms':>10} {'dense/sparse':>13}")
+        for r in bench_attention(tuple(args.sizes), args.degree, args.k):
+            ratio = r["dense_ms"] / r["sparse_ms"]
+            print(f"{r['n']:>7} {r['edges']:>9} {r['sparse_ms']:>10.3f} {r['dense_ms']:>10.3f} {ratio:>13.1f}")
+        return 0
     try:
         cfg = config.load(args.params)
         config.check_intersection(args.intersection, "--intersection")
-        config.check_demand(args.demand, "--demand")
         config.check_penetration(args.penetration, "--penetration")
+        if args.what == "env":
+            config.check_demand(args.demand, "--demand")
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    if args.what == "train":
+        r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed)
+        print(
+            f"{args.method} on {args.intersection} p={args.penetration:g}: {r['episodes']} episodes on "
+            f"{r['workers']} workers, {r['decisions']} decisions"
+        )
+        print(
+            f"  rollout  {r['decisions_per_s']:8.0f} decisions/s  {r['sim_s_per_wall_s']:6.0f} sim s/wall s"
+            f"  ({r['rollout_s']:.1f} s)"
+        )
+        print(
+            f"  update   {r['update_ms_per_sample']:8.3f} ms/sample ({r['update_ms_per_sample_epoch']:.3f} ms per "
+            f"sample and epoch, {r['update_s']:.1f} s)"
+        )
+        return 0
     r = bench_env(cfg, args.intersection, args.demand, args.penetration, args.seed)
     print(f"scenario: {r['scenario']}, {r['simulated_s']:.0f} simulated s, {r['sim_steps']} SUMO steps")
     for label, key in (("raw libsumo         ", "raw"), ("environment (all Go)", "env")):

@@ -197,8 +197,9 @@ class PPOConfig:
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
     update_epochs: int = 4
-    minibatches: int = 8
+    minibatches: int = 16
     norm_adv: bool = True
+    reward_scale: float = 0.1  # rewards are multiplied by this for the critic and GAE (logs stay unscaled)
     torch_threads: int = 2  # threads of the update in the training process
 
     def validate(self, key: str) -> None:
@@ -207,6 +208,7 @@ class PPOConfig:
         _require(self.workers >= 0, f"{key}.workers", "must be >= 0")
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
+        _require(self.reward_scale > 0, f"{key}.reward_scale", "must be > 0")
         for name in ("gamma", "gae_lambda"):
             _require(0 <= getattr(self, name) <= 1, f"{key}.{name}", "must be in [0, 1]")
         for name in ("clip_coef", "ent_coef", "vf_coef", "max_grad_norm"):

@@ -128,13 +128,16 @@ class ActorCritic(nn.Module):
             self.attention = TopKConflictAttention(h, dims.attention_dim, dims.top_k)
         else:
             self.project = nn.Linear(h, dims.attention_dim)  # "a fully connected layer instead"
-        self.trunk = nn.Sequential(nn.Linear(2 * dims.attention_dim, dims.fc_dim), nn.Tanh())
-        self.actor = nn.Linear(dims.fc_dim, 2)
-        self.critic = nn.Linear(dims.fc_dim, 1)
-        nn.init.orthogonal_(self.actor.weight, 0.01)
-        nn.init.zeros_(self.actor.bias)
-        nn.init.orthogonal_(self.critic.weight, 1.0)
-        nn.init.zeros_(self.critic.bias)
+        # FC 64 then the heads; actor and critic each have their own FC layer so the value
+        # regression does not swamp the policy gradient in the shared layers below
+        self.actor = nn.Sequential(nn.Linear(2 * dims.attention_dim, dims.fc_dim), nn.Tanh(), nn.Linear(dims.fc_dim, 2))
+        self.critic = nn.Sequential(
+            nn.Linear(2 * dims.attention_dim, dims.fc_dim), nn.Tanh(), nn.Linear(dims.fc_dim, 1)
+        )
+        nn.init.orthogonal_(self.actor[2].weight, 0.01)
+        nn.init.zeros_(self.actor[2].bias)
+        nn.init.orthogonal_(self.critic[2].weight, 1.0)
+        nn.init.zeros_(self.critic[2].bias)
 
     def encode(self, data) -> tuple[torch.Tensor, dict]:
         """Node embeddings H (N, hidden) and, for the sparse variants, (N, attention_dim)."""
@@ -169,8 +172,7 @@ class ActorCritic(nn.Module):
         z = global_mean_pool(h, batch)  # (B, attention_dim)
         agent = store.agent
         features = torch.cat([h[agent], z[batch[agent]]], dim=-1)
-        hidden = self.trunk(features)
-        return self.actor(hidden), self.critic(hidden).squeeze(-1), extras
+        return self.actor(features), self.critic(features).squeeze(-1), extras
 
     def get_action_and_value(
         self,

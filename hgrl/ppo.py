@@ -105,8 +105,11 @@ class RolloutCollector:
             self.bootstrap.update(zip(cut, values.tolist(), strict=True))
 
 
-def add_advantages(steps: list[StepRecord], bootstrap: dict[str, float], gamma: float, lam: float) -> list[float]:
-    """Per-agent GAE over the steps of one episode; returns each agent trajectory's return."""
+def add_advantages(
+    steps: list[StepRecord], bootstrap: dict[str, float], gamma: float, lam: float, reward_scale: float = 1.0
+) -> list[float]:
+    """Per-agent GAE over the steps of one episode on rewards x reward_scale (the critic's scale);
+    returns each agent trajectory's unscaled return."""
     where: dict[str, list[tuple[int, int]]] = {}
     for i, rec in enumerate(steps):
         rec.advantages = np.zeros(len(rec.agents))
@@ -119,7 +122,7 @@ def add_advantages(steps: list[StepRecord], bootstrap: dict[str, float], gamma: 
         values = np.array([steps[i].values[j] for i, j in places], dtype=np.float64)
         i_last, j_last = places[-1]
         terminated = bool(steps[i_last].terminated[j_last])
-        adv, ret = compute_gae(rewards, values, bootstrap.get(agent, 0.0), terminated, gamma, lam)
+        adv, ret = compute_gae(rewards * reward_scale, values, bootstrap.get(agent, 0.0), terminated, gamma, lam)
         for (i, j), a_, r_ in zip(places, adv, ret, strict=True):
             steps[i].advantages[j] = a_
             steps[i].returns[j] = r_
@@ -155,7 +158,9 @@ def run_training_episode(
         horizon_s=cfg.ppo.horizon_s,
         scenario_dir=scenario_dir,
     )
-    returns = add_advantages(collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda)
+    returns = add_advantages(
+        collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda, cfg.ppo.reward_scale
+    )
     return {"steps": collector.steps, "agent_returns": returns, "metrics": row}
 
 

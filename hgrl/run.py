@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 from hgrl import __version__, config, metrics, scenario
+from hgrl.atomic import atomic_write
 from hgrl.baselines import CONTROLLERS, Controller
 from hgrl.config import Config, ConfigError
 from hgrl.env import IntersectionEnv
@@ -97,16 +98,12 @@ def make_controller(
 
 
 def write_json_atomic(path: Path, data: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
+    def write(tmp: str) -> None:
+        with open(tmp, "w") as f:
             json.dump(data, f, indent=2, sort_keys=True)
             f.write("\n")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+
+    atomic_write(path, write)
 
 
 def check_output_path(path: Path, key: str = "--out") -> None:

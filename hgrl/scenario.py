@@ -14,6 +14,7 @@ import numpy as np
 import sumo
 import sumolib
 
+from hgrl.atomic import atomic_write
 from hgrl.config import Config, check_demand, check_intersection, check_penetration
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
@@ -100,18 +101,6 @@ def _movements(net_file: str) -> tuple[Movement, ...]:
     return tuple(sorted(found, key=lambda m: m.link_index))
 
 
-def _atomic_write(path: Path, write) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
 def _write_xml(root: ET.Element, path: str) -> None:
     ET.indent(root)
     ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)
@@ -160,7 +149,7 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
             if done.returncode != 0:
                 raise RuntimeError(f"netconvert failed for {intersection}: {done.stderr.strip()}")
 
-        _atomic_write(net_file, run)
+        atomic_write(net_file, run)
     return net_file
 
 
@@ -273,7 +262,7 @@ def build_routes(
         )
     name = f"{intersection}-d{demand_vph:g}-p{penetration:g}-s{seed}-h{horizon_s:g}.rou.xml"
     route_file = Path(out_dir) / "routes" / name
-    _atomic_write(route_file, lambda path: _write_xml(root, path))
+    atomic_write(route_file, lambda path: _write_xml(root, path))
     return route_file
 
 

@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import argparse
 import csv
-import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -15,6 +13,7 @@ import torch
 import torch_geometric
 
 from hgrl import __version__, checkpoint, config, scenario
+from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.model import ActorCritic, ModelDims
 from hgrl.ppo import REWARD_TERMS, EpisodeJob, RolloutWorkers, ppo_update
@@ -63,17 +62,14 @@ def versions() -> dict[str, str]:
 
 
 def _write_log(path: Path, rows: list[dict]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as f:
+    def write(tmp: str) -> None:
+        with open(tmp, "w", newline="") as f:
             if rows:
                 writer = csv.DictWriter(f, fieldnames=list(rows[0]))
                 writer.writeheader()
                 writer.writerows(rows)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+
+    atomic_write(path, write)
 
 
 def _comparable(cfg_dict: dict) -> dict:
