@@ -69,6 +69,20 @@ ppo:                            # SPEC section 6
   minibatches: 16
   norm_adv: true
   reward_scale: 0.1             # rewards x this for the critic and GAE (returns of -30 would swamp the update)
-  torch_threads: 2
+  torch_threads: 1               # update threads; 2 is faster but its float sums differ in the 9th digit run to run
+wang:                           # the Wang baseline: dueling double DQN (rollouts as ppo.workers / episodes / horizon)
+  iterations: 40                # updates, each after workers x episodes_per_worker episodes
+  hidden: [512, 512, 512]       # MLP of their RLlib run
+  learning_rate: 5.0e-4
+  gamma: 0.99
+  buffer_size: 50000
+  batch_size: 64
+  learning_starts: 1000         # transitions in the buffer before the first gradient step
+  train_every: 8                # one gradient step per this many new transitions
+  target_update: 500            # gradient steps between target syncs
+  epsilon_start: 1.0
+  epsilon_end: 0.02
+  epsilon_fraction: 0.5         # epsilon decays linearly over this share of the iterations
+  max_grad_norm: 10.0
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation

@@ -63,7 +63,8 @@ def bench_train(cfg: config.Config, intersection: str, penetration: float, metho
     import torch  # noqa: PLC0415  (torch only for the learning benchmarks)
 
     from hgrl.model import ActorCritic  # noqa: PLC0415
-    from hgrl.ppo import RolloutWorkers, ppo_update  # noqa: PLC0415
+    from hgrl.ppo import ppo_update  # noqa: PLC0415
+    from hgrl.rollout import RolloutWorkers  # noqa: PLC0415
     from hgrl.train import episode_jobs, model_dims, obs_dim_of  # noqa: PLC0415
 
     with tempfile.TemporaryDirectory() as tmp:

@@ -200,7 +200,7 @@ class PPOConfig:
     minibatches: int = 16
     norm_adv: bool = True
     reward_scale: float = 0.1  # rewards are multiplied by this for the critic and GAE (logs stay unscaled)
-    torch_threads: int = 2  # threads of the update in the training process
+    torch_threads: int = 1  # threads of the update (2 is faster, not bit-reproducible)
 
     def validate(self, key: str) -> None:
         for name in ("iterations", "episodes_per_worker", "update_epochs", "minibatches", "torch_threads"):
@@ -213,6 +213,34 @@ class PPOConfig:
             _require(0 <= getattr(self, name) <= 1, f"{key}.{name}", "must be in [0, 1]")
         for name in ("clip_coef", "ent_coef", "vf_coef", "max_grad_norm"):
             _require(getattr(self, name) >= 0, f"{key}.{name}", "must be >= 0")
+
+
+@dataclass(frozen=True)
+class WangConfig:
+    """The Wang baseline's dueling double DQN; rollouts use ppo.workers, episodes_per_worker, horizon_s."""
+
+    iterations: int = 40
+    hidden: tuple[int, ...] = (512, 512, 512)
+    learning_rate: float = 5.0e-4
+    gamma: float = 0.99
+    buffer_size: int = 50_000
+    batch_size: int = 64
+    learning_starts: int = 1000
+    train_every: int = 8  # one gradient step per this many new transitions
+    target_update: int = 500  # gradient steps between target-network syncs
+    epsilon_start: float = 1.0
+    epsilon_end: float = 0.02
+    epsilon_fraction: float = 0.5  # share of the iterations over which epsilon decays
+    max_grad_norm: float = 10.0
+
+    def validate(self, key: str) -> None:
+        for name in ("iterations", "buffer_size", "batch_size", "train_every", "target_update"):
+            _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
+        _require(len(self.hidden) >= 1 and min(self.hidden) >= 1, f"{key}.hidden", "needs positive layer sizes")
+        _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
+        for name in ("gamma", "epsilon_start", "epsilon_end", "epsilon_fraction"):
+            _require(0 <= getattr(self, name) <= 1, f"{key}.{name}", "must be in [0, 1]")
+        _require(self.learning_starts >= 0, f"{key}.learning_starts", "must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -235,6 +263,7 @@ class Config:
     tl: TLConfig = field(default_factory=TLConfig)
     model: ModelConfig = field(default_factory=ModelConfig)
     ppo: PPOConfig = field(default_factory=PPOConfig)
+    wang: WangConfig = field(default_factory=WangConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
 
     def validate(self, key: str = "") -> None:

@@ -15,7 +15,7 @@ from hgrl import config
 from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
 from hgrl.run import BASELINES, make_controller, run_episode
-from hgrl.variants import METHODS
+from hgrl.variants import LEARNED as METHODS
 
 SUMMARY_METRICS = (
     "travel_time_s",

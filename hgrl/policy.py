@@ -24,12 +24,18 @@ class LearnedController:
         self.meta = meta
         m = meta["config"]["model"]
         dims = ModelDims(meta["obs_dim"], m["hidden_dim"], m["attention_dim"], m["fc_dim"], m["top_k"], m["gat_heads"])
-        self.model = ActorCritic(meta["method"], dims)
+        if meta["method"] == "wang":
+            from hgrl.baselines.wang import DuelingQNetwork, WangController  # noqa: PLC0415
+
+            self.model = DuelingQNetwork(meta["obs_dim"], tuple(meta["config"]["wang"]["hidden"]))
+        else:
+            self.model = ActorCritic(meta["method"], dims)
         try:
-            self.model.load_state_dict(self.payload["model"])
+            self.model.load_state_dict(self.payload["learner"]["model"])
         except RuntimeError as err:
             raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
         self.model.eval()
+        self._wang = WangController(self.model) if meta["method"] == "wang" else None
         self.greedy = greedy
         self.generator = torch.Generator().manual_seed(seed)
         self.last: dict = {}  # the latest step's graph, probabilities and attention, for recordings
@@ -38,6 +44,8 @@ class LearnedController:
         checkpoint.check_matches(self.payload, method, intersection, obs_dim)
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
+        if self._wang is not None:
+            return self._wang.act(env)
         data = graph_of(env, self.model.variant.heterogeneous)
         with torch.no_grad():
             action, _, _, value, probs, extras = self.model.get_action_and_value(

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import multiprocessing as mp
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -11,7 +9,6 @@ import numpy as np
 import torch
 from torch_geometric.data import Batch, HeteroData
 
-from hgrl import config as config_mod
 from hgrl.config import Config, PPOConfig
 from hgrl.env import IntersectionEnv
 from hgrl.graph import build_graph, from_arrays, to_arrays
@@ -130,22 +127,11 @@ def add_advantages(
     return episode_returns
 
 
-@dataclass(frozen=True)
-class EpisodeJob:
-    seed: int  # scenario seed: SUMO, arrivals and the CAV draw
-    demand_vph: float
-    sample_seed: int  # the policy's action sampling
-
-
-def run_training_episode(
-    cfg: Config,
-    model: ActorCritic,
-    intersection: str,
-    penetration: float,
-    job: EpisodeJob,
-    scenario_dir: Path,
+def run_ppo_episode(
+    cfg: Config, model: ActorCritic, intersection: str, penetration: float, job, scenario_dir: Path
 ) -> dict:
-    from hgrl.run import run_episode  # noqa: PLC0415  (run imports the controllers, which import ppo)
+    """One training episode sampled from the policy, with per-agent advantages."""
+    from hgrl.run import run_episode  # noqa: PLC0415  (run imports the controllers)
 
     collector = RolloutCollector(model, torch.Generator().manual_seed(job.sample_seed))
     row, _ = run_episode(
@@ -161,85 +147,51 @@ def run_training_episode(
     returns = add_advantages(
         collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda, cfg.ppo.reward_scale
     )
-    return {"steps": collector.steps, "agent_returns": returns, "metrics": row}
+    return {
+        "steps": collector.steps,
+        "agent_returns": returns,
+        "metrics": row,
+        "decisions": sum(len(s.agents) for s in collector.steps),
+        "rewards": [x for s in collector.steps for x in s.rewards],
+    }
 
 
-def _worker(conn, cfg_dict: dict, method: str, dims: ModelDims, intersection: str, penetration: float) -> None:
-    torch.set_num_threads(1)
-    cfg = config_mod.from_dict(cfg_dict)
-    model = ActorCritic(method, dims)
-    model.eval()
-    with tempfile.TemporaryDirectory() as tmp:
-        while True:
-            msg = conn.recv()
-            if msg is None:
-                return
-            state, jobs = msg
-            model.load_state_dict(state)
-            conn.send([run_training_episode(cfg, model, intersection, penetration, j, Path(tmp)) for j in jobs])
+class PPOLearner:
+    """The actor-critic, its optimizer and the PPO update of one training run."""
 
+    def __init__(self, cfg: Config, method: str, dims: ModelDims, seed: int):
+        self.cfg, self.seed = cfg, seed
+        torch.manual_seed(seed)
+        self.net = ActorCritic(method, dims)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
+        self.iterations = cfg.ppo.iterations
 
-class RolloutWorkers:
-    """Episodes in worker subprocesses (libsumo holds one simulation per process), or in this
-    process with `workers=0`. Results come back in job order, whatever finishes first."""
+    def epsilon(self, iteration: int) -> float:
+        return 0.0
 
-    def __init__(self, cfg: Config, method: str, dims: ModelDims, intersection: str, penetration: float):
-        self.cfg, self.method, self.dims = cfg, method, dims
-        self.intersection, self.penetration = intersection, penetration
-        self.n = cfg.ppo.workers
-        self.conns, self.procs = [], []
-        self._tmp = tempfile.TemporaryDirectory()
-        ctx = mp.get_context("spawn")
-        for _ in range(self.n):
-            parent, child = ctx.Pipe()
-            p = ctx.Process(
-                target=_worker,
-                args=(child, cfg.to_dict(), method, dims, intersection, penetration),
-                daemon=True,
-            )
-            p.start()
-            self.conns.append(parent)
-            self.procs.append(p)
+    def update(self, results: list[dict], iteration: int) -> dict[str, float]:
+        p = self.cfg.ppo
+        lr = p.learning_rate * (1.0 - iteration / p.iterations if p.anneal_lr else 1.0)
+        for group in self.optimizer.param_groups:
+            group["lr"] = lr
+        steps = [s for r in results for s in r["steps"]]
+        generator = torch.Generator().manual_seed(self.seed * 1_000_003 + iteration)
+        stats = ppo_update(self.net, self.optimizer, steps, p, generator)
+        terms = np.concatenate([s.terms for s in steps]) if steps else np.zeros((0, len(REWARD_TERMS)))
+        returns = [x for r in results for x in r["agent_returns"]]
+        return {
+            "charts/episodic_return": float(np.mean(returns)) if returns else float("nan"),
+            **{f"reward/{k}": float(terms[:, i].mean()) for i, k in enumerate(REWARD_TERMS)},
+            **stats,
+            "charts/learning_rate": lr,
+        }
 
-    def run(self, model: ActorCritic, jobs: list[EpisodeJob]) -> list[dict]:
-        if self.n == 0:
-            local = ActorCritic(self.method, self.dims)
-            local.load_state_dict(model.state_dict())
-            local.eval()
-            return [
-                run_training_episode(self.cfg, local, self.intersection, self.penetration, j, Path(self._tmp.name))
-                for j in jobs
-            ]
-        state = {k: v.detach().clone() for k, v in model.state_dict().items()}
-        shares = [jobs[w :: self.n] for w in range(self.n)]
-        for conn, share in zip(self.conns, shares, strict=True):
-            conn.send((state, share))
-        results = []
-        for w, conn in enumerate(self.conns):
-            try:
-                results.append(conn.recv())
-            except (EOFError, ConnectionResetError):
-                raise RuntimeError(
-                    f"rollout worker {w} died (exit code {self.procs[w].exitcode}); see its error above"
-                ) from None
-        ordered: list[dict | None] = [None] * len(jobs)
-        for w, res in enumerate(results):
-            for k, r in enumerate(res):
-                ordered[w + k * self.n] = r
-        return ordered
+    def state_dict(self) -> dict:
+        return {"model": self.net.state_dict(), "optimizer": self.optimizer.state_dict()}
 
-    def close(self) -> None:
-        for conn in self.conns:
-            try:
-                conn.send(None)
-            except (BrokenPipeError, OSError):
-                pass
-        for p in self.procs:
-            p.join(timeout=10)
-            if p.is_alive():
-                p.terminate()
-        self.conns, self.procs = [], []
-        self._tmp.cleanup()
+    def load_state_dict(self, state: dict) -> None:
+        self.net.load_state_dict(state["model"])
+        self.optimizer.load_state_dict(state["optimizer"])
 
 
 def ppo_update(

@@ -15,7 +15,7 @@ from hgrl.atomic import atomic_write
 from hgrl.baselines import CONTROLLERS, Controller
 from hgrl.config import Config, ConfigError
 from hgrl.env import IntersectionEnv
-from hgrl.variants import METHODS
+from hgrl.variants import LEARNED as METHODS
 
 BASELINES = ("tl", "notl")
 
@@ -92,7 +92,7 @@ def make_controller(
         from hgrl.train import obs_dim_of  # noqa: PLC0415
 
         controller = LearnedController(checkpoint_dir, greedy=cfg.eval.greedy)
-        controller.check(name, intersection, obs_dim_of(cfg, intersection, scenario_dir))
+        controller.check(name, intersection, obs_dim_of(cfg, intersection, scenario_dir, name))
         return controller
     return CONTROLLERS[name]()
 

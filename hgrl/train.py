@@ -1,4 +1,4 @@
-"""Train one shared-parameter policy with PPO for one intersection and CAV penetration rate."""
+"""Train one shared policy (PPO for HGRL and its variants, DQN for Wang) for one intersection and rate."""
 
 from __future__ import annotations
 
@@ -15,15 +15,15 @@ import torch_geometric
 from hgrl import __version__, checkpoint, config, scenario
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
-from hgrl.model import ActorCritic, ModelDims
-from hgrl.ppo import REWARD_TERMS, EpisodeJob, RolloutWorkers, ppo_update
-from hgrl.variants import METHODS
+from hgrl.model import ModelDims
+from hgrl.rollout import EpisodeJob, RolloutWorkers
+from hgrl.variants import LEARNED
 
 # Training episodes use scenario seeds far from the evaluation seeds (0-9999).
 TRAIN_SEED_BASE = 1_000_000
 
 
-def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int) -> list[EpisodeJob]:
+def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int, epsilon: float = 0.0) -> list[EpisodeJob]:
     """The episodes of one update: a pure function of (seed, iteration), so a resumed run
     replays exactly what an uninterrupted one would. The demand level of each episode is drawn
     from the intersection's demand set (SPEC section 6)."""
@@ -37,6 +37,7 @@ def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int) -> l
                 seed=TRAIN_SEED_BASE + seed * 100_000 + iteration * n + k,
                 demand_vph=float(levels[rng.integers(len(levels))]),
                 sample_seed=int(rng.integers(2**31)),
+                epsilon=epsilon,
             )
         )
     return jobs
@@ -47,9 +48,21 @@ def model_dims(cfg: Config, obs_dim: int) -> ModelDims:
     return ModelDims(obs_dim, m.hidden_dim, m.attention_dim, m.fc_dim, m.top_k, m.gat_heads)
 
 
-def obs_dim_of(cfg: Config, intersection: str, scenario_dir: str | Path) -> int:
+def obs_dim_of(cfg: Config, intersection: str, scenario_dir: str | Path, method: str = "hgrl") -> int:
+    """Observation features of a method on an intersection."""
     net = scenario.build_network(cfg, intersection, signalized=False, out_dir=scenario_dir)
-    return 4 + 2 * len(scenario.movements(net))
+    n_moves = len(scenario.movements(net))
+    return 3 * n_moves if method == "wang" else 4 + 2 * n_moves
+
+
+def make_learner(cfg: Config, method: str, dims: ModelDims, seed: int):
+    if method == "wang":
+        from hgrl.dqn import DQNLearner  # noqa: PLC0415
+
+        return DQNLearner(cfg, dims.obs_dim, seed)
+    from hgrl.ppo import PPOLearner  # noqa: PLC0415
+
+    return PPOLearner(cfg, method, dims, seed)
 
 
 def versions() -> dict[str, str]:
@@ -76,6 +89,7 @@ def _comparable(cfg_dict: dict) -> dict:
     """The config of a run, less the budget (a finished run may be extended)."""
     d = {k: dict(v) for k, v in cfg_dict.items()}
     d["ppo"].pop("iterations", None)
+    d["wang"].pop("iterations", None)
     return d
 
 
@@ -92,19 +106,18 @@ def train(
     """Train (or resume) into `out`; returns the final checkpoint payload."""
     out.mkdir(parents=True, exist_ok=True)
     ckpt_path = out / checkpoint.FILE
-    obs_dim = obs_dim_of(cfg, intersection, scenario_dir)
+    obs_dim = obs_dim_of(cfg, intersection, scenario_dir, method)
     dims = model_dims(cfg, obs_dim)
-    torch.manual_seed(seed)
     torch.set_num_threads(cfg.ppo.torch_threads)
-    model = ActorCritic(method, dims)
-    optimizer = torch.optim.Adam(model.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
+    learner = make_learner(cfg, method, dims, seed)
+    budget = learner.iterations
     meta = {
         "method": method,
         "intersection": intersection,
         "penetration": penetration,
         "seed": seed,
         "obs_dim": obs_dim,
-        "iterations": cfg.ppo.iterations,
+        "iterations": budget,
         "config": cfg.to_dict(),
         "versions": versions(),
     }
@@ -117,50 +130,40 @@ def train(
                 raise ConfigError(f"--out: {out} holds a run with {key}={old[key]!r}, not {meta[key]!r}")
         if _comparable(old["config"]) != _comparable(meta["config"]):
             raise ConfigError(f"--out: {out} holds a run trained with other params; use another --out or remove it")
-        model.load_state_dict(payload["model"])
-        optimizer.load_state_dict(payload["optimizer"])
+        learner.load_state_dict(payload["learner"])
         start_it, rows, wall_s = payload["iteration"], list(payload["log"]), payload["wall_s"]
-        if start_it >= cfg.ppo.iterations:
+        if start_it >= budget:
             log(f"{out}: already trained ({start_it} updates)")
             _write_log(out / checkpoint.LOG_FILE, rows)
             return payload
-        log(f"{out}: resuming after update {start_it} of {cfg.ppo.iterations}")
+        log(f"{out}: resuming after update {start_it} of {budget}")
 
     workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
     payload, session_s = {}, 0.0
     total_decisions = int(rows[-1]["global_step"]) if rows else 0
     total_episodes = int(rows[-1]["episodes"]) if rows else 0
     try:
-        for it in range(start_it, cfg.ppo.iterations):
+        for it in range(start_it, budget):
             t0 = time.perf_counter()
-            lr = cfg.ppo.learning_rate * (1.0 - it / cfg.ppo.iterations if cfg.ppo.anneal_lr else 1.0)
-            for group in optimizer.param_groups:
-                group["lr"] = lr
-            results = workers.run(model, episode_jobs(cfg, intersection, seed, it))
+            results = workers.run(learner.net, episode_jobs(cfg, intersection, seed, it, learner.epsilon(it)))
             t1 = time.perf_counter()
-            steps = [s for r in results for s in r["steps"]]
-            generator = torch.Generator().manual_seed(seed * 1_000_003 + it)
-            stats = ppo_update(model, optimizer, steps, cfg.ppo, generator)
+            stats = learner.update(results, it)
             t2 = time.perf_counter()
-            decisions = sum(len(s.agents) for s in steps)
-            total_decisions += decisions
+            total_decisions += sum(r["decisions"] for r in results)
             total_episodes += len(results)
-            terms = np.concatenate([s.terms for s in steps]) if steps else np.zeros((0, 4))
-            returns = [x for r in results for x in r["agent_returns"]]
+            rewards = [x for r in results for x in r["rewards"]]
+            episodes = [r["metrics"] for r in results]
             rows.append(
                 {
                     "iteration": it + 1,
                     "global_step": total_decisions,
                     "episodes": total_episodes,
-                    "charts/episodic_return": float(np.mean(returns)) if returns else float("nan"),
-                    "charts/mean_reward": float(np.mean([x for s in steps for x in s.rewards])),
-                    **{f"reward/{k}": float(terms[:, i].mean()) for i, k in enumerate(REWARD_TERMS)},
+                    "charts/mean_reward": float(np.mean(rewards)) if rewards else float("nan"),
                     **stats,
-                    "charts/learning_rate": lr,
-                    "train/demand_vph": float(np.mean([r["metrics"]["demand_vph"] for r in results])),
-                    "train/travel_time_s": float(np.mean([r["metrics"]["travel_time_s"] for r in results])),
-                    "train/waiting_time_s": float(np.mean([r["metrics"]["waiting_time_s"] for r in results])),
-                    "train/override_rate": float(np.mean([r["metrics"]["override_rate"] for r in results])),
+                    **{
+                        f"train/{k}": float(np.mean([m[k] for m in episodes]))
+                        for k in ("demand_vph", "travel_time_s", "waiting_time_s", "override_rate")
+                    },
                 }
             )
             wall_s += t2 - t0
@@ -168,23 +171,21 @@ def train(
                 "format": checkpoint.FORMAT,
                 "meta": meta,
                 "iteration": it + 1,
-                "complete": it + 1 >= cfg.ppo.iterations,
-                "model": model.state_dict(),
-                "optimizer": optimizer.state_dict(),
+                "complete": it + 1 >= budget,
+                "learner": learner.state_dict(),
                 "log": rows,
                 "wall_s": wall_s,
             }
             _write_log(out / checkpoint.LOG_FILE, rows)
             checkpoint.save_atomic(ckpt_path, payload)
             session_s += t2 - t0
-            left = (cfg.ppo.iterations - it - 1) * session_s / (it + 1 - start_it)
+            left = (budget - it - 1) * session_s / (it + 1 - start_it)
             r = rows[-1]
+            losses = " ".join(f"{k.split('/')[1]} {v:.3g}" for k, v in r.items() if k.startswith("losses/"))
             log(
-                f"update {it + 1}/{cfg.ppo.iterations} | episodes {total_episodes} | decisions "
-                f"{total_decisions} | return {r['charts/episodic_return']:.2f} | travel "
-                f"{r['train/travel_time_s']:.1f} s | pg {r['losses/policy_loss']:.3f} v "
-                f"{r['losses/value_loss']:.3f} ent {r['losses/entropy']:.3f} kl {r['losses/approx_kl']:.4f}"
-                f" | rollout {t1 - t0:.1f} s update {t2 - t1:.1f} s | left {left / 60:.1f} min"
+                f"update {it + 1}/{budget} | episodes {total_episodes} | decisions {total_decisions} | "
+                f"reward {r['charts/mean_reward']:.3f} | travel {r['train/travel_time_s']:.1f} s | {losses} | "
+                f"rollout {t1 - t0:.1f} s update {t2 - t1:.1f} s | left {left / 60:.1f} min"
             )
     finally:
         workers.close()
@@ -195,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m hgrl.train", description=__doc__)
     p.add_argument("--intersection", required=True)
     p.add_argument("--penetration", type=float, required=True)
-    p.add_argument("--method", required=True, help=f"one of {', '.join(METHODS)}")
+    p.add_argument("--method", required=True, help=f"one of {', '.join(LEARNED)}")
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint + training log)")
     p.add_argument("--params", default="params.yaml")
@@ -204,8 +205,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         config.check_intersection(args.intersection, "--intersection")
         config.check_penetration(args.penetration, "--penetration")
-        if args.method not in METHODS:
-            raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(METHODS)})")
+        if args.method not in LEARNED:
+            raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(LEARNED)})")
         if args.seed < 0:
             raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
         if args.out.exists() and not args.out.is_dir():

@@ -26,3 +26,7 @@ METHODS: dict[str, Variant] = {
     "grl_sat": Variant("heterogeneous", "gcn", True),
     "hgrl": Variant("heterogeneous", "gat", True),
 }
+
+# Learned baselines trained by the same command (SPEC section 7).
+BASELINE_METHODS = ("wang",)
+LEARNED = tuple(METHODS) + BASELINE_METHODS

@@ -143,7 +143,7 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     assert proc.returncode == 0, stderr
     assert "resuming after update 1 of 2" in stdout
     pd.testing.assert_frame_equal(pd.read_csv(out / checkpoint.LOG_FILE), reference)
-    resumed, uninterrupted = checkpoint.load(out)["model"], checkpoint.load(trained)["model"]
+    resumed, uninterrupted = checkpoint.load(out)["learner"]["model"], checkpoint.load(trained)["learner"]["model"]
     assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
 
 
