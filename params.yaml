@@ -78,7 +78,7 @@ wang:                           # the Wang baseline: dueling double DQN (rollout
   buffer_size: 50000
   batch_size: 64
   learning_starts: 1000         # transitions in the buffer before the first gradient step
-  train_every: 8                # one gradient step per this many new transitions
+  train_every: 32               # one gradient step per this many new transitions (replay ratio 2 at batch 64)
   target_update: 500            # gradient steps between target syncs
   epsilon_start: 1.0
   epsilon_end: 0.02

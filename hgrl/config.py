@@ -226,7 +226,7 @@ class WangConfig:
     buffer_size: int = 50_000
     batch_size: int = 64
     learning_starts: int = 1000
-    train_every: int = 8  # one gradient step per this many new transitions
+    train_every: int = 32  # one gradient step per this many new transitions
     target_update: int = 500  # gradient steps between target-network syncs
     epsilon_start: float = 1.0
     epsilon_end: float = 0.02
