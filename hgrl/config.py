@@ -244,6 +244,30 @@ class WangConfig:
 
 
 @dataclass(frozen=True)
+class YanConfig:
+    """The Yan baseline's policy gradient; rollouts use ppo.workers, episodes_per_worker, horizon_s."""
+
+    iterations: int = 40
+    hidden: tuple[int, ...] = (64, 64)
+    accelerations: tuple[float, ...] = (-3.5, 0.0, 1.5)  # [m/s^2]
+    learning_rate: float = 1.0e-3
+    gamma: float = 0.99
+    ent_coef: float = 0.01
+    minibatches: int = 4
+    platoon_gap_m: float = 10.0
+    collision_weight: float = 5.0
+
+    def validate(self, key: str) -> None:
+        _require(self.iterations >= 1, f"{key}.iterations", "must be >= 1")
+        _require(self.minibatches >= 1, f"{key}.minibatches", "must be >= 1")
+        _require(len(self.hidden) >= 1 and min(self.hidden) >= 1, f"{key}.hidden", "needs positive layer sizes")
+        _require(len(self.accelerations) >= 2, f"{key}.accelerations", "needs at least two levels")
+        _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
+        _require(0 <= self.gamma <= 1, f"{key}.gamma", "must be in [0, 1]")
+        _require(self.platoon_gap_m >= 0, f"{key}.platoon_gap_m", "must be >= 0")
+
+
+@dataclass(frozen=True)
 class EvalConfig:
     greedy: bool = True  # learned policies act by argmax in evaluation
 
@@ -264,6 +288,7 @@ class Config:
     model: ModelConfig = field(default_factory=ModelConfig)
     ppo: PPOConfig = field(default_factory=PPOConfig)
     wang: WangConfig = field(default_factory=WangConfig)
+    yan: YanConfig = field(default_factory=YanConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
 
     def validate(self, key: str = "") -> None:

@@ -171,9 +171,11 @@ class IntersectionEnv(ParallelEnv):
                 r = reasons[a]
                 self.counters.overrides_by_reason[r] = self.counters.overrides_by_reason.get(r, 0) + 1
         n_sub = max(1, round(self.cfg.env.decision_interval_s / self.cfg.sumo.step_length_s))
+        self._begin_step()
         for _ in range(n_sub):
             self._command(executed)
             self.sim.step()
+            self._after_sim_step()
             self.snapshot = self._observe()
             self._release_entered(acting)
         after = self.snapshot
@@ -337,6 +339,12 @@ class IntersectionEnv(ParallelEnv):
             if n:
                 wait[lane] /= n
         return Snapshot(self.sim.time_s(), vehicles, queue, wait)
+
+    def _begin_step(self) -> None:
+        """Hook for subclasses: a decision step starts."""
+
+    def _after_sim_step(self) -> None:
+        """Hook for subclasses: one SUMO step of a decision step has run."""
 
     def _in_zone(self, st: VehicleState) -> bool:
         return st.inbound and st.dist_m <= self.cfg.env.control_zone_m

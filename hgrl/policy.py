@@ -28,6 +28,11 @@ class LearnedController:
             from hgrl.baselines.wang import DuelingQNetwork, WangController  # noqa: PLC0415
 
             self.model = DuelingQNetwork(meta["obs_dim"], tuple(meta["config"]["wang"]["hidden"]))
+        elif meta["method"] == "yan":
+            from hgrl.baselines.yan import PolicyMLP  # noqa: PLC0415
+
+            y = meta["config"]["yan"]
+            self.model = PolicyMLP(meta["obs_dim"], tuple(y["hidden"]), len(y["accelerations"]))
         else:
             self.model = ActorCritic(meta["method"], dims)
         try:
@@ -35,7 +40,12 @@ class LearnedController:
         except RuntimeError as err:
             raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
         self.model.eval()
-        self._wang = WangController(self.model) if meta["method"] == "wang" else None
+        self._delegate = WangController(self.model) if meta["method"] == "wang" else None
+        if meta["method"] == "yan":
+            from hgrl.baselines.yan import YanController  # noqa: PLC0415
+
+            self._delegate = YanController(self.model)
+            self.env_class = self._delegate.env_class
         self.greedy = greedy
         self.generator = torch.Generator().manual_seed(seed)
         self.last: dict = {}  # the latest step's graph, probabilities and attention, for recordings
@@ -44,8 +54,8 @@ class LearnedController:
         checkpoint.check_matches(self.payload, method, intersection, obs_dim)
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
-        if self._wang is not None:
-            return self._wang.act(env)
+        if self._delegate is not None:
+            return self._delegate.act(env)
         data = graph_of(env, self.model.variant.heterogeneous)
         with torch.no_grad():
             action, _, _, value, probs, extras = self.model.get_action_and_value(

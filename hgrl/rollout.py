@@ -28,6 +28,10 @@ def build_network(cfg: Config, method: str, dims: ModelDims) -> nn.Module:
         from hgrl.baselines.wang import DuelingQNetwork  # noqa: PLC0415
 
         return DuelingQNetwork(dims.obs_dim, tuple(cfg.wang.hidden))
+    if method == "yan":
+        from hgrl.baselines.yan import PolicyMLP  # noqa: PLC0415
+
+        return PolicyMLP(dims.obs_dim, tuple(cfg.yan.hidden), len(cfg.yan.accelerations))
     return ActorCritic(method, dims)
 
 
@@ -44,6 +48,10 @@ def run_training_episode(
         from hgrl.dqn import run_dqn_episode  # noqa: PLC0415
 
         return run_dqn_episode(cfg, net, intersection, penetration, job, scenario_dir)
+    if method == "yan":
+        from hgrl.pg import run_pg_episode  # noqa: PLC0415
+
+        return run_pg_episode(cfg, net, intersection, penetration, job, scenario_dir)
     from hgrl.ppo import run_ppo_episode  # noqa: PLC0415
 
     return run_ppo_episode(cfg, net, intersection, penetration, job, scenario_dir)

@@ -44,7 +44,8 @@ def run_episode(
     )
     with tempfile.TemporaryDirectory() as tmp:
         out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
-        env = IntersectionEnv(cfg, scn, output_dir=out_dir, control=controller.controls_cavs)
+        env_class = getattr(controller, "env_class", IntersectionEnv)
+        env = env_class(cfg, scn, output_dir=out_dir, control=controller.controls_cavs)
         try:
             env.reset()
             observe = getattr(controller, "observe", None)
@@ -149,6 +150,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.horizon_s is not None and args.horizon_s <= cfg.episode.warmup_s:
             raise ConfigError(f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}")
         check_output_path(args.out)
+        if args.controller == "yan":
+            from hgrl.train import check_method_penetration  # noqa: PLC0415
+
+            check_method_penetration("yan", args.penetration)
         controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)

@@ -115,6 +115,14 @@ class Simulation:
     def time_s(self) -> float:
         return libsumo.simulation.getTime()
 
+    def arrived_number(self) -> int:
+        """Vehicles that left the network in the last step."""
+        return libsumo.simulation.getArrivedNumber()
+
+    def collision_number(self) -> int:
+        """Collisions SUMO detected in the last step."""
+        return len(libsumo.simulation.getCollisions())
+
     def min_expected(self) -> int:
         """Vehicles in the network plus those still waiting to be inserted."""
         return libsumo.simulation.getMinExpectedNumber()

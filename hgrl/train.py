@@ -52,7 +52,20 @@ def obs_dim_of(cfg: Config, intersection: str, scenario_dir: str | Path, method:
     """Observation features of a method on an intersection."""
     net = scenario.build_network(cfg, intersection, signalized=False, out_dir=scenario_dir)
     n_moves = len(scenario.movements(net))
+    if method == "yan":
+        from hgrl import conflicts  # noqa: PLC0415
+
+        names = [m.name for m in scenario.movements(net)]
+        cmap = conflicts.conflict_map(conflicts.relation(cfg.env.conflict_source, net), names)
+        return 4 + 4 * max(len(v) for v in cmap.values())
     return 3 * n_moves if method == "wang" else 4 + 2 * n_moves
+
+
+def check_method_penetration(method: str, penetration: float, key: str = "--penetration") -> None:
+    if method == "yan" and penetration != 1.0:
+        raise ConfigError(
+            f"{key}: the Yan baseline controls every vehicle and needs penetration 1.0, got {penetration}"
+        )
 
 
 def make_learner(cfg: Config, method: str, dims: ModelDims, seed: int):
@@ -60,6 +73,10 @@ def make_learner(cfg: Config, method: str, dims: ModelDims, seed: int):
         from hgrl.dqn import DQNLearner  # noqa: PLC0415
 
         return DQNLearner(cfg, dims.obs_dim, seed)
+    if method == "yan":
+        from hgrl.pg import PGLearner  # noqa: PLC0415
+
+        return PGLearner(cfg, dims.obs_dim, seed)
     from hgrl.ppo import PPOLearner  # noqa: PLC0415
 
     return PPOLearner(cfg, method, dims, seed)
@@ -90,6 +107,7 @@ def _comparable(cfg_dict: dict) -> dict:
     d = {k: dict(v) for k, v in cfg_dict.items()}
     d["ppo"].pop("iterations", None)
     d["wang"].pop("iterations", None)
+    d["yan"].pop("iterations", None)
     return d
 
 
@@ -209,6 +227,7 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(LEARNED)})")
         if args.seed < 0:
             raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
+        check_method_penetration(args.method, args.penetration)
         if args.out.exists() and not args.out.is_dir():
             raise ConfigError(f"--out: {args.out} exists and is not a folder")
         cfg = config.load(args.params)

@@ -28,5 +28,5 @@ METHODS: dict[str, Variant] = {
 }
 
 # Learned baselines trained by the same command (SPEC section 7).
-BASELINE_METHODS = ("wang",)
+BASELINE_METHODS = ("wang", "yan")
 LEARNED = tuple(METHODS) + BASELINE_METHODS
