@@ -1,0 +1,101 @@
+"""The Yan baseline: platoons, observation, reward, acceleration execution, returns, full penetration."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hgrl.baselines import yan
+from hgrl.config import ConfigError
+from tests.test_env import _snapshot, _state
+
+
+@pytest.fixture
+def env(cfg, build, tmp_path):
+    e = yan.YanEnv(cfg, build("I"), output_dir=tmp_path / "sumo")
+    yield e
+    e.close()
+
+
+def test_platoons_split_on_gaps():
+    # 5 m vehicles: fronts at 1, 8 (gap 2), 30 (gap 17), 36 (gap 1)
+    assert yan.platoons([1.0, 8.0, 30.0, 36.0], 5.0, 10.0) == [(0, 1), (2, 3)]
+    assert yan.platoons([1.0], 5.0, 10.0) == [(0, 0)]
+    assert yan.platoons([], 5.0, 10.0) == []
+
+
+def _lane_state(movement, dist, speed, lane):
+    s = _state(movement, dist, speed=speed)
+    return s._replace(lane=lane, inbound=True)
+
+
+def test_observation_on_a_hand_made_snapshot(env):
+    ns = env.move_by_name["N-S"].lane_id
+    es = env.move_by_name["E-S"].lane_id
+    vehicles = {
+        "a": _lane_state("N-S", 2.0, 0.0, ns),
+        "b": _lane_state("N-S", 9.0, 1.3, ns),
+        "c": _lane_state("N-S", 40.0, 13.0, ns),  # a new platoon
+        "e": _lane_state("E-S", 20.0, 6.5, es),
+    }
+    snap = _snapshot(env, vehicles, {})
+    obs = yan.observation(env, snap, "b")
+    assert obs.shape == (4 + 4 * env.max_foes,)
+    assert obs[:4].tolist() == pytest.approx([0.02, 0.0, 0.09, 0.1])  # ego platoon: a (head) .. b (tail)
+    foes = sorted(env.conflicts["N-S"])  # E-S, S-L, W-L, W-S
+    i = 4 + 4 * foes.index("E-S")
+    assert obs[i : i + 4].tolist() == pytest.approx([0.2, 0.5, 0.2, 0.5])
+    j = 4 + 4 * foes.index("W-S")
+    assert obs[j : j + 4].tolist() == [1.0, 0.0, 1.0, 0.0]  # nobody on W-S
+    assert yan.observation(env, snap, "c")[:4].tolist() == pytest.approx([0.4, 1.0, 0.4, 1.0])
+
+
+def test_global_reward_by_hand(env):
+    # 900 veh/h on 4 entrances = 1 arrival per second expected; 1 s decisions
+    assert yan.global_reward(env, 3, 0) == pytest.approx(3.0)
+    assert yan.global_reward(env, 3, 1) == pytest.approx(-2.0)
+
+
+def test_discounted_returns():
+    assert yan.discounted_returns(np.array([1.0, 0.0, 2.0]), 0.5).tolist() == [1.5, 1.0, 2.0]
+
+
+def test_acceleration_level_is_applied(cfg, build, tmp_path):
+    env = yan.YanEnv(cfg, build("I", demand=600, penetration=1.0, seed=4, horizon_s=60), tmp_path / "s")
+    env.reset()
+    checked = 0
+    try:
+        for _ in range(30):
+            if env.done:
+                break
+            before = {a: env.snapshot.vehicles[a].speed_mps for a in env.agents}
+            actions = dict.fromkeys(env.agents, 0)  # -3.5 m/s^2
+            env.step(actions)
+            for a, v0 in before.items():
+                st = env.snapshot.vehicles.get(a)
+                if st is not None and st.inbound and v0 > 4.0:
+                    assert st.speed_mps == pytest.approx(v0 - 3.5, abs=0.05)  # 2 x 0.5 s at -3.5
+                    checked += 1
+    finally:
+        env.close()
+    assert checked > 0
+    assert env.action_space("x").n == 3
+
+
+def test_yan_needs_full_penetration(cfg, tmp_path):
+    from hgrl.train import check_method_penetration
+
+    with pytest.raises(ConfigError, match="needs penetration 1.0"):
+        check_method_penetration("yan", 0.8)
+    check_method_penetration("yan", 1.0)
+    check_method_penetration("hgrl", 0.8)
+
+
+def test_yan_training_is_seeded(cfg, tmp_path):
+    from hgrl.train import train
+
+    tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace("yan", iterations=2)
+    a = train(tiny, "I", 1.0, "yan", 1, tmp_path / "a", scenario_dir=tmp_path / "scn", log=lambda s: None)
+    b = train(tiny, "I", 1.0, "yan", 1, tmp_path / "b", scenario_dir=tmp_path / "scn", log=lambda s: None)
+    assert a["log"] == b["log"] and a["log"][-1]["global_step"] > 0
+    assert a["meta"]["obs_dim"] == 4 + 4 * 5  # E-L conflicts with five movements in the paper table, used symmetrically
