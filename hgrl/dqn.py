@@ -10,6 +10,7 @@ from torch import nn
 
 from hgrl.baselines.wang import DuelingQNetwork, WangCollector, double_q_target
 from hgrl.config import Config
+from hgrl.rollout import play
 
 
 class ReplayBuffer:
@@ -57,19 +58,8 @@ class ReplayBuffer:
 def run_dqn_episode(
     cfg: Config, net: DuelingQNetwork, intersection: str, penetration: float, job, scenario_dir: Path
 ) -> dict:
-    from hgrl.run import run_episode  # noqa: PLC0415
-
     collector = WangCollector(net, job.epsilon, job.sample_seed)
-    row, _ = run_episode(
-        cfg,
-        collector,
-        intersection,
-        job.demand_vph,
-        penetration,
-        job.seed,
-        horizon_s=cfg.ppo.horizon_s,
-        scenario_dir=scenario_dir,
-    )
+    row = play(cfg, collector, intersection, penetration, job, scenario_dir)
     return {
         "transitions": collector.transitions,
         "metrics": row,

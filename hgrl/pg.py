@@ -9,22 +9,12 @@ import torch
 
 from hgrl.baselines.yan import PolicyMLP, YanCollector, discounted_returns
 from hgrl.config import Config
+from hgrl.rollout import play
 
 
 def run_pg_episode(cfg: Config, net: PolicyMLP, intersection: str, penetration: float, job, scenario_dir: Path) -> dict:
-    from hgrl.run import run_episode  # noqa: PLC0415
-
     collector = YanCollector(net, job.sample_seed)
-    row, _ = run_episode(
-        cfg,
-        collector,
-        intersection,
-        job.demand_vph,
-        penetration,
-        job.seed,
-        horizon_s=cfg.ppo.horizon_s,
-        scenario_dir=scenario_dir,
-    )
+    row = play(cfg, collector, intersection, penetration, job, scenario_dir)
     obs, actions, returns = [], [], []
     for steps in collector.trajectories.values():
         rewards = np.array([r for _, _, r in steps])

@@ -13,6 +13,7 @@ from hgrl.config import Config, PPOConfig
 from hgrl.env import IntersectionEnv
 from hgrl.graph import build_graph, from_arrays, to_arrays
 from hgrl.model import ActorCritic, ModelDims
+from hgrl.rollout import play
 
 REWARD_TERMS = ("r_w", "r_v", "p_j", "p_c")
 
@@ -131,19 +132,8 @@ def run_ppo_episode(
     cfg: Config, model: ActorCritic, intersection: str, penetration: float, job, scenario_dir: Path
 ) -> dict:
     """One training episode sampled from the policy, with per-agent advantages."""
-    from hgrl.run import run_episode  # noqa: PLC0415  (run imports the controllers)
-
     collector = RolloutCollector(model, torch.Generator().manual_seed(job.sample_seed))
-    row, _ = run_episode(
-        cfg,
-        collector,
-        intersection,
-        job.demand_vph,
-        penetration,
-        job.seed,
-        horizon_s=cfg.ppo.horizon_s,
-        scenario_dir=scenario_dir,
-    )
+    row = play(cfg, collector, intersection, penetration, job, scenario_dir)
     returns = add_advantages(
         collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda, cfg.ppo.reward_scale
     )

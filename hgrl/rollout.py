@@ -23,6 +23,23 @@ class EpisodeJob:
     epsilon: float = 0.0  # exploration rate of the value-based learners
 
 
+def play(cfg: Config, collector, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path) -> dict:
+    """Run one training episode (horizon ppo.horizon_s) with a recording controller; its metrics row."""
+    from hgrl.run import run_episode  # noqa: PLC0415  (run imports the controllers)
+
+    row, _ = run_episode(
+        cfg,
+        collector,
+        intersection,
+        job.demand_vph,
+        penetration,
+        job.seed,
+        horizon_s=cfg.ppo.horizon_s,
+        scenario_dir=scenario_dir,
+    )
+    return row
+
+
 def build_network(cfg: Config, method: str, dims: ModelDims) -> nn.Module:
     if method == "wang":
         from hgrl.baselines.wang import DuelingQNetwork  # noqa: PLC0415
