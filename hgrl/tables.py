@@ -1,0 +1,90 @@
+"""Per-episode evaluation rows -> the paper's Tables 3, 4 and 6 with mean and 95 % CI per cell."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from hgrl.evaluate import mean_ci95
+
+TABLE_METRICS = ("travel_time_s", "waiting_time_s", "fuel_ml")
+LEARNED_AT_EVERY_RATE = ("wang", "hgrl")
+AT_FULL_PENETRATION = ("tl", "notl", "yan")
+ABLATION = ("drl", "gnn", "grl", "grl_a", "grl_sat", "hgrl")
+LABELS = {
+    "tl": "TL",
+    "notl": "NoTL",
+    "yan": "Yan",
+    "wang": "Wang",
+    "hgrl": "HGRL",
+    "drl": "DRL",
+    "gnn": "GNN",
+    "grl": "GRL",
+    "grl_a": "GRL_A",
+    "grl_sat": "GRL_SAT",
+}
+
+
+def _cells(rows: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
+    out = []
+    for key, group in rows.groupby(keys, sort=True):
+        rec = dict(zip(keys, key if isinstance(key, tuple) else (key,), strict=True))
+        rec["episodes"] = len(group)
+        for m in TABLE_METRICS:
+            rec[m], rec[f"{m}_ci95"] = mean_ci95(group[m])
+        out.append(rec)
+    return pd.DataFrame(out)
+
+
+def _wide(cells: pd.DataFrame, row_keys: list[str], demands) -> pd.DataFrame:
+    """One row per (controller, penetration), columns d<demand>_<metric>[_ci95]."""
+    frames = []
+    for d in demands:
+        part = cells[cells["demand_vph"] == d].set_index(row_keys)
+        cols = [c for m in TABLE_METRICS for c in (m, f"{m}_ci95")]
+        frames.append(part[cols].add_prefix(f"d{d:g}_"))
+    return pd.concat(frames, axis=1)
+
+
+def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
+    order = [(c, p) for p in penetrations for c in LEARNED_AT_EVERY_RATE] + [(c, 1.0) for c in AT_FULL_PENETRATION]
+    present = [k for k in order if k in frame.index]
+    out = frame.loc[present].reset_index()
+    out.insert(0, "model", [LABELS[c] for c in out["controller"]])
+    return out.drop(columns="controller")
+
+
+def main_table(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
+    """Table 3 (Intersection I, every demand) or Table 4 (Intersection II at 900 veh/h)."""
+    sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
+    sel = sel[sel["controller"].isin(LEARNED_AT_EVERY_RATE) | (sel["penetration"] == 1.0)]
+    cells = _cells(sel, ["controller", "penetration", "demand_vph"])
+    return _order(_wide(cells, ["controller", "penetration"], demands), penetrations)
+
+
+def ablation_table(rows: pd.DataFrame, intersection: str = "I", demand: float = 900.0) -> pd.DataFrame:
+    """Table 6: the ablation variants at one cell, penetration 1.0."""
+    sel = rows[
+        (rows["intersection"] == intersection)
+        & (rows["demand_vph"] == demand)
+        & (rows["penetration"] == 1.0)
+        & rows["controller"].isin(ABLATION)
+    ]
+    cells = _cells(sel, ["controller"]).set_index("controller")
+    present = [c for c in ABLATION if c in cells.index]
+    out = cells.loc[present].reset_index()
+    out.insert(0, "model", [LABELS[c] for c in out["controller"]])
+    return out.drop(columns="controller")
+
+
+def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:
+    """Cells as 'mean ± ci'; a cell of one episode shows its mean alone."""
+    value_cols = [c for c in frame.columns if not c.endswith("_ci95") and f"{c}_ci95" in frame.columns]
+    head = [c for c in frame.columns if c not in value_cols and not c.endswith("_ci95") and c != "episodes"]
+    lines = ["| " + " | ".join(head + value_cols) + " |", "|" + "---|" * (len(head) + len(value_cols))]
+    for _, r in frame.iterrows():
+        cells = [f"{r[c]:g}" if isinstance(r[c], float) else str(r[c]) for c in head]
+        for c in value_cols:
+            ci = r[f"{c}_ci95"]
+            cells.append(f"{r[c]:.{digits}f}" + ("" if pd.isna(ci) else f" ± {ci:.{digits}f}"))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,94 @@
+"""The table builder on fixed per-episode input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hgrl import tables
+
+PENETRATIONS = (0.5, 1.0)
+
+
+@pytest.fixture
+def rows() -> pd.DataFrame:
+    """Three seeds per cell; values depend on controller, demand, rate and seed in a fixed way."""
+    rng = np.random.default_rng(0)
+    out = []
+    base = {
+        "tl": 70.0,
+        "notl": 60.0,
+        "yan": 50.0,
+        "wang": 40.0,
+        "hgrl": 30.0,
+        "drl": 45.0,
+        "gnn": 42.0,
+        "grl": 38.0,
+        "grl_a": 35.0,
+        "grl_sat": 33.0,
+    }
+    for intersection, demands in (("I", (600.0, 900.0, 1200.0)), ("II", (900.0,))):
+        for controller, b in base.items():
+            rates = PENETRATIONS if controller in ("wang", "hgrl") else (1.0,)
+            for p in rates:
+                for d in demands:
+                    for seed in (100, 101, 102):
+                        t = b + d / 100.0 - 10.0 * p + rng.normal(0, 2)
+                        out.append(
+                            {
+                                "controller": controller,
+                                "intersection": intersection,
+                                "demand_vph": d,
+                                "penetration": p,
+                                "seed": seed,
+                                "travel_time_s": round(t, 3),
+                                "waiting_time_s": round(t / 2, 3),
+                                "fuel_ml": round(t * 0.8, 3),
+                            }
+                        )
+    return pd.DataFrame(out)
+
+
+def test_table3(rows, dataframe_regression):
+    t3 = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    assert list(t3["model"]) == ["Wang", "HGRL", "Wang", "HGRL", "TL", "NoTL", "Yan"]
+    assert list(t3["penetration"]) == [0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]
+    assert "d1200_travel_time_s_ci95" in t3.columns and "tl" not in set(t3["model"])
+    # one cell by hand: HGRL, p 1.0, 600 veh/h
+    cell = rows[
+        (rows.controller == "hgrl") & (rows.penetration == 1.0) & (rows.demand_vph == 600) & (rows.intersection == "I")
+    ]["travel_time_s"]
+    mean = cell.mean()
+    half = 4.302652729911275 * cell.std(ddof=1) / np.sqrt(3)  # t(0.975, 2)
+    row = t3[(t3.model == "HGRL") & (t3.penetration == 1.0)].iloc[0]
+    assert row["d600_travel_time_s"] == pytest.approx(mean)
+    assert row["d600_travel_time_s_ci95"] == pytest.approx(half)
+    dataframe_regression.check(t3)
+
+
+def test_table4(rows, dataframe_regression):
+    t4 = tables.main_table(rows, "II", (900.0,), PENETRATIONS)
+    assert [c for c in t4.columns if c.startswith("d")] == [
+        "d900_travel_time_s",
+        "d900_travel_time_s_ci95",
+        "d900_waiting_time_s",
+        "d900_waiting_time_s_ci95",
+        "d900_fuel_ml",
+        "d900_fuel_ml_ci95",
+    ]
+    dataframe_regression.check(t4)
+
+
+def test_table6(rows, dataframe_regression):
+    t6 = tables.ablation_table(rows)
+    assert list(t6["model"]) == ["DRL", "GNN", "GRL", "GRL_A", "GRL_SAT", "HGRL"]
+    assert (t6["episodes"] == 3).all()
+    dataframe_regression.check(t6)
+
+
+def test_markdown_cells_show_mean_and_ci(rows):
+    md = tables.to_markdown(tables.ablation_table(rows))
+    header, rule, first = md.splitlines()[:3]
+    assert header.startswith("| model | travel_time_s | waiting_time_s | fuel_ml |")
+    assert first.startswith("| DRL | ") and " ± " in first
