@@ -10,7 +10,7 @@ import torch
 from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
 
-FORMAT = 1
+FORMAT = 2  # 2: weights and optimizer under "learner" (PPO, DQN or PG state)
 FILE = "checkpoint.pt"
 LOG_FILE = "train_log.csv"
 

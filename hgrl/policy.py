@@ -7,10 +7,11 @@ from pathlib import Path
 import torch
 from torch_geometric.data import Batch
 
-from hgrl import checkpoint
+from hgrl import checkpoint, config
 from hgrl.env import IntersectionEnv
-from hgrl.model import ActorCritic, ModelDims
 from hgrl.ppo import graph_of
+from hgrl.rollout import build_network
+from hgrl.train import model_dims
 
 
 class LearnedController:
@@ -22,26 +23,20 @@ class LearnedController:
         meta = self.payload["meta"]
         self.name = meta["method"]
         self.meta = meta
-        m = meta["config"]["model"]
-        dims = ModelDims(meta["obs_dim"], m["hidden_dim"], m["attention_dim"], m["fc_dim"], m["top_k"], m["gat_heads"])
-        if meta["method"] == "wang":
-            from hgrl.baselines.wang import DuelingQNetwork, WangController  # noqa: PLC0415
-
-            self.model = DuelingQNetwork(meta["obs_dim"], tuple(meta["config"]["wang"]["hidden"]))
-        elif meta["method"] == "yan":
-            from hgrl.baselines.yan import PolicyMLP  # noqa: PLC0415
-
-            y = meta["config"]["yan"]
-            self.model = PolicyMLP(meta["obs_dim"], tuple(y["hidden"]), len(y["accelerations"]))
-        else:
-            self.model = ActorCritic(meta["method"], dims)
+        cfg = config.from_dict(meta["config"])
+        dims = model_dims(cfg, meta["obs_dim"])
+        self.model = build_network(cfg, meta["method"], dims)  # the one per-method dispatch
         try:
             self.model.load_state_dict(self.payload["learner"]["model"])
         except RuntimeError as err:
             raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
         self.model.eval()
-        self._delegate = WangController(self.model) if meta["method"] == "wang" else None
-        if meta["method"] == "yan":
+        self._delegate = None  # the baselines act through their own controllers
+        if meta["method"] == "wang":
+            from hgrl.baselines.wang import WangController  # noqa: PLC0415
+
+            self._delegate = WangController(self.model)
+        elif meta["method"] == "yan":
             from hgrl.baselines.yan import YanController  # noqa: PLC0415
 
             self._delegate = YanController(self.model)
