@@ -53,10 +53,10 @@ model:                          # SPEC section 5; the variant (hgrl, drl, gnn, g
   top_k: 4                      # conflict neighbours kept per node by the sparse attention
   gat_heads: 1
 ppo:                            # SPEC section 6
-  iterations: 40                # training budget: PPO updates
+  iterations: 15                # training budget: PPO updates (sized so the default `dvc repro` fits 2 h here)
   workers: 2                    # rollout subprocesses (one libsumo each)
   episodes_per_worker: 1        # episodes per worker per update
-  horizon_s: 600.0              # demand horizon of a training episode (demand level drawn per episode)
+  horizon_s: 300.0              # demand horizon of a training episode (demand level drawn per episode)
   learning_rate: 3.0e-4
   anneal_lr: true
   gamma: 0.99
@@ -71,7 +71,7 @@ ppo:                            # SPEC section 6
   reward_scale: 0.1             # rewards x this for the critic and GAE (returns of -30 would swamp the update)
   torch_threads: 1               # update threads; 2 is faster but its float sums differ in the 9th digit run to run
 wang:                           # the Wang baseline: dueling double DQN (rollouts as ppo.workers / episodes / horizon)
-  iterations: 40                # updates, each after workers x episodes_per_worker episodes
+  iterations: 15                # updates, each after workers x episodes_per_worker episodes
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
   gamma: 0.99
@@ -85,7 +85,7 @@ wang:                           # the Wang baseline: dueling double DQN (rollout
   epsilon_fraction: 0.5         # epsilon decays linearly over this share of the iterations
   max_grad_norm: 10.0
 yan:                            # the Yan baseline: REINFORCE, full penetration only (rollouts as ppo.*)
-  iterations: 40
+  iterations: 15
   hidden: [64, 64]              # MLP, tanh
   accelerations: [-3.5, 0.0, 1.5]  # the three levels [m/s^2]
   learning_rate: 1.0e-3
@@ -96,3 +96,17 @@ yan:                            # the Yan baseline: REINFORCE, full penetration 
   collision_weight: 5.0         # reward = (arrivals - this x collisions) / expected arrivals per step
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
+  seeds: [100, 101, 102, 103, 104]  # scenario seeds of every evaluated cell (training uses seeds >= 1e6)
+  workers: 2                    # evaluation episodes run in this many processes at once
+ablation:                       # paper Table 6: the variants trained and evaluated at one cell
+  intersection: I
+  penetration: 1.0
+  demand_vph: 900
+  methods: [drl, gnn, grl, grl_a, grl_sat]   # HGRL's row comes from its main run
+scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
+smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
+  episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}
+  ppo: {iterations: 1, horizon_s: 60.0}
+  wang: {iterations: 1, learning_starts: 100}
+  yan: {iterations: 1}
+  eval: {seeds: [100, 101]}

@@ -18,6 +18,9 @@ TURNS = ("R", "S", "L")
 # SUMO junction types offered for the unsignalized junction (right_before_left deadlocks at
 # high demand with --time-to-teleport -1).
 JUNCTION_TYPES = ("priority", "allway_stop")
+# `scale: smoke` applies the `smoke` section of params.yaml on top of the rest: tiny budgets for
+# a first look at the whole pipeline.
+SCALES = ("default", "smoke")
 
 
 class ConfigError(ValueError):
@@ -270,9 +273,33 @@ class YanConfig:
 @dataclass(frozen=True)
 class EvalConfig:
     greedy: bool = True  # learned policies act by argmax in evaluation
+    seeds: tuple[int, ...] = (100, 101, 102, 103, 104)  # scenario seeds of every evaluated cell
+    workers: int = 2  # episodes run in this many processes at once (one libsumo each)
 
     def validate(self, key: str) -> None:
-        pass
+        _require(len(self.seeds) > 0, f"{key}.seeds", "must list at least one seed")
+        _require(all(s >= 0 for s in self.seeds), f"{key}.seeds", f"must be >= 0, got {list(self.seeds)}")
+        _require(len(set(self.seeds)) == len(self.seeds), f"{key}.seeds", "must not repeat a seed")
+        _require(self.workers >= 1, f"{key}.workers", f"must be >= 1, got {self.workers}")
+
+
+@dataclass(frozen=True)
+class AblationConfig:
+    """The cell of the ablation study (paper Table 6) and the variants trained for it."""
+
+    intersection: str = "I"
+    penetration: float = 1.0
+    demand_vph: float = 900.0
+    methods: tuple[str, ...] = ("drl", "gnn", "grl", "grl_a", "grl_sat")
+
+    def validate(self, key: str) -> None:
+        from hgrl.variants import METHODS  # noqa: PLC0415  (variants is torch-free)
+
+        check_intersection(self.intersection, f"{key}.intersection")
+        check_penetration(self.penetration, f"{key}.penetration")
+        check_demand(self.demand_vph, f"{key}.demand_vph")
+        for m in self.methods:
+            _require(m in METHODS, f"{key}.methods", f"unknown variant {m!r} (one of {', '.join(METHODS)})")
 
 
 @dataclass(frozen=True)
@@ -290,10 +317,14 @@ class Config:
     wang: WangConfig = field(default_factory=WangConfig)
     yan: YanConfig = field(default_factory=YanConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
+    ablation: AblationConfig = field(default_factory=AblationConfig)
+    scale: str = "default"  # default | smoke (params.yaml's `smoke` overrides applied by `load`)
 
     def validate(self, key: str = "") -> None:
         for f in dataclasses.fields(self):
-            getattr(self, f.name).validate(f.name)
+            if f.name != "scale":
+                getattr(self, f.name).validate(f.name)
+        _require(self.scale in SCALES, "scale", f"must be one of {', '.join(SCALES)}, got {self.scale!r}")
 
     def replace(self, section: str, **changes: Any) -> Config:
         """A copy with some keys of one section changed (validated)."""
@@ -390,8 +421,26 @@ def load(path: str | Path = "params.yaml") -> Config:
     except yaml.YAMLError as err:
         raise ConfigError(f"{path}: not valid YAML ({err})") from None
     try:
-        config = _build(Config, data, "")
+        config = _build(Config, apply_scale(data), "")
         config.validate()
     except ConfigError as err:
         raise ConfigError(f"{path}: {err}") from None
     return config
+
+
+def apply_scale(data: dict[str, Any]) -> dict[str, Any]:
+    """params.yaml's data with the `smoke` overrides merged in when `scale` is smoke."""
+    _require(isinstance(data, dict), "params", f"must be a mapping, got {data!r}")
+    data = dict(data)
+    overrides = data.pop("smoke", None) or {}
+    _require(isinstance(overrides, dict), "smoke", f"must be a mapping of sections, got {overrides!r}")
+    scale = data.get("scale", "default")
+    _require(scale in SCALES, "scale", f"must be one of {', '.join(SCALES)}, got {scale!r}")
+    if scale != "smoke":
+        return data
+    for section, changes in overrides.items():
+        _require(isinstance(changes, dict), f"smoke.{section}", f"must be a mapping, got {changes!r}")
+        base = data.get(section) or {}
+        _require(isinstance(base, dict), str(section), f"must be a mapping, got {base!r}")
+        data[section] = {**base, **changes}
+    return data

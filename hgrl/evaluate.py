@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 import math
+import multiprocessing as mp
 import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +16,7 @@ from scipy import stats
 
 from hgrl import config
 from hgrl.atomic import atomic_write
-from hgrl.config import ConfigError
+from hgrl.config import Config, ConfigError
 from hgrl.run import BASELINES, make_controller, run_episode
 from hgrl.variants import LEARNED as METHODS
 
@@ -52,6 +55,114 @@ def summarize(rows: pd.DataFrame) -> pd.DataFrame:
             rec[m], rec[f"{m}_ci95"] = mean_ci95(group[m])
         out.append(rec)
     return pd.DataFrame(out)
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One evaluation episode: a controller on (intersection, demand, penetration, seed)."""
+
+    intersection: str
+    demand_vph: float
+    penetration: float
+    seed: int
+
+
+def study_cells(cfg: Config, controller: str, intersection: str, penetration: float) -> list[Cell]:
+    """The episodes the reproduction evaluates for one controller (SPEC section 8): a main model
+    (HGRL, Wang) on every demand of its intersection at its rate, a baseline (TL, NoTL, Yan) on
+    every demand at penetration 1.0, an ablation variant at the ablation cell only."""
+    config.check_intersection(intersection, "--intersection")
+    config.check_penetration(penetration, "--penetration")
+    if controller in cfg.ablation.methods:
+        a = cfg.ablation
+        if (intersection, penetration) != (a.intersection, a.penetration):
+            raise ConfigError(
+                f"--intersection/--penetration: the ablation variant {controller!r} is evaluated at "
+                f"{a.intersection}, p {a.penetration:g} (ablation.*), not {intersection}, p {penetration:g}"
+            )
+        demands: tuple[float, ...] = (a.demand_vph,)
+    else:
+        if intersection not in cfg.scenario.demand_vph:
+            raise ConfigError(f"scenario.demand_vph: no demand levels for intersection {intersection!r}")
+        demands = cfg.scenario.demand_vph[intersection]
+    return [Cell(intersection, d, penetration, s) for d in demands for s in cfg.eval.seeds]
+
+
+def all_study_cells(cfg: Config) -> list[Cell]:
+    """Every (intersection, demand, penetration, seed) that some evaluation of the study runs."""
+    cells = []
+    for x in cfg.scenario.intersections:
+        for p in sorted(set(cfg.scenario.penetrations) | {1.0}):
+            cells += study_cells(cfg, "hgrl", x, p)
+    a = cfg.ablation
+    if a.methods:
+        cells += study_cells(cfg, a.methods[0], a.intersection, a.penetration)
+    return sorted(set(cells), key=lambda c: (c.intersection, c.demand_vph, c.penetration, c.seed))
+
+
+_WORKER: dict = {}
+
+
+def _init_worker(cfg_dict: dict, name: str, checkpoint_dir: Path | None, intersection: str, scenario_dir: str) -> None:
+    import torch  # noqa: PLC0415
+
+    torch.set_num_threads(1)
+    cfg = config.from_dict(cfg_dict)
+    _WORKER.update(
+        cfg=cfg,
+        controller=make_controller(cfg, name, checkpoint_dir, intersection, scenario_dir),
+        scenario_dir=scenario_dir,
+    )
+
+
+def _run_cell(cell: Cell) -> dict:
+    row, _ = run_episode(
+        _WORKER["cfg"],
+        _WORKER["controller"],
+        cell.intersection,
+        cell.demand_vph,
+        cell.penetration,
+        cell.seed,
+        scenario_dir=_WORKER["scenario_dir"],
+    )
+    return row
+
+
+def evaluate_cells(
+    cfg: Config,
+    name: str,
+    checkpoint_dir: Path | None,
+    cells: list[Cell],
+    scenario_dir: str | Path,
+    workers: int,
+    log=print,
+) -> pd.DataFrame:
+    """Per-episode rows of one controller on `cells`, in cell order, over `workers` processes
+    (each holds one libsumo). Episodes are independent and seeded, so the rows do not depend on
+    how many workers ran them."""
+    intersections = {c.intersection for c in cells}
+    if len(intersections) != 1:
+        raise ConfigError(f"cells: one intersection per evaluation, got {sorted(intersections)}")
+    (intersection,) = intersections
+    # Checked here, in this process, so a bad checkpoint fails before any worker starts.
+    make_controller(cfg, name, checkpoint_dir, intersection, scenario_dir)
+    initargs = (cfg.to_dict(), name, checkpoint_dir, intersection, str(scenario_dir))
+    rows: list[dict] = []
+    ctx = mp.get_context("spawn")
+    with ProcessPoolExecutor(
+        max_workers=min(workers, len(cells)), mp_context=ctx, initializer=_init_worker, initargs=initargs
+    ) as pool:
+        for k, row in enumerate(pool.map(_run_cell, cells)):
+            rows.append(row)
+            log(
+                f"[{k + 1}/{len(cells)}] {name} {intersection} d={row['demand_vph']:g} p={row['penetration']:g} "
+                f"seed={row['seed']}: travel {row['travel_time_s']:.1f} s, waiting {row['waiting_time_s']:.1f} s, "
+                f"unfinished {row['n_unfinished']}"
+            )
+    table = pd.DataFrame(rows)
+    if checkpoint_dir is not None:
+        table["checkpoint"] = str(checkpoint_dir)
+    return table
 
 
 def main(argv: list[str] | None = None) -> int:

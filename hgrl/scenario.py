@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
@@ -101,6 +102,9 @@ def _movements(net_file: str) -> tuple[Movement, ...]:
     return tuple(sorted(found, key=lambda m: m.link_index))
 
 
+_GENERATED_HEADER = re.compile(r"<!-- generated on .*?-->\n*", re.DOTALL)
+
+
 def _write_xml(root: ET.Element, path: str) -> None:
     ET.indent(root)
     ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)
@@ -148,6 +152,10 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
             done = subprocess.run(args + ["--output-file", path], capture_output=True, text=True)
             if done.returncode != 0:
                 raise RuntimeError(f"netconvert failed for {intersection}: {done.stderr.strip()}")
+            # netconvert's header comment carries the wall-clock time; without it the net file
+            # is a pure function of the source files and params (byte-identical on every build).
+            text = Path(path).read_text()
+            Path(path).write_text(_GENERATED_HEADER.sub("", text, count=1))
 
         atomic_write(net_file, run)
     return net_file

@@ -88,3 +88,37 @@ def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:
             cells.append(f"{r[c]:.{digits}f}" + ("" if pd.isna(ci) else f" ± {ci:.{digits}f}"))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+METRICS_JSON = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished", "collisions")
+
+
+def metric_key(intersection: str, penetration: float, demand: float, controller: str, metric: str) -> str:
+    """Flat metrics key, e.g. I_p1p0_d900_hgrl_travel_time_s."""
+    return f"{intersection}_p{penetration:.1f}".replace(".", "p") + f"_d{demand:g}_{controller}_{metric}"
+
+
+def flat_metrics(rows: pd.DataFrame) -> dict[str, float]:
+    """Mean of every cell and metric of METRICS_JSON, keyed by `metric_key`, sorted."""
+    out = {}
+    keys = ["intersection", "penetration", "demand_vph", "controller"]
+    for (x, p, d, c), group in rows.groupby(keys, sort=True):
+        for m in METRICS_JSON:
+            out[metric_key(x, p, d, c, m)] = round(float(group[m].mean()), 4)
+    return dict(sorted(out.items()))
+
+
+def penetration_curves(rows: pd.DataFrame, intersection: str, metric: str) -> pd.DataFrame:
+    """Paper Figs. 5-7: one row per penetration rate, one column '<Model> d<demand>' per model
+    and demand (the models trained at every rate), mean over seeds."""
+    sel = rows[(rows["intersection"] == intersection) & rows["controller"].isin(LEARNED_AT_EVERY_RATE)]
+    means = sel.groupby(["penetration", "controller", "demand_vph"], sort=True)[metric].mean().reset_index()
+    means["column"] = [f"{LABELS[c]} d{d:g}" for c, d in zip(means["controller"], means["demand_vph"], strict=True)]
+    wide = means.pivot(index="penetration", columns="column", values=metric)
+    return wide[sorted(wide.columns)].reset_index()
+
+
+def return_curves(logs: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Paper Fig. 8: mean agent reward per PPO update, one column per ablation variant."""
+    frames = [log.set_index("iteration")["charts/mean_reward"].rename(LABELS[name]) for name, log in logs.items()]
+    return pd.concat(frames, axis=1).reset_index()

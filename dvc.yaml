@@ -1,0 +1,510 @@
+# The reproduction (SPEC section 8): scenarios -> one training per run -> evaluation of every
+# controller on every cell it is reported on -> tables, metrics and plots.
+#   uv run dvc repro                       the default scale (see README for the wall time)
+#   uv run dvc exp run -S scale=smoke      the whole graph with tiny budgets
+# Command lines carry only paths, ids and seeds; every parameter lives in params.yaml and each
+# stage lists the keys it reads and the code it runs (the lists are spelled out per stage).
+stages:
+  scenarios:
+    cmd: python -m pipeline.scenarios --out data/scenarios
+    deps:
+      - scenarios
+      - pipeline/scenarios.py
+      - pipeline/common.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/config.py
+      - hgrl/evaluate.py
+      - hgrl/scenario.py
+    params:
+      - scale
+      - smoke
+      - scenario
+      - vehicles
+      - tl
+      - episode.horizon_s
+      - eval.seeds
+      - ablation
+    outs:
+      - data/scenarios
+
+  train_hgrl:
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${scenario.penetrations}
+    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --seed 0 --out data/models/${item.intersection}-p${item.penetration}-hgrl
+    deps:
+      - scenarios
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+    outs:
+      - data/models/${item.intersection}-p${item.penetration}-hgrl/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-hgrl/train_log.csv:
+          cache: false
+
+  train_wang:
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${scenario.penetrations}
+    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --seed 0 --out data/models/${item.intersection}-p${item.penetration}-wang
+    deps:
+      - scenarios
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - ppo.workers
+      - ppo.episodes_per_worker
+      - ppo.horizon_s
+      - ppo.torch_threads
+      - wang
+    outs:
+      - data/models/${item.intersection}-p${item.penetration}-wang/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-wang/train_log.csv:
+          cache: false
+
+  train_yan:
+    matrix:
+      intersection: ${scenario.intersections}
+    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --seed 0 --out data/models/${item.intersection}-p1.0-yan
+    deps:
+      - scenarios
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - ppo.workers
+      - ppo.episodes_per_worker
+      - ppo.horizon_s
+      - ppo.torch_threads
+      - yan
+    outs:
+      - data/models/${item.intersection}-p1.0-yan/checkpoint.pt
+      - data/models/${item.intersection}-p1.0-yan/train_log.csv:
+          cache: false
+
+  train_ablation:
+    matrix:
+      method: ${ablation.methods}
+    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --seed 0 --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
+    deps:
+      - scenarios
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+    outs:
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/checkpoint.pt
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/train_log.csv:
+          cache: false
+
+  evaluate_hgrl:
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${scenario.penetrations}
+    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
+    deps:
+      - data/scenarios
+      - pipeline/evaluate.py
+      - pipeline/common.py
+      - hgrl/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+      - data/models/${item.intersection}-p${item.penetration}-hgrl/checkpoint.pt
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-hgrl.csv:
+          cache: false
+
+  evaluate_wang:
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${scenario.penetrations}
+    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
+    deps:
+      - data/scenarios
+      - pipeline/evaluate.py
+      - pipeline/common.py
+      - hgrl/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+      - data/models/${item.intersection}-p${item.penetration}-wang/checkpoint.pt
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-wang.csv:
+          cache: false
+
+  evaluate_yan:
+    matrix:
+      intersection: ${scenario.intersections}
+    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
+    deps:
+      - data/scenarios
+      - pipeline/evaluate.py
+      - pipeline/common.py
+      - hgrl/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+      - data/models/${item.intersection}-p1.0-yan/checkpoint.pt
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+    outs:
+      - data/eval/${item.intersection}-p1.0-yan.csv:
+          cache: false
+
+  evaluate_ablation:
+    matrix:
+      method: ${ablation.methods}
+    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
+    deps:
+      - data/scenarios
+      - pipeline/evaluate.py
+      - pipeline/common.py
+      - hgrl/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/checkpoint.pt
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+    outs:
+      - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv:
+          cache: false
+
+  evaluate_baseline:
+    matrix:
+      intersection: ${scenario.intersections}
+      controller: [tl, notl]
+    cmd: python -m pipeline.evaluate --controller ${item.controller} --intersection ${item.intersection} --penetration 1.0 --out data/eval/${item.intersection}-p1.0-${item.controller}.csv
+    deps:
+      - data/scenarios
+      - pipeline/evaluate.py
+      - pipeline/common.py
+      - hgrl/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - tl
+    outs:
+      - data/eval/${item.intersection}-p1.0-${item.controller}.csv:
+          cache: false
+
+  tables:
+    cmd: python -m pipeline.tables --eval data/eval --models data/models --out data/results
+    deps:
+      - data/eval
+      - pipeline/tables.py
+      - pipeline/common.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/config.py
+      - hgrl/evaluate.py
+      - hgrl/tables.py
+    params:
+      - scale
+      - scenario.intersections
+      - scenario.demand_vph
+      - scenario.penetrations
+      - eval.seeds
+      - ablation
+    outs:
+      - data/results/tables:
+          cache: false
+      - data/results/figures:
+          cache: false
+    metrics:
+      - data/results/metrics.json:
+          cache: false
+    plots:
+      - data/results/plots:
+          cache: false
+plots:
+  - data/results/plots/I_travel_time_s.csv:
+      x: penetration
+      title: Intersection I, travel time [s] vs CAV penetration
+  - data/results/plots/I_waiting_time_s.csv:
+      x: penetration
+      title: Intersection I, waiting time [s] vs CAV penetration
+  - data/results/plots/I_fuel_ml.csv:
+      x: penetration
+      title: Intersection I, fuel [mL] vs CAV penetration
+  - data/results/plots/II_travel_time_s.csv:
+      x: penetration
+      title: Intersection II, travel time [s] vs CAV penetration
+  - data/results/plots/II_waiting_time_s.csv:
+      x: penetration
+      title: Intersection II, waiting time [s] vs CAV penetration
+  - data/results/plots/II_fuel_ml.csv:
+      x: penetration
+      title: Intersection II, fuel [mL] vs CAV penetration
+  - data/results/plots/ablation_returns.csv:
+      x: iteration
+      title: Training reward of the ablation variants (Intersection I, p 1.0)

@@ -1,0 +1,54 @@
+"""Stage `evaluate_*`: one controller on every cell the study evaluates it on (all evaluation
+seeds), episodes spread over `eval.workers` processes; per-episode rows as CSV."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from hgrl import config
+from hgrl.atomic import atomic_write
+from hgrl.config import ConfigError
+from hgrl.evaluate import evaluate_cells, study_cells
+from hgrl.run import BASELINES
+from hgrl.variants import LEARNED
+from pipeline.common import run_stage
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pipeline.evaluate", description=__doc__)
+    p.add_argument("--controller", required=True, help=f"one of {', '.join(BASELINES + LEARNED)}")
+    p.add_argument("--intersection", required=True)
+    p.add_argument("--penetration", type=float, required=True)
+    p.add_argument("--checkpoint", type=Path, default=None, help="model folder of a learned controller")
+    p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--scenario-dir", default="data/scenarios")
+    args = p.parse_args(argv)
+
+    def body() -> None:
+        if args.controller not in BASELINES + LEARNED:
+            raise ConfigError(f"--controller: unknown controller {args.controller!r}")
+        if (args.controller in LEARNED) != (args.checkpoint is not None):
+            raise ConfigError("--checkpoint: given for, and only for, a learned controller")
+        cfg = config.load(args.params)
+        cells = study_cells(cfg, args.controller, args.intersection, args.penetration)
+        rows = evaluate_cells(
+            cfg,
+            args.controller,
+            args.checkpoint,
+            cells,
+            args.scenario_dir,
+            cfg.eval.workers,
+            log=lambda s: print(s, flush=True),
+        )
+        rows["scale"] = cfg.scale
+        atomic_write(args.out, lambda tmp: rows.to_csv(tmp, index=False))
+        print(f"wrote {args.out} ({len(rows)} episodes)")
+
+    return run_stage("evaluate", body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

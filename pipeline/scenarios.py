@@ -1,0 +1,41 @@
+"""Stage `scenarios`: both networks (unsignalized and fixed-time) and the demand file of every
+evaluated (intersection, demand, penetration, seed). Training episodes draw their own seeded
+demand at run time (seeds >= 1e6), from the same code and parameters."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from hgrl import config, scenario
+from hgrl.evaluate import all_study_cells
+from pipeline.common import run_stage
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pipeline.scenarios", description=__doc__)
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--out", type=Path, default=Path("data/scenarios"))
+    args = p.parse_args(argv)
+
+    def body() -> None:
+        cfg = config.load(args.params)
+        for x in cfg.scenario.intersections:
+            for signalized in (False, True):
+                net = scenario.build_network(cfg, x, signalized, args.out)
+                print(f"{net}", flush=True)
+        cells = all_study_cells(cfg)
+        for k, c in enumerate(cells):
+            net = args.out / "nets" / f"{c.intersection}.unsignalized.net.xml"
+            scenario.build_routes(
+                cfg, net, c.intersection, c.demand_vph, c.penetration, c.seed, cfg.episode.horizon_s, args.out
+            )
+            if (k + 1) % 20 == 0 or k + 1 == len(cells):
+                print(f"demand files: {k + 1}/{len(cells)}", flush=True)
+
+    return run_stage("scenarios", body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,127 @@
+"""Stage `tables`: Tables 3, 4 and 6 (CSV + Markdown, mean ± 95 % CI per cell), the flat
+metrics JSON, the plot data (DVC plots) and the same plots as PNG figures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from hgrl import config, tables  # noqa: E402
+from hgrl.atomic import atomic_write  # noqa: E402
+from hgrl.config import Config, ConfigError  # noqa: E402
+from pipeline.common import run_stage  # noqa: E402
+
+UNITS = {"travel_time_s": "travel time [s]", "waiting_time_s": "waiting time [s]", "fuel_ml": "fuel [mL]"}
+
+
+def read_rows(eval_dir: Path) -> pd.DataFrame:
+    files = sorted(eval_dir.glob("*.csv"))
+    if not files:
+        raise ConfigError(f"--eval: no per-episode CSV files in {eval_dir}")
+    return pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
+
+
+def _write_text(path: Path, text: str) -> None:
+    atomic_write(path, lambda tmp: Path(tmp).write_text(text))
+
+
+def _write_csv(path: Path, frame: pd.DataFrame) -> None:
+    atomic_write(path, lambda tmp: frame.to_csv(tmp, index=False, float_format="%.4f"))
+
+
+def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
+    seeds = ", ".join(str(s) for s in cfg.eval.seeds)
+    scale = (
+        "**Scale: smoke** (tiny budgets: these numbers only show that the pipeline runs; they are not results)"
+        if cfg.scale == "smoke"
+        else "Scale: default"
+    )
+    return (
+        f"# {title}\n\n{scale}. Mean ± 95 % confidence interval (Student t) over the evaluation seeds "
+        f"{seeds}; travel and waiting time in s, fuel in mL, over every vehicle of the measured window. "
+        f"{len(rows)} episodes in all.\n\n"
+    )
+
+
+def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: str) -> None:
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
+    x = curves.columns[0]
+    for col in curves.columns[1:]:
+        ax.plot(curves[x], curves[col], marker="o" if xlabel == "CAV penetration" else None, label=col)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
+    plt.close(fig)
+
+
+def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
+    a = cfg.ablation
+    specs = [
+        (
+            "table3",
+            "Table 3: Intersection I",
+            tables.main_table(rows, "I", cfg.scenario.demand_vph["I"], cfg.scenario.penetrations),
+        ),
+        (
+            "table4",
+            "Table 4: Intersection II",
+            tables.main_table(rows, "II", cfg.scenario.demand_vph["II"], cfg.scenario.penetrations),
+        ),
+        (
+            "table6",
+            f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration:g})",
+            tables.ablation_table(rows, a.intersection, a.demand_vph),
+        ),
+    ]
+    for name, title, frame in specs:
+        _write_csv(out / "tables" / f"{name}.csv", frame)
+        _write_text(out / "tables" / f"{name}.md", _caption(cfg, title, rows) + tables.to_markdown(frame))
+        print(f"{name}: {len(frame)} rows", flush=True)
+    metrics = {"scale": cfg.scale, **tables.flat_metrics(rows)}
+    _write_text(out / "metrics.json", json.dumps(metrics, indent=1) + "\n")
+    for x in cfg.scenario.intersections:
+        for m, label in UNITS.items():
+            curves = tables.penetration_curves(rows, x, m)
+            _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
+            _figure(out / "figures" / f"{x}_{m}.png", curves, label, f"Intersection {x}", "CAV penetration")
+    logs = {}
+    for method in (*a.methods, "hgrl"):
+        log_file = models / f"{a.intersection}-p{a.penetration:g}-{method}" / "train_log.csv"
+        if not log_file.is_file():
+            raise ConfigError(f"--models: training log {log_file} is missing")
+        logs[method] = pd.read_csv(log_file)
+    returns = tables.return_curves(logs)
+    _write_csv(out / "plots" / "ablation_returns.csv", returns)
+    _figure(out / "figures" / "ablation_returns.png", returns, "mean agent reward", "Training (ablation)", "PPO update")
+    print(f"wrote {out} ({len(metrics) - 1} metrics)")
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pipeline.tables", description=__doc__)
+    p.add_argument("--eval", type=Path, default=Path("data/eval"), help="folder of per-episode CSV files")
+    p.add_argument("--models", type=Path, default=Path("data/models"), help="folder of model folders")
+    p.add_argument("--out", type=Path, default=Path("data/results"))
+    p.add_argument("--params", default="params.yaml")
+    args = p.parse_args(argv)
+
+    def body() -> None:
+        cfg = config.load(args.params)
+        build(cfg, read_rows(args.eval), args.models, args.out)
+
+    return run_stage("tables", body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
