@@ -106,7 +106,7 @@ ablation:                       # paper Table 6: the variants trained and evalua
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}
-  ppo: {iterations: 1, horizon_s: 60.0}
+  ppo: {iterations: 1, horizon_s: 60.0, workers: 0}   # episodes in the trainer: no worker start-up
   wang: {iterations: 1, learning_starts: 100}
   yan: {iterations: 1}
-  eval: {seeds: [100, 101]}
+  eval: {seeds: [100, 101], workers: 1}

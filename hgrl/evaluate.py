@@ -148,17 +148,31 @@ def evaluate_cells(
     make_controller(cfg, name, checkpoint_dir, intersection, scenario_dir)
     initargs = (cfg.to_dict(), name, checkpoint_dir, intersection, str(scenario_dir))
     rows: list[dict] = []
+    if workers <= 1:  # in this process: no worker start-up
+        _init_worker(*initargs)
+        for k, cell in enumerate(cells):
+            rows.append(_run_cell(cell))
+            _log_row(log, k, len(cells), name, intersection, rows[-1])
+        return _finish(rows, checkpoint_dir)
     ctx = mp.get_context("spawn")
     with ProcessPoolExecutor(
         max_workers=min(workers, len(cells)), mp_context=ctx, initializer=_init_worker, initargs=initargs
     ) as pool:
         for k, row in enumerate(pool.map(_run_cell, cells)):
             rows.append(row)
-            log(
-                f"[{k + 1}/{len(cells)}] {name} {intersection} d={row['demand_vph']:g} p={row['penetration']:g} "
-                f"seed={row['seed']}: travel {row['travel_time_s']:.1f} s, waiting {row['waiting_time_s']:.1f} s, "
-                f"unfinished {row['n_unfinished']}"
-            )
+            _log_row(log, k, len(cells), name, intersection, row)
+    return _finish(rows, checkpoint_dir)
+
+
+def _log_row(log, k: int, n: int, name: str, intersection: str, row: dict) -> None:
+    log(
+        f"[{k + 1}/{n}] {name} {intersection} d={row['demand_vph']:g} p={row['penetration']:g} "
+        f"seed={row['seed']}: travel {row['travel_time_s']:.1f} s, waiting {row['waiting_time_s']:.1f} s, "
+        f"unfinished {row['n_unfinished']}"
+    )
+
+
+def _finish(rows: list[dict], checkpoint_dir: Path | None) -> pd.DataFrame:
     table = pd.DataFrame(rows)
     if checkpoint_dir is not None:
         table["checkpoint"] = str(checkpoint_dir)
