@@ -103,6 +103,12 @@ ablation:                       # paper Table 6: the variants trained and evalua
   penetration: 1.0
   demand_vph: 900
   methods: [drl, gnn, grl, grl_a, grl_sat]   # HGRL's row comes from its main run
+record:                         # evaluation episodes written as rerun recording + MCAP trace (stage `record`)
+  controller: hgrl              # its checkpoint: data/models/<intersection>-p<penetration>-<controller>
+  intersection: I
+  penetration: 1.0
+  demand_vph: 900
+  seeds: [100]
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}

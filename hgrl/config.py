@@ -303,6 +303,27 @@ class AblationConfig:
 
 
 @dataclass(frozen=True)
+class RecordConfig:
+    """The evaluation episodes written as rerun recordings and MCAP traces (stage `record`)."""
+
+    controller: str = "hgrl"
+    intersection: str = "I"
+    penetration: float = 1.0
+    demand_vph: float = 900.0
+    seeds: tuple[int, ...] = (100,)
+
+    def validate(self, key: str) -> None:
+        from hgrl.variants import LEARNED  # noqa: PLC0415
+
+        names = CONTROLLERS + LEARNED
+        _require(self.controller in names, f"{key}.controller", f"must be one of {', '.join(names)}")
+        check_intersection(self.intersection, f"{key}.intersection")
+        check_penetration(self.penetration, f"{key}.penetration")
+        check_demand(self.demand_vph, f"{key}.demand_vph")
+        _require(all(s >= 0 for s in self.seeds), f"{key}.seeds", f"must be >= 0, got {list(self.seeds)}")
+
+
+@dataclass(frozen=True)
 class Config:
     sumo: SumoConfig = field(default_factory=SumoConfig)
     scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
@@ -318,6 +339,7 @@ class Config:
     yan: YanConfig = field(default_factory=YanConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
     ablation: AblationConfig = field(default_factory=AblationConfig)
+    record: RecordConfig = field(default_factory=RecordConfig)
     scale: str = "default"  # default | smoke (params.yaml's `smoke` overrides applied by `load`)
 
     def validate(self, key: str = "") -> None:

@@ -64,12 +64,15 @@ def relation(source: str, net_file: str | Path) -> Relation:
 
 
 def conflict_map(rel: Relation, names: list[str] | tuple[str, ...]) -> dict[str, frozenset[str]]:
-    """movement -> the movements it conflicts with (every name gets an entry)."""
+    """movement -> the movements of `names` it conflicts with (every name gets an entry).
+    Pairs naming a movement the network does not have are dropped: the paper's table is for
+    the four-leg junction, and on the T only its pairs among the T's movements apply."""
     out: dict[str, set[str]] = {n: set() for n in names}
     for pair in rel:
         a, b = tuple(pair)
-        out.setdefault(a, set()).add(b)
-        out.setdefault(b, set()).add(a)
+        if a in out and b in out:
+            out[a].add(b)
+            out[b].add(a)
     return {k: frozenset(v) for k, v in out.items()}
 
 

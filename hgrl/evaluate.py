@@ -144,29 +144,40 @@ def evaluate_cells(
     if len(intersections) != 1:
         raise ConfigError(f"cells: one intersection per evaluation, got {sorted(intersections)}")
     (intersection,) = intersections
-    # Checked here, in this process, so a bad checkpoint fails before any worker starts.
-    make_controller(cfg, name, checkpoint_dir, intersection, scenario_dir)
     initargs = (cfg.to_dict(), name, checkpoint_dir, intersection, str(scenario_dir))
-    rows: list[dict] = []
-    if workers <= 1:  # in this process: no worker start-up
-        _init_worker(*initargs)
+    # This process runs every `workers`-th episode itself; a pool of `workers - 1` processes
+    # runs the rest at the same time (its start-up overlaps this process's first episodes).
+    workers = max(1, min(workers, len(cells)))
+    rows: list[dict | None] = [None] * len(cells)
+    done = 0
+
+    def record(k: int, row: dict) -> None:
+        nonlocal done
+        rows[k] = row
+        done += 1
+        _log_row(log, done, len(cells), name, intersection, row)
+
+    _init_worker(*initargs)  # a bad checkpoint fails here, before any worker starts
+    if workers == 1:
         for k, cell in enumerate(cells):
-            rows.append(_run_cell(cell))
-            _log_row(log, k, len(cells), name, intersection, rows[-1])
+            record(k, _run_cell(cell))
         return _finish(rows, checkpoint_dir)
     ctx = mp.get_context("spawn")
-    with ProcessPoolExecutor(
-        max_workers=min(workers, len(cells)), mp_context=ctx, initializer=_init_worker, initargs=initargs
-    ) as pool:
-        for k, row in enumerate(pool.map(_run_cell, cells)):
-            rows.append(row)
-            _log_row(log, k, len(cells), name, intersection, row)
+    with ProcessPoolExecutor(workers - 1, mp_context=ctx, initializer=_init_worker, initargs=initargs) as pool:
+        futures = {k: pool.submit(_run_cell, c) for k, c in enumerate(cells) if k % workers != 0}
+        for k in range(0, len(cells), workers):
+            record(k, _run_cell(cells[k]))
+            for j, f in list(futures.items()):
+                if f.done():
+                    record(j, futures.pop(j).result())
+        for j, f in futures.items():
+            record(j, f.result())
     return _finish(rows, checkpoint_dir)
 
 
 def _log_row(log, k: int, n: int, name: str, intersection: str, row: dict) -> None:
     log(
-        f"[{k + 1}/{n}] {name} {intersection} d={row['demand_vph']:g} p={row['penetration']:g} "
+        f"[{k}/{n}] {name} {intersection} d={row['demand_vph']:g} p={row['penetration']:g} "
         f"seed={row['seed']}: travel {row['travel_time_s']:.1f} s, waiting {row['waiting_time_s']:.1f} s, "
         f"unfinished {row['n_unfinished']}"
     )

@@ -30,8 +30,13 @@ def run_episode(
     horizon_s: float | None = None,
     scenario_dir: str | Path = "data/scenarios",
     sumo_dir: str | Path | None = None,
+    observer=None,
 ) -> tuple[dict, metrics.pd.DataFrame]:
-    """One episode; returns (result row, per-vehicle table)."""
+    """One episode; returns (result row, per-vehicle table).
+
+    `observer` (e.g. `hgrl.recording.EpisodeRecorder`) sees the episode without acting on it:
+    `begin(env, controller, scenario)` after the reset, `step(env, result, controller)` after every
+    decision step, `end(row)` with the metrics row."""
     scn = scenario.build(
         cfg,
         intersection,
@@ -48,11 +53,15 @@ def run_episode(
         env = env_class(cfg, scn, output_dir=out_dir, control=controller.controls_cavs)
         try:
             env.reset()
+            if observer is not None:
+                observer.begin(env, controller, scn)
             observe = getattr(controller, "observe", None)
             while not env.done:
                 result = env.step(controller.act(env))
                 if observe is not None:
                     observe(env, result)
+                if observer is not None:
+                    observer.step(env, result, controller)
         finally:
             env.close()
         stats = metrics.read_statistics(env.outputs.statistics)
@@ -81,6 +90,8 @@ def run_episode(
         sumo_version=scenario.sumo_version(),
         hgrl_version=__version__,
     )
+    if observer is not None:
+        observer.end(row)
     return row, vehicles
 
 
@@ -130,6 +141,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     p.add_argument("--out", type=Path, required=True, help="metrics JSON to write")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
+    p.add_argument("--record", type=Path, default=None, help="rerun recording (.rrd) of the episode to write")
+    p.add_argument("--trace", type=Path, default=None, help="MCAP decision trace (.mcap) of the episode to write")
+    p.add_argument("--overwrite", action="store_true", help="replace existing --record / --trace files")
     return p.parse_args(argv)
 
 
@@ -155,6 +169,13 @@ def main(argv: list[str] | None = None) -> int:
 
             check_method_penetration("yan", args.penetration)
         controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
+        observer = None
+        if args.record is not None or args.trace is not None:
+            from hgrl import recording  # noqa: PLC0415  (rerun and mcap only when recording)
+
+            observer = recording.EpisodeRecorder(
+                cfg, rrd=args.record, mcap=args.trace, overwrite=args.overwrite, checkpoint=args.checkpoint
+            )
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
@@ -168,6 +189,7 @@ def main(argv: list[str] | None = None) -> int:
         args.seed,
         args.horizon_s,
         args.scenario_dir,
+        observer=observer,
     )
     if args.checkpoint is not None:
         row["checkpoint"] = str(args.checkpoint)
@@ -189,6 +211,9 @@ def main(argv: list[str] | None = None) -> int:
         v = row[k]
         print(f"{k:>18}: {v:.2f}" if isinstance(v, float) else f"{k:>18}: {v}")
     print(f"wrote {args.out} ({wall:.1f} s wall)")
+    for path in (args.record, args.trace):
+        if path is not None:
+            print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
     return 0
 
 

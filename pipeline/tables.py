@@ -68,23 +68,17 @@ def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: s
 
 def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
     a = cfg.ablation
-    specs = [
-        (
-            "table3",
-            "Table 3: Intersection I",
-            tables.main_table(rows, "I", cfg.scenario.demand_vph["I"], cfg.scenario.penetrations),
-        ),
-        (
-            "table4",
-            "Table 4: Intersection II",
-            tables.main_table(rows, "II", cfg.scenario.demand_vph["II"], cfg.scenario.penetrations),
-        ),
-        (
-            "table6",
-            f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration:g})",
-            tables.ablation_table(rows, a.intersection, a.demand_vph),
-        ),
-    ]
+    specs = []
+    for name, x in (("table3", "I"), ("table4", "II")):
+        if x in cfg.scenario.intersections:
+            demands = cfg.scenario.demand_vph[x]
+            frame = tables.main_table(rows, x, demands, cfg.scenario.penetrations)
+            specs.append((name, f"Table {name[-1]}: Intersection {x}", frame))
+    if a.methods:
+        frame = tables.ablation_table(rows, a.intersection, a.demand_vph)
+        specs.append(
+            ("table6", f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration})", frame)
+        )
     for name, title, frame in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
         _write_text(out / "tables" / f"{name}.md", _caption(cfg, title, rows) + tables.to_markdown(frame))
@@ -97,14 +91,16 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
             _figure(out / "figures" / f"{x}_{m}.png", curves, label, f"Intersection {x}", "CAV penetration")
     logs = {}
-    for method in (*a.methods, "hgrl"):
-        log_file = models / f"{a.intersection}-p{a.penetration:g}-{method}" / "train_log.csv"
+    for method in (*a.methods, "hgrl") if a.methods else ():
+        log_file = models / f"{a.intersection}-p{a.penetration}-{method}" / "train_log.csv"
         if not log_file.is_file():
             raise ConfigError(f"--models: training log {log_file} is missing")
         logs[method] = pd.read_csv(log_file)
-    returns = tables.return_curves(logs)
-    _write_csv(out / "plots" / "ablation_returns.csv", returns)
-    _figure(out / "figures" / "ablation_returns.png", returns, "mean agent reward", "Training (ablation)", "PPO update")
+    if logs:
+        returns = tables.return_curves(logs)
+        _write_csv(out / "plots" / "ablation_returns.csv", returns)
+        title = "Training (ablation)"
+        _figure(out / "figures" / "ablation_returns.png", returns, "mean agent reward", title, "PPO update")
     print(f"wrote {out} ({len(metrics) - 1} metrics)")
 
 

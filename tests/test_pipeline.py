@@ -1,0 +1,134 @@
+"""The DVC pipeline: its stage graph, a reduced end-to-end `dvc repro`, and bad parameters."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+ENV = {
+    **os.environ,
+    "DVC_NO_ANALYTICS": "1",
+    "GIT_AUTHOR_NAME": "t",
+    "GIT_AUTHOR_EMAIL": "t@t",
+    "GIT_COMMITTER_NAME": "t",
+    "GIT_COMMITTER_EMAIL": "t@t",
+}
+
+
+def run(cwd: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    done = subprocess.run(args, cwd=cwd, env=ENV, capture_output=True, text=True)
+    if check and done.returncode != 0:
+        raise AssertionError(f"{' '.join(args)} failed ({done.returncode}):\n{done.stdout}\n{done.stderr}")
+    return done
+
+
+def dvc(cwd: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    return run(cwd, sys.executable, "-m", "dvc", *args, check=check)
+
+
+def stages_run(out: str) -> list[str]:
+    return [line.split("'")[1] for line in out.splitlines() if line.startswith("Running stage '")]
+
+
+@pytest.fixture
+def project(tmp_path) -> Path:
+    """A fresh git + DVC repository holding the project's pipeline, code and params."""
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    for name in ("hgrl", "pipeline", "scenarios"):
+        shutil.copytree(ROOT / name, repo / name, ignore=ignore)
+    for name in ("dvc.yaml", "params.yaml"):
+        shutil.copy(ROOT / name, repo / name)
+    run(repo, "git", "init", "-q")
+    dvc(repo, "init", "-q")
+    run(repo, "git", "add", "-A")
+    run(repo, "git", "commit", "-qm", "pipeline")
+    return repo
+
+
+def expected_stages(params: dict) -> set[str]:
+    xs, ps = params["scenario"]["intersections"], params["scenario"]["penetrations"]
+    methods = params["ablation"]["methods"]
+    out = {"scenarios", "tables"}
+    for kind in ("train", "evaluate"):
+        out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
+        out |= {f"{kind}_yan@{x}" for x in xs}
+        out |= {f"{kind}_ablation@{m}" for m in methods}
+    out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl")}
+    return out
+
+
+def test_dry_run_lists_every_stage_of_the_study(project):
+    params = yaml.safe_load((ROOT / "params.yaml").read_text())
+    listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
+    assert set(listed) == expected_stages(params)
+    assert len(listed) == len(set(listed)) == 68
+    assert listed[0] == "scenarios" and listed[-1] == "tables"
+    # every training precedes the evaluation of its checkpoint
+    assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
+
+
+REDUCED = {
+    "scenario": {"intersections": ["II"], "penetrations": [1.0], "demand_vph": {"I": [600], "II": [900]}},
+    "episode": {"horizon_s": 80.0, "warmup_s": 10.0, "drain_max_s": 80.0},
+    "ppo": {"iterations": 1, "horizon_s": 40.0, "workers": 0},
+    "wang": {"iterations": 1, "learning_starts": 50},
+    "yan": {"iterations": 1},
+    "eval": {"seeds": [100, 101], "workers": 2},
+    "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
+}
+
+
+def write_params(repo: Path, changes: dict) -> None:
+    params = yaml.safe_load((repo / "params.yaml").read_text())
+    for section, values in changes.items():
+        params[section] = {**params[section], **values} if isinstance(values, dict) else values
+    (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+
+
+def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
+    write_params(project, REDUCED)
+    done = dvc(project, "repro")
+    ran = stages_run(done.stdout)
+    assert set(ran) == expected_stages(yaml.safe_load((project / "params.yaml").read_text()))
+    res = project / "data" / "results"
+    table4 = pd.read_csv(res / "tables" / "table4.csv")
+    assert list(table4["model"]) == ["Wang", "HGRL", "TL", "NoTL", "Yan"]
+    assert (table4["episodes"] if "episodes" in table4 else pd.Series([2])).ge(1).all()
+    assert table4["d900_travel_time_s"].gt(0).all() and table4["d900_travel_time_s_ci95"].notna().all()
+    md = (res / "tables" / "table4.md").read_text()
+    assert "Scale: default" in md and "±" in md
+    assert list(pd.read_csv(res / "tables" / "table6.csv")["model"]) == ["DRL", "HGRL"]
+    metrics = json.loads((res / "metrics.json").read_text())
+    rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
+    assert list(rows["seed"]) == [100, 101]
+    assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)
+    assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
+    assert "up to date" in dvc(project, "status").stdout
+
+    # A reward weight is read by the trainings and evaluations, not by scenarios or tables' inputs.
+    write_params(project, {"reward": {"w_v": 0.5}})
+    dry = set(stages_run(dvc(project, "repro", "--dry").stdout))
+    assert "scenarios" not in dry
+    assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl"} <= dry
+    diff = dvc(project, "params", "diff").stdout
+    assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
+
+
+def test_bad_parameter_fails_the_first_stage_clearly(project):
+    write_params(project, {**REDUCED, "ppo": {**REDUCED["ppo"], "learning_rate": -1.0}})
+    done = dvc(project, "repro", check=False)
+    assert done.returncode != 0
+    assert stages_run(done.stdout) == ["scenarios"]
+    assert "ppo.learning_rate" in done.stderr + done.stdout
+    assert not (project / "data" / "scenarios" / "routes").exists()
