@@ -133,6 +133,50 @@ def bench_attention(sizes=(10, 100, 1000, 10000), degree: int = 8, k: int = 4, r
     return rows
 
 
+def bench_record(
+    cfg: config.Config,
+    checkpoint: Path,
+    intersection: str,
+    demand: float,
+    penetration: float,
+    seed: int,
+    out: Path,
+    repeats: int = 2,
+) -> dict:
+    """One evaluation episode without and with recording (both files): best wall times, sizes."""
+    from hgrl import recording  # noqa: PLC0415
+    from hgrl.run import make_controller, run_episode  # noqa: PLC0415
+
+    with tempfile.TemporaryDirectory() as scn:
+        controller = make_controller(cfg, "hgrl", checkpoint, intersection, scn)
+        run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn)  # warm-up
+
+        def plain() -> None:
+            run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn)
+
+        def recorded() -> None:
+            observer = recording.EpisodeRecorder(
+                cfg, rrd=out / "bench.rrd", mcap=out / "bench.mcap", overwrite=True, checkpoint=checkpoint
+            )
+            run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn, observer=observer)
+
+        plain_s = min(_wall(plain) for _ in range(repeats))
+        recorded_s = min(_wall(recorded) for _ in range(repeats))
+    return {
+        "plain_s": plain_s,
+        "recorded_s": recorded_s,
+        "overhead": recorded_s / plain_s - 1.0,
+        "rrd_mb": (out / "bench.rrd").stat().st_size / 1e6,
+        "mcap_mb": (out / "bench.mcap").stat().st_size / 1e6,
+    }
+
+
+def _wall(fn) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m hgrl.bench", description=__doc__)
     sub = p.add_subparsers(dest="what", required=True)
@@ -152,6 +196,14 @@ def main(argv: list[str] | None = None) -> int:
     a.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
     a.add_argument("--degree", type=int, default=8)
     a.add_argument("--k", type=int, default=4)
+    r = sub.add_parser("record", help="an evaluation episode's wall time without and with recording, file sizes")
+    r.add_argument("--checkpoint", type=Path, required=True, help="an HGRL model folder")
+    r.add_argument("--intersection", default="I")
+    r.add_argument("--demand", type=float, default=900.0)
+    r.add_argument("--penetration", type=float, default=1.0)
+    r.add_argument("--seed", type=int, default=100)
+    r.add_argument("--out", type=Path, default=Path("data/recordings/bench"))
+    r.add_argument("--params", default="params.yaml")
     args = p.parse_args(argv)
     if args.what == "attention":
         print(f"conflict attention forward, {args.degree} conflict neighbours per node, K = {args.k}")
@@ -169,6 +221,13 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    if args.what == "record":
+        r = bench_record(cfg, args.checkpoint, args.intersection, args.demand, args.penetration, args.seed, args.out)
+        print(f"episode {args.intersection} d={args.demand:g} p={args.penetration:g} seed={args.seed} (best of 2)")
+        print(f"  without recording {r['plain_s']:6.2f} s wall")
+        print(f"  with .rrd + .mcap {r['recorded_s']:6.2f} s wall  (overhead {100 * r['overhead']:.0f} %)")
+        print(f"  sizes: rrd {r['rrd_mb']:.2f} MB, mcap {r['mcap_mb']:.2f} MB")
+        return 0
     if args.what == "train":
         r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed)
         print(

@@ -1,0 +1,78 @@
+"""Stage `record`: the evaluation episodes params.yaml's `record` section selects, replayed with
+a rerun recording (.rrd) and an MCAP decision trace (.mcap) each. Every replayed episode's
+metrics must equal its row from the evaluate stage: recording never changes an episode."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from hgrl import config
+from hgrl.config import ConfigError
+from hgrl.recording import EpisodeRecorder
+from hgrl.run import make_controller, run_episode
+from hgrl.variants import LEARNED
+from pipeline.common import run_stage
+
+COMPARED = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished", "collisions", "overrides")
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pipeline.record", description=__doc__)
+    p.add_argument("--models", type=Path, default=Path("data/models"))
+    p.add_argument("--eval", type=Path, default=Path("data/eval"))
+    p.add_argument("--out", type=Path, default=Path("data/recordings"))
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--scenario-dir", default="data/scenarios")
+    args = p.parse_args(argv)
+
+    def body() -> None:
+        cfg = config.load(args.params)
+        r = cfg.record
+        if r.controller not in LEARNED:
+            raise ConfigError(f"record.controller: must be a learned controller ({', '.join(LEARNED)})")
+        key = f"{r.intersection}-p{r.penetration}-{r.controller}"
+        rows_file = args.eval / f"{key}.csv"
+        if not rows_file.is_file():
+            raise ConfigError(f"record: no evaluation rows {rows_file} (is the cell evaluated?)")
+        rows = pd.read_csv(rows_file)
+        checkpoint = args.models / key
+        controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
+        for seed in r.seeds:
+            ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]
+            if len(ref) != 1:
+                raise ConfigError(f"record.seeds: seed {seed} at {r.demand_vph:g} veh/h is not in {rows_file}")
+            stem = args.out / f"{key}-d{r.demand_vph:g}-s{seed}"
+            recorder = EpisodeRecorder(
+                cfg, rrd=stem.with_suffix(".rrd"), mcap=stem.with_suffix(".mcap"), overwrite=True, checkpoint=checkpoint
+            )
+            row, _ = run_episode(
+                cfg,
+                controller,
+                r.intersection,
+                r.demand_vph,
+                r.penetration,
+                seed,
+                scenario_dir=args.scenario_dir,
+                observer=recorder,
+            )
+            for m in COMPARED:
+                want = float(ref.iloc[0][m])
+                if not math.isclose(float(row[m]), want, rel_tol=1e-9, abs_tol=1e-6):
+                    raise RuntimeError(f"recorded episode differs from its evaluation: {m} {row[m]} != {want}")
+            sizes = ", ".join(
+                f"{s.with_suffix(x).name} {s.with_suffix(x).stat().st_size / 1e6:.1f} MB"
+                for s in (stem,)
+                for x in (".rrd", ".mcap")
+            )
+            print(f"seed {seed}: travel {row['travel_time_s']:.1f} s, same metrics as evaluated; {sizes}", flush=True)
+
+    return run_stage("record", body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

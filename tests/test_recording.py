@@ -1,0 +1,178 @@
+"""Recordings and traces of real episodes: content, determinism, no effect on the episode, bad paths."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import jsonschema
+import pytest
+import yaml
+from mcap.reader import make_reader
+
+from hgrl import config, recording
+from hgrl.run import make_controller, run_episode
+from hgrl.train import train
+
+ROOT = Path(__file__).resolve().parent.parent
+CELL = ("I", 900.0, 1.0, 100)
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory):
+    """A one-update HGRL model and a short episode configuration (also as a params file)."""
+    cfg = config.load(ROOT / "params.yaml")
+    cfg = cfg.replace("episode", horizon_s=60.0, warmup_s=10.0, drain_max_s=60.0)
+    cfg = cfg.replace("ppo", iterations=1, workers=0, horizon_s=40.0, update_epochs=1, minibatches=2)
+    base = tmp_path_factory.mktemp("rec")
+    params = base / "params.yaml"
+    params.write_text(yaml.safe_dump(cfg.to_dict()))
+    model = base / "I-p1.0-hgrl"
+    train(cfg, "I", 1.0, "hgrl", 0, model, scenario_dir=base / "scn", log=lambda s: None)
+    return cfg, params, model, base / "scn"
+
+
+def episode(setup, rrd=None, mcap=None):
+    cfg, _, model, scn = setup
+    controller = make_controller(cfg, "hgrl", model, "I", scn)
+    observer = None
+    if rrd is not None or mcap is not None:
+        observer = recording.EpisodeRecorder(cfg, rrd=rrd, mcap=mcap, overwrite=True, checkpoint=model)
+    row, _ = run_episode(cfg, controller, *CELL, scenario_dir=scn, observer=observer)
+    return row
+
+
+@pytest.fixture(scope="module")
+def recorded(setup, tmp_path_factory):
+    out = tmp_path_factory.mktemp("out")
+    row = episode(setup, out / "a.rrd", out / "a.mcap")
+    return row, out / "a.rrd", out / "a.mcap"
+
+
+def test_recording_does_not_change_the_episode(setup, recorded):
+    row, _, _ = recorded
+    plain = episode(setup)
+    assert row == plain
+    assert row["decisions"] > 20
+
+
+def test_trace_is_byte_identical_for_the_same_seed(setup, recorded, tmp_path):
+    _, _, mcap = recorded
+    episode(setup, mcap=tmp_path / "b.mcap")
+    assert (tmp_path / "b.mcap").read_bytes() == mcap.read_bytes()
+    assert not list(tmp_path.glob(".*.partial"))  # temporary files renamed into place
+
+
+def test_trace_messages_follow_their_schemas_and_metadata(setup, recorded):
+    row, _, mcap = recorded
+    schemas = {t: json.loads((recording.SCHEMA_DIR / f"{n}.json").read_text()) for t, n in recording.CHANNELS.items()}
+    counts = dict.fromkeys(schemas, 0)
+    with open(mcap, "rb") as f:
+        reader = make_reader(f)
+        for schema, channel, message in reader.iter_messages():
+            assert schema.encoding == "jsonschema" and channel.message_encoding == "json"
+            jsonschema.validate(json.loads(message.data), schemas[channel.topic])
+            counts[channel.topic] += 1
+    assert counts["/decisions"] == row["decisions"]
+    assert counts["/graph"] == counts["/metrics"] - 1 > 0  # the last /metrics carries the result
+    meta = recording.trace_metadata(mcap)
+    assert meta["controller"] == "hgrl" and meta["seed"] == "100" and meta["intersection"] == "I"
+    assert meta["checkpoint"].endswith("I-p1.0-hgrl") and meta["version.sumo"]
+
+
+def test_read_trace_one_row_per_time_and_agent(recorded):
+    row, _, mcap = recorded
+    trace = recording.read_trace(mcap)
+    assert len(trace) == row["decisions"]
+    assert not trace.duplicated(["time_s", "vehicle"]).any()
+    assert trace["go_prob"].between(0, 1).all()
+    # greedy evaluation: the chosen action is the more probable one
+    assert ((trace["go_prob"] > 0.5).astype(int) == trace["action"]).all()
+    overridden = trace[trace["override"].notna()]
+    assert len(overridden) == row["overrides"]
+    assert (overridden["action"] == 1).all() and (overridden["executed"] == 0).all()
+    assert {"r_w", "r_v", "p_j", "p_c"} <= set(trace.columns)
+    assert (overridden["p_c"] < 0).all()
+    assert trace["time_s"].is_monotonic_increasing
+
+
+def test_rrd_holds_the_map_graph_decisions_on_sim_time(recorded):
+    import rerun.chunk as rc
+
+    _, rrd, mcap = recorded
+    (entry,) = rc.RrdReader(rrd).recordings()
+    assert entry.application_id == "hgrl" and entry.recording_id == "hgrl-I-d900-p1-s100"
+    chunks = rc.RrdReader(rrd).store().stream().to_chunks()
+    entities = {str(c.entity_path) for c in chunks}
+    for e in (
+        "/map/lanes",
+        "/map/box",
+        "/map/vehicles",
+        "/map/graph/conflict",
+        "/map/graph/cooperative",
+        "/graph/conflict",
+        "/graph/cooperative",
+        "/decisions",
+        "/conflicts",
+        "/episode",
+        "/metrics/decisions",
+    ):
+        assert e in entities, e
+    assert any(e.startswith("/agents/") and e.endswith("/go_prob") for e in entities)
+    logs = []
+    for c in chunks:
+        if str(c.entity_path) == "/decisions":
+            batch = c.to_record_batch().to_pydict()
+            assert "sim_time" in batch
+            logs += [
+                (t.total_seconds(), text[0]) for t, text in zip(batch["sim_time"], batch["TextLog:text"], strict=True)
+            ]
+    first = recording.read_trace(mcap).iloc[0]
+    want = f"{first['vehicle']} ({first['movement']}): P(Go)={first['go_prob']:.2f}"
+    assert any(t == first["time_s"] and want in text for t, text in logs)
+    done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(rrd)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+
+
+def run_cli(setup, tmp_path, *extra):
+    _, params, model, scn = setup
+    args = [
+        sys.executable,
+        "-m",
+        "hgrl.run",
+        "--controller",
+        "hgrl",
+        "--checkpoint",
+        str(model),
+        "--intersection",
+        "I",
+        "--demand",
+        "900",
+        "--penetration",
+        "1.0",
+        "--seed",
+        "100",
+        "--out",
+        str(tmp_path / "row.json"),
+        "--params",
+        str(params),
+        "--scenario-dir",
+        str(scn),
+        *extra,
+    ]
+    return subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [("exists.rrd", "exists (pass --overwrite"), ("file.txt/x.rrd", "not a writable folder"), ("x.mp4", "end in .rrd")],
+)
+def test_bad_recording_paths_fail_before_the_episode(setup, tmp_path, name, message):
+    (tmp_path / "exists.rrd").write_text("old")
+    (tmp_path / "file.txt").write_text("")
+    done = run_cli(setup, tmp_path, "--record", str(tmp_path / name))
+    assert done.returncode == 2 and message in done.stderr
+    assert not (tmp_path / "row.json").exists()
+    assert (tmp_path / "exists.rrd").read_text() == "old"
