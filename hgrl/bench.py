@@ -202,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--demand", type=float, default=900.0)
     r.add_argument("--penetration", type=float, default=1.0)
     r.add_argument("--seed", type=int, default=100)
-    r.add_argument("--out", type=Path, default=Path("data/recordings/bench"))
+    r.add_argument("--out", type=Path, default=Path("data/runs/bench"))
     r.add_argument("--params", default="params.yaml")
     args = p.parse_args(argv)
     if args.what == "attention":

@@ -104,7 +104,7 @@ def _write_log(path: Path, rows: list[dict]) -> None:
 
 def _comparable(cfg_dict: dict) -> dict:
     """The config of a run, less the budget (a finished run may be extended)."""
-    d = {k: dict(v) for k, v in cfg_dict.items()}
+    d = {k: dict(v) if isinstance(v, dict) else v for k, v in cfg_dict.items()}
     d["ppo"].pop("iterations", None)
     d["wang"].pop("iterations", None)
     d["yan"].pop("iterations", None)
