@@ -11,11 +11,27 @@ stages:
       - scenarios
       - pipeline/scenarios.py
       - pipeline/common.py
+      - hgrl/evaluate.py
       - hgrl/__init__.py
       - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
       - hgrl/config.py
-      - hgrl/evaluate.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
       - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
     params:
       - scale
       - smoke
@@ -461,13 +477,31 @@ stages:
     cmd: python -m pipeline.tables --eval data/eval --models data/models --out data/results
     deps:
       - data/eval
+      - data/models
       - pipeline/tables.py
       - pipeline/common.py
-      - hgrl/__init__.py
-      - hgrl/atomic.py
-      - hgrl/config.py
       - hgrl/evaluate.py
       - hgrl/tables.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
     params:
       - scale
       - scenario.intersections
@@ -486,6 +520,51 @@ stages:
     plots:
       - data/results/plots:
           cache: false
+  record:
+    cmd: python -m pipeline.record --models data/models --eval data/eval --out data/recordings
+    deps:
+      - data/scenarios
+      - data/eval/${record.intersection}-p${record.penetration}-${record.controller}.csv
+      - data/models/${record.intersection}-p${record.penetration}-${record.controller}/checkpoint.pt
+      - pipeline/record.py
+      - pipeline/common.py
+      - hgrl/recording.py
+      - hgrl/schemas
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/dqn.py
+      - hgrl/env.py
+      - hgrl/graph.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/pg.py
+      - hgrl/policy.py
+      - hgrl/ppo.py
+      - hgrl/rollout.py
+      - hgrl/run.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/train.py
+      - hgrl/variants.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval.greedy
+      - record
+    outs:
+      - data/recordings
+
 plots:
   - data/results/plots/I_travel_time_s.csv:
       x: penetration

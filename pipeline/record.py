@@ -46,10 +46,8 @@ def main(argv: list[str] | None = None) -> int:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]
             if len(ref) != 1:
                 raise ConfigError(f"record.seeds: seed {seed} at {r.demand_vph:g} veh/h is not in {rows_file}")
-            stem = args.out / f"{key}-d{r.demand_vph:g}-s{seed}"
-            recorder = EpisodeRecorder(
-                cfg, rrd=stem.with_suffix(".rrd"), mcap=stem.with_suffix(".mcap"), overwrite=True, checkpoint=checkpoint
-            )
+            rrd, mcap = (args.out / f"{key}-d{r.demand_vph:g}-s{seed}.{ext}" for ext in ("rrd", "mcap"))
+            recorder = EpisodeRecorder(cfg, rrd=rrd, mcap=mcap, overwrite=True, checkpoint=checkpoint)
             row, _ = run_episode(
                 cfg,
                 controller,
@@ -64,11 +62,7 @@ def main(argv: list[str] | None = None) -> int:
                 want = float(ref.iloc[0][m])
                 if not math.isclose(float(row[m]), want, rel_tol=1e-9, abs_tol=1e-6):
                     raise RuntimeError(f"recorded episode differs from its evaluation: {m} {row[m]} != {want}")
-            sizes = ", ".join(
-                f"{s.with_suffix(x).name} {s.with_suffix(x).stat().st_size / 1e6:.1f} MB"
-                for s in (stem,)
-                for x in (".rrd", ".mcap")
-            )
+            sizes = ", ".join(f"{f.name} {f.stat().st_size / 1e6:.1f} MB" for f in (rrd, mcap))
             print(f"seed {seed}: travel {row['travel_time_s']:.1f} s, same metrics as evaluated; {sizes}", flush=True)
 
     return run_stage("record", body)

@@ -13,6 +13,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from hgrl import recording
+
 ROOT = Path(__file__).resolve().parent.parent
 ENV = {
     **os.environ,
@@ -59,7 +61,7 @@ def project(tmp_path) -> Path:
 def expected_stages(params: dict) -> set[str]:
     xs, ps = params["scenario"]["intersections"], params["scenario"]["penetrations"]
     methods = params["ablation"]["methods"]
-    out = {"scenarios", "tables"}
+    out = {"scenarios", "tables", "record"}
     for kind in ("train", "evaluate"):
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
         out |= {f"{kind}_yan@{x}" for x in xs}
@@ -72,8 +74,8 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     params = yaml.safe_load((ROOT / "params.yaml").read_text())
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
-    assert len(listed) == len(set(listed)) == 68
-    assert listed[0] == "scenarios" and listed[-1] == "tables"
+    assert len(listed) == len(set(listed)) == 69
+    assert listed[0] == "scenarios" and set(listed[-2:]) == {"tables", "record"}
     # every training precedes the evaluation of its checkpoint
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
 
@@ -86,6 +88,7 @@ REDUCED = {
     "yan": {"iterations": 1},
     "eval": {"seeds": [100, 101], "workers": 2},
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
+    "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
 }
 
 
@@ -115,6 +118,9 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
     assert "up to date" in dvc(project, "status").stdout
+    trace = recording.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.mcap")
+    assert len(trace) == int(rows[rows["seed"] == 101]["decisions"].iloc[0])
+    assert (project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.rrd").stat().st_size > 10_000
 
     # A reward weight is read by the trainings and evaluations, not by scenarios or tables' inputs.
     write_params(project, {"reward": {"w_v": 0.5}})
@@ -132,3 +138,29 @@ def test_bad_parameter_fails_the_first_stage_clearly(project):
     assert stages_run(done.stdout) == ["scenarios"]
     assert "ppo.learning_rate" in done.stderr + done.stdout
     assert not (project / "data" / "scenarios" / "routes").exists()
+
+
+def test_every_stage_lists_the_code_it_imports():
+    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    modules = {name: st["cmd"].split()[2] for name, st in stages.items()}
+    probe = (
+        "import sys, importlib; importlib.import_module(sys.argv[1]); "
+        "print('\\n'.join(sorted(m.__file__ for m in list(sys.modules.values()) "
+        "if getattr(m, '__name__', '').split('.')[0] in ('hgrl', 'pipeline') and getattr(m, '__file__', None))))"
+    )
+    procs = {
+        m: subprocess.Popen([sys.executable, "-c", probe, m], cwd=ROOT, stdout=subprocess.PIPE, text=True, env=ENV)
+        for m in set(modules.values())
+    }
+    imported = {
+        m: [Path(f).resolve().relative_to(ROOT).as_posix() for f in p.communicate()[0].split()]
+        for m, p in procs.items()
+    }
+    for name, st in stages.items():
+        deps = [d if isinstance(d, str) else next(iter(d)) for d in st["deps"]]
+        files = imported[modules[name]]
+        assert f"{modules[name].replace('.', '/')}.py" in files
+        for f in files:
+            if f.endswith("__init__.py") and f.startswith("pipeline/"):
+                continue
+            assert any(f == d or f.startswith(d + "/") for d in deps), f"{name} imports {f} but does not list it"
