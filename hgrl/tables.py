@@ -6,7 +6,9 @@ import pandas as pd
 
 from hgrl.evaluate import mean_ci95
 
-TABLE_METRICS = ("travel_time_s", "waiting_time_s", "fuel_ml")
+# The paper's three metrics, then what keeps a controller from looking better by keeping
+# vehicles out of the network: the insertion backlog and the trips left unfinished.
+TABLE_METRICS = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished")
 LEARNED_AT_EVERY_RATE = ("wang", "hgrl")
 AT_FULL_PENETRATION = ("tl", "notl", "yan")
 ABLATION = ("drl", "gnn", "grl", "grl_a", "grl_sat", "hgrl")

@@ -46,7 +46,9 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
     )
     return (
         f"# {title}\n\n{scale}. Mean ± 95 % confidence interval (Student t) over the evaluation seeds "
-        f"{seeds}; travel and waiting time in s, fuel in mL, over every vehicle of the measured window. "
+        f"{seeds}; travel and waiting time in s, fuel in mL, over every vehicle of the measured window; "
+        "depart delay (s, the insertion backlog) and unfinished trips (vehicles of the window that never "
+        "left) show where a low travel time comes from keeping vehicles out. "
         f"{len(rows)} episodes in all.\n\n"
     )
 

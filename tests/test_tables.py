@@ -45,6 +45,8 @@ def rows() -> pd.DataFrame:
                                 "travel_time_s": round(t, 3),
                                 "waiting_time_s": round(t / 2, 3),
                                 "fuel_ml": round(t * 0.8, 3),
+                                "depart_delay_s": round(d / 300.0 + seed - 100, 3),
+                                "n_unfinished": (seed - 100) * int(controller == "yan"),
                             }
                         )
     return pd.DataFrame(out)
@@ -76,7 +78,13 @@ def test_table4(rows, dataframe_regression):
         "d900_waiting_time_s_ci95",
         "d900_fuel_ml",
         "d900_fuel_ml_ci95",
+        "d900_depart_delay_s",
+        "d900_depart_delay_s_ci95",
+        "d900_n_unfinished",
+        "d900_n_unfinished_ci95",
     ]
+    yan = t4[t4.model == "Yan"].iloc[0]
+    assert yan["d900_n_unfinished"] == pytest.approx(1.0)  # seeds 100-102 leave 0, 1, 2 trips unfinished
     dataframe_regression.check(t4)
 
 
@@ -90,5 +98,5 @@ def test_table6(rows, dataframe_regression):
 def test_markdown_cells_show_mean_and_ci(rows):
     md = tables.to_markdown(tables.ablation_table(rows))
     header, rule, first = md.splitlines()[:3]
-    assert header.startswith("| model | travel_time_s | waiting_time_s | fuel_ml |")
+    assert header.startswith("| model | travel_time_s | waiting_time_s | fuel_ml | depart_delay_s | n_unfinished |")
     assert first.startswith("| DRL | ") and " ± " in first
