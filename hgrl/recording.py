@@ -143,6 +143,8 @@ class EpisodeRecorder:
         self.cfg, self.rrd, self.mcap, self.checkpoint = cfg, rrd, mcap, checkpoint
         self.rec = None
         self.writer = None
+        self._series: dict[str, tuple[list[float], list[float]]] = {}
+        self._texts: list[tuple[float, str, str]] = []
         self._tmp: dict[Path, Path] = {}
 
     # -- episode hooks -------------------------------------------------------------------
@@ -227,6 +229,7 @@ class EpisodeRecorder:
                 rr.TextDocument("| metric | value |\n|---|---|\n" + text, media_type="text/markdown"),
                 static=True,
             )
+            self._send_columns()
             self.rec.flush()
             self.rec.disconnect()
             os.replace(self._tmp[self.rrd], self.rrd)
@@ -360,6 +363,28 @@ class EpisodeRecorder:
             rec.log(f"/lanes/{lane}/queue_veh", rr.SeriesLines(names=f"{lane} queue [veh]"), static=True)
             rec.log(f"/lanes/{lane}/wait_s", rr.SeriesLines(names=f"{lane} wait [s]"), static=True)
 
+    def _scalar(self, entity: str, t: float, value: float) -> None:
+        times, values = self._series.setdefault(entity, ([], []))
+        times.append(t)
+        values.append(value)
+
+    def _send_columns(self) -> None:
+        """Time series and the decision log, buffered per step, sent as columns: one call per
+        entity instead of one per step."""
+        import rerun as rr  # noqa: PLC0415
+
+        for entity, (times, values) in self._series.items():
+            self.rec.send_columns(
+                entity, indexes=[rr.TimeColumn(TIMELINE, duration=times)], columns=rr.Scalars.columns(scalars=values)
+            )
+        if self._texts:
+            times, texts, levels = zip(*self._texts, strict=True)
+            self.rec.send_columns(
+                "/decisions",
+                indexes=[rr.TimeColumn(TIMELINE, duration=list(times))],
+                columns=rr.TextLog.columns(text=list(texts), level=list(levels)),
+            )
+
     def _log_step(self, t: float, snap, decisions: list[dict], graph: dict, metrics: dict) -> None:
         import rerun as rr  # noqa: PLC0415
 
@@ -389,8 +414,7 @@ class EpisodeRecorder:
             if kind == "interacts" and kind not in by_type:
                 continue  # only the homogeneous graph of the GNN ablation has this type
             edges = by_type.get(kind, [])
-            segs = [[pos[e["source"]], pos[e["target"]]] for e in edges]
-            rec.log(f"/map/graph/{kind}", rr.LineStrips2D(segs, colors=rgb, radii=0.2, draw_order=5.0))
+            rec.log(f"/map/graph/{kind}", rr.LineStrips2D(_segments(edges, pos), colors=rgb, radii=0.2, draw_order=5.0))
             rec.log(
                 f"/graph/{kind}",
                 rr.GraphNodes(
@@ -398,13 +422,16 @@ class EpisodeRecorder:
                     labels=[f"{n['id']} ({n['movement']})" for n in nodes],
                     colors=[CAV_RGB if n["agent"] else LANE_RGB for n in nodes],
                 ),
-                rr.GraphEdges([(e["source"], e["target"]) for e in edges], graph_type="directed"),
+                rr.GraphEdges(
+                    np.array([(e["source"], e["target"]) for e in edges], dtype=str).reshape(-1, 2),
+                    graph_type="directed",
+                ),
             )
         kept = [e for e in by_type.get("conflict", []) if e["attention"] is not None]
         rec.log(
             "/map/graph/attention",
             rr.LineStrips2D(
-                [[pos[e["source"]], pos[e["target"]]] for e in kept],
+                _segments(kept, pos),
                 colors=ATTN_RGB,
                 radii=[0.1 + 0.6 * e["attention"] for e in kept],
                 labels=[f"{e['attention']:.2f}" for e in kept],
@@ -414,7 +441,7 @@ class EpisodeRecorder:
         terms: dict[str, list[float]] = {}
         for d in decisions:
             if d["go_prob"] is not None:
-                rec.log(f"/agents/{d['vehicle']}/go_prob", rr.Scalars(d["go_prob"]))
+                self._scalar(f"/agents/{d['vehicle']}/go_prob", t, d["go_prob"])
             for name, v in d["reward_terms"].items():
                 terms.setdefault(name, []).append(v)
             line = (
@@ -424,14 +451,19 @@ class EpisodeRecorder:
                 + ("" if d["override"] is None else f" [resolver: {d['override']}]")
                 + f", reward {d['reward']:.3f}"
             )
-            rec.log("/decisions", rr.TextLog(line, level="WARN" if d["override"] else "INFO"))
+            self._texts.append((t, line, "WARN" if d["override"] else "INFO"))
         for name, values in terms.items():
-            rec.log(f"/reward/{name}", rr.Scalars(float(np.mean(values))))
+            self._scalar(f"/reward/{name}", t, float(np.mean(values)))
         for lane in self.lanes:
-            rec.log(f"/lanes/{lane}/queue_veh", rr.Scalars(metrics["queue_veh"][lane]))
-            rec.log(f"/lanes/{lane}/wait_s", rr.Scalars(metrics["wait_s"][lane]))
+            self._scalar(f"/lanes/{lane}/queue_veh", t, metrics["queue_veh"][lane])
+            self._scalar(f"/lanes/{lane}/wait_s", t, metrics["wait_s"][lane])
         for k in ("vehicles", "cavs", "agents", "decisions", "overrides", "mean_speed_mps"):
-            rec.log(f"/metrics/{k}", rr.Scalars(float(metrics[k])))
+            self._scalar(f"/metrics/{k}", t, float(metrics[k]))
+
+
+def _segments(edges: list[dict], pos: dict[str, tuple[float, float]]) -> np.ndarray:
+    """Edges as an (E, 2, 2) array of line segments: rerun's fast path for many strips."""
+    return np.array([(pos[e["source"]], pos[e["target"]]) for e in edges], dtype=np.float32).reshape(-1, 2, 2)
 
 
 def read_trace(path: str | Path) -> pd.DataFrame:
