@@ -145,6 +145,7 @@ class EpisodeRecorder:
         self.writer = None
         self._series: dict[str, tuple[list[float], list[float]]] = {}
         self._texts: list[tuple[float, str, str]] = []
+        self._map: dict[str, dict] = {}
         self._tmp: dict[Path, Path] = {}
 
     # -- episode hooks -------------------------------------------------------------------
@@ -359,6 +360,12 @@ class EpisodeRecorder:
         rec.log(
             "/episode", rr.TextDocument(f"| key | value |\n|---|---|\n{info}", media_type="text/markdown"), static=True
         )
+        rec.log("/map/vehicles", rr.Points2D.from_fields(radii=1.2, draw_order=10.0), static=True)
+        for kind, rgb in (("cooperative", COOP_RGB), ("conflict", CONF_RGB), ("interacts", COOP_RGB)):
+            rec.log(
+                f"/map/graph/{kind}", rr.LineStrips2D.from_fields(colors=rgb, radii=0.2, draw_order=5.0), static=True
+            )
+        rec.log("/map/graph/attention", rr.LineStrips2D.from_fields(colors=ATTN_RGB, draw_order=6.0), static=True)
         for lane in self.lanes:
             rec.log(f"/lanes/{lane}/queue_veh", rr.SeriesLines(names=f"{lane} queue [veh]"), static=True)
             rec.log(f"/lanes/{lane}/wait_s", rr.SeriesLines(names=f"{lane} wait [s]"), static=True)
@@ -368,10 +375,33 @@ class EpisodeRecorder:
         times.append(t)
         values.append(value)
 
+    def _rows(self, entity: str, t: float, **fields) -> None:
+        """One step's instances of a map entity (points or strips), buffered for `_send_columns`."""
+        batch = self._map.setdefault(entity, {"times": [], "lengths": [], "fields": {k: [] for k in fields}})
+        n = len(next(iter(fields.values())))
+        batch["times"].append(t)
+        batch["lengths"].append(n)
+        for k, v in fields.items():
+            batch["fields"][k].extend(list(v))
+
     def _send_columns(self) -> None:
-        """Time series and the decision log, buffered per step, sent as columns: one call per
-        entity instead of one per step."""
+        """Time series, the decision log and the map entities, buffered per step, sent as
+        columns: one call per entity instead of one per step."""
         import rerun as rr  # noqa: PLC0415
+
+        for entity, batch in self._map.items():
+            fields = batch["fields"]
+            if "positions" in fields:
+                fields = {**fields, "positions": np.asarray(fields["positions"], dtype=np.float32).reshape(-1, 2)}
+                columns = rr.Points2D.columns(**fields)
+            else:
+                fields = {**fields, "strips": np.asarray(fields["strips"], dtype=np.float32).reshape(-1, 2, 2)}
+                columns = rr.LineStrips2D.columns(**fields)
+            self.rec.send_columns(
+                entity,
+                indexes=[rr.TimeColumn(TIMELINE, duration=batch["times"])],
+                columns=columns.partition(batch["lengths"]),
+            )
 
         for entity, (times, values) in self._series.items():
             self.rec.send_columns(
@@ -391,30 +421,24 @@ class EpisodeRecorder:
         rec = self.rec
         rec.set_time(TIMELINE, duration=t)
         ids = sorted(snap.vehicles)
-        if ids:
-            states = [snap.vehicles[v] for v in ids]
-            rec.log(
-                "/map/vehicles",
-                rr.Points2D(
-                    _flip([(s.x_m, s.y_m) for s in states]),
-                    colors=[CAV_RGB if s.is_cav else HDV_RGB for s in states],
-                    labels=[f"{v} ({s.movement})" for v, s in zip(ids, states, strict=True)],
-                    radii=1.2,
-                    draw_order=10.0,
-                ),
-            )
-        else:
-            rec.log("/map/vehicles", rr.Clear(recursive=False))
+        states = [snap.vehicles[v] for v in ids]
+        self._rows(
+            "/map/vehicles",
+            t,
+            positions=_flip([(s.x_m, s.y_m) for s in states]),
+            colors=[CAV_RGB if s.is_cav else HDV_RGB for s in states],
+            labels=[f"{v} ({s.movement})" for v, s in zip(ids, states, strict=True)],
+        )
         pos = {n["id"]: (n["x_m"], -n["y_m"]) for n in graph["nodes"]}
         by_type: dict[str, list[dict]] = {}
         for e in graph["edges"]:
             by_type.setdefault(e["type"], []).append(e)
         nodes = graph["nodes"]
-        for kind, rgb in (("cooperative", COOP_RGB), ("conflict", CONF_RGB), ("interacts", COOP_RGB)):
+        for kind in ("cooperative", "conflict", "interacts"):
             if kind == "interacts" and kind not in by_type:
                 continue  # only the homogeneous graph of the GNN ablation has this type
             edges = by_type.get(kind, [])
-            rec.log(f"/map/graph/{kind}", rr.LineStrips2D(_segments(edges, pos), colors=rgb, radii=0.2, draw_order=5.0))
+            self._rows(f"/map/graph/{kind}", t, strips=_segments(edges, pos))
             rec.log(
                 f"/graph/{kind}",
                 rr.GraphNodes(
@@ -428,15 +452,12 @@ class EpisodeRecorder:
                 ),
             )
         kept = [e for e in by_type.get("conflict", []) if e["attention"] is not None]
-        rec.log(
+        self._rows(
             "/map/graph/attention",
-            rr.LineStrips2D(
-                _segments(kept, pos),
-                colors=ATTN_RGB,
-                radii=[0.1 + 0.6 * e["attention"] for e in kept],
-                labels=[f"{e['attention']:.2f}" for e in kept],
-                draw_order=6.0,
-            ),
+            t,
+            strips=_segments(kept, pos),
+            radii=[0.1 + 0.6 * e["attention"] for e in kept],
+            labels=[f"{e['attention']:.2f}" for e in kept],
         )
         terms: dict[str, list[float]] = {}
         for d in decisions:
