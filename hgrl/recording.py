@@ -175,7 +175,7 @@ class EpisodeRecorder:
         self._prepare(env)
 
     def step(self, env, result, controller) -> None:
-        _, rewards, _, _, infos = result
+        obs, rewards, _, _, infos = result
         t = self._time
         acting = [a for a in self._agents if a in infos and "chosen" in infos[a]]
         last = getattr(controller, "last", None) or {}
@@ -210,7 +210,7 @@ class EpisodeRecorder:
             self._message("/metrics", t, metrics)
         if self.rec is not None:
             self._log_step(t, snap_before, decisions, graph, metrics)
-        self._prepare(env)
+        self._prepare(env, obs)
 
     def end(self, row: dict) -> None:
         final = {k: (_num(v) if isinstance(v, float) else v) for k, v in row.items()}
@@ -237,12 +237,15 @@ class EpisodeRecorder:
 
     # -- state of the step about to be decided ----------------------------------------------
 
-    def _prepare(self, env) -> None:
-        """Remember what the next decision is made on: time, agents, observations, graph input."""
+    def _prepare(self, env, obs: dict | None = None) -> None:
+        """Remember what the next decision is made on: time, agents, observations, graph input.
+        After a step the observations are those the step returned (the agents' next ones)."""
         self._time = float(env.snapshot.time_s)
         self._snap = env.snapshot
         self._agents = list(env.agents)
-        self._obs = env._observations(self._agents) if self._agents else {}
+        if obs is None:
+            obs = env._observations(self._agents) if self._agents else {}
+        self._obs = obs
         self._inp = env.graph_input() if self._agents else None
         self._inp_movement = {} if self._inp is None else dict(zip(self._inp.ids, self._inp.movements, strict=True))
 

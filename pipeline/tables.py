@@ -53,11 +53,11 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
     )
 
 
-def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: str) -> None:
+def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: str, marker: str | None) -> None:
     fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
     x = curves.columns[0]
     for col in curves.columns[1:]:
-        ax.plot(curves[x], curves[col], marker="o" if xlabel == "CAV penetration" else None, label=col)
+        ax.plot(curves[x], curves[col], marker=marker, label=col)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
@@ -91,7 +91,7 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
         for m, label in UNITS.items():
             curves = tables.penetration_curves(rows, x, m)
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
-            _figure(out / "figures" / f"{x}_{m}.png", curves, label, f"Intersection {x}", "CAV penetration")
+            _figure(out / "figures" / f"{x}_{m}.png", curves, label, f"Intersection {x}", "CAV penetration", "o")
     logs = {}
     for method in (*a.methods, "hgrl") if a.methods else ():
         log_file = models / f"{a.intersection}-p{a.penetration}-{method}" / "train_log.csv"
@@ -102,7 +102,7 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
         returns = tables.return_curves(logs)
         _write_csv(out / "plots" / "ablation_returns.csv", returns)
         title = "Training (ablation)"
-        _figure(out / "figures" / "ablation_returns.png", returns, "mean agent reward", title, "PPO update")
+        _figure(out / "figures" / "ablation_returns.png", returns, "mean agent reward", title, "PPO update", None)
     print(f"wrote {out} ({len(metrics) - 1} metrics)")
 
 

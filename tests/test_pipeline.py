@@ -107,7 +107,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == ["Wang", "HGRL", "TL", "NoTL", "Yan"]
-    assert (table4["episodes"] if "episodes" in table4 else pd.Series([2])).ge(1).all()
+    assert table4["d900_depart_delay_s"].ge(0).all() and table4["d900_n_unfinished"].ge(0).all()
     assert table4["d900_travel_time_s"].gt(0).all() and table4["d900_travel_time_s_ci95"].notna().all()
     md = (res / "tables" / "table4.md").read_text()
     assert "Scale: default" in md and "±" in md
