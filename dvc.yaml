@@ -9,29 +9,15 @@ stages:
     cmd: python -m pipeline.scenarios --out data/scenarios
     deps:
       - scenarios
-      - pipeline/scenarios.py
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
+      - pipeline/scenarios.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
-      - hgrl/checkpoint.py
       - hgrl/config.py
-      - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
-      - hgrl/graph.py
-      - hgrl/metrics.py
-      - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
+      - hgrl/methods.py
       - hgrl/scenario.py
-      - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
+      - hgrl/study.py
     params:
       - scale
       - smoke
@@ -51,27 +37,39 @@ stages:
     cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --seed 0 --out data/models/${item.intersection}-p${item.penetration}-hgrl
     deps:
       - scenarios
+      - pipeline/__init__.py
       - pipeline/train.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
     params:
       - scale
       - smoke
@@ -99,27 +97,39 @@ stages:
     cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --seed 0 --out data/models/${item.intersection}-p${item.penetration}-wang
     deps:
       - scenarios
+      - pipeline/__init__.py
       - pipeline/train.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
     params:
       - scale
       - smoke
@@ -149,27 +159,39 @@ stages:
     cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --seed 0 --out data/models/${item.intersection}-p1.0-yan
     deps:
       - scenarios
+      - pipeline/__init__.py
       - pipeline/train.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
     params:
       - scale
       - smoke
@@ -199,27 +221,39 @@ stages:
     cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --seed 0 --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
     deps:
       - scenarios
+      - pipeline/__init__.py
       - pipeline/train.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
     params:
       - scale
       - smoke
@@ -247,30 +281,43 @@ stages:
     cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
     deps:
       - data/scenarios
-      - pipeline/evaluate.py
+      - data/models/${item.intersection}-p${item.penetration}-hgrl/checkpoint.pt
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
+      - pipeline/evaluate.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
-      - data/models/${item.intersection}-p${item.penetration}-hgrl/checkpoint.pt
+      - hgrl/stats.py
+      - hgrl/study.py
     params:
       - scale
       - smoke
@@ -294,30 +341,43 @@ stages:
     cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
     deps:
       - data/scenarios
-      - pipeline/evaluate.py
+      - data/models/${item.intersection}-p${item.penetration}-wang/checkpoint.pt
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
+      - pipeline/evaluate.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
-      - data/models/${item.intersection}-p${item.penetration}-wang/checkpoint.pt
+      - hgrl/stats.py
+      - hgrl/study.py
     params:
       - scale
       - smoke
@@ -340,30 +400,43 @@ stages:
     cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
     deps:
       - data/scenarios
-      - pipeline/evaluate.py
+      - data/models/${item.intersection}-p1.0-yan/checkpoint.pt
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
+      - pipeline/evaluate.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
-      - data/models/${item.intersection}-p1.0-yan/checkpoint.pt
+      - hgrl/stats.py
+      - hgrl/study.py
     params:
       - scale
       - smoke
@@ -386,30 +459,43 @@ stages:
     cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
     deps:
       - data/scenarios
-      - pipeline/evaluate.py
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/checkpoint.pt
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
+      - pipeline/evaluate.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/checkpoint.pt
+      - hgrl/stats.py
+      - hgrl/study.py
     params:
       - scale
       - smoke
@@ -433,29 +519,42 @@ stages:
     cmd: python -m pipeline.evaluate --controller ${item.controller} --intersection ${item.intersection} --penetration 1.0 --out data/eval/${item.intersection}-p1.0-${item.controller}.csv
     deps:
       - data/scenarios
-      - pipeline/evaluate.py
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
+      - pipeline/evaluate.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
+      - hgrl/stats.py
+      - hgrl/study.py
     params:
       - scale
       - smoke
@@ -478,30 +577,16 @@ stages:
     deps:
       - data/eval
       - data/models
-      - pipeline/tables.py
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/evaluate.py
-      - hgrl/tables.py
+      - pipeline/tables.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
-      - hgrl/checkpoint.py
       - hgrl/config.py
-      - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
-      - hgrl/graph.py
+      - hgrl/methods.py
       - hgrl/metrics.py
-      - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
-      - hgrl/scenario.py
-      - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
+      - hgrl/stats.py
+      - hgrl/tables.py
     params:
       - scale
       - scenario.intersections
@@ -526,30 +611,44 @@ stages:
       - data/scenarios
       - data/eval/${record.intersection}-p${record.penetration}-${record.controller}.csv
       - data/models/${record.intersection}-p${record.penetration}-${record.controller}/checkpoint.pt
-      - pipeline/record.py
+      - pipeline/__init__.py
       - pipeline/common.py
-      - hgrl/recording.py
-      - hgrl/schemas
+      - pipeline/record.py
       - hgrl/__init__.py
       - hgrl/atomic.py
-      - hgrl/baselines
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
       - hgrl/config.py
       - hgrl/conflicts.py
-      - hgrl/dqn.py
-      - hgrl/env.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
       - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
-      - hgrl/pg.py
-      - hgrl/policy.py
-      - hgrl/ppo.py
-      - hgrl/rollout.py
-      - hgrl/run.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/recorder.py
+      - hgrl/recording/rerun_log.py
+      - hgrl/recording/trace_writer.py
       - hgrl/scenario.py
       - hgrl/sim.py
-      - hgrl/train.py
-      - hgrl/variants.py
+      - hgrl/schemas
     params:
       - scale
       - smoke

@@ -31,7 +31,7 @@ def load(directory: str | Path) -> dict[str, Any]:
         raise CheckpointError(f"--checkpoint: no checkpoint at {path}")
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # noqa: BLE001  (any failure to read means the file is unusable)
+    except Exception as err:  # any failure to read means the file is unusable
         raise CheckpointError(f"--checkpoint: {path} is corrupted or not a checkpoint ({err})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise CheckpointError(f"--checkpoint: {path} is not an hgrl checkpoint (format {FORMAT})")

@@ -11,8 +11,9 @@ from typing import Any
 
 import yaml
 
+from hgrl.methods import FULL_PENETRATION_ONLY, LEARNED, VARIANTS
+
 INTERSECTIONS = ("I", "II")
-CONTROLLERS = ("tl", "notl")
 CONFLICT_SOURCES = ("paper", "derived")
 TURNS = ("R", "S", "L")
 # SUMO junction types offered for the unsignalized junction (right_before_left deadlocks at
@@ -293,13 +294,11 @@ class AblationConfig:
     methods: tuple[str, ...] = ("drl", "gnn", "grl", "grl_a", "grl_sat")
 
     def validate(self, key: str) -> None:
-        from hgrl.variants import METHODS  # noqa: PLC0415  (variants is torch-free)
-
         check_intersection(self.intersection, f"{key}.intersection")
         check_penetration(self.penetration, f"{key}.penetration")
         check_demand(self.demand_vph, f"{key}.demand_vph")
         for m in self.methods:
-            _require(m in METHODS, f"{key}.methods", f"unknown variant {m!r} (one of {', '.join(METHODS)})")
+            _require(m in VARIANTS, f"{key}.methods", f"unknown variant {m!r} (one of {', '.join(VARIANTS)})")
 
 
 @dataclass(frozen=True)
@@ -313,10 +312,9 @@ class RecordConfig:
     seeds: tuple[int, ...] = (100,)
 
     def validate(self, key: str) -> None:
-        from hgrl.variants import LEARNED  # noqa: PLC0415
-
-        names = CONTROLLERS + LEARNED
-        _require(self.controller in names, f"{key}.controller", f"must be one of {', '.join(names)}")
+        _require(
+            self.controller in LEARNED, f"{key}.controller", f"must be a learned controller ({', '.join(LEARNED)})"
+        )
         check_intersection(self.intersection, f"{key}.intersection")
         check_penetration(self.penetration, f"{key}.penetration")
         check_demand(self.demand_vph, f"{key}.demand_vph")
@@ -371,6 +369,15 @@ def check_demand(value: float, key: str = "demand") -> float:
 def check_penetration(value: float, key: str = "penetration") -> float:
     _require(0.0 <= value <= 1.0, key, f"penetration must be in [0, 1], got {value}")
     return value
+
+
+def check_method_penetration(method: str, penetration: float, key: str = "--penetration") -> None:
+    """A method that controls every vehicle runs at full CAV penetration only."""
+    _require(
+        method not in FULL_PENETRATION_ONLY or penetration == 1.0,
+        key,
+        f"the {method} method controls every vehicle and needs penetration 1.0, got {penetration}",
+    )
 
 
 def _plain(value: Any) -> Any:

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
-import sys
 from functools import cache
 from pathlib import Path
 
 import sumolib
 
-from hgrl.config import ConfigError, check_intersection
+from hgrl.config import ConfigError
 from hgrl.scenario import JUNCTION_ID, movements
 
 # Paper Table 1 (Intersection I), as printed. `X-L` is the left turn of the vehicles arriving
@@ -81,7 +79,7 @@ def differences(a: Relation, b: Relation) -> tuple[set[frozenset[str]], set[froz
     return set(a - b), set(b - a)
 
 
-def _pair(p: frozenset[str]) -> str:
+def pair_name(p: frozenset[str]) -> str:
     return " x ".join(sorted(p))
 
 
@@ -89,46 +87,3 @@ def format_relation(rel: Relation, names: list[str]) -> str:
     cmap = conflict_map(rel, names)
     width = max(len(n) for n in names)
     return "\n".join(f"  {n:<{width}} | {', '.join(sorted(cmap[n])) or '-'}" for n in names)
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(
-        prog="python -m hgrl.conflicts",
-        description="Print the movement conflict relations of an intersection and their differences.",
-    )
-    parser.add_argument("--intersection", required=True)
-    parser.add_argument("--params", default="params.yaml")
-    parser.add_argument("--out-dir", default="data/scenarios", help="where the network is built")
-    args = parser.parse_args(argv)
-    from hgrl import config, scenario
-
-    try:
-        check_intersection(args.intersection, "--intersection")
-        cfg = config.load(args.params)
-    except ConfigError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    net_file = scenario.build_network(cfg, args.intersection, signalized=False, out_dir=args.out_dir)
-    names = [m.name for m in movements(net_file)]
-    derived = derived_relation(net_file)
-    print(f"Intersection {args.intersection}: movements {', '.join(names)}")
-    print(f"\nDerived from the junction foes of {net_file} ({len(derived)} pairs):")
-    print(format_relation(derived, names))
-    if args.intersection == "I":
-        paper = paper_relation()
-        print(f"\nPaper Table 1, used symmetrically ({len(paper)} pairs):")
-        print(format_relation(paper, names))
-        only_paper, only_derived = differences(paper, derived)
-        print(f"\nIn the paper table only ({len(only_paper)}):")
-        for p in sorted(only_paper, key=_pair):
-            print(f"  {_pair(p)}")
-        print(f"\nIn the derived relation only ({len(only_derived)}):")
-        for p in sorted(only_derived, key=_pair):
-            print(f"  {_pair(p)}")
-    else:
-        print("\nThe paper gives no conflict table for this intersection.")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -2,32 +2,21 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 from torch_geometric.data import HeteroData
 
+from hgrl.env.features import EGO_DIM, GraphInput
+
+if TYPE_CHECKING:
+    from hgrl.env.core import IntersectionEnv
+
 NODE = "cav"
 COOP = (NODE, "cooperative", NODE)  # eq. 9: CAVs closer than rho_c, value d_ij
 CONF = (NODE, "conflict", NODE)  # eq. 10: conflicting movements, value = ego obs of the source
 HOMO = (NODE, "interacts", NODE)  # the homogeneous graph of the GNN ablation: D_coop + D_conf
-EGO_DIM = 4
-
-
-@dataclass(frozen=True)
-class GraphInput:
-    """The CAVs in the driving loop at one decision step, agents first."""
-
-    ids: tuple[str, ...]
-    movements: tuple[str, ...]
-    xy_m: np.ndarray  # (N, 2) positions relative to the junction centre
-    features: np.ndarray  # (N, F) node features = the agent observation of each CAV
-    agent: np.ndarray  # (N,) bool, True for the agents of this step
-
-    @property
-    def ego(self) -> np.ndarray:
-        return self.features[:, :EGO_DIM]
 
 
 def _pairs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -74,6 +63,12 @@ def build_graph(
         src, tgt = _pairs(coop | conf)
         data[HOMO].edge_index = torch.as_tensor(np.stack([src, tgt]), dtype=torch.long).reshape(2, -1)
     return data
+
+
+def graph_of(env: IntersectionEnv, heterogeneous: bool, agents: list[str] | None = None) -> HeteroData:
+    """The interaction graph of the environment's current step, `agents` (default: the current
+    ones) as the first nodes."""
+    return build_graph(env.graph_input(agents), env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=heterogeneous)
 
 
 def to_arrays(data: HeteroData) -> dict[str, np.ndarray]:

@@ -10,9 +10,51 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+
+
+@dataclass(frozen=True)
+class Metric:
+    """One per-episode outcome of a result row, and where it is reported."""
+
+    label: str  # with its unit, for figures and printouts
+    summary: bool = False  # in evaluation summaries (mean and CI per cell)
+    table: bool = False  # a column of Tables 3, 4 and 6
+    tracked: bool = False  # in the flat metrics.json that `dvc metrics diff` compares
+    plotted: bool = False  # plotted against penetration (paper Figs. 5-7)
+
+
+# The one list of result metrics: the episode runner prints them, a replayed (recorded) episode
+# must reproduce every one, and summaries, tables and metrics.json take their flagged subsets.
+# Depart delay and unfinished trips keep a controller from looking better by keeping vehicles
+# out of the network.
+METRICS: dict[str, Metric] = {
+    "travel_time_s": Metric("travel time [s]", summary=True, table=True, tracked=True, plotted=True),
+    "waiting_time_s": Metric("waiting time [s]", summary=True, table=True, tracked=True, plotted=True),
+    "fuel_ml": Metric("fuel [mL]", summary=True, table=True, tracked=True, plotted=True),
+    "time_loss_s": Metric("time loss [s]"),
+    "depart_delay_s": Metric("depart delay [s]", summary=True, table=True, tracked=True),
+    "travel_time_incl_delay_s": Metric("travel time incl. depart delay [s]", summary=True),
+    "n_vehicles": Metric("measured vehicles"),
+    "n_cav": Metric("measured CAVs"),
+    "n_arrived": Metric("arrived vehicles"),
+    "n_unfinished": Metric("unfinished trips", summary=True, table=True, tracked=True),
+    "n_not_inserted": Metric("never inserted"),
+    "collisions": Metric("collisions", summary=True, tracked=True),
+    "emergency_brakes": Metric("emergency brakes", summary=True),
+    "teleports": Metric("teleports"),
+    "overrides": Metric("resolver overrides"),
+    "decisions": Metric("decisions"),
+    "override_rate": Metric("override rate", summary=True),
+    "sim_end_s": Metric("simulation end [s]"),
+}
+SUMMARY_METRICS = tuple(k for k, m in METRICS.items() if m.summary)
+TABLE_METRICS = tuple(k for k, m in METRICS.items() if m.table)
+TRACKED_METRICS = tuple(k for k, m in METRICS.items() if m.tracked)
+PLOTTED_METRICS = tuple(k for k, m in METRICS.items() if m.plotted)
 
 VEHICLE_COLUMNS = [
     "vehicle",

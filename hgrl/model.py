@@ -10,8 +10,9 @@ from torch import nn
 from torch_geometric.nn import GATv2Conv, GCNConv, HeteroConv, global_mean_pool
 from torch_geometric.utils import softmax
 
+from hgrl.config import Config
 from hgrl.graph import CONF, COOP, EGO_DIM, HOMO, NODE
-from hgrl.variants import METHODS
+from hgrl.methods import VARIANTS
 
 
 def topk_mask(score: torch.Tensor, group: torch.Tensor, k: int) -> torch.Tensor:
@@ -91,6 +92,11 @@ class ModelDims:
     top_k: int = 4
     gat_heads: int = 1
 
+    @classmethod
+    def from_config(cls, cfg: Config, obs_dim: int) -> ModelDims:
+        m = cfg.model
+        return cls(obs_dim, m.hidden_dim, m.attention_dim, m.fc_dim, m.top_k, m.gat_heads)
+
 
 class ActorCritic(nn.Module):
     """Shared-parameter actor-critic over the interaction graph.
@@ -102,10 +108,10 @@ class ActorCritic(nn.Module):
 
     def __init__(self, method: str, dims: ModelDims):
         super().__init__()
-        if method not in METHODS:
-            raise ValueError(f"unknown method {method!r} (one of {', '.join(METHODS)})")
+        if method not in VARIANTS:
+            raise ValueError(f"unknown method {method!r} (one of {', '.join(VARIANTS)})")
         self.method = method
-        self.variant = v = METHODS[method]
+        self.variant = v = VARIANTS[method]
         self.dims = dims
         f, h = dims.obs_dim, dims.hidden_dim
         self.residual = nn.Linear(f, h)

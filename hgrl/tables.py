@@ -4,37 +4,17 @@ from __future__ import annotations
 
 import pandas as pd
 
-from hgrl.evaluate import mean_ci95
+from hgrl.methods import LABELS, VARIANTS
+from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
+from hgrl.stats import cell_stats
 
-# The paper's three metrics, then what keeps a controller from looking better by keeping
-# vehicles out of the network: the insertion backlog and the trips left unfinished.
-TABLE_METRICS = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished")
 LEARNED_AT_EVERY_RATE = ("wang", "hgrl")
 AT_FULL_PENETRATION = ("tl", "notl", "yan")
-ABLATION = ("drl", "gnn", "grl", "grl_a", "grl_sat", "hgrl")
-LABELS = {
-    "tl": "TL",
-    "notl": "NoTL",
-    "yan": "Yan",
-    "wang": "Wang",
-    "hgrl": "HGRL",
-    "drl": "DRL",
-    "gnn": "GNN",
-    "grl": "GRL",
-    "grl_a": "GRL_A",
-    "grl_sat": "GRL_SAT",
-}
+ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 
 
 def _cells(rows: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
-    out = []
-    for key, group in rows.groupby(keys, sort=True):
-        rec = dict(zip(keys, key if isinstance(key, tuple) else (key,), strict=True))
-        rec["episodes"] = len(group)
-        for m in TABLE_METRICS:
-            rec[m], rec[f"{m}_ci95"] = mean_ci95(group[m])
-        out.append(rec)
-    return pd.DataFrame(out)
+    return cell_stats(rows, keys, TABLE_METRICS, sort=True)
 
 
 def _wide(cells: pd.DataFrame, row_keys: list[str], demands) -> pd.DataFrame:
@@ -92,20 +72,17 @@ def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:
     return "\n".join(lines) + "\n"
 
 
-METRICS_JSON = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished", "collisions")
-
-
 def metric_key(intersection: str, penetration: float, demand: float, controller: str, metric: str) -> str:
     """Flat metrics key, e.g. I_p1p0_d900_hgrl_travel_time_s."""
     return f"{intersection}_p{penetration:.1f}".replace(".", "p") + f"_d{demand:g}_{controller}_{metric}"
 
 
 def flat_metrics(rows: pd.DataFrame) -> dict[str, float]:
-    """Mean of every cell and metric of METRICS_JSON, keyed by `metric_key`, sorted."""
+    """Mean of every cell and tracked metric (metrics.TRACKED_METRICS), keyed by `metric_key`, sorted."""
     out = {}
     keys = ["intersection", "penetration", "demand_vph", "controller"]
     for (x, p, d, c), group in rows.groupby(keys, sort=True):
-        for m in METRICS_JSON:
+        for m in TRACKED_METRICS:
             out[metric_key(x, p, d, c, m)] = round(float(group[m].mean()), 4)
     return dict(sorted(out.items()))
 

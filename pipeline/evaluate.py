@@ -10,15 +10,15 @@ from pathlib import Path
 from hgrl import config
 from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
-from hgrl.evaluate import evaluate_cells, study_cells
-from hgrl.run import BASELINES
-from hgrl.variants import LEARNED
+from hgrl.evaluation import evaluate_cells
+from hgrl.methods import CONTROLLERS, LEARNED
+from hgrl.study import study_cells
 from pipeline.common import run_stage
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m pipeline.evaluate", description=__doc__)
-    p.add_argument("--controller", required=True, help=f"one of {', '.join(BASELINES + LEARNED)}")
+    p.add_argument("--controller", required=True, help=f"one of {', '.join(CONTROLLERS)}")
     p.add_argument("--intersection", required=True)
     p.add_argument("--penetration", type=float, required=True)
     p.add_argument("--checkpoint", type=Path, default=None, help="model folder of a learned controller")
@@ -28,7 +28,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
 
     def body() -> None:
-        if args.controller not in BASELINES + LEARNED:
+        if args.controller not in CONTROLLERS:
             raise ConfigError(f"--controller: unknown controller {args.controller!r}")
         if (args.controller in LEARNED) != (args.checkpoint is not None):
             raise ConfigError("--checkpoint: given for, and only for, a learned controller")

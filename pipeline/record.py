@@ -13,12 +13,15 @@ import pandas as pd
 
 from hgrl import config
 from hgrl.config import ConfigError
-from hgrl.recording import EpisodeRecorder
-from hgrl.run import make_controller, run_episode
-from hgrl.variants import LEARNED
+from hgrl.controllers import make_controller
+from hgrl.episode import run_episode
+from hgrl.metrics import METRICS
+from hgrl.recording.recorder import EpisodeRecorder
 from pipeline.common import run_stage
 
-COMPARED = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished", "collisions", "overrides")
+
+def _same(a: float, b: float) -> bool:
+    return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-6)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -33,8 +36,6 @@ def main(argv: list[str] | None = None) -> int:
     def body() -> None:
         cfg = config.load(args.params)
         r = cfg.record
-        if r.controller not in LEARNED:
-            raise ConfigError(f"record.controller: must be a learned controller ({', '.join(LEARNED)})")
         key = f"{r.intersection}-p{r.penetration}-{r.controller}"
         rows_file = args.eval / f"{key}.csv"
         if not rows_file.is_file():
@@ -58,9 +59,9 @@ def main(argv: list[str] | None = None) -> int:
                 scenario_dir=args.scenario_dir,
                 observer=recorder,
             )
-            for m in COMPARED:
+            for m in METRICS:
                 want = float(ref.iloc[0][m])
-                if not math.isclose(float(row[m]), want, rel_tol=1e-9, abs_tol=1e-6):
+                if not _same(float(row[m]), want):
                     raise RuntimeError(f"recorded episode differs from its evaluation: {m} {row[m]} != {want}")
             sizes = ", ".join(f"{f.name} {f.stat().st_size / 1e6:.1f} MB" for f in (rrd, mcap))
             print(f"seed {seed}: travel {row['travel_time_s']:.1f} s, same metrics as evaluated; {sizes}", flush=True)

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from hgrl import config, scenario
-from hgrl.evaluate import all_study_cells
+from hgrl.study import all_study_cells
 from pipeline.common import run_stage
 
 

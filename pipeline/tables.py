@@ -11,15 +11,14 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import pandas as pd
 
-from hgrl import config, tables  # noqa: E402
-from hgrl.atomic import atomic_write  # noqa: E402
-from hgrl.config import Config, ConfigError  # noqa: E402
-from pipeline.common import run_stage  # noqa: E402
-
-UNITS = {"travel_time_s": "travel time [s]", "waiting_time_s": "waiting time [s]", "fuel_ml": "fuel [mL]"}
+from hgrl import config, tables
+from hgrl.atomic import atomic_write
+from hgrl.config import Config, ConfigError
+from hgrl.metrics import METRICS, PLOTTED_METRICS
+from pipeline.common import run_stage
 
 
 def read_rows(eval_dir: Path) -> pd.DataFrame:
@@ -88,7 +87,8 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
     metrics = {"scale": cfg.scale, **tables.flat_metrics(rows)}
     _write_text(out / "metrics.json", json.dumps(metrics, indent=1) + "\n")
     for x in cfg.scenario.intersections:
-        for m, label in UNITS.items():
+        for m in PLOTTED_METRICS:
+            label = METRICS[m].label
             curves = tables.penetration_curves(rows, x, m)
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
             _figure(out / "figures" / f"{x}_{m}.png", curves, label, f"Intersection {x}", "CAV penetration", "o")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sys
 import tempfile
 
-from hgrl import train
+from hgrl.cli import train
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from hgrl import config, scenario
+from hgrl.env.state import Snapshot, VehicleState
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -38,3 +39,40 @@ def build(cfg, scenario_dir):
         )
 
     return _build
+
+
+@pytest.fixture
+def make_state():
+    """A hand-made CAV state: on its movement's inbound lane `dist_m` before the line, or in the box."""
+
+    def _make(movement, dist_m, speed=0.0, waiting=0.0, in_box=False, acc=0.0) -> VehicleState:
+        return VehicleState(
+            movement=movement,
+            is_cav=True,
+            x_m=0.0,
+            y_m=0.0,
+            speed_mps=speed,
+            acc_mps2=acc,
+            lane="" if in_box else f"{movement[0]}_in_x",
+            dist_m=dist_m,
+            waiting_s=waiting,
+            in_box=in_box,
+            inbound=not in_box,
+        )
+
+    return _make
+
+
+@pytest.fixture
+def make_snapshot():
+    """A hand-made snapshot of `env`'s junction: `waits` gives movement -> (one queued vehicle, its wait)."""
+
+    def _make(env, vehicles, waits) -> Snapshot:
+        queue = dict.fromkeys(env.inbound_lanes, 0)
+        wait = dict.fromkeys(env.inbound_lanes, 0.0)
+        for m, w in waits.items():
+            lane = env.move_by_name[m].lane_id
+            queue[lane], wait[lane] = 1, w
+        return Snapshot(0.0, vehicles, queue, wait)
+
+    return _make

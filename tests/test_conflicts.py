@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from hgrl import conflicts
+from hgrl.cli import conflicts as conflicts_cli
 
 
 def pair(a, b):
@@ -42,15 +43,15 @@ def test_derived_relation_of_the_T(build):
 
 
 def test_cli_prints_both_relations_and_the_difference(capsys, scenario_dir):
-    assert conflicts.main(["--intersection", "I", "--out-dir", str(scenario_dir)]) == 0
+    assert conflicts_cli.main(["--intersection", "I", "--out-dir", str(scenario_dir)]) == 0
     out = capsys.readouterr().out
     assert "Paper Table 1" in out and "Derived from the junction foes" in out
     assert "In the paper table only (1):\n  E-L x E-S" in out
-    assert conflicts.main(["--intersection", "II", "--out-dir", str(scenario_dir)]) == 0
+    assert conflicts_cli.main(["--intersection", "II", "--out-dir", str(scenario_dir)]) == 0
     out = capsys.readouterr().out
     assert "E-L | S-L, W-S" in out
 
 
 def test_cli_rejects_an_unknown_intersection(capsys):
-    assert conflicts.main(["--intersection", "III"]) == 2
+    assert conflicts_cli.main(["--intersection", "III"]) == 2
     assert "unknown intersection 'III'" in capsys.readouterr().err

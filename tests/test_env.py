@@ -9,18 +9,10 @@ import pytest
 from pettingzoo.test import parallel_api_test
 
 from hgrl import sim
-from hgrl.env import (
-    BOX_OCCUPIED,
-    GO,
-    SPEED_LIMIT_MPS,
-    STOP,
-    YIELD_PRIORITY,
-    IntersectionEnv,
-    Snapshot,
-    VehicleState,
-    reward_terms,
-    total_reward,
-)
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.resolver import BOX_OCCUPIED, YIELD_PRIORITY
+from hgrl.env.reward import reward_terms, total_reward
+from hgrl.env.state import GO, SPEED_LIMIT_MPS, STOP
 
 
 @pytest.fixture
@@ -93,37 +85,12 @@ def test_resolver_keeps_conflicting_movements_apart_when_everyone_goes(cfg, make
     assert len(seen_box) >= 4  # many movements used the box over the episode
 
 
-def _state(movement, dist_m, speed=0.0, waiting=0.0, in_box=False, acc=0.0):
-    return VehicleState(
-        movement=movement,
-        is_cav=True,
-        x_m=0.0,
-        y_m=0.0,
-        speed_mps=speed,
-        acc_mps2=acc,
-        lane="" if in_box else f"{movement[0]}_in_x",
-        dist_m=dist_m,
-        waiting_s=waiting,
-        in_box=in_box,
-        inbound=not in_box,
-    )
-
-
-def _snapshot(env, vehicles, waits):
-    queue = dict.fromkeys(env.inbound_lanes, 0)
-    wait = dict.fromkeys(env.inbound_lanes, 0.0)
-    for m, w in waits.items():
-        lane = env.move_by_name[m].lane_id
-        queue[lane], wait[lane] = 1, w
-    return Snapshot(0.0, vehicles, queue, wait)
-
-
-def test_longest_waiting_movement_goes_first(make_env):
+def test_longest_waiting_movement_goes_first(make_env, make_state, make_snapshot):
     env = make_env(intersection="I")
     # N-S and E-S conflict; W-S conflicts with N-S but not E-S... use three Go agents:
-    snap = _snapshot(
+    snap = make_snapshot(
         env,
-        {"a": _state("N-S", 1.0), "b": _state("E-S", 1.0), "c": _state("S-S", 1.0)},
+        {"a": make_state("N-S", 1.0), "b": make_state("E-S", 1.0), "c": make_state("S-S", 1.0)},
         {"N-S": 5.0, "E-S": 20.0, "S-S": 1.0},
     )
     executed, reasons = env.resolve({"a": GO, "b": GO, "c": GO}, ["a", "b", "c"], snap)
@@ -135,11 +102,11 @@ def test_longest_waiting_movement_goes_first(make_env):
     assert executed == {"a": GO, "b": STOP, "c": GO} and set(reasons.values()) == {None}
 
 
-def test_go_into_an_occupied_box_becomes_stop(make_env):
+def test_go_into_an_occupied_box_becomes_stop(make_env, make_state, make_snapshot):
     env = make_env(intersection="I")
-    snap = _snapshot(
+    snap = make_snapshot(
         env,
-        {"a": _state("N-L", 2.0), "b": _state("N-S", 2.0), "h": _state("S-S", 0.0, speed=8.0, in_box=True)},
+        {"a": make_state("N-L", 2.0), "b": make_state("N-S", 2.0), "h": make_state("S-S", 0.0, speed=8.0, in_box=True)},
         {"N-L": 30.0},
     )
     executed, reasons = env.resolve({"a": GO, "b": GO}, ["a", "b"], snap)
@@ -147,11 +114,11 @@ def test_go_into_an_occupied_box_becomes_stop(make_env):
     assert reasons == {"a": BOX_OCCUPIED, "b": None}
 
 
-def test_a_committed_agent_keeps_its_go_and_holds_the_box(make_env):
+def test_a_committed_agent_keeps_its_go_and_holds_the_box(make_env, make_state, make_snapshot):
     env = make_env(intersection="I")
     env._executed = {"a": GO}
     # 10 m/s at 3 m from the line cannot stop with 4.5 m/s^2: it counts as in the box
-    snap = _snapshot(env, {"a": _state("E-S", 3.0, speed=10.0), "b": _state("N-S", 1.0)}, {"N-S": 50.0})
+    snap = make_snapshot(env, {"a": make_state("E-S", 3.0, speed=10.0), "b": make_state("N-S", 1.0)}, {"N-S": 50.0})
     executed, reasons = env.resolve({"a": GO, "b": GO}, ["a", "b"], snap)
     assert executed == {"a": GO, "b": STOP} and reasons["b"] == BOX_OCCUPIED
 
@@ -182,7 +149,8 @@ def test_env_reports_the_terms_it_rewards(make_env):
         _, rewards, _, _, infos = env.step(dict.fromkeys(acting, GO))
         for a in acting:
             parts = infos[a]["reward_terms"]
-            assert rewards[a] == pytest.approx(total_reward(env.cfg.reward, parts))
+            # eq. 4 with the paper's weights w_w = 1.0, w_v = 0.3, w_j = -1.0
+            assert rewards[a] == pytest.approx(parts["r_w"] + 0.3 * parts["r_v"] - parts["p_j"] + parts["p_c"])
             w = min(env.movement_wait_s(before.vehicles[a].movement, before) / 60.0, 1.0)
             assert parts["r_w"] == pytest.approx(w if infos[a]["executed"] == GO else -w)
             assert parts["p_c"] == (-1.0 if infos[a]["override"] else 0.0)

@@ -7,7 +7,8 @@ import pytest
 import torch
 
 from hgrl.conflicts import conflict_map, paper_relation
-from hgrl.graph import CONF, COOP, HOMO, NODE, GraphInput, build_graph
+from hgrl.env.features import GraphInput
+from hgrl.graph import CONF, COOP, HOMO, NODE, build_graph
 
 MOVES = [f"{leg}-{t}" for leg in "NESW" for t in "RSL"]
 CMAP = conflict_map(paper_relation(), MOVES)

@@ -8,9 +8,10 @@ import torch
 from torch_geometric.data import Batch
 
 from hgrl.conflicts import conflict_map, paper_relation
-from hgrl.graph import GraphInput, build_graph
+from hgrl.env.features import GraphInput
+from hgrl.graph import build_graph
+from hgrl.methods import VARIANTS
 from hgrl.model import ActorCritic, ModelDims, TopKConflictAttention, topk_mask
-from hgrl.variants import METHODS
 
 CMAP = conflict_map(paper_relation(), [f"{leg}-{t}" for leg in "NESW" for t in "RSL"])
 
@@ -73,11 +74,11 @@ def _graphs(n_nodes, heterogeneous, seed=0):
     return out
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method", sorted(VARIANTS))
 def test_every_variant_gives_per_agent_outputs(method):
     torch.manual_seed(0)
     model = ActorCritic(method, ModelDims(obs_dim=28))
-    graphs = _graphs([1, 4, 12], METHODS[method].graph != "homogeneous")
+    graphs = _graphs([1, 4, 12], VARIANTS[method].graph != "homogeneous")
     batch = Batch.from_data_list(graphs)
     n_agents = 1 + 2 + 6
     logits, value, extras = model(batch)
@@ -86,7 +87,7 @@ def test_every_variant_gives_per_agent_outputs(method):
     assert action.shape == logp.shape == entropy.shape == (n_agents,)
     assert torch.allclose(probs.sum(-1), torch.ones(n_agents))
     assert torch.equal(value, value2)
-    assert ("attention" in extras) == METHODS[method].sparse_attention
+    assert ("attention" in extras) == VARIANTS[method].sparse_attention
     # a graph's agents do not depend on the other graphs of the batch
     alone, _, _ = model(Batch.from_data_list(graphs[2:]))
     assert torch.allclose(alone, logits[3:], atol=1e-5)
@@ -97,10 +98,34 @@ def test_unknown_method_is_refused():
         ActorCritic("hgrl2", ModelDims(obs_dim=28))
 
 
-def test_variants_differ_as_the_ablation_table_says():
-    assert METHODS["hgrl"].encoder == "gat" and METHODS["hgrl"].sparse_attention
-    assert METHODS["grl_a"].encoder == "gat" and not METHODS["grl_a"].sparse_attention
-    assert METHODS["grl_sat"].encoder == "gcn" and METHODS["grl_sat"].sparse_attention
-    assert METHODS["gnn"].graph == "homogeneous" and METHODS["drl"].graph == "none"
-    params = {m: sum(p.numel() for p in ActorCritic(m, ModelDims(28)).parameters()) for m in METHODS}
+def test_each_variant_builds_the_layers_its_ablation_row_names():
+    from torch_geometric.nn import GATv2Conv, GCNConv
+
+    for name, v in VARIANTS.items():
+        model = ActorCritic(name, ModelDims(28))
+        kinds = {type(m) for m in model.modules()}
+        assert (GATv2Conv in kinds) == (v.encoder == "gat"), name
+        assert (GCNConv in kinds) == (v.encoder == "gcn"), name
+        assert (TopKConflictAttention in kinds) == v.sparse_attention, name
+    params = {m: sum(p.numel() for p in ActorCritic(m, ModelDims(28)).parameters()) for m in VARIANTS}
     assert len(set(params.values())) == len(params)  # six different networks from one class
+
+
+def test_the_graph_less_variant_ignores_the_edges():
+    torch.manual_seed(0)
+    (graph,) = _graphs([6], heterogeneous=True)
+    bare = graph.clone()
+    for rel in bare.edge_types:
+        bare[rel].edge_index = bare[rel].edge_index[:, :0]
+        bare[rel].edge_attr = bare[rel].edge_attr[:0]
+    for name, v in VARIANTS.items():
+        if v.graph != "heterogeneous":
+            continue
+        model = ActorCritic(name, ModelDims(28))
+        a, _, _ = model(Batch.from_data_list([graph]))
+        b, _, _ = model(Batch.from_data_list([bare]))
+        assert not torch.allclose(a, b), f"{name} should read its edges"
+    drl = ActorCritic("drl", ModelDims(28))
+    a, _, _ = drl(Batch.from_data_list([graph]))
+    b, _, _ = drl(Batch.from_data_list([bare]))
+    assert torch.equal(a, b)

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from hgrl import recording
+from hgrl.recording import trace_reader
 
 ROOT = Path(__file__).resolve().parent.parent
 ENV = {
@@ -118,7 +118,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
     assert "up to date" in dvc(project, "status").stdout
-    trace = recording.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.mcap")
+    trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.mcap")
     assert len(trace) == int(rows[rows["seed"] == 101]["decisions"].iloc[0])
     assert (project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.rrd").stat().st_size > 10_000
 

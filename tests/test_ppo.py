@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from hgrl.ppo import StepRecord, add_advantages, compute_gae
+from hgrl.learn.ppo import StepRecord, add_advantages, compute_gae
 
 
 def test_gae_terminated_trajectory_closed_form():
@@ -68,8 +68,8 @@ def test_update_moves_the_policy_towards_positive_advantages():
 
     from hgrl.config import PPOConfig
     from hgrl.graph import to_arrays
+    from hgrl.learn.ppo import ppo_update
     from hgrl.model import ActorCritic, ModelDims
-    from hgrl.ppo import ppo_update
     from tests.test_model import _graphs
 
     torch.manual_seed(0)

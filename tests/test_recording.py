@@ -12,9 +12,11 @@ import pytest
 import yaml
 from mcap.reader import make_reader
 
-from hgrl import config, recording
-from hgrl.run import make_controller, run_episode
-from hgrl.train import train
+from hgrl import config
+from hgrl.controllers import make_controller
+from hgrl.episode import run_episode
+from hgrl.learn.train import train
+from hgrl.recording import recorder, trace_reader, trace_writer
 
 ROOT = Path(__file__).resolve().parent.parent
 CELL = ("I", 900.0, 1.0, 100)
@@ -39,7 +41,7 @@ def episode(setup, rrd=None, mcap=None):
     controller = make_controller(cfg, "hgrl", model, "I", scn)
     observer = None
     if rrd is not None or mcap is not None:
-        observer = recording.EpisodeRecorder(cfg, rrd=rrd, mcap=mcap, overwrite=True, checkpoint=model)
+        observer = recorder.EpisodeRecorder(cfg, rrd=rrd, mcap=mcap, overwrite=True, checkpoint=model)
     row, _ = run_episode(cfg, controller, *CELL, scenario_dir=scn, observer=observer)
     return row
 
@@ -67,7 +69,9 @@ def test_trace_is_byte_identical_for_the_same_seed(setup, recorded, tmp_path):
 
 def test_trace_messages_follow_their_schemas_and_metadata(setup, recorded):
     row, _, mcap = recorded
-    schemas = {t: json.loads((recording.SCHEMA_DIR / f"{n}.json").read_text()) for t, n in recording.CHANNELS.items()}
+    schemas = {
+        t: json.loads((trace_writer.SCHEMA_DIR / f"{n}.json").read_text()) for t, n in trace_writer.CHANNELS.items()
+    }
     counts = dict.fromkeys(schemas, 0)
     with open(mcap, "rb") as f:
         reader = make_reader(f)
@@ -77,14 +81,14 @@ def test_trace_messages_follow_their_schemas_and_metadata(setup, recorded):
             counts[channel.topic] += 1
     assert counts["/decisions"] == row["decisions"]
     assert counts["/graph"] == counts["/metrics"] - 1 > 0  # the last /metrics carries the result
-    meta = recording.trace_metadata(mcap)
+    meta = trace_reader.trace_metadata(mcap)
     assert meta["controller"] == "hgrl" and meta["seed"] == "100" and meta["intersection"] == "I"
     assert meta["checkpoint"].endswith("I-p1.0-hgrl") and meta["version.sumo"]
 
 
 def test_read_trace_one_row_per_time_and_agent(recorded):
     row, _, mcap = recorded
-    trace = recording.read_trace(mcap)
+    trace = trace_reader.read_trace(mcap)
     assert len(trace) == row["decisions"]
     assert not trace.duplicated(["time_s", "vehicle"]).any()
     assert trace["go_prob"].between(0, 1).all()
@@ -129,7 +133,7 @@ def test_rrd_holds_the_map_graph_decisions_on_sim_time(recorded):
             logs += [
                 (t.total_seconds(), text[0]) for t, text in zip(batch["sim_time"], batch["TextLog:text"], strict=True)
             ]
-    first = recording.read_trace(mcap).iloc[0]
+    first = trace_reader.read_trace(mcap).iloc[0]
     want = f"{first['vehicle']} ({first['movement']}): P(Go)={first['go_prob']:.2f}"
     assert any(t == first["time_s"] and want in text for t, text in logs)
     done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(rrd)], capture_output=True, text=True)
@@ -141,7 +145,7 @@ def run_cli(setup, tmp_path, *extra):
     args = [
         sys.executable,
         "-m",
-        "hgrl.run",
+        "hgrl.cli.run",
         "--controller",
         "hgrl",
         "--checkpoint",

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from hgrl.baselines import AlwaysGo, FixedTimeSignal, Unsignalized
-from hgrl.run import run_episode
+from hgrl.baselines.rules import AlwaysGo, FixedTimeSignal, Unsignalized
+from hgrl.episode import run_episode
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRED = {
@@ -62,7 +62,7 @@ def test_episode_row_is_complete_and_consistent(cfg, scenario_dir):
 
 
 def _run_cli(args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "hgrl.run", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "hgrl.cli.run", *args], capture_output=True, text=True, cwd=cwd)
 
 
 BASE = [

@@ -56,7 +56,7 @@ def test_table3(rows, dataframe_regression):
     t3 = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
     assert list(t3["model"]) == ["Wang", "HGRL", "Wang", "HGRL", "TL", "NoTL", "Yan"]
     assert list(t3["penetration"]) == [0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]
-    assert "d1200_travel_time_s_ci95" in t3.columns and "tl" not in set(t3["model"])
+    assert "d1200_travel_time_s_ci95" in t3.columns and "controller" not in t3.columns
     # one cell by hand: HGRL, p 1.0, 600 veh/h
     cell = rows[
         (rows.controller == "hgrl") & (rows.penetration == 1.0) & (rows.demand_vph == 600) & (rows.intersection == "I")

@@ -16,7 +16,7 @@ import torch
 import yaml
 
 from hgrl import checkpoint, config
-from hgrl.train import train
+from hgrl.learn.train import train
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -48,7 +48,7 @@ def _train_cli(params: Path, out: Path, scenario_dir: Path, **popen):
     cmd = [
         sys.executable,
         "-m",
-        "hgrl.train",
+        "hgrl.cli.train",
         "--intersection",
         "I",
         "--penetration",
@@ -114,7 +114,7 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
         [
             sys.executable,
             "-m",
-            "hgrl.run",
+            "hgrl.cli.run",
             "--controller",
             "hgrl",
             "--checkpoint",
@@ -153,7 +153,7 @@ def _run(args, tmp_path, params):
         [
             sys.executable,
             "-m",
-            "hgrl.run",
+            "hgrl.cli.run",
             *args,
             "--demand",
             "600",

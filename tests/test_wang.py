@@ -6,8 +6,8 @@ import pytest
 import torch
 
 from hgrl.baselines import wang
-from hgrl.env import GO, STOP, IntersectionEnv
-from tests.test_env import _snapshot, _state
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import GO, STOP
 
 
 @pytest.fixture
@@ -21,14 +21,14 @@ def test_rotation():
     assert wang.rotated(["a", "b", "c", "d"], "c") == ["c", "d", "a", "b"]
 
 
-def test_observation_on_a_hand_made_snapshot(env):
+def test_observation_on_a_hand_made_snapshot(env, make_state, make_snapshot):
     # ego N-L waits; queues: N-L 2 vehicles (wait 50 s), E-S 4 (wait 300 s, clipped to 200); S-S in the box
     vehicles = {
-        "ego": _state("N-L", 2.0),
-        "box": _state("S-S", 0.0, speed=5.0, in_box=True),
-        "r": _state("W-R", 0.0, speed=5.0, in_box=True),
+        "ego": make_state("N-L", 2.0),
+        "box": make_state("S-S", 0.0, speed=5.0, in_box=True),
+        "r": make_state("W-R", 0.0, speed=5.0, in_box=True),
     }
-    snap = _snapshot(env, vehicles, {"N-L": 50.0, "E-S": 300.0})
+    snap = make_snapshot(env, vehicles, {"N-L": 50.0, "E-S": 300.0})
     snap.queue_veh[env.move_by_name["N-L"].lane_id] = 2
     snap.queue_veh[env.move_by_name["E-S"].lane_id] = 4
     obs = wang.observation(env, snap, "ego")
@@ -41,8 +41,8 @@ def test_observation_on_a_hand_made_snapshot(env):
     assert occupied.tolist() == [1.0 if m == "S-S" else 0.0 for m in order]
 
 
-def test_reward_by_hand(env):
-    snap = _snapshot(env, {"ego": _state("N-L", 2.0)}, {"N-L": 50.0})
+def test_reward_by_hand(env, make_state, make_snapshot):
+    snap = make_snapshot(env, {"ego": make_state("N-L", 2.0)}, {"N-L": 50.0})
     assert wang.reward(env, snap, "ego", GO, False) == pytest.approx(0.25)
     assert wang.reward(env, snap, "ego", STOP, False) == pytest.approx(-0.25)
     assert wang.reward(env, snap, "ego", STOP, True) == pytest.approx(-1.25)
@@ -97,7 +97,7 @@ def test_stop_halts_at_the_stop_line(cfg, build, tmp_path):
 
 
 def test_wang_training_is_seeded(cfg, tmp_path):
-    from hgrl.train import train
+    from hgrl.learn.train import train
 
     tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace(
         "wang", iterations=2, learning_starts=50, hidden=(32, 32)

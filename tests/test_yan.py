@@ -7,7 +7,6 @@ import pytest
 
 from hgrl.baselines import yan
 from hgrl.config import ConfigError
-from tests.test_env import _snapshot, _state
 
 
 @pytest.fixture
@@ -24,21 +23,19 @@ def test_platoons_split_on_gaps():
     assert yan.platoons([], 5.0, 10.0) == []
 
 
-def _lane_state(movement, dist, speed, lane):
-    s = _state(movement, dist, speed=speed)
-    return s._replace(lane=lane, inbound=True)
+def test_observation_on_a_hand_made_snapshot(env, make_state, make_snapshot):
+    def on_lane(movement, dist, speed, lane):
+        return make_state(movement, dist, speed=speed)._replace(lane=lane, inbound=True)
 
-
-def test_observation_on_a_hand_made_snapshot(env):
     ns = env.move_by_name["N-S"].lane_id
     es = env.move_by_name["E-S"].lane_id
     vehicles = {
-        "a": _lane_state("N-S", 2.0, 0.0, ns),
-        "b": _lane_state("N-S", 9.0, 1.3, ns),
-        "c": _lane_state("N-S", 40.0, 13.0, ns),  # a new platoon
-        "e": _lane_state("E-S", 20.0, 6.5, es),
+        "a": on_lane("N-S", 2.0, 0.0, ns),
+        "b": on_lane("N-S", 9.0, 1.3, ns),
+        "c": on_lane("N-S", 40.0, 13.0, ns),  # a new platoon
+        "e": on_lane("E-S", 20.0, 6.5, es),
     }
-    snap = _snapshot(env, vehicles, {})
+    snap = make_snapshot(env, vehicles, {})
     obs = yan.observation(env, snap, "b")
     assert obs.shape == (4 + 4 * env.max_foes,)
     assert obs[:4].tolist() == pytest.approx([0.02, 0.0, 0.09, 0.1])  # ego platoon: a (head) .. b (tail)
@@ -83,7 +80,7 @@ def test_acceleration_level_is_applied(cfg, build, tmp_path):
 
 
 def test_yan_needs_full_penetration(cfg, tmp_path):
-    from hgrl.train import check_method_penetration
+    from hgrl.config import check_method_penetration
 
     with pytest.raises(ConfigError, match="needs penetration 1.0"):
         check_method_penetration("yan", 0.8)
@@ -92,7 +89,7 @@ def test_yan_needs_full_penetration(cfg, tmp_path):
 
 
 def test_yan_training_is_seeded(cfg, tmp_path):
-    from hgrl.train import train
+    from hgrl.learn.train import train
 
     tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace("yan", iterations=2)
     a = train(tiny, "I", 1.0, "yan", 1, tmp_path / "a", scenario_dir=tmp_path / "scn", log=lambda s: None)

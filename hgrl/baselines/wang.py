@@ -33,7 +33,9 @@ import numpy as np
 import torch
 from torch import nn
 
-from hgrl.env import GO, STOP, IntersectionEnv, Snapshot
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import GO, Snapshot
+from hgrl.episode import BaseController
 
 WAIT_CLIP_S = 200.0
 
@@ -100,11 +102,9 @@ def double_q_target(
         return reward + gamma * (1.0 - done) * q_next
 
 
-class WangCollector:
+class WangCollector(BaseController):
     """Epsilon-greedy controller that records one transition per agent and step."""
 
-    signalized = False
-    controls_cavs = True
     name = "wang"
 
     def __init__(self, net: DuelingQNetwork, epsilon: float, seed: int):
@@ -143,11 +143,9 @@ class WangCollector:
         self._pending = {}
 
 
-class WangController:
+class WangController(BaseController):
     """The trained Q-network acting greedily."""
 
-    signalized = False
-    controls_cavs = True
     name = "wang"
 
     def __init__(self, net: DuelingQNetwork):
@@ -159,6 +157,3 @@ class WangController:
         with torch.no_grad():
             actions = self.net(torch.from_numpy(obs)).argmax(-1).tolist()
         return dict(zip(agents, actions, strict=True))
-
-
-__all__ = ["GO", "STOP", "DuelingQNetwork", "WangCollector", "WangController", "double_q_target", "observation"]

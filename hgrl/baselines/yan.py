@@ -29,9 +29,12 @@ from __future__ import annotations
 
 import numpy as np
 import torch
+from gymnasium import spaces
 from torch import nn
 
-from hgrl.env import SPEED_LIMIT_MPS, IntersectionEnv, Snapshot
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import SPEED_LIMIT_MPS, Snapshot
+from hgrl.episode import BaseController
 from hgrl.sim import SPEED_MODE_GO
 
 DIST_NORM_M = 100.0
@@ -44,8 +47,6 @@ class YanEnv(IntersectionEnv):
     def __init__(self, cfg, scn, output_dir, control: bool = True):
         super().__init__(cfg, scn, output_dir, control)
         self.accelerations = tuple(cfg.yan.accelerations)
-        from gymnasium import spaces  # noqa: PLC0415
-
         self._act_space = spaces.Discrete(len(self.accelerations))
         self.max_foes = max(len(v) for v in self.conflicts.values())
         self.step_arrivals = 0
@@ -157,11 +158,9 @@ def discounted_returns(rewards: np.ndarray, gamma: float) -> np.ndarray:
     return out
 
 
-class YanCollector:
+class YanCollector(BaseController):
     """Samples the policy for every agent and records (obs, action, global reward) per agent."""
 
-    signalized = False
-    controls_cavs = True
     name = "yan"
     env_class = YanEnv
 

@@ -10,7 +10,7 @@ from torch import nn
 
 from hgrl.baselines.wang import DuelingQNetwork, WangCollector, double_q_target
 from hgrl.config import Config
-from hgrl.rollout import play
+from hgrl.learn.jobs import EpisodeJob, play
 
 
 class ReplayBuffer:
@@ -56,7 +56,7 @@ class ReplayBuffer:
 
 
 def run_dqn_episode(
-    cfg: Config, net: DuelingQNetwork, intersection: str, penetration: float, job, scenario_dir: Path
+    cfg: Config, net: DuelingQNetwork, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
 ) -> dict:
     collector = WangCollector(net, job.epsilon, job.sample_seed)
     row = play(cfg, collector, intersection, penetration, job, scenario_dir)

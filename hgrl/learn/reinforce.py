@@ -9,10 +9,12 @@ import torch
 
 from hgrl.baselines.yan import PolicyMLP, YanCollector, discounted_returns
 from hgrl.config import Config
-from hgrl.rollout import play
+from hgrl.learn.jobs import EpisodeJob, play
 
 
-def run_pg_episode(cfg: Config, net: PolicyMLP, intersection: str, penetration: float, job, scenario_dir: Path) -> dict:
+def run_reinforce_episode(
+    cfg: Config, net: PolicyMLP, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
+) -> dict:
     collector = YanCollector(net, job.sample_seed)
     row = play(cfg, collector, intersection, penetration, job, scenario_dir)
     obs, actions, returns = [], [], []
@@ -31,7 +33,7 @@ def run_pg_episode(cfg: Config, net: PolicyMLP, intersection: str, penetration: 
     }
 
 
-class PGLearner:
+class ReinforceLearner:
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
         self.cfg, self.seed = cfg, seed
         torch.manual_seed(seed)

@@ -1,20 +1,36 @@
-"""PettingZoo ParallelEnv of one intersection: agents are the CAVs in the control zone (SPEC section 3)."""
+"""PettingZoo ParallelEnv of one intersection: agents are the CAVs in the control zone (SPEC section 3).
+
+The SUMO side of the environment: it steps the simulation, reads the snapshot, commands the
+agents' speeds and hands the rest to the pure parts beside it (resolver, reward, features).
+"""
 
 from __future__ import annotations
 
 import functools
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from hgrl import conflicts, scenario
-from hgrl.config import Config, RewardConfig
+from hgrl.config import Config
+from hgrl.env import features
+from hgrl.env.features import GraphInput
+from hgrl.env.resolver import is_committed, resolve
+from hgrl.env.reward import reward_terms, total_reward
+from hgrl.env.state import (
+    GO,
+    HALTING_SPEED_MPS,
+    LANE_LENGTH_M,
+    SPEED_LIMIT_MPS,
+    STOP,
+    Snapshot,
+    StepCounters,
+    VehicleState,
+)
 from hgrl.sim import (
     SPEED_MODE_GO,
     SPEED_MODE_STOP,
@@ -24,49 +40,8 @@ from hgrl.sim import (
     tc,
 )
 
-STOP, GO = 0, 1
-HALTING_SPEED_MPS = 0.1  # SUMO's threshold for "halting" and for waiting time
 BOX_PREFIX = f":{scenario.JUNCTION_ID}_"  # internal lanes of the junction = the box
 SUBSCRIPTION_RADIUS_M = 150.0  # approach (100 m) + half box (15 m) + margin
-LANE_LENGTH_M = 100.0
-SPEED_LIMIT_MPS = 13.89
-
-# Override reasons of the execution-level conflict resolver.
-BOX_OCCUPIED = "box_occupied"  # a conflicting movement is in the box (or committed to it)
-YIELD_PRIORITY = "yield_priority"  # a conflicting movement with a longer wait goes first
-
-
-class VehicleState(NamedTuple):
-    """One vehicle near the junction at one simulation step."""
-
-    movement: str  # route id = movement name, e.g. "N-L"
-    is_cav: bool
-    x_m: float  # relative to the junction centre
-    y_m: float
-    speed_mps: float
-    acc_mps2: float
-    lane: str
-    dist_m: float  # distance from the front bumper to the stop line (inbound lanes), else 0
-    waiting_s: float
-    in_box: bool
-    inbound: bool  # on an inbound lane of the junction
-
-
-@dataclass
-class Snapshot:
-    """Traffic around the junction at one time: what observations, rewards and graphs are built from."""
-
-    time_s: float
-    vehicles: dict[str, VehicleState]
-    queue_veh: dict[str, int]  # inbound lane -> halting vehicles
-    queue_wait_s: dict[str, float]  # inbound lane -> mean waiting time of the halting vehicles
-
-
-@dataclass
-class StepCounters:
-    decisions: int = 0
-    overrides: int = 0
-    overrides_by_reason: dict[str, int] = field(default_factory=dict)
 
 
 class IntersectionEnv(ParallelEnv):
@@ -93,12 +68,13 @@ class IntersectionEnv(ParallelEnv):
         self.control = control
         self.moves = scenario.movements(scn.net_file)
         self.move_by_name = {m.name: m for m in self.moves}
+        self.movement_lane = {m.name: m.lane_id for m in self.moves}
         self.inbound_lanes = [m.lane_id for m in self.moves]
         self.lane_movement = {m.lane_id: m.name for m in self.moves}
         self.agent_movements = {m.name for m in self.moves if m.turn != "R" or cfg.env.right_turn_agents}
         rel = conflicts.relation(cfg.env.conflict_source, scn.net_file)
         self.conflicts = conflicts.conflict_map(rel, [m.name for m in self.moves])
-        self.obs_dim = 4 + 2 * len(self.inbound_lanes)
+        self.obs_dim = features.obs_dim(len(self.inbound_lanes))
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(self.obs_dim,), dtype=np.float32)
         self._act_space = spaces.Discrete(2)
         self.sim: Simulation | None = None
@@ -156,7 +132,7 @@ class IntersectionEnv(ParallelEnv):
         self.sim.step()
         self.snapshot = self._observe()
         self._advance_until_agents()
-        return self._observations(self.agents), {a: self._agent_info(a) for a in self.agents}
+        return self.observations(self.agents), {a: self._agent_info(a) for a in self.agents}
 
     def step(self, actions: dict[str, int]):
         if self.done or self.sim is None:
@@ -197,7 +173,7 @@ class IntersectionEnv(ParallelEnv):
             if entered:
                 ended.append(a)
             self._executed[a] = executed[a]
-        obs = self._observations(acting)  # final observation of the agents that ended, too
+        obs = self.observations(acting)  # final observation of the agents that ended, too
         self._finished.update(ended)
         self.agents = [a for a in acting if a not in ended]
         self._add_new_agents()
@@ -205,7 +181,7 @@ class IntersectionEnv(ParallelEnv):
             self._advance_until_agents()
         elif self.sim.time_s() >= self.end_s:
             self.done = True  # the drain limit ends the episode even with agents still waiting
-        obs.update(self._observations([a for a in self.agents if a not in obs]))
+        obs.update(self.observations([a for a in self.agents if a not in obs]))
         truncs = {a: False for a in obs}
         if self.done:
             for a in self.agents:
@@ -228,49 +204,17 @@ class IntersectionEnv(ParallelEnv):
     def resolve(
         self, actions: dict[str, int], acting: list[str], snap: Snapshot
     ) -> tuple[dict[str, int], dict[str, str | None]]:
-        """Executed action and override reason per agent.
-
-        A Go is executed only if the box holds no vehicle of a conflicting movement. Agents
-        that chose Go earlier and can no longer stop before the line with `decel` count as
-        already in the box. Among agents of mutually conflicting movements that choose Go in
-        the same step, the movement with the longest mean queue wait goes first (ties: the
-        agent nearer the line, then the id); the others Stop. Same-movement agents never
-        conflict.
-        """
-        occupied = {v.movement for v in snap.vehicles.values() if v.in_box}
-        committed = [a for a in acting if self._committed(a, snap)]
-        occupied |= {snap.vehicles[a].movement for a in committed}
-        executed = {a: STOP for a in acting}
-        reasons: dict[str, str | None] = {a: None for a in acting}
-        for a in committed:
-            if actions.get(a, STOP) == GO:
-                executed[a] = GO
-        granted: set[str] = set()
-        candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
-        candidates.sort(
-            key=lambda a: (-self.movement_wait_s(snap.vehicles[a].movement, snap), snap.vehicles[a].dist_m, a)
-        )
-        for a in candidates:
-            m = snap.vehicles[a].movement
-            foes = self.conflicts[m]
-            if foes & occupied:
-                reasons[a] = BOX_OCCUPIED
-            elif foes & granted:
-                reasons[a] = YIELD_PRIORITY
-            else:
-                executed[a] = GO
-                granted.add(m)
-        return executed, reasons
-
-    def _committed(self, agent: str, snap: Snapshot) -> bool:
-        if self._executed.get(agent) != GO:
-            return False
-        st = snap.vehicles[agent]
-        stopping_m = st.speed_mps**2 / (2.0 * self.cfg.vehicles.decel_mps2)
-        return stopping_m > st.dist_m - self.cfg.env.stop_gap_m
+        """Executed action and override reason per agent (`hgrl.env.resolver.resolve`)."""
+        v, e = self.cfg.vehicles, self.cfg.env
+        committed = {
+            a
+            for a in acting
+            if self._executed.get(a) == GO and is_committed(snap.vehicles[a], v.decel_mps2, e.stop_gap_m)
+        }
+        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed)
 
     def movement_wait_s(self, movement: str, snap: Snapshot) -> float:
-        return snap.queue_wait_s[self.move_by_name[movement].lane_id]
+        return snap.queue_wait_s[self.movement_lane[movement]]
 
     # -- simulation ----------------------------------------------------------------------
 
@@ -406,67 +350,14 @@ class IntersectionEnv(ParallelEnv):
 
     # -- observation and reward ----------------------------------------------------------
 
-    def lane_features(self, snap: Snapshot) -> np.ndarray:
-        e = self.cfg.env
-        out = np.empty(2 * len(self.inbound_lanes), dtype=np.float32)
-        for i, lane in enumerate(self.inbound_lanes):
-            out[2 * i] = snap.queue_veh[lane] / e.queue_norm_veh
-            out[2 * i + 1] = min(snap.queue_wait_s[lane] / e.waiting_norm_s, 1.0)
-        return out
+    def observations(self, agents: list[str]) -> dict[str, np.ndarray]:
+        """The observations of `agents` at the current snapshot."""
+        return features.observations(self.cfg, self.snapshot, self.inbound_lanes, agents)
 
-    def ego_features(self, st: VehicleState) -> np.ndarray:
-        e, v = self.cfg.env, self.cfg.vehicles
-        return np.array(
-            [
-                st.x_m / e.position_norm_m,
-                st.y_m / e.position_norm_m,
-                st.speed_mps / SPEED_LIMIT_MPS,
-                st.acc_mps2 / v.accel_mps2,
-            ],
-            dtype=np.float32,
-        )
-
-    def _observations(self, agents: list[str]) -> dict[str, np.ndarray]:
-        lanes = self.lane_features(self.snapshot)
-        obs = {}
-        for a in agents:
-            st = self.snapshot.vehicles.get(a)
-            ego = self.ego_features(st) if st is not None else np.zeros(4, dtype=np.float32)
-            obs[a] = np.concatenate([ego, lanes])
-        return obs
-
-    def graph_input(self, agents: list[str] | None = None):
-        """The CAVs in the driving loop, the given agents (default: the current ones) first, then
-        the other CAVs by id; node features = observations.
-
-        Decision: the driving loop is the box plus the last `graph.node_range_m` metres of the
-        inbound lanes. Vehicles queued further back are summarised by the lane features; with
-        whole 100 m approaches a jammed junction holds over a hundred CAVs, and the conflict
-        relation alone then gives thousands of edges per step."""
-        from hgrl.graph import GraphInput  # noqa: PLC0415  (torch only where graphs are built)
-
+    def graph_input(self, agents: list[str] | None = None) -> GraphInput:
+        """The graph input of the current snapshot, `agents` (default: the current ones) first."""
         agents = list(self.agents if agents is None else agents)
-        snap = self.snapshot
-        chosen = set(agents)
-        near = self.cfg.graph.node_range_m
-        others = sorted(
-            vid
-            for vid, st in snap.vehicles.items()
-            if st.is_cav and (st.in_box or (st.inbound and st.dist_m <= near)) and vid not in chosen
-        )
-        ids = [a for a in agents if a in snap.vehicles] + others
-        lanes = self.lane_features(snap)
-        features = np.empty((len(ids), self.obs_dim), dtype=np.float32)
-        for i, vid in enumerate(ids):
-            features[i, :4] = self.ego_features(snap.vehicles[vid])
-            features[i, 4:] = lanes
-        return GraphInput(
-            ids=tuple(ids),
-            movements=tuple(snap.vehicles[v].movement for v in ids),
-            xy_m=np.array([(snap.vehicles[v].x_m, snap.vehicles[v].y_m) for v in ids]).reshape(-1, 2),
-            features=features,
-            agent=np.array([v in chosen for v in ids], dtype=bool),
-        )
+        return features.graph_input(self.cfg, self.snapshot, self.inbound_lanes, agents)
 
     def _agent_info(self, agent: str) -> dict:
         st = self.snapshot.vehicles.get(agent)
@@ -486,26 +377,3 @@ class IntersectionEnv(ParallelEnv):
             self.cfg.reward, w_lane, executed, reason is not None, st1.speed_mps, st1.acc_mps2, prev_acc
         )
         return total_reward(self.cfg.reward, terms), terms
-
-
-def reward_terms(
-    rc: RewardConfig,
-    w_lane: float,
-    executed: int,
-    overridden: bool,
-    speed_mps: float,
-    acc_mps2: float,
-    prev_acc_mps2: float,
-) -> dict[str, float]:
-    """The named terms of eq. 4-7 for one agent and step (before weighting)."""
-    return {
-        "r_w": float(w_lane if executed == GO else -w_lane),  # eq. 5: +wait if Go, -wait if Stop
-        "r_v": float(speed_mps / SPEED_LIMIT_MPS),  # eq. 6
-        "p_j": float(abs(acc_mps2 - prev_acc_mps2) / rc.jerk_norm_mps2),  # eq. 7
-        "p_c": float(rc.conflict_penalty if overridden else 0.0),  # Go into a conflict
-    }
-
-
-def total_reward(rc: RewardConfig, terms: dict[str, float]) -> float:
-    """eq. 4: r = w_w r_w + w_v r_v + w_j p_j + p_c."""
-    return float(rc.w_w * terms["r_w"] + rc.w_v * terms["r_v"] + rc.w_j * terms["p_j"] + terms["p_c"])

@@ -7,15 +7,15 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from torch_geometric.data import Batch, HeteroData
+from torch_geometric.data import Batch
 
 from hgrl.config import Config, PPOConfig
-from hgrl.env import IntersectionEnv
-from hgrl.graph import build_graph, from_arrays, to_arrays
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.reward import REWARD_TERMS
+from hgrl.episode import BaseController, StepResult
+from hgrl.graph import from_arrays, graph_of, to_arrays
+from hgrl.learn.jobs import EpisodeJob, play
 from hgrl.model import ActorCritic, ModelDims
-from hgrl.rollout import play
-
-REWARD_TERMS = ("r_w", "r_v", "p_j", "p_c")
 
 
 def compute_gae(
@@ -59,16 +59,8 @@ class StepRecord:
     returns: np.ndarray | None = None
 
 
-def graph_of(env: IntersectionEnv, heterogeneous: bool, agents: list[str] | None = None) -> HeteroData:
-    inp = env.graph_input(agents)
-    return build_graph(inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=heterogeneous)
-
-
-class RolloutCollector:
+class RolloutCollector(BaseController):
     """A controller that samples the policy and records every step for PPO."""
-
-    signalized = False
-    controls_cavs = True
 
     def __init__(self, model: ActorCritic, generator: torch.Generator):
         self.name = model.method
@@ -88,7 +80,7 @@ class RolloutCollector:
         self._pending = StepRecord(to_arrays(data), agents, action.numpy(), logp.numpy(), value.numpy())
         return dict(zip(agents, action.tolist(), strict=True))
 
-    def observe(self, env: IntersectionEnv, result) -> None:
+    def observe(self, env: IntersectionEnv, result: StepResult) -> None:
         _, rewards, terminated, truncated, infos = result
         rec = self._pending
         rec.rewards = np.array([rewards[a] for a in rec.agents], dtype=np.float64)
@@ -128,8 +120,29 @@ def add_advantages(
     return episode_returns
 
 
+class GraphPolicyController(BaseController):
+    """A trained actor-critic acting greedily (or sampling) over each step's graph; `last` keeps
+    the step's graph, Go probabilities, values and attention for recordings."""
+
+    def __init__(self, model: ActorCritic, greedy: bool = True, seed: int = 0):
+        self.name = model.method
+        self.model = model.eval()
+        self.greedy = greedy
+        self.generator = torch.Generator().manual_seed(seed)
+        self.last: dict = {}
+
+    def act(self, env: IntersectionEnv) -> dict[str, int]:
+        data = graph_of(env, self.model.variant.heterogeneous)
+        with torch.no_grad():
+            action, _, _, value, probs, extras = self.model.get_action_and_value(
+                Batch.from_data_list([data]), generator=self.generator, greedy=self.greedy
+            )
+        self.last = {"graph": data, "go_prob": probs[:, 1], "value": value, **extras}
+        return dict(zip(env.agents, action.tolist(), strict=True))
+
+
 def run_ppo_episode(
-    cfg: Config, model: ActorCritic, intersection: str, penetration: float, job, scenario_dir: Path
+    cfg: Config, model: ActorCritic, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
 ) -> dict:
     """One training episode sampled from the policy, with per-agent advantages."""
     collector = RolloutCollector(model, torch.Generator().manual_seed(job.sample_seed))

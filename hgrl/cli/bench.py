@@ -1,4 +1,4 @@
-"""Benchmarks that print figures: `python -m hgrl.bench env`."""
+"""Benchmarks that print figures: `python -m hgrl.cli.bench env|train|attention|record`."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ from pathlib import Path
 
 from hgrl import config, scenario
 from hgrl.config import ConfigError
-from hgrl.env import GO, IntersectionEnv
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import GO
 from hgrl.sim import Simulation, SumoOutputs, sumo_args
 
 
@@ -60,18 +61,20 @@ def bench_env(cfg: config.Config, intersection: str, demand: float, penetration:
 
 def bench_train(cfg: config.Config, intersection: str, penetration: float, method: str, seed: int) -> dict:
     """Rollout collection with the (untrained) policy in the worker subprocesses, then one PPO update."""
-    import torch  # noqa: PLC0415  (torch only for the learning benchmarks)
+    # Lazy for start-up cost: torch only for the learning benchmarks.
+    import torch  # noqa: PLC0415
 
-    from hgrl.model import ActorCritic  # noqa: PLC0415
-    from hgrl.ppo import ppo_update  # noqa: PLC0415
-    from hgrl.rollout import RolloutWorkers  # noqa: PLC0415
-    from hgrl.train import episode_jobs, model_dims, obs_dim_of  # noqa: PLC0415
+    from hgrl.learn.jobs import episode_jobs  # noqa: PLC0415
+    from hgrl.learn.ppo import ppo_update  # noqa: PLC0415
+    from hgrl.learn.registry import METHODS, obs_dim_of  # noqa: PLC0415
+    from hgrl.learn.rollout import RolloutWorkers  # noqa: PLC0415
+    from hgrl.model import ModelDims  # noqa: PLC0415
 
     with tempfile.TemporaryDirectory() as tmp:
-        dims = model_dims(cfg, obs_dim_of(cfg, intersection, tmp))
+        dims = ModelDims.from_config(cfg, obs_dim_of(cfg, method, intersection, tmp))
     torch.manual_seed(seed)
     torch.set_num_threads(cfg.ppo.torch_threads)
-    model = ActorCritic(method, dims)
+    model = METHODS[method].network(cfg, dims)
     workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
     try:
         workers.run(model, episode_jobs(cfg, intersection, seed, 0)[: max(cfg.ppo.workers, 1)])  # warm-up
@@ -112,7 +115,7 @@ def _timed(fn, repeats: int) -> float:
 def bench_attention(sizes=(10, 100, 1000, 10000), degree: int = 8, k: int = 4, repeats: int = 5) -> list[dict]:
     """Forward time of the Top-K sparse conflict attention against the dense N x N reference on
     random conflict graphs with `degree` incoming edges per node."""
-    import torch  # noqa: PLC0415
+    import torch  # noqa: PLC0415  (start-up cost, as above)
 
     from hgrl.model import TopKConflictAttention  # noqa: PLC0415
 
@@ -144,8 +147,10 @@ def bench_record(
     repeats: int = 2,
 ) -> dict:
     """One evaluation episode without and with recording (both files): best wall times, sizes."""
-    from hgrl import recording  # noqa: PLC0415
-    from hgrl.run import make_controller, run_episode  # noqa: PLC0415
+    # Lazy for start-up cost: torch, rerun and mcap only for the recording benchmark.
+    from hgrl.controllers import make_controller  # noqa: PLC0415
+    from hgrl.episode import run_episode  # noqa: PLC0415
+    from hgrl.recording.recorder import EpisodeRecorder  # noqa: PLC0415
 
     with tempfile.TemporaryDirectory() as scn:
         controller = make_controller(cfg, "hgrl", checkpoint, intersection, scn)
@@ -155,7 +160,7 @@ def bench_record(
             run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn)
 
         def recorded() -> None:
-            observer = recording.EpisodeRecorder(
+            observer = EpisodeRecorder(
                 cfg, rrd=out / "bench.rrd", mcap=out / "bench.mcap", overwrite=True, checkpoint=checkpoint
             )
             run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn, observer=observer)
@@ -178,7 +183,7 @@ def _wall(fn) -> float:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m hgrl.bench", description=__doc__)
+    p = argparse.ArgumentParser(prog="python -m hgrl.cli.bench", description=__doc__)
     sub = p.add_subparsers(dest="what", required=True)
     e = sub.add_parser("env", help="libsumo vs environment steps per second")
     e.add_argument("--intersection", default="I")

@@ -1,10 +1,9 @@
-"""Train one shared policy (PPO for HGRL and its variants, DQN for Wang) for one intersection and rate."""
+"""Train one shared policy of a learned method (its registry entry's learner) for one
+intersection and CAV penetration rate: resumable, one checkpoint and log row per update."""
 
 from __future__ import annotations
 
-import argparse
 import csv
-import sys
 import time
 from pathlib import Path
 
@@ -12,74 +11,13 @@ import numpy as np
 import torch
 import torch_geometric
 
-from hgrl import __version__, checkpoint, config, scenario
+from hgrl import __version__, checkpoint, scenario
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
+from hgrl.learn.jobs import episode_jobs
+from hgrl.learn.registry import METHODS, obs_dim_of
+from hgrl.learn.rollout import RolloutWorkers
 from hgrl.model import ModelDims
-from hgrl.rollout import EpisodeJob, RolloutWorkers
-from hgrl.variants import LEARNED
-
-# Training episodes use scenario seeds far from the evaluation seeds (0-9999).
-TRAIN_SEED_BASE = 1_000_000
-
-
-def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int, epsilon: float = 0.0) -> list[EpisodeJob]:
-    """The episodes of one update: a pure function of (seed, iteration), so a resumed run
-    replays exactly what an uninterrupted one would. The demand level of each episode is drawn
-    from the intersection's demand set (SPEC section 6)."""
-    n = max(cfg.ppo.workers, 1) * cfg.ppo.episodes_per_worker
-    levels = cfg.scenario.demand_vph[intersection]
-    jobs = []
-    for k in range(n):
-        rng = np.random.default_rng([seed, iteration, k])
-        jobs.append(
-            EpisodeJob(
-                seed=TRAIN_SEED_BASE + seed * 100_000 + iteration * n + k,
-                demand_vph=float(levels[rng.integers(len(levels))]),
-                sample_seed=int(rng.integers(2**31)),
-                epsilon=epsilon,
-            )
-        )
-    return jobs
-
-
-def model_dims(cfg: Config, obs_dim: int) -> ModelDims:
-    m = cfg.model
-    return ModelDims(obs_dim, m.hidden_dim, m.attention_dim, m.fc_dim, m.top_k, m.gat_heads)
-
-
-def obs_dim_of(cfg: Config, intersection: str, scenario_dir: str | Path, method: str = "hgrl") -> int:
-    """Observation features of a method on an intersection."""
-    net = scenario.build_network(cfg, intersection, signalized=False, out_dir=scenario_dir)
-    n_moves = len(scenario.movements(net))
-    if method == "yan":
-        from hgrl import conflicts  # noqa: PLC0415
-
-        names = [m.name for m in scenario.movements(net)]
-        cmap = conflicts.conflict_map(conflicts.relation(cfg.env.conflict_source, net), names)
-        return 4 + 4 * max(len(v) for v in cmap.values())
-    return 3 * n_moves if method == "wang" else 4 + 2 * n_moves
-
-
-def check_method_penetration(method: str, penetration: float, key: str = "--penetration") -> None:
-    if method == "yan" and penetration != 1.0:
-        raise ConfigError(
-            f"{key}: the Yan baseline controls every vehicle and needs penetration 1.0, got {penetration}"
-        )
-
-
-def make_learner(cfg: Config, method: str, dims: ModelDims, seed: int):
-    if method == "wang":
-        from hgrl.dqn import DQNLearner  # noqa: PLC0415
-
-        return DQNLearner(cfg, dims.obs_dim, seed)
-    if method == "yan":
-        from hgrl.pg import PGLearner  # noqa: PLC0415
-
-        return PGLearner(cfg, dims.obs_dim, seed)
-    from hgrl.ppo import PPOLearner  # noqa: PLC0415
-
-    return PPOLearner(cfg, method, dims, seed)
 
 
 def versions() -> dict[str, str]:
@@ -124,10 +62,10 @@ def train(
     """Train (or resume) into `out`; returns the final checkpoint payload."""
     out.mkdir(parents=True, exist_ok=True)
     ckpt_path = out / checkpoint.FILE
-    obs_dim = obs_dim_of(cfg, intersection, scenario_dir, method)
-    dims = model_dims(cfg, obs_dim)
+    obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir)
+    dims = ModelDims.from_config(cfg, obs_dim)
     torch.set_num_threads(cfg.ppo.torch_threads)
-    learner = make_learner(cfg, method, dims, seed)
+    learner = METHODS[method].learner(cfg, dims, seed)
     budget = learner.iterations
     meta = {
         "method": method,
@@ -208,46 +146,3 @@ def train(
     finally:
         workers.close()
     return payload
-
-
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m hgrl.train", description=__doc__)
-    p.add_argument("--intersection", required=True)
-    p.add_argument("--penetration", type=float, required=True)
-    p.add_argument("--method", required=True, help=f"one of {', '.join(LEARNED)}")
-    p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint + training log)")
-    p.add_argument("--params", default="params.yaml")
-    p.add_argument("--scenario-dir", default="data/scenarios")
-    args = p.parse_args(argv)
-    try:
-        config.check_intersection(args.intersection, "--intersection")
-        config.check_penetration(args.penetration, "--penetration")
-        if args.method not in LEARNED:
-            raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(LEARNED)})")
-        if args.seed < 0:
-            raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
-        check_method_penetration(args.method, args.penetration)
-        if args.out.exists() and not args.out.is_dir():
-            raise ConfigError(f"--out: {args.out} exists and is not a folder")
-        cfg = config.load(args.params)
-        start = time.perf_counter()
-        payload = train(
-            cfg,
-            args.intersection,
-            args.penetration,
-            args.method,
-            args.seed,
-            args.out,
-            args.scenario_dir,
-            log=lambda s: print(s, flush=True),
-        )
-    except ConfigError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    print(f"wrote {args.out} ({payload['iteration']} updates, {time.perf_counter() - start:.0f} s)")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

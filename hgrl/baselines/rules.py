@@ -1,0 +1,42 @@
+"""The controllers without a model: fixed-time signal, SUMO's own junction, the resolver alone."""
+
+from __future__ import annotations
+
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import GO
+from hgrl.episode import BaseController
+
+
+class FixedTimeSignal(BaseController):
+    """TL: the fixed-time plan of scenarios/<X>/<X>.tll.xml (one phase per approach,
+    tl.green_s green and tl.yellow_s yellow each); SUMO drives every vehicle."""
+
+    name = "tl"
+    signalized = True
+    controls_cavs = False
+
+    def act(self, env: IntersectionEnv) -> dict[str, int]:
+        return {}
+
+
+class Unsignalized(BaseController):
+    """NoTL: the unsignalized (priority) junction; SUMO drives every vehicle by its own
+    right-of-way rules."""
+
+    name = "notl"
+    controls_cavs = False
+
+    def act(self, env: IntersectionEnv) -> dict[str, int]:
+        return {}
+
+
+class AlwaysGo(BaseController):
+    """Every agent always chooses Go: the conflict resolver alone orders the box."""
+
+    name = "always_go"
+
+    def act(self, env: IntersectionEnv) -> dict[str, int]:
+        return dict.fromkeys(env.agents, GO)
+
+
+RULES: dict[str, type[BaseController]] = {c.name: c for c in (FixedTimeSignal, Unsignalized, AlwaysGo)}

@@ -1,0 +1,91 @@
+"""Run one evaluation episode of a controller and write its metrics as JSON."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from hgrl import config
+from hgrl.cli.common import check_output_path, write_json_atomic
+from hgrl.config import ConfigError
+from hgrl.controllers import make_controller
+from hgrl.episode import run_episode
+from hgrl.methods import CONTROLLERS
+from hgrl.metrics import METRICS
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="python -m hgrl.cli.run", description=__doc__)
+    p.add_argument("--controller", required=True, help=f"one of {', '.join(CONTROLLERS)}")
+    p.add_argument("--checkpoint", type=Path, default=None, help="model folder of a learned controller")
+    p.add_argument("--intersection", required=True, help="I or II")
+    p.add_argument("--demand", type=float, required=True, help="veh/h per entrance")
+    p.add_argument("--penetration", type=float, required=True, help="CAV share in [0, 1]")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--horizon-s", type=float, default=None, help="default: episode.horizon_s")
+    p.add_argument("--out", type=Path, required=True, help="metrics JSON to write")
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--scenario-dir", default="data/scenarios")
+    p.add_argument("--record", type=Path, default=None, help="rerun recording (.rrd) of the episode to write")
+    p.add_argument("--trace", type=Path, default=None, help="MCAP decision trace (.mcap) of the episode to write")
+    p.add_argument("--overwrite", action="store_true", help="replace existing --record / --trace files")
+    return p.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    try:
+        if args.controller not in CONTROLLERS:
+            raise ConfigError(f"--controller: unknown controller {args.controller!r} (one of {', '.join(CONTROLLERS)})")
+        config.check_intersection(args.intersection, "--intersection")
+        config.check_demand(args.demand, "--demand")
+        config.check_penetration(args.penetration, "--penetration")
+        config.check_method_penetration(args.controller, args.penetration)
+        if args.seed < 0:
+            raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
+        cfg = config.load(args.params)
+        if args.horizon_s is not None and args.horizon_s <= cfg.episode.warmup_s:
+            raise ConfigError(f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}")
+        check_output_path(args.out)
+        controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
+        observer = None
+        if args.record is not None or args.trace is not None:
+            # Lazy for start-up cost: rerun and mcap load only when recording.
+            from hgrl.recording.recorder import EpisodeRecorder  # noqa: PLC0415
+
+            observer = EpisodeRecorder(
+                cfg, rrd=args.record, mcap=args.trace, overwrite=args.overwrite, checkpoint=args.checkpoint
+            )
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    start = time.perf_counter()
+    row, _ = run_episode(
+        cfg,
+        controller,
+        args.intersection,
+        args.demand,
+        args.penetration,
+        args.seed,
+        args.horizon_s,
+        args.scenario_dir,
+        observer=observer,
+    )
+    if args.checkpoint is not None:
+        row["checkpoint"] = str(args.checkpoint)
+    write_json_atomic(args.out, row)
+    wall = time.perf_counter() - start
+    for k in METRICS:
+        v = row[k]
+        print(f"{k:>24}: {v:.2f}" if isinstance(v, float) else f"{k:>24}: {v}")
+    print(f"wrote {args.out} ({wall:.1f} s wall)")
+    for path in (args.record, args.trace):
+        if path is not None:
+            print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,56 @@
+"""Train one shared policy of a learned method for one intersection and CAV penetration rate."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from hgrl import config
+from hgrl.config import ConfigError
+from hgrl.learn.train import train
+from hgrl.methods import LEARNED
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m hgrl.cli.train", description=__doc__)
+    p.add_argument("--intersection", required=True)
+    p.add_argument("--penetration", type=float, required=True)
+    p.add_argument("--method", required=True, help=f"one of {', '.join(LEARNED)}")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint + training log)")
+    p.add_argument("--params", default="params.yaml")
+    p.add_argument("--scenario-dir", default="data/scenarios")
+    args = p.parse_args(argv)
+    try:
+        config.check_intersection(args.intersection, "--intersection")
+        config.check_penetration(args.penetration, "--penetration")
+        if args.method not in LEARNED:
+            raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(LEARNED)})")
+        if args.seed < 0:
+            raise ConfigError(f"--seed: must be >= 0, got {args.seed}")
+        config.check_method_penetration(args.method, args.penetration)
+        if args.out.exists() and not args.out.is_dir():
+            raise ConfigError(f"--out: {args.out} exists and is not a folder")
+        cfg = config.load(args.params)
+        start = time.perf_counter()
+        payload = train(
+            cfg,
+            args.intersection,
+            args.penetration,
+            args.method,
+            args.seed,
+            args.out,
+            args.scenario_dir,
+            log=lambda s: print(s, flush=True),
+        )
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"wrote {args.out} ({payload['iteration']} updates, {time.perf_counter() - start:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,26 @@
+"""Any controller by name: a rule from `hgrl.baselines.rules`, or a learned one from its checkpoint."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hgrl.baselines.rules import RULES
+from hgrl.config import Config, ConfigError
+from hgrl.episode import Controller
+from hgrl.methods import CONTROLLERS, LEARNED
+
+
+def make_controller(
+    cfg: Config, name: str, checkpoint_dir: Path | None, intersection: str, scenario_dir: str | Path
+) -> Controller:
+    """A rule by name, or a learned controller from its checkpoint, checked against the scenario."""
+    if name not in CONTROLLERS:
+        raise ConfigError(f"--controller: unknown controller {name!r} (one of {', '.join(CONTROLLERS)})")
+    if name not in LEARNED:
+        return RULES[name]()
+    if checkpoint_dir is None:
+        raise ConfigError(f"--checkpoint: required for the learned controller {name!r}")
+    # Lazy for start-up cost: torch and PyTorch Geometric load only for a learned controller.
+    from hgrl.learn.policy import load_controller  # noqa: PLC0415
+
+    return load_controller(cfg, checkpoint_dir, name, intersection, scenario_dir)

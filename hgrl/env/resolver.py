@@ -1,0 +1,61 @@
+"""The conflict resolver (execution level, after the policy, not part of the learning objective):
+a pure function of one snapshot (SPEC section 3)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from hgrl.env.state import GO, STOP, Snapshot, VehicleState
+
+# Override reasons.
+BOX_OCCUPIED = "box_occupied"  # a conflicting movement is in the box (or committed to it)
+YIELD_PRIORITY = "yield_priority"  # a conflicting movement with a longer wait goes first
+
+
+def is_committed(st: VehicleState, decel_mps2: float, stop_gap_m: float) -> bool:
+    """An agent moving under Go that can no longer stop before its line at `decel_mps2`."""
+    stopping_m = st.speed_mps**2 / (2.0 * decel_mps2)
+    return stopping_m > st.dist_m - stop_gap_m
+
+
+def resolve(
+    actions: Mapping[str, int],
+    acting: list[str],
+    snap: Snapshot,
+    conflicts: Mapping[str, frozenset[str]],
+    movement_lane: Mapping[str, str],
+    committed: set[str],
+) -> tuple[dict[str, int], dict[str, str | None]]:
+    """Executed action and override reason per agent.
+
+    A Go is executed only if the box holds no vehicle of a conflicting movement. The agents
+    in `committed` (they chose Go earlier and can no longer stop) count as already in the
+    box. Among agents of mutually conflicting movements that choose Go in the same step, the
+    movement with the longest mean queue wait goes first (ties: the agent nearer the line,
+    then the id); the others Stop. Same-movement agents never conflict.
+    """
+    occupied = {v.movement for v in snap.vehicles.values() if v.in_box}
+    occupied |= {snap.vehicles[a].movement for a in committed}
+    executed = {a: STOP for a in acting}
+    reasons: dict[str, str | None] = {a: None for a in acting}
+    for a in committed:
+        if actions.get(a, STOP) == GO:
+            executed[a] = GO
+    granted: set[str] = set()
+    candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
+
+    def wait_s(a: str) -> float:
+        return snap.queue_wait_s[movement_lane[snap.vehicles[a].movement]]
+
+    candidates.sort(key=lambda a: (-wait_s(a), snap.vehicles[a].dist_m, a))
+    for a in candidates:
+        m = snap.vehicles[a].movement
+        foes = conflicts[m]
+        if foes & occupied:
+            reasons[a] = BOX_OCCUPIED
+        elif foes & granted:
+            reasons[a] = YIELD_PRIORITY
+        else:
+            executed[a] = GO
+            granted.add(m)
+    return executed, reasons

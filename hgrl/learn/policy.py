@@ -1,0 +1,31 @@
+"""A trained checkpoint as a controller, checked against the scenario it is asked to drive."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hgrl import checkpoint, config
+from hgrl.config import Config
+from hgrl.episode import Controller
+from hgrl.learn.registry import METHODS, obs_dim_of
+from hgrl.model import ModelDims
+
+
+def load_controller(
+    cfg: Config, directory: str | Path, method: str, intersection: str, scenario_dir: str | Path
+) -> Controller:
+    """The controller of the checkpoint in `directory` for the scenarios of `cfg`; a
+    CheckpointError if the file is missing, corrupted, unfinished, or was trained for another
+    method, intersection or feature size. The network is built from the checkpoint's own params."""
+    payload = checkpoint.load(directory)
+    meta = payload["meta"]
+    checkpoint.check_matches(payload, method, intersection, obs_dim_of(cfg, method, intersection, scenario_dir))
+    trained = config.from_dict(meta["config"])
+    entry = METHODS[method]
+    net = entry.network(trained, ModelDims.from_config(trained, meta["obs_dim"]))
+    try:
+        net.load_state_dict(payload["learner"]["model"])
+    except RuntimeError as err:
+        raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
+    net.eval()
+    return entry.controller(net, cfg.eval.greedy)

@@ -1,0 +1,117 @@
+"""One entry per learned method: its network, learner, training episode, controller,
+observation size and environment. Adding a method is adding an entry here (and its name to
+`hgrl.methods`)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Protocol
+
+from torch import nn
+
+from hgrl import conflicts, scenario
+from hgrl.baselines.wang import DuelingQNetwork, WangController
+from hgrl.baselines.yan import PolicyMLP, YanController, YanEnv
+from hgrl.config import Config
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.features import obs_dim
+from hgrl.episode import Controller
+from hgrl.learn.dqn import DQNLearner, run_dqn_episode
+from hgrl.learn.jobs import EpisodeJob
+from hgrl.learn.ppo import GraphPolicyController, PPOLearner, run_ppo_episode
+from hgrl.learn.reinforce import ReinforceLearner, run_reinforce_episode
+from hgrl.methods import LEARNED, VARIANTS
+from hgrl.model import ActorCritic, ModelDims
+
+
+class Learner(Protocol):
+    """The trainable side of a method: its network, update rule and budget."""
+
+    net: nn.Module
+    iterations: int  # updates of a full training run
+
+    def epsilon(self, iteration: int) -> float:
+        """Exploration rate of the update's episodes (0 for the policy-gradient learners)."""
+        ...
+
+    def update(self, results: list[dict], iteration: int) -> dict[str, float]:
+        """One update from the update's episodes; the training-log entries."""
+        ...
+
+    def state_dict(self) -> dict[str, Any]: ...
+
+    def load_state_dict(self, state: dict[str, Any]) -> None: ...
+
+
+# A training episode: (cfg, net, intersection, penetration, job, scenario_dir) -> the learner's
+# per-episode result (its samples, "metrics", "decisions", "rewards").
+TrainingEpisode = Callable[[Config, nn.Module, str, float, EpisodeJob, Path], dict]
+
+
+@dataclass(frozen=True)
+class Method:
+    name: str
+    network: Callable[[Config, ModelDims], nn.Module]
+    learner: Callable[[Config, ModelDims, int], Learner]  # (cfg, dims, seed)
+    episode: TrainingEpisode
+    controller: Callable[[nn.Module, bool], Controller]  # (trained net, greedy)
+    obs_dim: Callable[[Config, Path], int]  # (cfg, unsignalized net file)
+    env_class: type[IntersectionEnv]
+
+
+def _graph_obs_dim(cfg: Config, net_file: Path) -> int:
+    return obs_dim(len(scenario.movements(net_file)))
+
+
+def _wang_obs_dim(cfg: Config, net_file: Path) -> int:
+    return 3 * len(scenario.movements(net_file))  # queue, wait, box occupancy per movement
+
+
+def _yan_obs_dim(cfg: Config, net_file: Path) -> int:
+    names = [m.name for m in scenario.movements(net_file)]
+    cmap = conflicts.conflict_map(conflicts.relation(cfg.env.conflict_source, net_file), names)
+    return 4 + 4 * max(len(v) for v in cmap.values())  # ego platoon + next platoon per crossing movement
+
+
+def _variant(name: str) -> Method:
+    return Method(
+        name=name,
+        network=lambda cfg, dims: ActorCritic(name, dims),
+        learner=lambda cfg, dims, seed: PPOLearner(cfg, name, dims, seed),
+        episode=run_ppo_episode,
+        controller=lambda net, greedy: GraphPolicyController(net, greedy),
+        obs_dim=_graph_obs_dim,
+        env_class=IntersectionEnv,
+    )
+
+
+METHODS: dict[str, Method] = {
+    **{name: _variant(name) for name in VARIANTS},
+    "wang": Method(
+        name="wang",
+        network=lambda cfg, dims: DuelingQNetwork(dims.obs_dim, tuple(cfg.wang.hidden)),
+        learner=lambda cfg, dims, seed: DQNLearner(cfg, dims.obs_dim, seed),
+        episode=run_dqn_episode,
+        controller=lambda net, greedy: WangController(net),  # greedy in Q by construction
+        obs_dim=_wang_obs_dim,
+        env_class=IntersectionEnv,
+    ),
+    "yan": Method(
+        name="yan",
+        network=lambda cfg, dims: PolicyMLP(dims.obs_dim, tuple(cfg.yan.hidden), len(cfg.yan.accelerations)),
+        learner=lambda cfg, dims, seed: ReinforceLearner(cfg, dims.obs_dim, seed),
+        episode=run_reinforce_episode,
+        controller=lambda net, greedy: YanController(net),
+        obs_dim=_yan_obs_dim,
+        env_class=YanEnv,
+    ),
+}
+assert tuple(METHODS) == LEARNED, "hgrl.methods.LEARNED and the registry must list the same methods"
+
+
+def obs_dim_of(cfg: Config, method: str, intersection: str, scenario_dir: str | Path) -> int:
+    """Observation features of a method on an intersection (builds the network if needed)."""
+    net = scenario.build_network(cfg, intersection, signalized=False, out_dir=Path(scenario_dir))
+    return METHODS[method].obs_dim(cfg, net)

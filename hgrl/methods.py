@@ -1,0 +1,58 @@
+"""Every controller the project knows, by name, without importing torch or libsumo.
+
+One list, looked up everywhere: the rule-based controllers, the HGRL family (HGRL and its
+ablation variants, paper Table 5) and the learned baselines, with their table labels. What a
+learned method *is* (network, learner, collector, controller, observation size) lives in
+`hgrl.learn.registry`, keyed by these names.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One row of the ablation table (paper Table 5)."""
+
+    graph: str  # "none" | "homogeneous" | "heterogeneous"
+    encoder: str  # "mlp" | "gcn" | "gat"
+    sparse_attention: bool
+
+    @property
+    def heterogeneous(self) -> bool:
+        return self.graph == "heterogeneous"
+
+
+# HGRL and its ablation variants: one actor-critic over the interaction graph, trained by PPO.
+VARIANTS: dict[str, Variant] = {
+    "drl": Variant("none", "mlp", False),
+    "gnn": Variant("homogeneous", "gcn", False),
+    "grl": Variant("heterogeneous", "gcn", False),
+    "grl_a": Variant("heterogeneous", "gat", False),
+    "grl_sat": Variant("heterogeneous", "gcn", True),
+    "hgrl": Variant("heterogeneous", "gat", True),
+}
+# Learned baselines (SPEC section 7), trained by the same command with their own learners.
+LEARNED_BASELINES = ("wang", "yan")
+LEARNED = (*VARIANTS, *LEARNED_BASELINES)
+# Controllers without a model: fixed-time signal, SUMO's unsignalized junction, and the
+# conflict resolver alone (every agent always Go).
+RULE_BASED = ("tl", "notl", "always_go")
+CONTROLLERS = (*RULE_BASED, *LEARNED)
+# Methods that control every vehicle and so only run at full CAV penetration.
+FULL_PENETRATION_ONLY = frozenset({"yan"})
+
+LABELS = {
+    "tl": "TL",
+    "notl": "NoTL",
+    "always_go": "Resolver",
+    "yan": "Yan",
+    "wang": "Wang",
+    "hgrl": "HGRL",
+    "drl": "DRL",
+    "gnn": "GNN",
+    "grl": "GRL",
+    "grl_a": "GRL_A",
+    "grl_sat": "GRL_SAT",
+}

@@ -1,0 +1,136 @@
+"""The package layout: no import cycle, lazy imports included; every DVC stage depends on exactly
+the code it imports."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+PACKAGES = ("hgrl", "pipeline")
+
+
+def _module_file(name: str) -> Path | None:
+    path = ROOT / Path(*name.split("."))
+    if (path / "__init__.py").is_file():
+        return path / "__init__.py"
+    if path.with_suffix(".py").is_file():
+        return path.with_suffix(".py")
+    return None
+
+
+def _is_type_checking(node: ast.If) -> bool:
+    test = node.test
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
+    )
+
+
+def _imported(tree: ast.AST) -> set[str]:
+    """Every project module an AST imports, inside functions too, outside `if TYPE_CHECKING:`."""
+    out: set[str] = set()
+
+    def visit(node: ast.AST) -> None:
+        if isinstance(node, ast.If) and _is_type_checking(node):
+            for child in node.orelse:
+                visit(child)
+            return
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.add(node.module)
+            out.update(f"{node.module}.{a.name}" for a in node.names if _module_file(f"{node.module}.{a.name}"))
+        for child in ast.iter_child_nodes(node):
+            visit(child)
+
+    visit(tree)
+    return {m for m in out if m.split(".")[0] in PACKAGES and _module_file(m)}
+
+
+def import_graph() -> dict[str, set[str]]:
+    """module -> the project modules it imports, and the packages above it (Python runs their
+    __init__ first)."""
+    graph = {}
+    for package in PACKAGES:
+        for f in sorted((ROOT / package).rglob("*.py")):
+            parts = f.relative_to(ROOT).with_suffix("").parts
+            name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+            deps = _imported(ast.parse(f.read_text()))
+            deps |= {".".join(parts[:k]) for k in range(1, len(parts) - (parts[-1] == "__init__"))}
+            graph[name] = deps - {name}
+    return graph
+
+
+def closure(graph: dict[str, set[str]], start: str) -> set[str]:
+    seen, todo = set(), [start]
+    while todo:
+        m = todo.pop()
+        if m not in seen:
+            seen.add(m)
+            todo += graph[m]
+    return seen
+
+
+def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    state: dict[str, int] = {}  # 1 on the stack, 2 done
+    stack: list[str] = []
+
+    def dfs(m: str) -> list[str] | None:
+        state[m] = 1
+        stack.append(m)
+        for d in sorted(graph[m]):
+            if state.get(d) == 1:
+                return stack[stack.index(d) :] + [d]
+            if d not in state and (found := dfs(d)):
+                return found
+        stack.pop()
+        state[m] = 2
+        return None
+
+    for m in sorted(graph):
+        if m not in state and (found := dfs(m)):
+            return found
+    return None
+
+
+def stage_code(graph: dict[str, set[str]], module: str) -> set[str]:
+    """The files of the project a stage's `python -m <module>` runs."""
+    return {_module_file(m).relative_to(ROOT).as_posix() for m in closure(graph, module)}
+
+
+def test_the_walker_sees_lazy_imports_and_skips_type_checking_ones():
+    tree = ast.parse(
+        "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from hgrl.env.core import IntersectionEnv\n"
+        "def f():\n    from hgrl.learn import policy\n    import hgrl.tables\n"
+    )
+    assert _imported(tree) == {"hgrl.learn", "hgrl.learn.policy", "hgrl.tables"}
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": set()}
+    assert find_cycle(graph) == ["a", "b", "c", "a"]
+    assert find_cycle({"a": {"b"}, "b": set()}) is None
+
+
+def test_no_import_cycle_in_the_package():
+    graph = import_graph()
+    assert "hgrl.learn.policy" in graph["hgrl.controllers"]  # a lazy import is an edge too
+    assert find_cycle(graph) is None
+
+
+def test_the_tables_stage_runs_without_libsumo_or_torch():
+    graph = import_graph()
+    code = closure(graph, "pipeline.tables")
+    assert not code & {"hgrl.sim", "hgrl.env.core", "hgrl.model", "hgrl.learn.ppo", "hgrl.evaluation"}
+
+
+def test_every_stage_lists_exactly_the_code_it_imports():
+    graph = import_graph()
+    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    for name, st in stages.items():
+        module = st["cmd"].split()[2]
+        deps = {d if isinstance(d, str) else next(iter(d)) for d in st["deps"]}
+        listed = {d for d in deps if d.split("/")[0] in PACKAGES and d.endswith(".py")}
+        code = stage_code(graph, module)
+        assert listed == code, f"{name}: lists {sorted(listed - code)} it does not import, misses {sorted(code - listed)}"
+        if "hgrl/recording/trace_writer.py" in code:
+            assert "hgrl/schemas" in deps, f"{name}: writes traces, so it depends on hgrl/schemas"
