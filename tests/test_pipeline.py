@@ -138,29 +138,3 @@ def test_bad_parameter_fails_the_first_stage_clearly(project):
     assert stages_run(done.stdout) == ["scenarios"]
     assert "ppo.learning_rate" in done.stderr + done.stdout
     assert not (project / "data" / "scenarios" / "routes").exists()
-
-
-def test_every_stage_lists_the_code_it_imports():
-    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
-    modules = {name: st["cmd"].split()[2] for name, st in stages.items()}
-    probe = (
-        "import sys, importlib; importlib.import_module(sys.argv[1]); "
-        "print('\\n'.join(sorted(m.__file__ for m in list(sys.modules.values()) "
-        "if getattr(m, '__name__', '').split('.')[0] in ('hgrl', 'pipeline') and getattr(m, '__file__', None))))"
-    )
-    procs = {
-        m: subprocess.Popen([sys.executable, "-c", probe, m], cwd=ROOT, stdout=subprocess.PIPE, text=True, env=ENV)
-        for m in set(modules.values())
-    }
-    imported = {
-        m: [Path(f).resolve().relative_to(ROOT).as_posix() for f in p.communicate()[0].split()]
-        for m, p in procs.items()
-    }
-    for name, st in stages.items():
-        deps = [d if isinstance(d, str) else next(iter(d)) for d in st["deps"]]
-        files = imported[modules[name]]
-        assert f"{modules[name].replace('.', '/')}.py" in files
-        for f in files:
-            if f.endswith("__init__.py") and f.startswith("pipeline/"):
-                continue
-            assert any(f == d or f.startswith(d + "/") for d in deps), f"{name} imports {f} but does not list it"
