@@ -1,13 +1,18 @@
-"""Shared fixtures: the project's params and tiny real scenarios built through hgrl.scenario."""
+"""Shared fixtures: the project's params, tiny real scenarios built through hgrl.scenario, and
+helpers of the training tests (a resumed run next to a straight one, state-dict comparison)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hgrl import config, scenario
+from hgrl.conflicts import conflict_map, paper_relation
+from hgrl.env.features import GraphInput
 from hgrl.env.state import Snapshot, VehicleState
+from hgrl.graph import build_graph
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -74,5 +79,74 @@ def make_snapshot():
             lane = env.move_by_name[m].lane_id
             queue[lane], wait[lane] = 1, w
         return Snapshot(0.0, vehicles, queue, wait)
+
+    return _make
+
+
+@pytest.fixture
+def assert_same_state():
+    """Asserts two nested state dicts (tensors, arrays, numbers, lists, dicts) are identical."""
+    import torch  # only the training tests need torch
+
+    def _same(a, b, where="state"):
+        assert type(a) is type(b), f"{where}: {type(a).__name__} != {type(b).__name__}"
+        if isinstance(a, dict):
+            assert a.keys() == b.keys(), f"{where}: keys {sorted(a)} != {sorted(b)}"
+            for k in a:
+                _same(a[k], b[k], f"{where}.{k}")
+        elif isinstance(a, list | tuple):
+            assert len(a) == len(b), f"{where}: length {len(a)} != {len(b)}"
+            for i, (x, y) in enumerate(zip(a, b, strict=True)):
+                _same(x, y, f"{where}[{i}]")
+        elif isinstance(a, torch.Tensor):
+            assert a.dtype == b.dtype and torch.equal(a, b), f"{where}: tensors differ"
+        elif isinstance(a, np.ndarray):
+            assert a.dtype == b.dtype and np.array_equal(a, b), f"{where}: arrays differ"
+        else:
+            assert a == b, f"{where}: {a!r} != {b!r}"
+
+    return _same
+
+
+@pytest.fixture
+def train_resumed(tmp_path):
+    """Trains `tiny` (a budget of 2 updates in `section`) twice: straight through, and as a run of
+    1 update that a second call of `train` with the full budget resumes in the same folder.
+    Returns (straight payload, resumed payload, log lines of the resuming call)."""
+    from hgrl.learn.train import train
+
+    def _run(tiny: config.Config, section: str, method: str, seed: int, intersection: str = "I"):
+        assert getattr(tiny, section).iterations == 2
+        scn = tmp_path / "scn"
+        straight = train(tiny, intersection, 1.0, method, seed, tmp_path / "straight", scn, log=lambda s: None)
+        first = tiny.replace(section, iterations=1)
+        half = train(first, intersection, 1.0, method, seed, tmp_path / "resumed", scn, log=lambda s: None)
+        assert (half["iteration"], half["complete"]) == (1, True)
+        lines: list[str] = []
+        resumed = train(tiny, intersection, 1.0, method, seed, tmp_path / "resumed", scn, log=lines.append)
+        return straight, resumed, lines
+
+    return _run
+
+
+@pytest.fixture
+def random_graphs():
+    """Random interaction graphs of Intersection I's movements (paper conflict table): one per
+    entry of `n_nodes`, 28 features per node, the first half of the nodes (at least one) agents."""
+    cmap = conflict_map(paper_relation(), [f"{leg}-{t}" for leg in "NESW" for t in "RSL"])
+
+    def _make(n_nodes, heterogeneous, seed=0):
+        rng = np.random.default_rng(seed)
+        out = []
+        for n in n_nodes:
+            inp = GraphInput(
+                ids=tuple(str(i) for i in range(n)),
+                movements=tuple(rng.choice(sorted(cmap), n)),
+                xy_m=rng.uniform(-60, 60, (n, 2)),
+                features=rng.normal(size=(n, 28)).astype(np.float32),
+                agent=np.arange(n) < max(1, n // 2),
+            )
+            out.append(build_graph(inp, cmap, 50.0, heterogeneous=heterogeneous))
+        return out
 
     return _make

@@ -32,6 +32,7 @@ def make_env(cfg, build, tmp_path):
 @pytest.mark.filterwarnings("error")  # the API test reports most mistakes as warnings
 def test_parallel_api(make_env):
     env = make_env(intersection="I", demand=600, penetration=0.5, seed=1)
+    env.action_space("any").seed(0)  # one space object for all agents: the test's random actions are seeded
     parallel_api_test(env, num_cycles=300)
 
 

@@ -131,6 +131,8 @@ def test_every_stage_lists_exactly_the_code_it_imports():
         deps = {d if isinstance(d, str) else next(iter(d)) for d in st["deps"]}
         listed = {d for d in deps if d.split("/")[0] in PACKAGES and d.endswith(".py")}
         code = stage_code(graph, module)
-        assert listed == code, f"{name}: lists {sorted(listed - code)} it does not import, misses {sorted(code - listed)}"
+        assert listed == code, (
+            f"{name}: lists {sorted(listed - code)} it does not import, misses {sorted(code - listed)}"
+        )
         if "hgrl/recording/trace_writer.py" in code:
             assert "hgrl/schemas" in deps, f"{name}: writes traces, so it depends on hgrl/schemas"

@@ -2,18 +2,12 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 import torch
 from torch_geometric.data import Batch
 
-from hgrl.conflicts import conflict_map, paper_relation
-from hgrl.env.features import GraphInput
-from hgrl.graph import build_graph
 from hgrl.methods import VARIANTS
 from hgrl.model import ActorCritic, ModelDims, TopKConflictAttention, topk_mask
-
-CMAP = conflict_map(paper_relation(), [f"{leg}-{t}" for leg in "NESW" for t in "RSL"])
 
 
 def _random_edges(n, e, seed):
@@ -59,26 +53,11 @@ def test_sparse_attention_equals_the_dense_reference(k):
     assert torch.allclose(sums[degree > 0], torch.ones(int((degree > 0).sum())), atol=1e-6)
 
 
-def _graphs(n_nodes, heterogeneous, seed=0):
-    rng = np.random.default_rng(seed)
-    out = []
-    for n in n_nodes:
-        inp = GraphInput(
-            ids=tuple(str(i) for i in range(n)),
-            movements=tuple(rng.choice(sorted(CMAP), n)),
-            xy_m=rng.uniform(-60, 60, (n, 2)),
-            features=rng.normal(size=(n, 28)).astype(np.float32),
-            agent=np.arange(n) < max(1, n // 2),
-        )
-        out.append(build_graph(inp, CMAP, 50.0, heterogeneous=heterogeneous))
-    return out
-
-
 @pytest.mark.parametrize("method", sorted(VARIANTS))
-def test_every_variant_gives_per_agent_outputs(method):
+def test_every_variant_gives_per_agent_outputs(method, random_graphs):
     torch.manual_seed(0)
     model = ActorCritic(method, ModelDims(obs_dim=28))
-    graphs = _graphs([1, 4, 12], VARIANTS[method].graph != "homogeneous")
+    graphs = random_graphs([1, 4, 12], VARIANTS[method].graph != "homogeneous")
     batch = Batch.from_data_list(graphs)
     n_agents = 1 + 2 + 6
     logits, value, extras = model(batch)
@@ -111,9 +90,9 @@ def test_each_variant_builds_the_layers_its_ablation_row_names():
     assert len(set(params.values())) == len(params)  # six different networks from one class
 
 
-def test_the_graph_less_variant_ignores_the_edges():
+def test_the_graph_less_variant_ignores_the_edges(random_graphs):
     torch.manual_seed(0)
-    (graph,) = _graphs([6], heterogeneous=True)
+    (graph,) = random_graphs([6], heterogeneous=True)
     bare = graph.clone()
     for rel in bare.edge_types:
         bare[rel].edge_index = bare[rel].edge_index[:, :0]

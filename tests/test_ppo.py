@@ -1,4 +1,4 @@
-"""GAE against closed-form values, per-agent trajectories."""
+"""GAE against closed-form values, per-agent trajectories, the reward scale, the PPO update."""
 
 from __future__ import annotations
 
@@ -63,18 +63,44 @@ def test_advantages_follow_each_agent_through_the_steps():
     assert steps[2].advantages.tolist() == [16.0, 1.0]
 
 
-def test_update_moves_the_policy_towards_positive_advantages():
+def test_advantages_use_scaled_rewards_and_report_unscaled_returns():
+    # a: steps 0-2, enters the box at step 2; b: steps 1-2, cut by the episode end (V = 10 on the
+    # critic's scale, so the bootstrap is not scaled again)
+    steps = [
+        _step(["a"], [1.0], [0.5], [False]),
+        _step(["a", "b"], [0.0, 4.0], [1.0, 2.0], [False, False]),
+        _step(["b", "a"], [6.0, 2.0], [3.0, 1.5], [False, True]),
+    ]
+    g, lam, c = 0.9, 0.8, 0.1
+    returns = add_advantages(steps, bootstrap={"b": 10.0}, gamma=g, lam=lam, reward_scale=c)
+    assert returns == pytest.approx([1.0 + 0.0 + 2.0, 4.0 + 6.0])  # unscaled sums, in order of appearance
+    a2 = 0.2 - 1.5
+    a1 = 0.0 + g * 1.5 - 1.0
+    a0 = 0.1 + g * 1.0 - 0.5
+    adv_a = [a0 + g * lam * (a1 + g * lam * a2), a1 + g * lam * a2, a2]
+    b1 = 0.6 + g * 10.0 - 3.0
+    b0 = 0.4 + g * 3.0 - 2.0
+    adv_b = [b0 + g * lam * b1, b1]
+    assert steps[0].advantages.tolist() == pytest.approx([adv_a[0]])
+    assert steps[1].advantages.tolist() == pytest.approx([adv_a[1], adv_b[0]])
+    assert steps[2].advantages.tolist() == pytest.approx([adv_b[1], adv_a[2]])
+    assert steps[0].returns.tolist() == pytest.approx([adv_a[0] + 0.5])
+    assert steps[1].returns.tolist() == pytest.approx([adv_a[1] + 1.0, adv_b[0] + 2.0])
+    assert steps[2].returns.tolist() == pytest.approx([adv_b[1] + 3.0, adv_a[2] + 1.5])
+    assert steps[1].rewards.tolist() == [0.0, 4.0]  # the records keep the unscaled rewards (logged as is)
+
+
+def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
     from torch_geometric.data import Batch  # noqa: F401  (the update batches graphs)
 
     from hgrl.config import PPOConfig
     from hgrl.graph import to_arrays
     from hgrl.learn.ppo import ppo_update
     from hgrl.model import ActorCritic, ModelDims
-    from tests.test_model import _graphs
 
     torch.manual_seed(0)
     model = ActorCritic("hgrl", ModelDims(28))
-    graphs = _graphs([6] * 16, True)
+    graphs = random_graphs([6] * 16, True)
     steps = []
     for g in graphs:
         with torch.no_grad():

@@ -1,13 +1,18 @@
-"""The Wang baseline: observation, reward, DQN target, Stop execution, seeded training."""
+"""The Wang baseline: observation, reward, DQN target, Stop execution, the replay buffer, seeded
+and resumed training."""
 
 from __future__ import annotations
 
+import io
+
+import numpy as np
 import pytest
 import torch
 
 from hgrl.baselines import wang
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO, STOP
+from hgrl.learn.dqn import ReplayBuffer
 
 
 @pytest.fixture
@@ -107,3 +112,87 @@ def test_wang_training_is_seeded(cfg, tmp_path):
     assert a["log"] == b["log"] and a["log"][-1]["charts/gradient_steps"] > 0
     assert all(torch.equal(a["learner"]["model"][k], b["learner"]["model"][k]) for k in a["learner"]["model"])
     assert a["meta"]["obs_dim"] == 3 * 6
+
+
+def _transitions(first: int, n: int, obs_dim: int = 2):
+    """n distinguishable transitions numbered first, first + 1, ...: obs [k, k], next_obs [-k, -k]."""
+    return [
+        ([float(k)] * obs_dim, k % 2, 0.5 * k, [-float(k)] * obs_dim, float(k % 3 == 0))
+        for k in range(first, first + n)
+    ]
+
+
+def _round_trip(buffer: ReplayBuffer) -> ReplayBuffer:
+    """A fresh buffer loaded from `buffer`'s state dict, read back as a checkpoint is."""
+    stream = io.BytesIO()
+    torch.save(buffer.state_dict(), stream)
+    stream.seek(0)
+    fresh = ReplayBuffer(buffer.capacity, buffer.obs.shape[1])
+    fresh.load_state_dict(torch.load(stream, weights_only=True))
+    return fresh
+
+
+def _same_buffer(a: ReplayBuffer, b: ReplayBuffer) -> None:
+    assert (a.pos, a.size) == (b.pos, b.size)
+    for k in ("obs", "next_obs", "action", "reward", "done"):
+        assert np.array_equal(getattr(a, k), getattr(b, k)), k
+
+
+def test_replay_buffer_wraps_around_overwriting_the_oldest():
+    buf = ReplayBuffer(5, 2)
+    buf.add(_transitions(0, 3))
+    assert (buf.pos, buf.size) == (3, 3)
+    buf.add(_transitions(3, 4))  # 7 transitions in 5 slots: 5 and 6 overwrite 0 and 1
+    assert (buf.pos, buf.size) == (2, 5)
+    assert buf.obs[:, 0].tolist() == [5, 6, 2, 3, 4]
+    assert buf.next_obs[:, 1].tolist() == [-5, -6, -2, -3, -4]
+    assert buf.action.tolist() == [1, 0, 0, 1, 0]
+    assert buf.reward.tolist() == [2.5, 3.0, 1.0, 1.5, 2.0]
+    assert buf.done.tolist() == [0.0, 1.0, 0.0, 1.0, 0.0]
+    buf.add(_transitions(7, 5))  # exactly one more lap: every slot rewritten, pos back where it was
+    assert (buf.pos, buf.size) == (2, 5)
+    assert buf.obs[:, 0].tolist() == [10, 11, 7, 8, 9]
+
+
+@pytest.mark.parametrize("n", [0, 3, 5, 7, 12], ids=lambda n: f"{n}-added")
+def test_replay_buffer_state_round_trip(n):
+    """Empty, part-filled, exactly full and wrapped buffers: the loaded copy holds the same rows,
+    position and size, samples the same batches and goes on filling the same slots."""
+    buf = ReplayBuffer(5, 2)
+    buf.add(_transitions(0, n))
+    copy = _round_trip(buf)
+    _same_buffer(buf, copy)
+    if n:
+        batches = [b.sample(64, torch.Generator().manual_seed(7)) for b in (buf, copy)]
+        for x, y in zip(*batches, strict=True):
+            assert torch.equal(x, y)
+        assert set(batches[0][0][:, 0].tolist()) <= set(buf.obs[: buf.size, 0].tolist())  # filled rows only
+    buf.add(_transitions(100, 3))
+    copy.add(_transitions(100, 3))
+    _same_buffer(buf, copy)
+
+
+def test_wang_training_resumes_exactly(cfg, train_resumed, assert_same_state):
+    """1 update, then a resume to 2, gives the run of 2 updates straight through. The replay
+    buffer (300) wraps within the first update and the target network syncs within it too (every
+    10 gradient steps), so both are checkpointed mid-cycle."""
+    tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace(
+        "wang",
+        iterations=2,
+        hidden=(32, 32),
+        buffer_size=300,
+        learning_starts=50,
+        batch_size=16,
+        target_update=10,
+    )
+    straight, resumed, lines = train_resumed(tiny, "wang", "wang", seed=2)
+    assert any("resuming after update 1 of 2" in s for s in lines)
+    assert [s.split(" |")[0] for s in lines if s.startswith("update ")] == ["update 2/2"]  # only the second ran
+    log = straight["log"]
+    assert log[0]["charts/replay_size"] == 300 and log[0]["global_step"] > 300  # wrapped in update 1
+    assert log[0]["global_step"] % 300 != 0  # ... and stopped mid-lap: the write position matters
+    assert 0 < log[0]["charts/gradient_steps"] and log[0]["charts/gradient_steps"] % 10 != 0  # target != net
+    assert log[1]["charts/gradient_steps"] > log[0]["charts/gradient_steps"]
+    assert resumed["log"] == log
+    assert (resumed["iteration"], resumed["complete"]) == (2, True)
+    assert_same_state(resumed["learner"], straight["learner"])  # model, target, optimizer, replay, updates

@@ -1,9 +1,11 @@
-"""The Yan baseline: platoons, observation, reward, acceleration execution, returns, full penetration."""
+"""The Yan baseline: platoons, observation, reward, acceleration execution, returns, full penetration,
+the PettingZoo API, seeded and resumed training."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from pettingzoo.test import parallel_api_test
 
 from hgrl.baselines import yan
 from hgrl.config import ConfigError
@@ -96,3 +98,27 @@ def test_yan_training_is_seeded(cfg, tmp_path):
     b = train(tiny, "I", 1.0, "yan", 1, tmp_path / "b", scenario_dir=tmp_path / "scn", log=lambda s: None)
     assert a["log"] == b["log"] and a["log"][-1]["global_step"] > 0
     assert a["meta"]["obs_dim"] == 4 + 4 * 5  # E-L conflicts with five movements in the paper table, used symmetrically
+
+
+def test_yan_training_resumes_exactly(cfg, train_resumed, assert_same_state):
+    """1 update, then a resume to 2, gives the run of 2 updates straight through: the same log,
+    weights and Adam state (its moments and step count)."""
+    tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace("yan", iterations=2)
+    straight, resumed, lines = train_resumed(tiny, "yan", "yan", seed=1)
+    assert any("resuming after update 1 of 2" in s for s in lines)
+    assert [s.split(" |")[0] for s in lines if s.startswith("update ")] == ["update 2/2"]  # only the second ran
+    assert resumed["log"] == straight["log"] and len(straight["log"]) == 2
+    assert (resumed["iteration"], resumed["complete"]) == (2, True)
+    assert_same_state(resumed["learner"], straight["learner"])
+    steps = {int(s["step"]) for s in straight["learner"]["optimizer"]["state"].values()}
+    assert steps == {2 * tiny.yan.minibatches}  # Adam went on counting across the resume
+
+
+@pytest.mark.filterwarnings("error")  # the API test reports most mistakes as warnings
+def test_parallel_api(cfg, build, tmp_path):
+    env = yan.YanEnv(cfg, build("I", demand=600, penetration=1.0, seed=1), output_dir=tmp_path / "sumo")
+    env.action_space("any").seed(0)  # one space object for all agents: the test's random actions are seeded
+    try:
+        parallel_api_test(env, num_cycles=300)
+    finally:
+        env.close()
