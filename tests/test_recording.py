@@ -13,6 +13,7 @@ import yaml
 from mcap.reader import make_reader
 
 from hgrl import config
+from hgrl.cli import run as cli_run
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.learn.train import train
@@ -140,43 +141,44 @@ def test_rrd_holds_the_map_graph_decisions_on_sim_time(recorded):
     assert done.returncode == 0, done.stderr
 
 
-def run_cli(setup, tmp_path, *extra):
+def run_cli(setup, tmp_path, capsys, *extra):
+    """`hgrl.cli.run.main` in-process on the model of `setup`: (exit code, stderr)."""
     _, params, model, scn = setup
-    args = [
-        sys.executable,
-        "-m",
-        "hgrl.cli.run",
-        "--controller",
-        "hgrl",
-        "--checkpoint",
-        str(model),
-        "--intersection",
-        "I",
-        "--demand",
-        "900",
-        "--penetration",
-        "1.0",
-        "--seed",
-        "100",
-        "--out",
-        str(tmp_path / "row.json"),
-        "--params",
-        str(params),
-        "--scenario-dir",
-        str(scn),
-        *extra,
-    ]
-    return subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+    code = cli_run.main(
+        [
+            "--controller",
+            "hgrl",
+            "--checkpoint",
+            str(model),
+            "--intersection",
+            "I",
+            "--demand",
+            "900",
+            "--penetration",
+            "1.0",
+            "--seed",
+            "100",
+            "--out",
+            str(tmp_path / "row.json"),
+            "--params",
+            str(params),
+            "--scenario-dir",
+            str(scn),
+            *extra,
+        ]
+    )
+    return code, capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
     ("name", "message"),
     [("exists.rrd", "exists (pass --overwrite"), ("file.txt/x.rrd", "not a writable folder"), ("x.mp4", "end in .rrd")],
 )
-def test_bad_recording_paths_fail_before_the_episode(setup, tmp_path, name, message):
+def test_bad_recording_paths_fail_before_the_episode(setup, tmp_path, capsys, name, message):
     (tmp_path / "exists.rrd").write_text("old")
     (tmp_path / "file.txt").write_text("")
-    done = run_cli(setup, tmp_path, "--record", str(tmp_path / name))
-    assert done.returncode == 2 and message in done.stderr
+    code, err = run_cli(setup, tmp_path, capsys, "--record", str(tmp_path / name))
+    assert code == 2 and message in err
+    assert "Traceback" not in err
     assert not (tmp_path / "row.json").exists()
     assert (tmp_path / "exists.rrd").read_text() == "old"

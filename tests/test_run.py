@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from hgrl.baselines.rules import AlwaysGo, FixedTimeSignal, Unsignalized
+from hgrl.cli import run as run_cli
 from hgrl.episode import run_episode
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -65,6 +66,16 @@ def _run_cli(args, cwd=ROOT):
     return subprocess.run([sys.executable, "-m", "hgrl.cli.run", *args], capture_output=True, text=True, cwd=cwd)
 
 
+def _refused(capsys, args) -> str:
+    """`hgrl.cli.run.main(args)` in-process on a user mistake: exit code 2 and an `error: ...`
+    without a traceback; returns what it printed to stderr."""
+    code = run_cli.main(args)
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert err.startswith("error: ") and "Traceback" not in err
+    return err
+
+
 BASE = [
     "--controller",
     "tl",
@@ -82,6 +93,7 @@ BASE = [
 
 
 def test_cli_writes_the_metrics_json(tmp_path):
+    """The one end-to-end run of `python -m hgrl.cli.run` as its own process (the module entry point)."""
     out = tmp_path / "runs" / "x.json"
     done = _run_cli([*BASE, "--out", str(out), "--scenario-dir", str(tmp_path / "scn")])
     assert done.returncode == 0, done.stderr
@@ -90,6 +102,13 @@ def test_cli_writes_the_metrics_json(tmp_path):
     assert row["controller"] == "tl" and row["seed"] == 0 and row["horizon_s"] == 120.0
     assert "travel_time_s" in done.stdout
     assert list(out.parent.iterdir()) == [out]  # no temporary file left beside it
+
+
+def _with(change):
+    args = list(BASE)
+    i = args.index(change[0])
+    args[i + 1] = change[1]
+    return args
 
 
 @pytest.mark.parametrize(
@@ -101,18 +120,23 @@ def test_cli_writes_the_metrics_json(tmp_path):
         (("--demand", "-100"), "--demand: demand must be > 0"),
         (("--seed", "-1"), "--seed: must be >= 0"),
         (("--horizon-s", "5"), "--horizon-s: must be > episode.warmup_s"),
-        (("--seed", "zero"), "argument --seed: invalid int value: 'zero'"),
     ],
 )
-def test_cli_rejects_bad_arguments(tmp_path, change, message):
-    args = list(BASE)
-    i = args.index(change[0])
-    args[i + 1] = change[1]
+def test_cli_rejects_bad_arguments(tmp_path, capsys, monkeypatch, change, message):
+    monkeypatch.chdir(ROOT)  # the default --params params.yaml, as from the project folder
     out = tmp_path / "x.json"
-    done = _run_cli([*args, "--out", str(out)])
-    assert done.returncode == 2
-    assert message in done.stderr
-    assert "Traceback" not in done.stderr
+    assert message in _refused(capsys, [*_with(change), "--out", str(out)])
+    assert not out.exists()
+
+
+def test_cli_rejects_a_malformed_number(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    out = tmp_path / "x.json"
+    with pytest.raises(SystemExit) as exit_:  # argparse's own error exits rather than returns
+        run_cli.main([*_with(("--seed", "zero")), "--out", str(out)])
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err
+    assert "argument --seed: invalid int value: 'zero'" in err and "Traceback" not in err
     assert not out.exists()
 
 
@@ -134,22 +158,30 @@ def test_cli_rejects_bad_arguments(tmp_path, change, message):
         ),
     ],
 )
-def test_cli_rejects_bad_params(tmp_path, edit, message):
+def test_cli_rejects_bad_params(tmp_path, capsys, edit, message):
     text = (ROOT / "params.yaml").read_text()
     assert edit[0] in text
     params = tmp_path / "params.yaml"
     params.write_text(text.replace(edit[0], edit[1]))
     out = tmp_path / "x.json"
-    done = _run_cli([*BASE, "--out", str(out), "--params", str(params)])
-    assert done.returncode == 2
-    assert message in done.stderr and str(params) in done.stderr
-    assert "Traceback" not in done.stderr
+    err = _refused(capsys, [*BASE, "--out", str(out), "--params", str(params)])
+    assert message in err and str(params) in err
     assert not out.exists()
 
 
-def test_cli_rejects_an_unwritable_or_directory_out(tmp_path):
-    done = _run_cli([*BASE, "--out", str(tmp_path)])
-    assert done.returncode == 2 and "is a directory" in done.stderr
+def test_cli_rejects_an_unwritable_or_directory_out(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    folder = tmp_path / "runs"
+    folder.mkdir()
+    assert f"--out: {folder} is a directory" in _refused(capsys, [*BASE, "--out", str(folder)])
+    assert list(folder.iterdir()) == []
+    # below a file: refused before the episode, and the file is left as it was
+    blocker = tmp_path / "f.txt"
+    blocker.write_text("keep")
+    assert f"--out: {blocker} is a file, not a folder" in _refused(capsys, [*BASE, "--out", str(blocker / "x.json")])
+    assert f"--out: {blocker} is a file" in _refused(capsys, [*BASE, "--out", str(blocker / "sub" / "x.json")])
+    assert blocker.read_text() == "keep"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.txt", "runs"]
 
 
 @pytest.mark.parametrize("controller", [Unsignalized, AlwaysGo])

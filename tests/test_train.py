@@ -16,6 +16,7 @@ import torch
 import yaml
 
 from hgrl import checkpoint, config
+from hgrl.cli import run as run_cli
 from hgrl.learn.train import train
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -93,7 +94,7 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert payload["meta"]["obs_dim"] == 28
 
 
-def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tiny, tmp_path):
+def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tiny, tmp_path, capsys):
     _, params = tiny
     reference = pd.read_csv(trained / checkpoint.LOG_FILE)
     # kill a second run of the same seed as soon as its first update is on disk
@@ -110,33 +111,11 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     assert partial["iteration"] == 1 and not partial["complete"]
     assert pd.read_csv(out / checkpoint.LOG_FILE).equals(reference.iloc[:1])
     # a half-trained model is not offered for evaluation
-    run = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "hgrl.cli.run",
-            "--controller",
-            "hgrl",
-            "--checkpoint",
-            str(out),
-            "--intersection",
-            "I",
-            "--demand",
-            "600",
-            "--penetration",
-            "1.0",
-            "--seed",
-            "100",
-            "--out",
-            str(tmp_path / "x.json"),
-            "--params",
-            str(params),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+    code, err, x = _run(
+        ["--controller", "hgrl", "--checkpoint", str(out), "--intersection", "I"], tmp_path, params, capsys
     )
-    assert run.returncode == 2 and "training stopped at update 1 of 2" in run.stderr
+    assert code == 2 and "training stopped at update 1 of 2" in err
+    assert not x.exists()
     # the same command again resumes and ends exactly where an uninterrupted run ends
     proc = _train_cli(params, out, tmp_path / "scn")
     stdout, stderr = proc.communicate(timeout=300)
@@ -147,13 +126,11 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
 
 
-def _run(args, tmp_path, params):
+def _run(args, tmp_path, params, capsys):
+    """`hgrl.cli.run.main` in-process on a 60 s episode: (exit code, stderr, the metrics JSON path)."""
     out = tmp_path / "x.json"
-    done = subprocess.run(
+    code = run_cli.main(
         [
-            sys.executable,
-            "-m",
-            "hgrl.cli.run",
             *args,
             "--demand",
             "600",
@@ -169,47 +146,56 @@ def _run(args, tmp_path, params):
             str(params),
             "--scenario-dir",
             str(tmp_path / "scn"),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+        ]
     )
-    return done, out
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    return code, err, out
 
 
-def test_evaluate_a_checkpoint(trained, tiny, tmp_path):
+def test_evaluate_a_checkpoint(trained, tiny, tmp_path, capsys):
     _, params = tiny
-    done, out = _run(["--controller", "hgrl", "--checkpoint", str(trained), "--intersection", "I"], tmp_path, params)
-    assert done.returncode == 0, done.stderr
+    code, err, out = _run(
+        ["--controller", "hgrl", "--checkpoint", str(trained), "--intersection", "I"], tmp_path, params, capsys
+    )
+    assert code == 0, err
     row = json.loads(out.read_text())
     assert row["controller"] == "hgrl" and row["decisions"] > 0 and row["n_vehicles"] > 0
     assert row["checkpoint"] == str(trained)
 
 
-def test_checkpoint_that_does_not_fit_is_refused(trained, tiny, tmp_path):
+def test_checkpoint_that_does_not_fit_is_refused(trained, tiny, tmp_path, capsys):
     _, params = tiny
-    done, out = _run(["--controller", "hgrl", "--checkpoint", str(trained), "--intersection", "II"], tmp_path, params)
-    assert done.returncode == 2 and "trained for intersection I, asked to drive II" in done.stderr
-    assert not out.exists()
-    done, _ = _run(["--controller", "drl", "--checkpoint", str(trained), "--intersection", "I"], tmp_path, params)
-    assert done.returncode == 2 and "holds a 'hgrl' model, not 'drl'" in done.stderr
+
+    def refused(*args) -> str:
+        code, err, out = _run(list(args), tmp_path, params, capsys)
+        assert code == 2, err
+        assert not out.exists()
+        return err
+
+    assert "trained for intersection I, asked to drive II" in refused(
+        "--controller", "hgrl", "--checkpoint", str(trained), "--intersection", "II"
+    )
+    assert "holds a 'hgrl' model, not 'drl'" in refused(
+        "--controller", "drl", "--checkpoint", str(trained), "--intersection", "I"
+    )
     # other feature size: the same weights labelled for the T (16 features)
     payload = checkpoint.load(trained)
     payload["meta"]["intersection"] = "II"
     relabelled = tmp_path / "relabelled"
     checkpoint.save_atomic(relabelled / checkpoint.FILE, payload)
-    done, _ = _run(["--controller", "hgrl", "--checkpoint", str(relabelled), "--intersection", "II"], tmp_path, params)
-    assert done.returncode == 2 and "takes 28 observation features, the scenario gives 16" in done.stderr
+    assert "takes 28 observation features, the scenario gives 16" in refused(
+        "--controller", "hgrl", "--checkpoint", str(relabelled), "--intersection", "II"
+    )
     # a corrupted file
     broken = tmp_path / "broken"
     broken.mkdir()
     data = (trained / checkpoint.FILE).read_bytes()
     (broken / checkpoint.FILE).write_bytes(data[: len(data) // 2])
-    done, _ = _run(["--controller", "hgrl", "--checkpoint", str(broken), "--intersection", "I"], tmp_path, params)
-    assert done.returncode == 2 and "is corrupted or not a checkpoint" in done.stderr
-    assert "Traceback" not in done.stderr
-    done, _ = _run(["--controller", "hgrl", "--intersection", "I"], tmp_path, params)
-    assert done.returncode == 2 and "--checkpoint: required" in done.stderr
+    assert "is corrupted or not a checkpoint" in refused(
+        "--controller", "hgrl", "--checkpoint", str(broken), "--intersection", "I"
+    )
+    assert "--checkpoint: required" in refused("--controller", "hgrl", "--intersection", "I")
 
 
 def test_other_params_in_the_same_folder_are_refused(trained, tiny):
