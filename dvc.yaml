@@ -572,6 +572,66 @@ stages:
       - data/eval/${item.intersection}-p1.0-${item.controller}.csv:
           cache: false
 
+  evaluate_resolver:  # the resolver alone (every CAV always Go): the control of every learned row
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${scenario.penetrations}
+    cmd: python -m pipeline.evaluate --controller resolver --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-resolver.csv
+    deps:
+      - data/scenarios
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - tl
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-resolver.csv:
+          cache: false
+
   tables:
     cmd: python -m pipeline.tables --eval data/eval --models data/models --out data/results
     deps:

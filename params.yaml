@@ -27,6 +27,8 @@ env:
   right_turn_agents: false      # right-turning CAVs are not agents (paper: non-conflicting)
   conflict_source: paper        # paper | derived
   stop_gap_m: 0.5               # IDM jam distance to the stop line when stopping
+  entry_ready_m: 3.0            # resolver: a vehicle SUMO drives this close to its line may enter any moment,
+  entry_lookahead_s: 1.0        # or one that, keeping its speed this long, could no longer stop before it
   waiting_norm_s: 60.0          # waiting times are divided by this (and clipped to 1) in obs/reward
   queue_norm_veh: 13.0          # queue lengths are divided by this (100 m lane / 7.5 m per vehicle)
   position_norm_m: 130.0        # x, y relative to the junction centre are divided by this
@@ -43,6 +45,8 @@ episode:
   horizon_s: 600.0              # demand is inserted during [0, horizon_s)
   warmup_s: 60.0                # vehicles scheduled before this are not measured
   drain_max_s: 600.0            # after the horizon, run until the measured vehicles leave, at most this
+  lockup_s: 120.0               # watchdog: the box standing still (occupied, nobody moving) this long ends
+                                # the episode, flagged `locked_up` in its row
 tl:
   green_s: 30.0
   yellow_s: 3.0

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import types
 import typing
 from dataclasses import dataclass, field
@@ -14,6 +15,9 @@ import yaml
 from hgrl.methods import FULL_PENETRATION_ONLY, LEARNED, VARIANTS
 
 INTERSECTIONS = ("I", "II")
+# One vehicle per second per entrance: more than SUMO can insert on an approach, and a bound on
+# the demand file's size.
+MAX_DEMAND_VPH = 3600.0
 CONFLICT_SOURCES = ("paper", "derived")
 TURNS = ("R", "S", "L")
 # SUMO junction types offered for the unsignalized junction (right_before_left deadlocks at
@@ -110,6 +114,8 @@ class EnvConfig:
     right_turn_agents: bool = False
     conflict_source: str = "paper"
     stop_gap_m: float = 0.5
+    entry_ready_m: float = 3.0
+    entry_lookahead_s: float = 1.0
     waiting_norm_s: float = 60.0
     queue_norm_veh: float = 13.0
     position_norm_m: float = 130.0
@@ -117,6 +123,8 @@ class EnvConfig:
     def validate(self, key: str) -> None:
         _require(0 < self.control_zone_m <= 100, f"{key}.control_zone_m", "must be in (0, 100]")
         _require(self.decision_interval_s > 0, f"{key}.decision_interval_s", "must be > 0")
+        _require(self.entry_ready_m >= 0, f"{key}.entry_ready_m", "must be >= 0")
+        _require(self.entry_lookahead_s >= 0, f"{key}.entry_lookahead_s", "must be >= 0")
         _require(
             self.conflict_source in CONFLICT_SOURCES,
             f"{key}.conflict_source",
@@ -155,11 +163,13 @@ class EpisodeConfig:
     horizon_s: float = 600.0
     warmup_s: float = 60.0
     drain_max_s: float = 600.0
+    lockup_s: float = 120.0
 
     def validate(self, key: str) -> None:
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
         _require(0 <= self.warmup_s < self.horizon_s, f"{key}.warmup_s", "must be in [0, horizon_s)")
         _require(self.drain_max_s >= 0, f"{key}.drain_max_s", "must be >= 0")
+        _require(self.lockup_s > 0, f"{key}.lockup_s", "must be > 0")
 
 
 @dataclass(frozen=True)
@@ -362,7 +372,11 @@ def check_intersection(name: str, key: str = "intersection") -> str:
 
 
 def check_demand(value: float, key: str = "demand") -> float:
-    _require(value > 0, key, f"demand must be > 0 veh/h, got {value}")
+    _require(
+        math.isfinite(value) and 0 < value <= MAX_DEMAND_VPH,
+        key,
+        f"demand must be in (0, {MAX_DEMAND_VPH:g}] veh/h per entrance, got {value}",
+    )
     return value
 
 
@@ -454,6 +468,11 @@ def load(path: str | Path = "params.yaml") -> Config:
         config.validate()
     except ConfigError as err:
         raise ConfigError(f"{path}: {err}") from None
+    if isinstance(data, dict) and data.get("scale", "default") != "smoke" and data.get("smoke"):
+        try:  # the smoke budgets are checked whatever the scale, so a bad one never waits for its day
+            _build(Config, apply_scale({**data, "scale": "smoke"}), "").validate()
+        except ConfigError as err:
+            raise ConfigError(f"{path}: with scale smoke: {err}") from None
     return config
 
 

@@ -135,6 +135,9 @@ def episode_row(
         overrides=counters.overrides,
         decisions=counters.decisions,
         override_rate=counters.overrides / counters.decisions if counters.decisions else 0.0,
+        deadlock_s=counters.deadlock_s,
+        locked_up=int(counters.locked_up),
+        drain_limit_hit=int(counters.drain_limit_hit),
         sim_end_s=stats["sim_end_s"],
     )
     row.update(

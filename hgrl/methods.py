@@ -38,7 +38,7 @@ LEARNED_BASELINES = ("wang", "yan")
 LEARNED = (*VARIANTS, *LEARNED_BASELINES)
 # Controllers without a model: fixed-time signal, SUMO's unsignalized junction, and the
 # conflict resolver alone (every agent always Go).
-RULE_BASED = ("tl", "notl", "always_go")
+RULE_BASED = ("tl", "notl", "resolver")
 CONTROLLERS = (*RULE_BASED, *LEARNED)
 # Methods that control every vehicle and so only run at full CAV penetration.
 FULL_PENETRATION_ONLY = frozenset({"yan"})
@@ -46,7 +46,7 @@ FULL_PENETRATION_ONLY = frozenset({"yan"})
 LABELS = {
     "tl": "TL",
     "notl": "NoTL",
-    "always_go": "Resolver",
+    "resolver": "Resolver",
     "yan": "Yan",
     "wang": "Wang",
     "hgrl": "HGRL",

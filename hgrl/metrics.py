@@ -49,6 +49,10 @@ METRICS: dict[str, Metric] = {
     "overrides": Metric("resolver overrides"),
     "decisions": Metric("decisions"),
     "override_rate": Metric("override rate", summary=True),
+    # The watchdog: a box standing still, an episode ended by it or by the drain limit.
+    "deadlock_s": Metric("box standstill [s]", summary=True, table=True, tracked=True),
+    "locked_up": Metric("locked up (episode ended by the watchdog)", summary=True, tracked=True),
+    "drain_limit_hit": Metric("ended at the drain limit", summary=True, table=True, tracked=True),
     "sim_end_s": Metric("simulation end [s]"),
 }
 SUMMARY_METRICS = tuple(k for k, m in METRICS.items() if m.summary)

@@ -8,7 +8,8 @@ from hgrl.methods import LABELS, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
 from hgrl.stats import cell_stats
 
-LEARNED_AT_EVERY_RATE = ("wang", "hgrl")
+# Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
+AT_EVERY_RATE = ("resolver", "wang", "hgrl")
 AT_FULL_PENETRATION = ("tl", "notl", "yan")
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 
@@ -28,7 +29,7 @@ def _wide(cells: pd.DataFrame, row_keys: list[str], demands) -> pd.DataFrame:
 
 
 def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
-    order = [(c, p) for p in penetrations for c in LEARNED_AT_EVERY_RATE] + [(c, 1.0) for c in AT_FULL_PENETRATION]
+    order = [(c, p) for p in penetrations for c in AT_EVERY_RATE] + [(c, 1.0) for c in AT_FULL_PENETRATION]
     present = [k for k in order if k in frame.index]
     out = frame.loc[present].reset_index()
     out.insert(0, "model", [LABELS[c] for c in out["controller"]])
@@ -38,7 +39,7 @@ def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
 def main_table(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
     """Table 3 (Intersection I, every demand) or Table 4 (Intersection II at 900 veh/h)."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
-    sel = sel[sel["controller"].isin(LEARNED_AT_EVERY_RATE) | (sel["penetration"] == 1.0)]
+    sel = sel[sel["controller"].isin(AT_EVERY_RATE) | (sel["penetration"] == 1.0)]
     cells = _cells(sel, ["controller", "penetration", "demand_vph"])
     return _order(_wide(cells, ["controller", "penetration"], demands), penetrations)
 
@@ -89,8 +90,8 @@ def flat_metrics(rows: pd.DataFrame) -> dict[str, float]:
 
 def penetration_curves(rows: pd.DataFrame, intersection: str, metric: str) -> pd.DataFrame:
     """Paper Figs. 5-7: one row per penetration rate, one column '<Model> d<demand>' per model
-    and demand (the models trained at every rate), mean over seeds."""
-    sel = rows[(rows["intersection"] == intersection) & rows["controller"].isin(LEARNED_AT_EVERY_RATE)]
+    and demand (the rows at every rate: the resolver alone and the learned models), mean over seeds."""
+    sel = rows[(rows["intersection"] == intersection) & rows["controller"].isin(AT_EVERY_RATE)]
     means = sel.groupby(["penetration", "controller", "demand_vph"], sort=True)[metric].mean().reset_index()
     means["column"] = [f"{LABELS[c]} d{d:g}" for c, d in zip(means["controller"], means["demand_vph"], strict=True)]
     wide = means.pivot(index="penetration", columns="column", values=metric)

@@ -79,3 +79,13 @@ def test_load_names_the_file_and_key_of_a_bad_scale(tmp_path):
     path.write_text((ROOT / "params.yaml").read_text().replace("\nscale: default", "\nscale: tiny", 1))
     with pytest.raises(ConfigError, match=r"params\.yaml: scale: must be one of default, smoke, got 'tiny'"):
         config.load(path)
+
+
+def test_a_bad_smoke_budget_is_refused_at_the_default_scale_too(tmp_path):
+    raw = yaml.safe_load((ROOT / "params.yaml").read_text())
+    assert raw["scale"] == "default"
+    raw["smoke"]["ppo"]["iterations"] = 0
+    path = tmp_path / "params.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    with pytest.raises(ConfigError, match=r"params\.yaml: with scale smoke: ppo\.iterations: must be >= 1"):
+        config.load(path)

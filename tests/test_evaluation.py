@@ -21,12 +21,12 @@ def test_rows_do_not_depend_on_the_number_of_workers(cfg, tmp_path):
     """The resolver alone on four cells, in this process and over two (a pool worker runs cells 1
     and 3 and builds their scenarios itself, from the replaced config, in its own folder)."""
     short = cfg.replace("episode", horizon_s=60.0, warmup_s=10.0, drain_max_s=60.0)
-    one = evaluate_cells(short, "always_go", None, CELLS, tmp_path / "one", workers=1, log=lambda s: None)
-    two = evaluate_cells(short, "always_go", None, CELLS, tmp_path / "two", workers=2, log=lambda s: None)
+    one = evaluate_cells(short, "resolver", None, CELLS, tmp_path / "one", workers=1, log=lambda s: None)
+    two = evaluate_cells(short, "resolver", None, CELLS, tmp_path / "two", workers=2, log=lambda s: None)
     pd.testing.assert_frame_equal(one, two)
     got = list(zip(one.intersection, one.demand_vph, one.penetration, one.seed, strict=True))
     assert got == [(c.intersection, c.demand_vph, c.penetration, c.seed) for c in CELLS]  # in cell order
-    assert (one.controller == "always_go").all() and (one.horizon_s == 60.0).all()
+    assert (one.controller == "resolver").all() and (one.horizon_s == 60.0).all()
     assert (one.decisions > 0).all() and one.travel_time_s.nunique() == len(CELLS)  # real, distinct episodes
 
 

@@ -130,3 +130,23 @@ def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
     after = torch.softmax(model(graphs[0])[0], -1)[:, 1].mean()
     assert after > before  # Go had positive advantage everywhere
     assert stats["losses/approx_kl"] > 0 and 0 <= stats["losses/clipfrac"] <= 1
+
+
+def test_an_update_without_decisions_changes_nothing(cfg):
+    from hgrl.learn.ppo import PPOLearner
+    from hgrl.learn.reinforce import ReinforceLearner
+    from hgrl.model import ModelDims
+
+    empty = {"steps": [], "agent_returns": [], "metrics": {}, "decisions": 0, "rewards": []}
+    ppo = PPOLearner(cfg, "hgrl", ModelDims(28), seed=0)
+    before = {k: v.clone() for k, v in ppo.net.state_dict().items()}
+    stats = ppo.update([empty, empty], 0)
+    assert np.isnan(stats["losses/policy_loss"]) and np.isnan(stats["charts/episodic_return"])
+    assert all(torch.equal(before[k], v) for k, v in ppo.net.state_dict().items())
+
+    pg = ReinforceLearner(cfg, 24, seed=0)
+    before = {k: v.clone() for k, v in pg.net.state_dict().items()}
+    nothing = {"obs": np.zeros((0, 1), np.float32), "actions": np.zeros(0, np.int64), "returns": np.zeros(0)}
+    stats = pg.update([{**nothing, "decisions": 0}], 0)
+    assert np.isnan(stats["losses/policy_loss"])
+    assert all(torch.equal(before[k], v) for k, v in pg.net.state_dict().items())

@@ -182,3 +182,60 @@ def test_bad_recording_paths_fail_before_the_episode(setup, tmp_path, capsys, na
     assert "Traceback" not in err
     assert not (tmp_path / "row.json").exists()
     assert (tmp_path / "exists.rrd").read_text() == "old"
+
+
+def test_each_decision_carries_its_own_agents_value(recorded):
+    _, _, mcap = recorded
+    trace = trace_reader.read_trace(mcap)
+    crowded = trace.groupby("time_s").filter(lambda g: len(g) >= 3)
+    assert len(crowded) > 0 and crowded["value"].notna().all()
+    # one critic value per agent: a step with several agents holds several distinct values
+    assert (crowded.groupby("time_s")["value"].nunique() > 1).mean() > 0.9
+
+
+@pytest.mark.parametrize("controller", ["tl", "notl"])
+def test_rule_based_episodes_record_the_map_and_metrics_per_step(setup, tmp_path, controller):
+    cfg, _, _, scn = setup
+    rrd, mcap = tmp_path / "x.rrd", tmp_path / "x.mcap"
+    observer = recorder.EpisodeRecorder(cfg, rrd=rrd, mcap=mcap)
+    row, _ = run_episode(
+        cfg, make_controller(cfg, controller, None, "I", scn), *CELL, scenario_dir=scn, observer=observer
+    )
+    assert row["decisions"] == 0 and len(trace_reader.read_trace(mcap)) == 0
+    with open(mcap, "rb") as f:
+        metrics = [json.loads(m.data) for _, _, m in make_reader(f).iter_messages(topics=["/metrics"])]
+    # one /metrics message per decision interval (1 s) of the episode, then the result
+    assert len(metrics) == pytest.approx(row["sim_end_s"], abs=2)
+    assert max(m["vehicles"] for m in metrics) > 10 and metrics[-1]["result"]["controller"] == controller
+    done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(rrd)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.mcap", "x.rrd"]
+
+
+class _FailsMidway:
+    """A controller that breaks after 20 s of an episode."""
+
+    name, signalized, controls_cavs, last = "broken", False, True, {}
+
+    def __init__(self):
+        from hgrl.baselines.rules import ResolverOnly
+        from hgrl.env.core import IntersectionEnv
+
+        self.env_class = IntersectionEnv
+        self.inner = ResolverOnly()
+
+    def act(self, env):
+        if env.snapshot.time_s > 20.0:
+            raise RuntimeError("controller failed")
+        return self.inner.act(env)
+
+    def observe(self, env, result):
+        return None
+
+
+def test_a_failed_recorded_episode_leaves_nothing_behind(setup, tmp_path):
+    cfg, _, _, scn = setup
+    observer = recorder.EpisodeRecorder(cfg, rrd=tmp_path / "x.rrd", mcap=tmp_path / "x.mcap")
+    with pytest.raises(RuntimeError, match="controller failed"):
+        run_episode(cfg, _FailsMidway(), *CELL, scenario_dir=scn, observer=observer)
+    assert list(tmp_path.iterdir()) == []

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from hgrl.baselines.rules import AlwaysGo, FixedTimeSignal, Unsignalized
+from hgrl.baselines.rules import FixedTimeSignal, ResolverOnly, Unsignalized
 from hgrl.cli import run as run_cli
 from hgrl.episode import run_episode
 
@@ -35,7 +35,7 @@ REQUIRED = {
 }
 
 
-@pytest.mark.parametrize("controller", [Unsignalized, FixedTimeSignal, AlwaysGo])
+@pytest.mark.parametrize("controller", [Unsignalized, FixedTimeSignal, ResolverOnly])
 def test_same_seed_same_metrics(cfg, scenario_dir, controller):
     a, va = run_episode(cfg, controller(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
     b, vb = run_episode(cfg, controller(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
@@ -45,14 +45,14 @@ def test_same_seed_same_metrics(cfg, scenario_dir, controller):
 
 
 def test_other_seed_other_episode(cfg, scenario_dir):
-    a, va = run_episode(cfg, AlwaysGo(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
-    b, vb = run_episode(cfg, AlwaysGo(), "I", 900, 0.6, seed=6, scenario_dir=scenario_dir)
+    a, va = run_episode(cfg, ResolverOnly(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
+    b, vb = run_episode(cfg, ResolverOnly(), "I", 900, 0.6, seed=6, scenario_dir=scenario_dir)
     assert list(va["scheduled_s"]) != list(vb["scheduled_s"])
     assert a["travel_time_s"] != b["travel_time_s"]
 
 
 def test_episode_row_is_complete_and_consistent(cfg, scenario_dir):
-    row, vehicles = run_episode(cfg, AlwaysGo(), "II", 900, 1.0, seed=0, scenario_dir=scenario_dir)
+    row, vehicles = run_episode(cfg, ResolverOnly(), "II", 900, 1.0, seed=0, scenario_dir=scenario_dir)
     assert REQUIRED <= set(row)
     assert row["sumo_version"] == "1.28.0"
     measured = vehicles[(vehicles.scheduled_s >= 10.0) & (vehicles.scheduled_s < 120.0)]
@@ -117,7 +117,10 @@ def _with(change):
         (("--controller", "hgrl2"), "--controller: unknown controller 'hgrl2'"),
         (("--intersection", "III"), "--intersection: unknown intersection 'III'"),
         (("--penetration", "1.5"), "--penetration: penetration must be in [0, 1], got 1.5"),
-        (("--demand", "-100"), "--demand: demand must be > 0"),
+        (("--demand", "-100"), "--demand: demand must be in (0, 3600] veh/h per entrance, got -100"),
+        (("--demand", "inf"), "--demand: demand must be in (0, 3600] veh/h per entrance, got inf"),
+        (("--demand", "nan"), "--demand: demand must be in (0, 3600] veh/h per entrance, got nan"),
+        (("--demand", "1e9"), "--demand: demand must be in (0, 3600] veh/h per entrance, got 1000000000.0"),
         (("--seed", "-1"), "--seed: must be >= 0"),
         (("--horizon-s", "5"), "--horizon-s: must be > episode.warmup_s"),
     ],
@@ -147,7 +150,7 @@ def test_cli_rejects_a_malformed_number(tmp_path, capsys, monkeypatch):
             ("  penetrations: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]", "  penetrations: [0.5, 1.5]"),
             "scenario.penetrations: penetration must be in [0, 1], got 1.5",
         ),
-        (("    I: [600, 900, 1200]", "    I: [600, -900]"), "scenario.demand_vph.I: demand must be > 0"),
+        (("    I: [600, 900, 1200]", "    I: [600, -900]"), "scenario.demand_vph.I: demand must be in (0, 3600]"),
         (("  conflict_source: paper", "  conflict_source: magic"), "env.conflict_source: must be one of"),
         (("  w_v: 0.3", "  w_v: 0.3\n  w_x: 1.0"), "reward.w_x: unknown key"),
         (("  intersections: [I, II]", "  intersections: [I, III]"), "unknown intersection 'III'"),
@@ -184,7 +187,7 @@ def test_cli_rejects_an_unwritable_or_directory_out(tmp_path, capsys, monkeypatc
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.txt", "runs"]
 
 
-@pytest.mark.parametrize("controller", [Unsignalized, AlwaysGo])
+@pytest.mark.parametrize("controller", [Unsignalized, ResolverOnly])
 @pytest.mark.parametrize("intersection", ["I", "II"])
 def test_unsignalized_junction_runs_the_full_horizon_at_1200_without_deadlock(scenario_dir, controller, intersection):
     from hgrl import config
@@ -201,7 +204,7 @@ def test_unsignalized_junction_runs_the_full_horizon_at_1200_without_deadlock(sc
 
 def test_episode_metrics_regression(cfg, scenario_dir, data_regression):
     rows = {}
-    for controller in (Unsignalized, FixedTimeSignal, AlwaysGo):
+    for controller in (Unsignalized, FixedTimeSignal, ResolverOnly):
         row, _ = run_episode(cfg, controller(), "I", 900, 0.6, seed=5, scenario_dir=scenario_dir)
         rows[controller.name] = {
             k: round(v, 6) if isinstance(v, float) else v

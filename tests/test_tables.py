@@ -17,6 +17,7 @@ def rows() -> pd.DataFrame:
     rng = np.random.default_rng(0)
     out = []
     base = {
+        "resolver": 35.0,
         "tl": 70.0,
         "notl": 60.0,
         "yan": 50.0,
@@ -30,7 +31,7 @@ def rows() -> pd.DataFrame:
     }
     for intersection, demands in (("I", (600.0, 900.0, 1200.0)), ("II", (900.0,))):
         for controller, b in base.items():
-            rates = PENETRATIONS if controller in ("wang", "hgrl") else (1.0,)
+            rates = PENETRATIONS if controller in ("resolver", "wang", "hgrl") else (1.0,)
             for p in rates:
                 for d in demands:
                     for seed in (100, 101, 102):
@@ -47,6 +48,8 @@ def rows() -> pd.DataFrame:
                                 "fuel_ml": round(t * 0.8, 3),
                                 "depart_delay_s": round(d / 300.0 + seed - 100, 3),
                                 "n_unfinished": (seed - 100) * int(controller == "yan"),
+                                "deadlock_s": 10.0 * (seed - 100) * int(controller == "yan"),
+                                "drain_limit_hit": int(controller == "yan" and seed == 102),
                             }
                         )
     return pd.DataFrame(out)
@@ -54,8 +57,8 @@ def rows() -> pd.DataFrame:
 
 def test_table3(rows, dataframe_regression):
     t3 = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
-    assert list(t3["model"]) == ["Wang", "HGRL", "Wang", "HGRL", "TL", "NoTL", "Yan"]
-    assert list(t3["penetration"]) == [0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]
+    assert list(t3["model"]) == ["Resolver", "Wang", "HGRL", "Resolver", "Wang", "HGRL", "TL", "NoTL", "Yan"]
+    assert list(t3["penetration"]) == [0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
     assert "d1200_travel_time_s_ci95" in t3.columns and "controller" not in t3.columns
     # one cell by hand: HGRL, p 1.0, 600 veh/h
     cell = rows[
@@ -82,9 +85,14 @@ def test_table4(rows, dataframe_regression):
         "d900_depart_delay_s_ci95",
         "d900_n_unfinished",
         "d900_n_unfinished_ci95",
+        "d900_deadlock_s",
+        "d900_deadlock_s_ci95",
+        "d900_drain_limit_hit",
+        "d900_drain_limit_hit_ci95",
     ]
     yan = t4[t4.model == "Yan"].iloc[0]
     assert yan["d900_n_unfinished"] == pytest.approx(1.0)  # seeds 100-102 leave 0, 1, 2 trips unfinished
+    assert yan["d900_drain_limit_hit"] == pytest.approx(1 / 3)  # one episode of three hit the drain limit
     dataframe_regression.check(t4)
 
 

@@ -30,13 +30,14 @@ class Unsignalized(BaseController):
         return {}
 
 
-class AlwaysGo(BaseController):
-    """Every agent always chooses Go: the conflict resolver alone orders the box."""
+class ResolverOnly(BaseController):
+    """Every agent always chooses Go: the conflict resolver alone orders the box. The control
+    that shows what learning adds over the execution rule it runs on (SPEC section 8)."""
 
-    name = "always_go"
+    name = "resolver"
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         return dict.fromkeys(env.agents, GO)
 
 
-RULES: dict[str, type[BaseController]] = {c.name: c for c in (FixedTimeSignal, Unsignalized, AlwaysGo)}
+RULES: dict[str, type[BaseController]] = {c.name: c for c in (FixedTimeSignal, Unsignalized, ResolverOnly)}

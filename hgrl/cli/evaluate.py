@@ -16,7 +16,7 @@ from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.evaluation import summarize
 from hgrl.methods import CONTROLLERS, LEARNED
-from hgrl.metrics import TABLE_METRICS
+from hgrl.metrics import SUMMARY_METRICS, TABLE_METRICS
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -71,8 +71,12 @@ def main(argv: list[str] | None = None) -> int:
     atomic_write(args.out, lambda tmp: table.to_csv(tmp, index=False))
     summary = summarize(table)
     with pd.option_context("display.width", 200, "display.max_columns", 30):
-        cols = ["controller", "demand_vph"] + [c for m in TABLE_METRICS for c in (m, f"{m}_ci95")]
-        print(summary[cols].round(2).to_string(index=False))
+        print("mean over seeds:")
+        print(summary[["controller", "demand_vph", *SUMMARY_METRICS]].round(2).to_string(index=False))
+        print("95 % CI half-widths of the table metrics:")
+        print(
+            summary[["controller", "demand_vph", *(f"{m}_ci95" for m in TABLE_METRICS)]].round(2).to_string(index=False)
+        )
     return 0
 
 

@@ -19,7 +19,7 @@ from hgrl import conflicts, scenario
 from hgrl.config import Config
 from hgrl.env import features
 from hgrl.env.features import GraphInput
-from hgrl.env.resolver import is_committed, resolve
+from hgrl.env.resolver import is_committed, is_entering, resolve
 from hgrl.env.reward import reward_terms, total_reward
 from hgrl.env.state import (
     GO,
@@ -32,6 +32,7 @@ from hgrl.env.state import (
     VehicleState,
 )
 from hgrl.sim import (
+    SPEED_MODE_DEFAULT,
     SPEED_MODE_GO,
     SPEED_MODE_STOP,
     Simulation,
@@ -89,6 +90,8 @@ class IntersectionEnv(ParallelEnv):
         self._executed: dict[str, int] = {}  # agent -> action executed in its last step
         self._last_acc: dict[str, float] = {}
         self._released: set[str] = set()  # agents handed back to car following in the box
+        self._standstill_s = 0.0  # current run of steps with a standing, occupied box
+        self._box_mode: dict[str, int] = {}  # released CAV still in the box -> its speed mode
 
     # -- PettingZoo API -------------------------------------------------------------------
 
@@ -125,18 +128,24 @@ class IntersectionEnv(ParallelEnv):
         self.sim = Simulation(args)
         self._clear_episode_state()
         self.end_s = self.scn.horizon_s + self.cfg.episode.drain_max_s
-        if not self.control:
-            self._run_uncontrolled()
-            return {}, {}
         self.sim.subscribe_junction(SUBSCRIPTION_RADIUS_M)
-        self.sim.step()
-        self.snapshot = self._observe()
+        self._sim_step()
+        if not self.control:
+            return {}, {}
         self._advance_until_agents()
         return self.observations(self.agents), {a: self._agent_info(a) for a in self.agents}
 
     def step(self, actions: dict[str, int]):
         if self.done or self.sim is None:
             raise RuntimeError("step() called on a finished episode; call reset()")
+        n_sub = max(1, round(self.cfg.env.decision_interval_s / self.cfg.sumo.step_length_s))
+        if not self.control:  # TL / NoTL: SUMO drives every vehicle; one decision interval per step
+            for _ in range(n_sub):
+                self._sim_step()
+                if self._episode_over():
+                    self._finish()
+                    break
+            return {}, {}, {}, {}, {}
         acting = list(self.agents)
         before = self.snapshot
         executed, reasons = self.resolve(actions, acting, before)
@@ -146,13 +155,11 @@ class IntersectionEnv(ParallelEnv):
                 self.counters.overrides += 1
                 r = reasons[a]
                 self.counters.overrides_by_reason[r] = self.counters.overrides_by_reason.get(r, 0) + 1
-        n_sub = max(1, round(self.cfg.env.decision_interval_s / self.cfg.sumo.step_length_s))
         self._begin_step()
         for _ in range(n_sub):
             self._command(executed)
-            self.sim.step()
+            self._sim_step()
             self._after_sim_step()
-            self.snapshot = self._observe()
             self._release_entered(acting)
         after = self.snapshot
 
@@ -179,8 +186,8 @@ class IntersectionEnv(ParallelEnv):
         self._add_new_agents()
         if not self.agents:
             self._advance_until_agents()
-        elif self.sim.time_s() >= self.end_s:
-            self.done = True  # the drain limit ends the episode even with agents still waiting
+        elif self.sim.time_s() >= self.end_s or self.counters.locked_up:
+            self._finish()  # the drain limit or a lock-up ends the episode even with agents waiting
         obs.update(self.observations([a for a in self.agents if a not in obs]))
         truncs = {a: False for a in obs}
         if self.done:
@@ -206,12 +213,28 @@ class IntersectionEnv(ParallelEnv):
     ) -> tuple[dict[str, int], dict[str, str | None]]:
         """Executed action and override reason per agent (`hgrl.env.resolver.resolve`)."""
         v, e = self.cfg.vehicles, self.cfg.env
+        agents = set(acting)
         committed = {
             a
             for a in acting
             if self._executed.get(a) == GO and is_committed(snap.vehicles[a], v.decel_mps2, e.stop_gap_m)
         }
-        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed)
+        entering = {vid for vid, st in snap.vehicles.items() if vid not in agents and self._entering(st)}
+        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering)
+
+    def _sumo_driven(self, st: VehicleState) -> bool:
+        """HDVs, and CAVs of movements that are never agents (right turns by default). CAVs of
+        agent movements still short of the zone become agents and can stop."""
+        return not (st.is_cav and st.movement in self.agent_movements)
+
+    def _entering(self, st: VehicleState) -> bool:
+        """A vehicle SUMO drives that may be in the box before the next decision."""
+        v, e = self.cfg.vehicles, self.cfg.env
+        return (
+            st.inbound
+            and self._sumo_driven(st)
+            and is_entering(st, v.decel_mps2, e.stop_gap_m, e.entry_lookahead_s, e.entry_ready_m)
+        )
 
     def movement_wait_s(self, movement: str, snap: Snapshot) -> float:
         return snap.queue_wait_s[self.movement_lane[movement]]
@@ -228,16 +251,35 @@ class IntersectionEnv(ParallelEnv):
             if v.get("type") == "cav" and v.get("route") in self.agent_movements
         ]
 
-    def _run_uncontrolled(self) -> None:
-        """TL / NoTL: SUMO drives every vehicle until the measured vehicles have left."""
-        self.sim.step(self.scn.horizon_s)
-        while self.sim.time_s() < self.end_s and self.sim.min_expected() > 0:
-            self.sim.step(min(self.sim.time_s() + 10.0, self.end_s))
-        self.done = True
+    def _sim_step(self) -> None:
+        """One SUMO step, the new snapshot, the lock-up watchdog, and right of way in the box."""
+        self.sim.step()
+        self.snapshot = self._observe()
+        self._watch()
+        if self._box_mode:
+            self._box_right_of_way()
+
+    def _watch(self) -> None:
+        """Watchdog: time during which vehicles were in the box and none of them moved
+        (`deadlock_s`); a standstill of `episode.lockup_s` without a break is a lock-up."""
+        box = [st for st in self.snapshot.vehicles.values() if st.in_box]
+        if box and all(st.speed_mps < HALTING_SPEED_MPS for st in box):
+            dt = self.cfg.sumo.step_length_s
+            self.counters.deadlock_s += dt
+            self._standstill_s += dt
+            if self._standstill_s >= self.cfg.episode.lockup_s:
+                self.counters.locked_up = True
+        else:
+            self._standstill_s = 0.0
 
     def _episode_over(self) -> bool:
         t = self.sim.time_s()
-        return t >= self.end_s or (t >= self.scn.horizon_s and self.sim.min_expected() == 0)
+        return t >= self.end_s or self.counters.locked_up or (t >= self.scn.horizon_s and self.sim.min_expected() == 0)
+
+    def _finish(self) -> None:
+        """The episode ends; it hit the drain limit if measured vehicles were still expected."""
+        self.done = True
+        self.counters.drain_limit_hit = self.sim.time_s() >= self.end_s and self.sim.min_expected() > 0
 
     def _advance_until_agents(self) -> None:
         """Simulate the steps in which no CAV is in the control zone."""
@@ -246,10 +288,9 @@ class IntersectionEnv(ParallelEnv):
             if self.agents:
                 return
             if self._episode_over():
-                self.done = True
+                self._finish()
                 return
-            self.sim.step()
-            self.snapshot = self._observe()
+            self._sim_step()
 
     def _observe(self) -> Snapshot:
         raw = self.sim.junction_vehicles()
@@ -338,15 +379,36 @@ class IntersectionEnv(ParallelEnv):
         return max(acc, -v.emergency_decel_mps2)
 
     def _release_entered(self, acting: list[str]) -> None:
-        """Hand a CAV that has entered the box back to car following (right of way stays off)."""
+        """Hand a CAV that has entered the box back to SUMO's car following."""
         for a in acting:
             if a in self._released:
                 continue
             st = self.snapshot.vehicles.get(a)
             if st is not None and not self._in_zone(st):
-                self.sim.vehicle.setSpeedMode(a, SPEED_MODE_GO)
                 self.sim.vehicle.setSpeed(a, -1.0)
                 self._released.add(a)
+                self._box_mode[a] = SPEED_MODE_GO  # as commanded in the zone
+        self._box_right_of_way()
+
+    def _box_right_of_way(self) -> None:
+        """SUMO's junction checks for the released CAVs in the box: off while only CAVs can cross
+        their path (the resolver already keeps conflicting CAVs apart, and a CAV that never waits
+        for a foe cannot be part of a mutual wait), on while a vehicle SUMO drives of a conflicting
+        movement is in the box or about to enter it, so that CAV and HDV yield by one rule."""
+        threats = {
+            st.movement
+            for st in self.snapshot.vehicles.values()
+            if self._sumo_driven(st) and (st.in_box or self._entering(st))
+        }
+        for a in list(self._box_mode):
+            st = self.snapshot.vehicles.get(a)
+            if st is None or not st.in_box:
+                del self._box_mode[a]  # out of the box: no junction ahead
+                continue
+            mode = SPEED_MODE_DEFAULT if self.conflicts[st.movement] & threats else SPEED_MODE_GO
+            if self._box_mode.get(a) != mode:
+                self.sim.vehicle.setSpeedMode(a, mode)
+                self._box_mode[a] = mode
 
     # -- observation and reward ----------------------------------------------------------
 

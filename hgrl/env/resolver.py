@@ -18,6 +18,16 @@ def is_committed(st: VehicleState, decel_mps2: float, stop_gap_m: float) -> bool
     return stopping_m > st.dist_m - stop_gap_m
 
 
+def is_entering(st: VehicleState, decel_mps2: float, stop_gap_m: float, horizon_s: float, ready_m: float) -> bool:
+    """A vehicle SUMO drives (an HDV, or a CAV that is not an agent) that may be in the box before
+    the next decision: it stands ready at its line (within `ready_m`), or, keeping its speed for
+    `horizon_s`, it could no longer stop before the line at `decel_mps2`."""
+    if st.dist_m <= ready_m:
+        return True
+    ahead_m = st.dist_m - st.speed_mps * horizon_s
+    return st.speed_mps**2 / (2.0 * decel_mps2) > ahead_m - stop_gap_m
+
+
 def resolve(
     actions: Mapping[str, int],
     acting: list[str],
@@ -25,17 +35,30 @@ def resolve(
     conflicts: Mapping[str, frozenset[str]],
     movement_lane: Mapping[str, str],
     committed: set[str],
+    entering: set[str] = frozenset(),
 ) -> tuple[dict[str, int], dict[str, str | None]]:
     """Executed action and override reason per agent.
 
-    A Go is executed only if the box holds no vehicle of a conflicting movement. The agents
-    in `committed` (they chose Go earlier and can no longer stop) count as already in the
-    box. Among agents of mutually conflicting movements that choose Go in the same step, the
-    movement with the longest mean queue wait goes first (ties: the agent nearer the line,
-    then the id); the others Stop. Same-movement agents never conflict.
+    Invariant (tested on random snapshots): a Go of an agent that is not in `committed` is
+    executed only if
+      1. no vehicle of a conflicting movement, CAV or HDV, is in the box, in `committed` (agents
+         that chose Go earlier and can no longer stop before their line) or in `entering`
+         (vehicles SUMO drives that may be in the box before the next decision), and
+      2. no other Go executed in the same step is of a conflicting movement.
+    Committed agents keep their Go (they cannot stop). Among agents of mutually conflicting
+    movements that choose Go in the same step, the movement with the longest mean queue wait
+    goes first (ties: the agent nearer the line, then the id); the others Stop. Same-movement
+    agents never conflict.
+
+    Why this cannot lock up (`IntersectionEnv` supplies the rest): CAVs enter only a box free of
+    conflicting traffic; a CAV held at Stop does not claim its link, so HDVs never wait for it;
+    inside the box a released CAV ignores foes only while nothing but CAVs can cross its path
+    (conflicting CAVs are never admitted together), and obeys SUMO's junction rules, as the
+    HDVs do, while a conflicting HDV is in the box or about to enter. The watchdog ends and
+    flags any episode where this fails (`locked_up`).
     """
     occupied = {v.movement for v in snap.vehicles.values() if v.in_box}
-    occupied |= {snap.vehicles[a].movement for a in committed}
+    occupied |= {snap.vehicles[a].movement for a in committed | set(entering)}
     executed = {a: STOP for a in acting}
     reasons: dict[str, str | None] = {a: None for a in acting}
     for a in committed:

@@ -184,7 +184,10 @@ class PPOLearner:
         returns = [x for r in results for x in r["agent_returns"]]
         return {
             "charts/episodic_return": float(np.mean(returns)) if returns else float("nan"),
-            **{f"reward/{k}": float(terms[:, i].mean()) for i, k in enumerate(REWARD_TERMS)},
+            **{
+                f"reward/{k}": float(terms[:, i].mean()) if len(terms) else float("nan")
+                for i, k in enumerate(REWARD_TERMS)
+            },
             **stats,
             "charts/learning_rate": lr,
         }
@@ -206,8 +209,11 @@ def ppo_update(
 ) -> dict[str, float]:
     """Clipped-surrogate PPO epochs over minibatches of decision steps (all agents of a step
     stay together, so one batched graph forward serves them)."""
-    model.train()
+    names = ("policy_loss", "value_loss", "entropy", "approx_kl", "clipfrac", "explained_variance")
     n = len(steps)
+    if n == 0:  # no agent acted in the update's episodes: nothing to learn from
+        return {f"losses/{k}": float("nan") for k in names}
+    model.train()
     stats: dict[str, list[float]] = {k: [] for k in ("pg", "v", "ent", "kl", "clip")}
     mb_count = min(cfg.minibatches, n)
     for _ in range(cfg.update_epochs):

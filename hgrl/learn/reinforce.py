@@ -47,6 +47,9 @@ class ReinforceLearner:
 
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:
         y = self.cfg.yan
+        if not any(r["decisions"] for r in results):  # no agent acted: nothing to learn from
+            nan = float("nan")
+            return {"losses/policy_loss": nan, "losses/entropy": nan, "charts/mean_return": nan}
         obs = torch.from_numpy(np.concatenate([r["obs"] for r in results if r["decisions"]]))
         actions = torch.from_numpy(np.concatenate([r["actions"] for r in results]))
         returns = torch.as_tensor(np.concatenate([r["returns"] for r in results]), dtype=torch.float32)

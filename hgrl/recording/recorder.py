@@ -131,7 +131,7 @@ class EpisodeRecorder:
                     "movement": info["movement"] or self._inp_movement.get(a, ""),
                     "observation": [float(x) for x in self._obs[a]],
                     "go_prob": go_prob[k],
-                    "value": value,
+                    "value": value[k],
                     "action": int(info["chosen"]),
                     "executed": int(info["executed"]),
                     "override": info["override"],
@@ -191,15 +191,19 @@ class EpisodeRecorder:
         self._inp = env.graph_input() if self._agents else None
         self._inp_movement = {} if self._inp is None else dict(zip(self._inp.ids, self._inp.movements, strict=True))
 
-    def _policy_outputs(self, last: dict, acting: list[str]) -> tuple[list[float | None], float | None]:
-        probs = last.get("go_prob")
-        if probs is None or self._inp is None:
-            return [None] * len(acting), None
-        probs = probs.detach().numpy().astype(np.float64).reshape(-1)
+    def _policy_outputs(self, last: dict, acting: list[str]) -> tuple[list[float | None], list[float | None]]:
+        """Each acting agent's own Go probability and critic value (None where the controller has
+        none); the policy's outputs are in node order, the agents of the step first."""
         index = {a: i for i, a in enumerate(self._agents)}
-        value = last.get("value")
-        value = None if value is None else _num(value.detach().numpy().reshape(-1)[0])
-        return [_num(probs[index[a]]) if index[a] < len(probs) else None for a in acting], value
+
+        def per_agent(key: str) -> list[float | None]:
+            out = last.get(key)
+            if out is None or self._inp is None:
+                return [None] * len(acting)
+            flat = out.detach().numpy().astype(np.float64).reshape(-1)
+            return [_num(flat[index[a]]) if index[a] < len(flat) else None for a in acting]
+
+        return per_agent("go_prob"), per_agent("value")
 
     def _graph(self, env, last: dict) -> dict:
         inp = self._inp

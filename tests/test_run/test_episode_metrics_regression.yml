@@ -1,44 +1,18 @@
-always_go:
-  collisions: 0
-  conflict_source: paper
-  controller: always_go
-  decisions: 1587
-  demand_vph: 900
-  depart_delay_s: 0.345
-  drain_max_s: 120.0
-  emergency_brakes: 1
-  fuel_ml: 36.008534
-  horizon_s: 120.0
-  intersection: I
-  n_arrived: 116
-  n_cav: 68
-  n_not_inserted: 0
-  n_unfinished: 0
-  n_vehicles: 116
-  override_rate: 0.795841
-  overrides: 1263
-  penetration: 0.6
-  seed: 5
-  sim_end_s: 199.0
-  step_length_s: 0.5
-  teleports: 0
-  time_loss_s: 28.162845
-  travel_time_incl_delay_s: 44.806207
-  travel_time_s: 44.461207
-  waiting_time_s: 20.021552
-  warmup_s: 10.0
 notl:
   collisions: 0
   conflict_source: paper
   controller: notl
+  deadlock_s: 1.0
   decisions: 0
   demand_vph: 900
   depart_delay_s: 0.345
+  drain_limit_hit: 0
   drain_max_s: 120.0
   emergency_brakes: 0
   fuel_ml: 33.676466
   horizon_s: 120.0
   intersection: I
+  locked_up: 0
   n_arrived: 116
   n_cav: 68
   n_not_inserted: 0
@@ -48,7 +22,7 @@ notl:
   overrides: 0
   penetration: 0.6
   seed: 5
-  sim_end_s: 200.0
+  sim_end_s: 199.0
   step_length_s: 0.5
   teleports: 0
   time_loss_s: 25.154224
@@ -56,18 +30,53 @@ notl:
   travel_time_s: 41.413793
   waiting_time_s: 17.224138
   warmup_s: 10.0
+resolver:
+  collisions: 0
+  conflict_source: paper
+  controller: resolver
+  deadlock_s: 0.0
+  decisions: 1704
+  demand_vph: 900
+  depart_delay_s: 0.345
+  drain_limit_hit: 0
+  drain_max_s: 120.0
+  emergency_brakes: 2
+  fuel_ml: 38.546121
+  horizon_s: 120.0
+  intersection: I
+  locked_up: 0
+  n_arrived: 116
+  n_cav: 68
+  n_not_inserted: 0
+  n_unfinished: 0
+  n_vehicles: 116
+  override_rate: 0.842723
+  overrides: 1436
+  penetration: 0.6
+  seed: 5
+  sim_end_s: 205.0
+  step_length_s: 0.5
+  teleports: 0
+  time_loss_s: 31.667155
+  travel_time_incl_delay_s: 48.306207
+  travel_time_s: 47.961207
+  waiting_time_s: 23.232759
+  warmup_s: 10.0
 tl:
   collisions: 0
   conflict_source: paper
   controller: tl
+  deadlock_s: 0.0
   decisions: 0
   demand_vph: 900
   depart_delay_s: 1.319138
+  drain_limit_hit: 1
   drain_max_s: 120.0
   emergency_brakes: 1
   fuel_ml: 56.472672
   horizon_s: 120.0
   intersection: I
+  locked_up: 0
   n_arrived: 113
   n_cav: 68
   n_not_inserted: 0

@@ -1,0 +1,155 @@
+"""The execution level: the resolver's invariant on random snapshots, the resolver alone draining
+mixed traffic, conflicting movements never together in the box, and the lock-up watchdog."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from hgrl.baselines.rules import ResolverOnly
+from hgrl.conflicts import conflict_map, paper_relation
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.resolver import BOX_OCCUPIED, YIELD_PRIORITY, is_entering, resolve
+from hgrl.env.state import GO, STOP, Snapshot, VehicleState
+from hgrl.episode import run_episode
+
+MOVES = [f"{leg}-{t}" for leg in "NESW" for t in "RSL"]
+CMAP = conflict_map(paper_relation(), MOVES)
+LANE = {m: f"{m}_lane" for m in MOVES}
+
+
+def _vehicle(rng, movement: str, in_box: bool, is_cav: bool) -> VehicleState:
+    return VehicleState(
+        movement=movement,
+        is_cav=is_cav,
+        x_m=0.0,
+        y_m=0.0,
+        speed_mps=float(rng.uniform(0, 14)),
+        acc_mps2=0.0,
+        lane=":C_0_0" if in_box else LANE[movement],
+        dist_m=0.0 if in_box else float(rng.uniform(0, 30)),
+        waiting_s=0.0,
+        in_box=in_box,
+        inbound=not in_box,
+    )
+
+
+def test_resolver_invariant_on_random_snapshots():
+    rng = np.random.default_rng(0)
+    granted_total = overridden_total = 0
+    for _ in range(2000):
+        n = int(rng.integers(1, 14))
+        vehicles = {
+            f"v{k}": _vehicle(rng, str(rng.choice(MOVES)), bool(rng.random() < 0.25), bool(rng.random() < 0.6))
+            for k in range(n)
+        }
+        inbound = [v for v, st in vehicles.items() if st.inbound]
+        acting = [v for v in inbound if vehicles[v].is_cav]
+        committed = {a for a in acting if rng.random() < 0.2}
+        entering = {v for v in inbound if v not in acting and rng.random() < 0.4}
+        actions = {a: int(rng.integers(0, 2)) for a in acting}
+        waits = {LANE[m]: float(rng.uniform(0, 100)) for m in MOVES}
+        snap = Snapshot(0.0, vehicles, dict.fromkeys(waits, 1), waits)
+        executed, reasons = resolve(actions, acting, snap, CMAP, LANE, committed, entering)
+
+        blocking = {st.movement for st in vehicles.values() if st.in_box}
+        blocking |= {vehicles[v].movement for v in committed | entering}
+        granted = [a for a in acting if executed[a] == GO and a not in committed]
+        for a in granted:
+            # 1. nothing of a conflicting movement is in, committed to, or entering the box
+            assert not CMAP[vehicles[a].movement] & blocking, (a, vehicles, committed, entering)
+        for a, b in itertools.combinations(granted, 2):
+            # 2. no two movements granted in one step conflict
+            assert vehicles[b].movement not in CMAP[vehicles[a].movement]
+        for a in acting:
+            if actions[a] == STOP:
+                assert executed[a] == STOP and reasons[a] is None  # a Stop is never turned into Go
+            elif a in committed:
+                assert executed[a] == GO  # it cannot stop any more
+            else:
+                assert (executed[a] == STOP) == (reasons[a] in (BOX_OCCUPIED, YIELD_PRIORITY))
+        granted_total += len(granted)
+        overridden_total += sum(r is not None for r in reasons.values())
+    assert granted_total > 1000 and overridden_total > 1000  # both outcomes were exercised
+
+
+def test_entering_by_hand():
+    def at(dist_m, speed_mps):
+        return VehicleState("N-S", False, 0.0, 0.0, speed_mps, 0.0, "N_in_1", dist_m, 0.0, False, True)
+
+    # (decel 4.5 m/s^2, jam gap 0.5 m, 1 s ahead, ready within 3 m)
+    assert is_entering(at(2.0, 0.0), 4.5, 0.5, 1.0, 3.0)  # standing ready at the line
+    assert not is_entering(at(10.0, 0.0), 4.5, 0.5, 1.0, 3.0)  # standing in the queue
+    # 20 m out at 13.89 m/s: 6.1 m left after 1 s, 21.4 m needed to stop
+    assert is_entering(at(20.0, 13.89), 4.5, 0.5, 1.0, 3.0)
+    # 60 m out at 10 m/s: 50 m left after 1 s, 11.1 m needed
+    assert not is_entering(at(60.0, 10.0), 4.5, 0.5, 1.0, 3.0)
+
+
+@pytest.mark.parametrize("intersection", ["I", "II"])
+@pytest.mark.parametrize("penetration", [0.5, 0.6])
+def test_the_resolver_alone_drains_mixed_traffic(cfg, scenario_dir, intersection, penetration):
+    for seed in (100, 101, 102):
+        row, _ = run_episode(cfg, ResolverOnly(), intersection, 1200, penetration, seed, scenario_dir=scenario_dir)
+        cell = f"{intersection} p={penetration} seed={seed}"
+        assert row["decisions"] > 0, cell
+        assert row["n_unfinished"] == 0, cell
+        assert row["collisions"] == 0, cell
+        assert row["locked_up"] == 0 and row["drain_limit_hit"] == 0, cell
+
+
+class _CheckedEnv(IntersectionEnv):
+    """Checks after every SUMO step that no two vehicles of conflicting movements share the box."""
+
+    violations: list = []
+    box_movements: set = set()
+
+    def _sim_step(self) -> None:
+        super()._sim_step()
+        box = sorted({v.movement for v in self.snapshot.vehicles.values() if v.in_box})
+        type(self).box_movements |= set(box)
+        type(self).violations += [(a, b) for a, b in itertools.combinations(box, 2) if b in self.conflicts[a]]
+
+
+class _CheckedResolver(ResolverOnly):
+    env_class = _CheckedEnv
+
+
+@pytest.mark.parametrize(("intersection", "source"), [("I", "paper"), ("I", "derived"), ("II", "derived")])
+def test_conflicting_movements_never_share_the_box_when_every_vehicle_is_a_cav(cfg, scenario_dir, intersection, source):
+    _CheckedEnv.violations, _CheckedEnv.box_movements = [], set()
+    c = cfg.replace("env", conflict_source=source)
+    row, _ = run_episode(c, _CheckedResolver(), intersection, 1200, 1.0, 0, horizon_s=300, scenario_dir=scenario_dir)
+    assert _CheckedEnv.violations == []
+    assert row["overrides"] > 0 and len(_CheckedEnv.box_movements) >= 4  # the resolver acted; the box was used
+
+
+class _FreezeTheBox(ResolverOnly):
+    """From t = 40 s every vehicle inside the box is held at standstill through TraCI: a box that
+    cannot move, as in a gridlock."""
+
+    def act(self, env):
+        if env.snapshot.time_s >= 40.0:
+            for vid, st in env.snapshot.vehicles.items():
+                if st.in_box:
+                    env.sim.vehicle.setSpeed(vid, 0.0)
+        return super().act(env)
+
+
+def test_a_box_that_stops_moving_ends_the_episode_flagged(cfg, scenario_dir):
+    c = cfg.replace("episode", lockup_s=20.0)
+    row, _ = run_episode(c, _FreezeTheBox(), "I", 900, 1.0, 3, scenario_dir=scenario_dir)
+    assert row["locked_up"] == 1
+    assert row["deadlock_s"] >= 20.0
+    assert row["sim_end_s"] < c.episode.horizon_s  # ended by the watchdog, long before the drain limit
+    assert row["drain_limit_hit"] == 0 and row["n_unfinished"] > 0
+
+
+def test_an_uncontrolled_episode_reports_the_watchdog_too(cfg, scenario_dir):
+    from hgrl.baselines.rules import Unsignalized
+
+    row, _ = run_episode(cfg, Unsignalized(), "I", 600, 1.0, 0, scenario_dir=scenario_dir)
+    assert row["decisions"] == 0 and row["locked_up"] == 0 and row["drain_limit_hit"] == 0
+    assert row["n_unfinished"] == 0 and row["sim_end_s"] < cfg.episode.horizon_s + cfg.episode.drain_max_s
