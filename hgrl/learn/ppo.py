@@ -72,10 +72,8 @@ class RolloutCollector(BaseController):
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         data = graph_of(env, self.model.variant.heterogeneous)
-        with torch.no_grad():
-            action, logp, _, value, _, _ = self.model.get_action_and_value(
-                Batch.from_data_list([data]), generator=self.generator
-            )
+        with torch.no_grad():  # one graph needs no Batch: the model reads a missing batch vector as zeros
+            action, logp, _, value, _, _ = self.model.get_action_and_value(data, generator=self.generator)
         agents = list(env.agents)  # node order: the agents come first, in env.agents order
         self._pending = StepRecord(to_arrays(data), agents, action.numpy(), logp.numpy(), value.numpy())
         return dict(zip(agents, action.tolist(), strict=True))
@@ -91,7 +89,7 @@ class RolloutCollector(BaseController):
         if cut:
             data = graph_of(env, self.model.variant.heterogeneous, agents=cut)
             with torch.no_grad():
-                _, values, _ = self.model(Batch.from_data_list([data]))
+                _, values, _ = self.model(data)
             self.bootstrap.update(zip(cut, values.tolist(), strict=True))
 
 
@@ -135,7 +133,7 @@ class GraphPolicyController(BaseController):
         data = graph_of(env, self.model.variant.heterogeneous)
         with torch.no_grad():
             action, _, _, value, probs, extras = self.model.get_action_and_value(
-                Batch.from_data_list([data]), generator=self.generator, greedy=self.greedy
+                data, generator=self.generator, greedy=self.greedy
             )
         self.last = {"graph": data, "go_prob": probs[:, 1], "value": value, **extras}
         return dict(zip(env.agents, action.tolist(), strict=True))
@@ -216,11 +214,12 @@ def ppo_update(
     model.train()
     stats: dict[str, list[float]] = {k: [] for k in ("pg", "v", "ent", "kl", "clip")}
     mb_count = min(cfg.minibatches, n)
+    graphs = [from_arrays(r.graph) for r in steps]  # once per update, not once per epoch
     for _ in range(cfg.update_epochs):
         perm = torch.randperm(n, generator=generator).tolist()
         for mb in np.array_split(np.array(perm), mb_count):
             recs = [steps[i] for i in mb]
-            batch = Batch.from_data_list([from_arrays(r.graph) for r in recs])
+            batch = Batch.from_data_list([graphs[i] for i in mb])
             actions = torch.as_tensor(np.concatenate([r.actions for r in recs]), dtype=torch.long)
             old_logp = torch.as_tensor(np.concatenate([r.logprobs for r in recs]), dtype=torch.float32)
             adv = torch.as_tensor(np.concatenate([r.advantages for r in recs]), dtype=torch.float32)
