@@ -3,6 +3,7 @@ and the result row computed from SUMO's outputs."""
 
 from __future__ import annotations
 
+import math
 import tempfile
 from pathlib import Path
 from typing import Any, Protocol
@@ -135,6 +136,11 @@ def episode_row(
         overrides=counters.overrides,
         decisions=counters.decisions,
         override_rate=counters.overrides / counters.decisions if counters.decisions else 0.0,
+        resolver_diff_share=(
+            counters.resolver_diff / counters.decisions
+            if counters.decisions and env.has_resolver
+            else (0.0 if env.has_resolver else math.nan)
+        ),
         deadlock_s=counters.deadlock_s,
         locked_up=int(counters.locked_up),
         drain_limit_hit=int(counters.drain_limit_hit),

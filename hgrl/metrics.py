@@ -49,6 +49,9 @@ METRICS: dict[str, Metric] = {
     "overrides": Metric("resolver overrides"),
     "decisions": Metric("decisions"),
     "override_rate": Metric("override rate", summary=True),
+    # What learning changed: the share of decisions executed otherwise than the resolver alone
+    # (every agent Go) would have executed them in the same state (nan without a resolver).
+    "resolver_diff_share": Metric("decisions differing from the resolver alone", summary=True, tracked=True),
     # The watchdog: a box standing still, an episode ended by it or by the drain limit.
     "deadlock_s": Metric("box standstill [s]", summary=True, table=True, tracked=True),
     "locked_up": Metric("locked up (episode ended by the watchdog)", summary=True, tracked=True),

@@ -6,7 +6,7 @@ import pandas as pd
 
 from hgrl.methods import LABELS, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
-from hgrl.stats import cell_stats
+from hgrl.stats import cell_stats, mean_ci95
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
@@ -57,6 +57,35 @@ def ablation_table(rows: pd.DataFrame, intersection: str = "I", demand: float = 
     out = cells.loc[present].reset_index()
     out.insert(0, "model", [LABELS[c] for c in out["controller"]])
     return out.drop(columns="controller")
+
+
+def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
+    """What learning changed, per learned row of a main table: the share of its decisions executed
+    otherwise than the resolver alone would have (`resolver_diff_share`), and its travel time
+    minus the resolver row's, paired by evaluation seed (same scenario), mean and 95 % CI.
+    Columns d<demand>_resolver_diff_share[_ci95], d<demand>_travel_vs_resolver_s[_ci95]."""
+    sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
+    keys = ["penetration", "demand_vph", "seed"]
+    base = sel[sel["controller"] == "resolver"].set_index(keys)["travel_time_s"]
+    out = []
+    for c in (c for c in AT_EVERY_RATE if c != "resolver"):
+        for p in penetrations:
+            rec = {"model": LABELS[c], "penetration": p}
+            for d in demands:
+                mine = sel[(sel["controller"] == c) & (sel["penetration"] == p) & (sel["demand_vph"] == d)]
+                if mine.empty:
+                    continue
+                paired = mine.set_index(keys)["travel_time_s"] - base
+                col = f"d{d:g}_"
+                rec[col + "resolver_diff_share"], rec[col + "resolver_diff_share_ci95"] = mean_ci95(
+                    mine["resolver_diff_share"]
+                )
+                rec[col + "travel_vs_resolver_s"], rec[col + "travel_vs_resolver_s_ci95"] = mean_ci95(
+                    paired.reindex(mine.set_index(keys).index)
+                )
+            if len(rec) > 2:
+                out.append(rec)
+    return pd.DataFrame(out)
 
 
 def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:

@@ -74,15 +74,26 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
         if x in cfg.scenario.intersections:
             demands = cfg.scenario.demand_vph[x]
             frame = tables.main_table(rows, x, demands, cfg.scenario.penetrations)
-            specs.append((name, f"Table {name[-1]}: Intersection {x}", frame))
+            effect = tables.vs_resolver(rows, x, demands, cfg.scenario.penetrations)
+            specs.append((name, f"Table {name[-1]}: Intersection {x}", frame, effect))
     if a.methods:
         frame = tables.ablation_table(rows, a.intersection, a.demand_vph)
         specs.append(
-            ("table6", f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration})", frame)
+            ("table6", f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration})", frame, None)
         )
-    for name, title, frame in specs:
+    for name, title, frame, effect in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
-        _write_text(out / "tables" / f"{name}.md", _caption(cfg, title, rows) + tables.to_markdown(frame))
+        text = _caption(cfg, title, rows) + tables.to_markdown(frame)
+        if effect is not None and not effect.empty:
+            _write_csv(out / "tables" / f"{name}_vs_resolver.csv", effect)
+            text += (
+                "\n## What learning changed\n\nPer learned row: the share of its decisions executed otherwise than "
+                "the resolver alone (every CAV Go) would have executed them in the same state, and its travel "
+                "time minus the resolver row's (s), paired by evaluation seed; mean ± 95 % CI. A negative "
+                "travel difference whose interval excludes 0 is a gain learning made over the rule.\n\n"
+                + tables.to_markdown(effect, digits=2)
+            )
+        _write_text(out / "tables" / f"{name}.md", text)
         print(f"{name}: {len(frame)} rows", flush=True)
     metrics = {"scale": cfg.scale, **tables.flat_metrics(rows)}
     _write_text(out / "metrics.json", json.dumps(metrics, indent=1) + "\n")

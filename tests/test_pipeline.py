@@ -111,7 +111,9 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert table4["d900_depart_delay_s"].ge(0).all() and table4["d900_n_unfinished"].ge(0).all()
     assert table4["d900_travel_time_s"].gt(0).all() and table4["d900_travel_time_s_ci95"].notna().all()
     md = (res / "tables" / "table4.md").read_text()
-    assert "Scale: default" in md and "±" in md
+    assert "Scale: default" in md and "±" in md and "## What learning changed" in md
+    effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
+    assert list(effect["model"]) == ["Wang", "HGRL"] and effect["d900_resolver_diff_share"].between(0, 1).all()
     assert list(pd.read_csv(res / "tables" / "table6.csv")["model"]) == ["DRL", "HGRL"]
     metrics = json.loads((res / "metrics.json").read_text())
     rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")

@@ -153,3 +153,17 @@ def test_an_uncontrolled_episode_reports_the_watchdog_too(cfg, scenario_dir):
     row, _ = run_episode(cfg, Unsignalized(), "I", 600, 1.0, 0, scenario_dir=scenario_dir)
     assert row["decisions"] == 0 and row["locked_up"] == 0 and row["drain_limit_hit"] == 0
     assert row["n_unfinished"] == 0 and row["sim_end_s"] < cfg.episode.horizon_s + cfg.episode.drain_max_s
+
+
+class _AlwaysStop(ResolverOnly):
+    def act(self, env):
+        return dict.fromkeys(env.agents, STOP)
+
+
+def test_the_share_of_decisions_that_differ_from_the_resolver_alone(cfg, scenario_dir):
+    alone, _ = run_episode(cfg, ResolverOnly(), "I", 900, 1.0, 0, horizon_s=60, scenario_dir=scenario_dir)
+    assert alone["resolver_diff_share"] == 0.0 and alone["decisions"] > 0
+    # holding everyone until the drain limit: every decision the resolver alone would have let go differs
+    c = cfg.replace("episode", drain_max_s=30.0)
+    stop, _ = run_episode(c, _AlwaysStop(), "I", 900, 1.0, 0, horizon_s=60, scenario_dir=scenario_dir)
+    assert 0.0 < stop["resolver_diff_share"] < 1.0 and stop["overrides"] == 0

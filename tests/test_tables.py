@@ -50,6 +50,7 @@ def rows() -> pd.DataFrame:
                                 "n_unfinished": (seed - 100) * int(controller == "yan"),
                                 "deadlock_s": 10.0 * (seed - 100) * int(controller == "yan"),
                                 "drain_limit_hit": int(controller == "yan" and seed == 102),
+                                "resolver_diff_share": 0.0 if controller == "resolver" else 0.1 + 0.01 * (seed - 100),
                             }
                         )
     return pd.DataFrame(out)
@@ -108,3 +109,17 @@ def test_markdown_cells_show_mean_and_ci(rows):
     header, rule, first = md.splitlines()[:3]
     assert header.startswith("| model | travel_time_s | waiting_time_s | fuel_ml | depart_delay_s | n_unfinished |")
     assert first.startswith("| DRL | ") and " ± " in first
+
+
+def test_vs_resolver_pairs_each_learned_row_with_the_resolver_by_seed(rows):
+    effect = tables.vs_resolver(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    assert list(effect["model"]) == ["Wang", "Wang", "HGRL", "HGRL"]
+    assert list(effect["penetration"]) == [0.5, 1.0, 0.5, 1.0]
+    sel = rows[(rows.intersection == "I") & (rows.penetration == 1.0) & (rows.demand_vph == 900)]
+    hgrl = sel[sel.controller == "hgrl"].set_index("seed")["travel_time_s"]
+    resolver = sel[sel.controller == "resolver"].set_index("seed")["travel_time_s"]
+    diff = hgrl - resolver
+    row = effect[(effect.model == "HGRL") & (effect.penetration == 1.0)].iloc[0]
+    assert row["d900_travel_vs_resolver_s"] == pytest.approx(diff.mean())
+    assert row["d900_travel_vs_resolver_s_ci95"] == pytest.approx(4.302652729911275 * diff.std(ddof=1) / np.sqrt(3))
+    assert row["d900_resolver_diff_share"] == pytest.approx(0.11)  # seeds 100-102: 0.10, 0.11, 0.12

@@ -44,6 +44,8 @@ SPEED_NORM_MPS = 13.0
 class YanEnv(IntersectionEnv):
     """Acceleration-level control of every CAV on the approaches; no conflict resolver."""
 
+    has_resolver = False
+
     def __init__(self, cfg, scn, output_dir, control: bool = True):
         super().__init__(cfg, scn, output_dir, control)
         self.accelerations = tuple(cfg.yan.accelerations)

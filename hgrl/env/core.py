@@ -55,6 +55,7 @@ class IntersectionEnv(ParallelEnv):
     """
 
     metadata = {"name": "hgrl_intersection_v0", "render_modes": []}
+    has_resolver = True  # Go/Stop executed through the conflict resolver
 
     def __init__(
         self,
@@ -149,6 +150,9 @@ class IntersectionEnv(ParallelEnv):
         acting = list(self.agents)
         before = self.snapshot
         executed, reasons = self.resolve(actions, acting, before)
+        if self.has_resolver:  # what the resolver alone (everyone Go) would have executed instead
+            alone, _ = self.resolve(dict.fromkeys(acting, GO), acting, before)
+            self.counters.resolver_diff += sum(executed[a] != alone[a] for a in acting)
         self.counters.decisions += len(acting)
         for a in acting:
             if reasons[a] is not None:

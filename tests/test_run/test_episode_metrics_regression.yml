@@ -21,6 +21,7 @@ notl:
   override_rate: 0.0
   overrides: 0
   penetration: 0.6
+  resolver_diff_share: 0.0
   seed: 5
   sim_end_s: 199.0
   step_length_s: 0.5
@@ -53,6 +54,7 @@ resolver:
   override_rate: 0.842723
   overrides: 1436
   penetration: 0.6
+  resolver_diff_share: 0.0
   seed: 5
   sim_end_s: 205.0
   step_length_s: 0.5
@@ -85,6 +87,7 @@ tl:
   override_rate: 0.0
   overrides: 0
   penetration: 0.6
+  resolver_diff_share: 0.0
   seed: 5
   sim_end_s: 240.0
   step_length_s: 0.5
