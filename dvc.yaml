@@ -515,7 +515,7 @@ stages:
   evaluate_baseline:
     matrix:
       intersection: ${scenario.intersections}
-      controller: [tl, notl]
+      controller: [tl, notl, notl_allway]
     cmd: python -m pipeline.evaluate --controller ${item.controller} --intersection ${item.intersection} --penetration 1.0 --out data/eval/${item.intersection}-p1.0-${item.controller}.csv
     deps:
       - data/scenarios

@@ -24,6 +24,7 @@ class Controller(Protocol):
     signalized: bool  # runs on the network with the fixed-time signal plan
     controls_cavs: bool  # CAVs in the control zone are agents of this controller
     env_class: type[IntersectionEnv]  # the environment it drives
+    junction_type: str | None  # SUMO type of the unsignalized junction; None: scenario.junction_type
     last: dict[str, Any]  # the latest step's graph, Go probabilities, values, attention ({} if none)
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
@@ -42,6 +43,7 @@ class BaseController:
     signalized = False
     controls_cavs = True
     env_class = IntersectionEnv
+    junction_type: str | None = None
     last: dict[str, Any] = {}  # never mutated: a controller with outputs assigns its own dict
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
@@ -85,6 +87,8 @@ def run_episode(
 ) -> tuple[dict, pd.DataFrame]:
     """One episode; returns (result row, per-vehicle table). An observer of a failed episode is
     told to abort before the error propagates."""
+    if controller.junction_type is not None:
+        cfg = cfg.replace("scenario", junction_type=controller.junction_type)
     scn = scenario.build(
         cfg,
         intersection,
@@ -157,6 +161,7 @@ def episode_row(
         drain_max_s=cfg.episode.drain_max_s,
         step_length_s=cfg.sumo.step_length_s,
         conflict_source=cfg.env.conflict_source,
+        junction_type="traffic_light" if scn.signalized else cfg.scenario.junction_type,
         sumo_version=scenario.sumo_version(),
         hgrl_version=__version__,
     )

@@ -36,16 +36,17 @@ VARIANTS: dict[str, Variant] = {
 # Learned baselines (SPEC section 7), trained by the same command with their own learners.
 LEARNED_BASELINES = ("wang", "yan")
 LEARNED = (*VARIANTS, *LEARNED_BASELINES)
-# Controllers without a model: fixed-time signal, SUMO's unsignalized junction, and the
-# conflict resolver alone (every agent always Go).
-RULE_BASED = ("tl", "notl", "resolver")
+# Controllers without a model: fixed-time signal, SUMO's unsignalized junction (priority, and
+# all-way stop), and the conflict resolver alone (every agent always Go).
+RULE_BASED = ("tl", "notl", "notl_allway", "resolver")
 CONTROLLERS = (*RULE_BASED, *LEARNED)
 # Methods that control every vehicle and so only run at full CAV penetration.
 FULL_PENETRATION_ONLY = frozenset({"yan"})
 
 LABELS = {
     "tl": "TL",
-    "notl": "NoTL",
+    "notl": "NoTL (priority)",
+    "notl_allway": "NoTL (all-way stop)",
     "resolver": "Resolver",
     "yan": "Yan",
     "wang": "Wang",

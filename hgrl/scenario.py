@@ -114,7 +114,7 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
     """Run netconvert on the plain files of scenarios/<intersection>/; returns the net file."""
     check_intersection(intersection)
     src = SCENARIO_DIR / intersection
-    kind = "tl" if signalized else "unsignalized"
+    kind = "tl" if signalized else cfg.scenario.junction_type  # one file per junction type
     net_file = Path(out_dir) / "nets" / f"{intersection}.{kind}.net.xml"
     args = [
         sumo_binary("netconvert"),

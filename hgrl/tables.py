@@ -10,7 +10,7 @@ from hgrl.stats import cell_stats, mean_ci95
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
-AT_FULL_PENETRATION = ("tl", "notl", "yan")
+AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan")
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 
 

@@ -27,7 +27,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"{net}", flush=True)
         cells = all_study_cells(cfg)
         for k, c in enumerate(cells):
-            net = args.out / "nets" / f"{c.intersection}.unsignalized.net.xml"
+            net = args.out / "nets" / f"{c.intersection}.{cfg.scenario.junction_type}.net.xml"
             scenario.build_routes(
                 cfg, net, c.intersection, c.demand_vph, c.penetration, c.seed, cfg.episode.horizon_s, args.out
             )

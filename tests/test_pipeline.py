@@ -66,7 +66,7 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
         out |= {f"{kind}_yan@{x}" for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
-    out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl")}
+    out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
     return out
 
@@ -75,7 +75,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     params = yaml.safe_load((ROOT / "params.yaml").read_text())
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
-    assert len(listed) == len(set(listed)) == 81
+    assert len(listed) == len(set(listed)) == 83
     assert listed[0] == "scenarios" and set(listed[-2:]) == {"tables", "record"}
     # every training precedes the evaluation of its checkpoint
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -107,7 +107,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert set(ran) == expected_stages(yaml.safe_load((project / "params.yaml").read_text()))
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
-    assert list(table4["model"]) == ["Resolver", "Wang", "HGRL", "TL", "NoTL", "Yan"]
+    assert list(table4["model"]) == ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"]
     assert table4["d900_depart_delay_s"].ge(0).all() and table4["d900_n_unfinished"].ge(0).all()
     assert table4["d900_travel_time_s"].gt(0).all() and table4["d900_travel_time_s_ci95"].notna().all()
     md = (res / "tables" / "table4.md").read_text()

@@ -13,6 +13,7 @@ import yaml
 from mcap.reader import make_reader
 
 from hgrl import config
+from hgrl.baselines.rules import ResolverOnly
 from hgrl.cli import run as cli_run
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
@@ -212,25 +213,15 @@ def test_rule_based_episodes_record_the_map_and_metrics_per_step(setup, tmp_path
     assert sorted(p.name for p in tmp_path.iterdir()) == ["x.mcap", "x.rrd"]
 
 
-class _FailsMidway:
+class _FailsMidway(ResolverOnly):
     """A controller that breaks after 20 s of an episode."""
 
-    name, signalized, controls_cavs, last = "broken", False, True, {}
-
-    def __init__(self):
-        from hgrl.baselines.rules import ResolverOnly
-        from hgrl.env.core import IntersectionEnv
-
-        self.env_class = IntersectionEnv
-        self.inner = ResolverOnly()
+    name = "broken"
 
     def act(self, env):
         if env.snapshot.time_s > 20.0:
             raise RuntimeError("controller failed")
-        return self.inner.act(env)
-
-    def observe(self, env, result):
-        return None
+        return super().act(env)
 
 
 def test_a_failed_recorded_episode_leaves_nothing_behind(setup, tmp_path):

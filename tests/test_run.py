@@ -212,3 +212,15 @@ def test_episode_metrics_regression(cfg, scenario_dir, data_regression):
             if k not in ("sumo_version", "hgrl_version")
         }
     data_regression.check(rows)
+
+
+def test_notl_runs_both_junction_types(cfg, scenario_dir):
+    from hgrl.baselines.rules import UnsignalizedAllWayStop
+
+    priority, _ = run_episode(cfg, Unsignalized(), "I", 600, 1.0, seed=0, scenario_dir=scenario_dir)
+    allway, _ = run_episode(cfg, UnsignalizedAllWayStop(), "I", 600, 1.0, seed=0, scenario_dir=scenario_dir)
+    assert (priority["junction_type"], allway["junction_type"]) == ("priority", "allway_stop")
+    assert allway["controller"] == "notl_allway" and allway["n_vehicles"] == priority["n_vehicles"]
+    assert allway["travel_time_s"] != priority["travel_time_s"]  # another junction, another episode
+    assert (scenario_dir / "nets" / "I.allway_stop.net.xml").is_file()
+    assert (scenario_dir / "nets" / "I.priority.net.xml").is_file()

@@ -20,6 +20,7 @@ def rows() -> pd.DataFrame:
         "resolver": 35.0,
         "tl": 70.0,
         "notl": 60.0,
+        "notl_allway": 55.0,
         "yan": 50.0,
         "wang": 40.0,
         "hgrl": 30.0,
@@ -58,8 +59,11 @@ def rows() -> pd.DataFrame:
 
 def test_table3(rows, dataframe_regression):
     t3 = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
-    assert list(t3["model"]) == ["Resolver", "Wang", "HGRL", "Resolver", "Wang", "HGRL", "TL", "NoTL", "Yan"]
-    assert list(t3["penetration"]) == [0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    assert list(t3["model"]) == [
+        *("Resolver", "Wang", "HGRL") * 2,
+        *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
+    ]
+    assert list(t3["penetration"]) == [0.5] * 3 + [1.0] * 7
     assert "d1200_travel_time_s_ci95" in t3.columns and "controller" not in t3.columns
     # one cell by hand: HGRL, p 1.0, 600 veh/h
     cell = rows[

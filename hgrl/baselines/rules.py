@@ -20,14 +20,22 @@ class FixedTimeSignal(BaseController):
 
 
 class Unsignalized(BaseController):
-    """NoTL: the unsignalized (priority) junction; SUMO drives every vehicle by its own
-    right-of-way rules."""
+    """NoTL: the unsignalized junction of `scenario.junction_type` (default `priority`, W-E
+    major); SUMO drives every vehicle by its own right-of-way rules."""
 
     name = "notl"
     controls_cavs = False
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         return {}
+
+
+class UnsignalizedAllWayStop(Unsignalized):
+    """NoTL on SUMO's `allway_stop` junction: every approach stops, then first come first
+    served. The paper does not say which junction its NoTL used; the tables report both."""
+
+    name = "notl_allway"
+    junction_type = "allway_stop"
 
 
 class ResolverOnly(BaseController):
@@ -40,4 +48,6 @@ class ResolverOnly(BaseController):
         return dict.fromkeys(env.agents, GO)
 
 
-RULES: dict[str, type[BaseController]] = {c.name: c for c in (FixedTimeSignal, Unsignalized, ResolverOnly)}
+RULES: dict[str, type[BaseController]] = {
+    c.name: c for c in (FixedTimeSignal, Unsignalized, UnsignalizedAllWayStop, ResolverOnly)
+}

@@ -12,6 +12,7 @@ notl:
   fuel_ml: 33.676466
   horizon_s: 120.0
   intersection: I
+  junction_type: priority
   locked_up: 0
   n_arrived: 116
   n_cav: 68
@@ -45,6 +46,7 @@ resolver:
   fuel_ml: 38.546121
   horizon_s: 120.0
   intersection: I
+  junction_type: priority
   locked_up: 0
   n_arrived: 116
   n_cav: 68
@@ -78,6 +80,7 @@ tl:
   fuel_ml: 56.472672
   horizon_s: 120.0
   intersection: I
+  junction_type: traffic_light
   locked_up: 0
   n_arrived: 113
   n_cav: 68
