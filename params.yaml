@@ -88,16 +88,15 @@ wang:                           # the Wang baseline: dueling double DQN (rollout
   epsilon_end: 0.02
   epsilon_fraction: 0.5         # epsilon decays linearly over this share of the iterations
   max_grad_norm: 10.0
-yan:                            # the Yan baseline: REINFORCE, full penetration only (rollouts as ppo.*)
+yan:                            # the Yan baseline: the original's policy gradient, full penetration only (rollouts as ppo.*)
   iterations: 15
-  hidden: [64, 64]              # MLP, tanh
+  hidden: [64, 64]              # MLP, tanh (the original's FFN)
   accelerations: [-3.5, 0.0, 1.5]  # the three levels [m/s^2]
-  learning_rate: 1.0e-3
+  learning_rate: 1.0e-3         # RMSprop, as the original
   gamma: 0.99
-  ent_coef: 0.01
-  minibatches: 4
-  platoon_gap_m: 10.0           # bumper-to-bumper gap that starts a new platoon
-  collision_weight: 5.0         # reward = (arrivals - this x collisions) / expected arrivals per step
+  ent_coef: 0.0                 # the original has no entropy bonus
+  minibatches: 1                # one gradient step on the whole update batch (the original's n_gds = 1)
+  collision_weight: 5.0         # reward per step = arrivals - this x collisions, centred and normalised
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
   seeds: [100, 101, 102, 103, 104]  # scenario seeds of every evaluated cell (training uses seeds >= 1e6)

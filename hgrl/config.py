@@ -266,9 +266,8 @@ class YanConfig:
     accelerations: tuple[float, ...] = (-3.5, 0.0, 1.5)  # [m/s^2]
     learning_rate: float = 1.0e-3
     gamma: float = 0.99
-    ent_coef: float = 0.01
-    minibatches: int = 4
-    platoon_gap_m: float = 10.0
+    ent_coef: float = 0.0
+    minibatches: int = 1
     collision_weight: float = 5.0
 
     def validate(self, key: str) -> None:
@@ -278,7 +277,7 @@ class YanConfig:
         _require(len(self.accelerations) >= 2, f"{key}.accelerations", "needs at least two levels")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
         _require(0 <= self.gamma <= 1, f"{key}.gamma", "must be in [0, 1]")
-        _require(self.platoon_gap_m >= 0, f"{key}.platoon_gap_m", "must be >= 0")
+        _require(self.ent_coef >= 0, f"{key}.ent_coef", "must be >= 0")
 
 
 @dataclass(frozen=True)

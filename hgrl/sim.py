@@ -14,6 +14,7 @@ from hgrl.scenario import JUNCTION_ID, Scenario, sumo_binary
 # bit3 right of way at intersections, bit4 brake hard for red lights.
 SPEED_MODE_DEFAULT = 31
 SPEED_MODE_GO = 0b10111  # safe speed, accel/decel limits kept; junction right of way ignored
+SPEED_MODE_SAFE_SPEED = 0b00001  # safe speed only (car following); no accel/decel bounds, no right of way
 SPEED_MODE_STOP = 0b10011  # as GO, and a commanded stop may brake harder than `decel`
 
 # Vehicle variables subscribed around the junction every step.

@@ -18,41 +18,62 @@ def env(cfg, build, tmp_path):
     e.close()
 
 
-def test_platoons_split_on_gaps():
-    # 5 m vehicles: fronts at 1, 8 (gap 2), 30 (gap 17), 36 (gap 1)
-    assert yan.platoons([1.0, 8.0, 30.0, 36.0], 5.0, 10.0) == [(0, 1), (2, 3)]
-    assert yan.platoons([1.0], 5.0, 10.0) == [(0, 0)]
-    assert yan.platoons([], 5.0, 10.0) == []
+def test_platoons_split_at_cavs():
+    # head first: CAV, HDV, CAV, HDV -> two platoons of a CAV and the HDV behind it
+    assert yan.platoons([True, False, True, False]) == [(0, 1), (2, 3)]
+    # HDVs ahead of the first CAV form a platoon of their own
+    assert yan.platoons([False, False, True]) == [(0, 1), (2, 2)]
+    assert yan.platoons([True]) == [(0, 0)] and yan.platoons([]) == []
 
 
 def test_observation_on_a_hand_made_snapshot(env, make_state, make_snapshot):
-    def on_lane(movement, dist, speed, lane):
-        return make_state(movement, dist, speed=speed)._replace(lane=lane, inbound=True)
+    def on_lane(movement, dist, speed, lane, cav=True):
+        return make_state(movement, dist, speed=speed)._replace(lane=lane, inbound=True, is_cav=cav)
 
-    ns = env.move_by_name["N-S"].lane_id
-    es = env.move_by_name["E-S"].lane_id
+    ns, es, ws = (env.move_by_name[m].lane_id for m in ("N-S", "E-S", "W-S"))
     vehicles = {
         "a": on_lane("N-S", 2.0, 0.0, ns),
-        "b": on_lane("N-S", 9.0, 1.3, ns),
-        "c": on_lane("N-S", 40.0, 13.0, ns),  # a new platoon
+        "b": on_lane("N-S", 9.0, 1.3, ns, cav=False),  # behind a: a's platoon
+        "c": on_lane("N-S", 40.0, 13.0, ns),  # a CAV starts a new platoon
+        "d": on_lane("N-S", 50.0, 13.0, ns, cav=False),
         "e": on_lane("E-S", 20.0, 6.5, es),
+        "h": on_lane("W-S", 5.0, 0.0, ws, cav=False),  # HDV ahead of the lane's first CAV
+        "g": on_lane("W-S", 30.0, 13.0, ws),
+        "x": make_state("S-L", 0.0, speed=6.5, in_box=True),
     }
     snap = make_snapshot(env, vehicles, {})
-    obs = yan.observation(env, snap, "b")
+    obs = yan.observation(env, snap, "a")
     assert obs.shape == (4 + 4 * env.max_foes,)
     assert obs[:4].tolist() == pytest.approx([0.02, 0.0, 0.09, 0.1])  # ego platoon: a (head) .. b (tail)
     foes = sorted(env.conflicts["N-S"])  # E-S, S-L, W-L, W-S
     i = 4 + 4 * foes.index("E-S")
     assert obs[i : i + 4].tolist() == pytest.approx([0.2, 0.5, 0.2, 0.5])
     j = 4 + 4 * foes.index("W-S")
-    assert obs[j : j + 4].tolist() == [1.0, 0.0, 1.0, 0.0]  # nobody on W-S
-    assert yan.observation(env, snap, "c")[:4].tolist() == pytest.approx([0.4, 1.0, 0.4, 1.0])
+    assert obs[j : j + 4].tolist() == pytest.approx([0.05, 0.0, 0.05, 0.0])  # the HDV's own platoon
+    k = 4 + 4 * foes.index("W-L")
+    assert obs[k : k + 4].tolist() == [1.0, 0.0, 1.0, 0.0]  # nobody on W-L
+    assert yan.observation(env, snap, "c")[:4].tolist() == pytest.approx([0.4, 1.0, 0.5, 1.0])
+    # in the box: past the line, no crossing platoon
+    assert yan.observation(env, snap, "x").tolist() == pytest.approx([0, 0.5, 0, 0.5] + [1, 0, 1, 0] * env.max_foes)
 
 
 def test_global_reward_by_hand(env):
-    # 900 veh/h on 4 entrances = 1 arrival per second expected; 1 s decisions
+    # the original's reward of a step: arrivals - 5 x collisions
     assert yan.global_reward(env, 3, 0) == pytest.approx(3.0)
     assert yan.global_reward(env, 3, 1) == pytest.approx(-2.0)
+
+
+def test_rewards_are_normalised_and_credited_as_the_original_does(cfg):
+    from hgrl.learn.reinforce import ReinforceLearner
+
+    learner = ReinforceLearner(cfg, 24, seed=0)
+    # two steps with 2 and 1 agents, raw rewards 2 and 0
+    credited = learner.credited_returns([{"step_rewards": np.array([2.0, 0.0]), "step_agents": np.array([2, 1])}])
+    # by hand (NormEnv): r1 = 2: mean 2, centred 0, running return 0, std of {0} = 0 -> 0 / 1e-8 = 0
+    # r2 = 0: mean 1, centred -1, running return 0.99 * 0 - 1 = -1, std of {0, -1} = 0.7071 -> -1.4142
+    r1, r2 = 0.0, -1.0 / np.std([0.0, -1.0], ddof=1)
+    g1 = r1 + 0.99 * r2
+    assert credited.tolist() == pytest.approx([g1, g1, r2], rel=1e-6)  # every agent of a step: that step's return
 
 
 def test_discounted_returns():

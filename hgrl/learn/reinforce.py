@@ -1,7 +1,10 @@
-"""REINFORCE with a batch-mean baseline for the shared policy of the Yan baseline."""
+"""The Yan baseline's learner, as the original trains it: policy gradient (their `PG`: PPO with
+one gradient step, no critic, no KL or entropy term) on the whole-horizon return of the centred,
+normalised global reward, credited to every controlled vehicle present at each step."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -12,48 +15,95 @@ from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob, play
 
 
+class RunningStats:
+    """Streaming mean and variance (the original's ut.py `RunningStats`, after J. D. Cook)."""
+
+    def __init__(self, n: int = 0, mean: float = 0.0, nstd: float = 0.0):
+        self.n, self.mean, self._nstd = n, mean, nstd
+
+    def update(self, x: float) -> None:
+        self.n += 1
+        if self.n == 1:
+            self.mean = x
+        else:
+            old = self.mean
+            self.mean = old + (x - old) / self.n
+            self._nstd += (x - old) * (x - self.mean)
+
+    @property
+    def std(self) -> float:
+        var = self._nstd / (self.n - 1) if self.n > 1 else self.mean**2
+        return math.sqrt(var)
+
+    def state(self) -> list[float]:
+        return [self.n, self.mean, self._nstd]
+
+
 def run_reinforce_episode(
     cfg: Config, net: PolicyMLP, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
 ) -> dict:
+    """One sampled episode: the observations and actions of every step's agents, the raw global
+    reward of each step and how many agents acted in it."""
     collector = YanCollector(net, job.sample_seed)
     row = play(cfg, collector, intersection, penetration, job, scenario_dir)
-    obs, actions, returns = [], [], []
-    for steps in collector.trajectories.values():
-        rewards = np.array([r for _, _, r in steps])
-        returns.append(discounted_returns(rewards, cfg.yan.gamma))
-        obs += [o for o, _, _ in steps]
-        actions += [a for _, a, _ in steps]
+    steps = collector.steps
     return {
-        "obs": np.stack(obs) if obs else np.zeros((0, 1), np.float32),
-        "actions": np.array(actions, dtype=np.int64),
-        "returns": np.concatenate(returns) if returns else np.zeros(0),
+        "obs": np.concatenate([o for o, _, _ in steps]) if steps else np.zeros((0, 1), np.float32),
+        "actions": np.concatenate([a for _, a, _ in steps]) if steps else np.zeros(0, np.int64),
+        "step_rewards": np.array([r for _, _, r in steps], dtype=np.float64),
+        "step_agents": np.array([len(a) for _, a, _ in steps], dtype=np.int64),
         "metrics": row,
-        "decisions": len(actions),
+        "decisions": int(sum(len(a) for _, a, _ in steps)),
         "rewards": collector.rewards,
     }
 
 
 class ReinforceLearner:
+    """The policy, RMSprop, and the reward normaliser of the original's NormEnv (centre by the
+    running mean reward, divide by the running std of the discounted running return). The
+    normaliser runs here over the update's episodes in job order, not in each worker, so a run
+    does not depend on which worker played which episode."""
+
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
         self.cfg, self.seed = cfg, seed
         torch.manual_seed(seed)
         y = cfg.yan
         self.net = PolicyMLP(obs_dim, tuple(y.hidden), len(y.accelerations))
-        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=y.learning_rate)
+        self.optimizer = torch.optim.RMSprop(self.net.parameters(), lr=y.learning_rate)
         self.iterations = y.iterations
+        self.reward_stats = RunningStats()
+        self.return_stats = RunningStats()
+        self.running_return = 0.0
 
     def epsilon(self, iteration: int) -> float:
         return 0.0
 
+    def normalise(self, reward: float) -> float:
+        """NormEnv.norm_reward with center_reward and norm_reward on (env.py)."""
+        self.reward_stats.update(reward)
+        centred = reward - self.reward_stats.mean
+        self.running_return = self.running_return * self.cfg.yan.gamma + centred
+        self.return_stats.update(self.running_return)
+        return centred / (self.return_stats.std + 1e-8)
+
+    def credited_returns(self, results: list[dict]) -> np.ndarray:
+        """Per decision (step-major, agents in step order): the discounted return, from its step
+        to the end of its episode, of the normalised global reward; episodes in job order."""
+        returns = [np.zeros(0)]
+        for r in results:
+            normalised = np.array([self.normalise(float(x)) for x in r["step_rewards"]])
+            returns.append(np.repeat(discounted_returns(normalised, self.cfg.yan.gamma), r["step_agents"]))
+        return np.concatenate(returns)
+
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:
         y = self.cfg.yan
+        credited = self.credited_returns(results)
         if not any(r["decisions"] for r in results):  # no agent acted: nothing to learn from
             nan = float("nan")
             return {"losses/policy_loss": nan, "losses/entropy": nan, "charts/mean_return": nan}
         obs = torch.from_numpy(np.concatenate([r["obs"] for r in results if r["decisions"]]))
         actions = torch.from_numpy(np.concatenate([r["actions"] for r in results]))
-        returns = torch.as_tensor(np.concatenate([r["returns"] for r in results]), dtype=torch.float32)
-        adv = (returns - returns.mean()) / (returns.std() + 1e-8)  # batch-mean baseline
+        ret = torch.as_tensor(credited, dtype=torch.float32)
         generator = torch.Generator().manual_seed(self.seed * 1_000_003 + iteration)
         perm = torch.randperm(len(actions), generator=generator)
         losses, entropies = [], []
@@ -61,22 +111,31 @@ class ReinforceLearner:
         for mb in torch.chunk(perm, y.minibatches):
             dist = torch.distributions.Categorical(logits=self.net(obs[mb]))
             entropy = dist.entropy().mean()
-            loss = -(dist.log_prob(actions[mb]) * adv[mb]).mean() - y.ent_coef * entropy
+            loss = -(dist.log_prob(actions[mb]) * ret[mb]).mean() - y.ent_coef * entropy
             self.optimizer.zero_grad()
             loss.backward()
-            torch.nn.utils.clip_grad_norm_(self.net.parameters(), 0.5)
             self.optimizer.step()
             losses.append(float(loss.detach()))
             entropies.append(float(entropy.detach()))
         return {
             "losses/policy_loss": float(np.mean(losses)),
             "losses/entropy": float(np.mean(entropies)),
-            "charts/mean_return": float(returns.mean()),
+            "charts/mean_return": float(ret.mean()),
+            "charts/reward_mean": self.reward_stats.mean,
+            "charts/return_std": self.return_stats.std,
         }
 
     def state_dict(self) -> dict:
-        return {"model": self.net.state_dict(), "optimizer": self.optimizer.state_dict()}
+        return {
+            "model": self.net.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "normaliser": [*self.reward_stats.state(), *self.return_stats.state(), self.running_return],
+        }
 
     def load_state_dict(self, state: dict) -> None:
         self.net.load_state_dict(state["model"])
         self.optimizer.load_state_dict(state["optimizer"])
+        n = state["normaliser"]
+        self.reward_stats = RunningStats(int(n[0]), n[1], n[2])
+        self.return_stats = RunningStats(int(n[3]), n[4], n[5])
+        self.running_return = n[6]
