@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +21,11 @@ class CheckpointError(ConfigError):
 
 
 def save_atomic(path: Path, payload: dict[str, Any]) -> None:
-    atomic_write(path, lambda tmp: torch.save(payload, tmp))
+    """torch.save through memory: a file target would name the archive's records after the
+    temporary file, so two identical payloads would differ in bytes."""
+    buffer = io.BytesIO()
+    torch.save(payload, buffer)
+    atomic_write(path, lambda tmp: Path(tmp).write_bytes(buffer.getvalue()))
 
 
 def load(directory: str | Path) -> dict[str, Any]:

@@ -202,3 +202,12 @@ def test_other_params_in_the_same_folder_are_refused(trained, tiny):
     cfg, _ = tiny
     with pytest.raises(config.ConfigError, match="trained with other params"):
         train(cfg.replace("reward", w_v=0.5), "I", 1.0, "hgrl", 0, trained, log=lambda s: None)
+
+
+def test_a_retrained_checkpoint_is_byte_identical(trained, tiny, tmp_path):
+    """No wall time and no temporary file name inside the file: retraining a cell reproduces the
+    checkpoint DVC recorded, so its lock entry matches."""
+    cfg, _ = tiny
+    again = tmp_path / "again"
+    train(cfg, "I", 1.0, "hgrl", 0, again, scenario_dir=tmp_path / "scn", log=lambda s: None)
+    assert (again / checkpoint.FILE).read_bytes() == (trained / checkpoint.FILE).read_bytes()

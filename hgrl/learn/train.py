@@ -77,7 +77,7 @@ def train(
         "config": cfg.to_dict(),
         "versions": versions(),
     }
-    start_it, rows, wall_s = 0, [], 0.0
+    start_it, rows = 0, []
     if ckpt_path.exists():
         payload = checkpoint.load(ckpt_path)
         old = payload["meta"]
@@ -87,7 +87,7 @@ def train(
         if _comparable(old["config"]) != _comparable(meta["config"]):
             raise ConfigError(f"--out: {out} holds a run trained with other params; use another --out or remove it")
         learner.load_state_dict(payload["learner"])
-        start_it, rows, wall_s = payload["iteration"], list(payload["log"]), payload["wall_s"]
+        start_it, rows = payload["iteration"], list(payload["log"])
         if start_it >= budget:
             log(f"{out}: already trained ({start_it} updates)")
             _write_log(out / checkpoint.LOG_FILE, rows)
@@ -122,15 +122,13 @@ def train(
                     },
                 }
             )
-            wall_s += t2 - t0
             payload = {
                 "format": checkpoint.FORMAT,
                 "meta": meta,
                 "iteration": it + 1,
                 "complete": it + 1 >= budget,
                 "learner": learner.state_dict(),
-                "log": rows,
-                "wall_s": wall_s,
+                "log": rows,  # no wall time: a retrained checkpoint is byte-identical to the first
             }
             _write_log(out / checkpoint.LOG_FILE, rows)
             checkpoint.save_atomic(ckpt_path, payload)
