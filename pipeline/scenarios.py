@@ -1,4 +1,4 @@
-"""Stage `scenarios`: both networks (unsignalized and fixed-time) and the demand file of every
+"""Stage `scenarios`: the networks (fixed-time, and unsignalized with each junction type) and the demand file of every
 evaluated (intersection, demand, penetration, seed). Training episodes draw their own seeded
 demand at run time (seeds >= 1e6), from the same code and parameters."""
 
@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from hgrl import config, scenario
+from hgrl.config import JUNCTION_TYPES
 from hgrl.study import all_study_cells
 from pipeline.common import run_stage
 
@@ -22,9 +23,10 @@ def main(argv: list[str] | None = None) -> int:
     def body() -> None:
         cfg = config.load(args.params)
         for x in cfg.scenario.intersections:
-            for signalized in (False, True):
-                net = scenario.build_network(cfg, x, signalized, args.out)
-                print(f"{net}", flush=True)
+            print(scenario.build_network(cfg, x, True, args.out), flush=True)
+            for junction_type in JUNCTION_TYPES:  # the CAV controllers' junction, and both NoTL rows
+                net = scenario.build_network(cfg.replace("scenario", junction_type=junction_type), x, False, args.out)
+                print(net, flush=True)
         cells = all_study_cells(cfg)
         for k, c in enumerate(cells):
             net = args.out / "nets" / f"{c.intersection}.{cfg.scenario.junction_type}.net.xml"

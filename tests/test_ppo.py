@@ -146,7 +146,12 @@ def test_an_update_without_decisions_changes_nothing(cfg):
 
     pg = ReinforceLearner(cfg, 24, seed=0)
     before = {k: v.clone() for k, v in pg.net.state_dict().items()}
-    nothing = {"obs": np.zeros((0, 1), np.float32), "actions": np.zeros(0, np.int64), "returns": np.zeros(0)}
+    nothing = {
+        "obs": np.zeros((0, 1), np.float32),
+        "actions": np.zeros(0, np.int64),
+        "step_rewards": np.zeros(0),
+        "step_agents": np.zeros(0, np.int64),
+    }
     stats = pg.update([{**nothing, "decisions": 0}], 0)
     assert np.isnan(stats["losses/policy_loss"])
     assert all(torch.equal(before[k], v) for k, v in pg.net.state_dict().items())
