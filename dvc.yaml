@@ -659,11 +659,10 @@ stages:
           cache: false
       - data/results/figures:
           cache: false
+      - data/results/plots:
+          cache: false
     metrics:
       - data/results/metrics.json:
-          cache: false
-    plots:
-      - data/results/plots:
           cache: false
   record:
     cmd: python -m pipeline.record --models data/models --eval data/eval --out data/recordings
@@ -725,24 +724,70 @@ stages:
       - data/recordings
 
 plots:
+  # one long-format file per figure; the templates draw every model (colour) and demand (dash)
   - data/results/plots/I_travel_time_s.csv:
+      template: pipeline/plots/penetration.json
       x: penetration
-      title: Intersection I, travel time [s] vs CAV penetration
+      y: travel_time_s
+      x_label: CAV penetration rate
+      y_label: travel time [s]
+      title: Intersection I, travel time vs CAV penetration (mean, 95 % CI band)
   - data/results/plots/I_waiting_time_s.csv:
+      template: pipeline/plots/penetration.json
       x: penetration
-      title: Intersection I, waiting time [s] vs CAV penetration
+      y: waiting_time_s
+      x_label: CAV penetration rate
+      y_label: waiting time [s]
+      title: Intersection I, waiting time vs CAV penetration (mean, 95 % CI band)
   - data/results/plots/I_fuel_ml.csv:
+      template: pipeline/plots/penetration.json
       x: penetration
-      title: Intersection I, fuel [mL] vs CAV penetration
+      y: fuel_ml
+      x_label: CAV penetration rate
+      y_label: fuel [mL]
+      title: Intersection I, fuel vs CAV penetration (mean, 95 % CI band)
   - data/results/plots/II_travel_time_s.csv:
+      template: pipeline/plots/penetration.json
       x: penetration
-      title: Intersection II, travel time [s] vs CAV penetration
+      y: travel_time_s
+      x_label: CAV penetration rate
+      y_label: travel time [s]
+      title: Intersection II, travel time vs CAV penetration (mean, 95 % CI band)
   - data/results/plots/II_waiting_time_s.csv:
+      template: pipeline/plots/penetration.json
       x: penetration
-      title: Intersection II, waiting time [s] vs CAV penetration
+      y: waiting_time_s
+      x_label: CAV penetration rate
+      y_label: waiting time [s]
+      title: Intersection II, waiting time vs CAV penetration (mean, 95 % CI band)
   - data/results/plots/II_fuel_ml.csv:
+      template: pipeline/plots/penetration.json
       x: penetration
-      title: Intersection II, fuel [mL] vs CAV penetration
-  - data/results/plots/ablation_returns.csv:
+      y: fuel_ml
+      x_label: CAV penetration rate
+      y_label: fuel [mL]
+      title: Intersection II, fuel vs CAV penetration (mean, 95 % CI band)
+  - training_reward:
+      template: pipeline/plots/training.json
       x: iteration
-      title: Training reward of the ablation variants (Intersection I, p 1.0)
+      y:
+        data/results/plots/training.csv: reward
+      x_label: update
+      y_label: mean agent reward
+      title: Training of every model, mean agent reward
+  - training_entropy:
+      template: pipeline/plots/training.json
+      x: iteration
+      y:
+        data/results/plots/training.csv: entropy
+      x_label: update
+      y_label: policy entropy
+      title: Training of every model, policy entropy
+  - training_travel_time_s:
+      template: pipeline/plots/training.json
+      x: iteration
+      y:
+        data/results/plots/training.csv: travel_time_s
+      x_label: update
+      y_label: training travel time [s]
+      title: Training of every model, training travel time [s]

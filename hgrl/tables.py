@@ -117,14 +117,44 @@ def flat_metrics(rows: pd.DataFrame) -> dict[str, float]:
     return dict(sorted(out.items()))
 
 
+# Shown at penetration 1.0 beside the curves: the controllers that do not depend on the rate.
+REFERENCES = ("tl", "notl", "notl_allway")
+
+
 def penetration_curves(rows: pd.DataFrame, intersection: str, metric: str) -> pd.DataFrame:
-    """Paper Figs. 5-7: one row per penetration rate, one column '<Model> d<demand>' per model
-    and demand (the rows at every rate: the resolver alone and the learned models), mean over seeds."""
-    sel = rows[(rows["intersection"] == intersection) & rows["controller"].isin(AT_EVERY_RATE)]
-    means = sel.groupby(["penetration", "controller", "demand_vph"], sort=True)[metric].mean().reset_index()
-    means["column"] = [f"{LABELS[c]} d{d:g}" for c, d in zip(means["controller"], means["demand_vph"], strict=True)]
-    wide = means.pivot(index="penetration", columns="column", values=metric)
-    return wide[sorted(wide.columns)].reset_index()
+    """Paper Figs. 5-7 as long-format data: one row per (model, demand, penetration) with the mean
+    over seeds, its 95 % CI half-width and the band (lo, hi); the rows at every rate, and the
+    references (TL, NoTL) at penetration 1.0. Rows ordered by model, demand, penetration."""
+    order = [*AT_EVERY_RATE, *REFERENCES]
+    sel = rows[(rows["intersection"] == intersection) & rows["controller"].isin(order)]
+    sel = sel[sel["controller"].isin(AT_EVERY_RATE) | (sel["penetration"] == 1.0)]
+    cells = cell_stats(sel, ["controller", "demand_vph", "penetration"], [metric], sort=True)
+    if cells.empty:
+        return pd.DataFrame(columns=["penetration", "model", "demand", "series", metric, f"{metric}_ci95", "lo", "hi"])
+    cells["rank"] = [order.index(c) for c in cells["controller"]]
+    cells = cells.sort_values(["rank", "demand_vph", "penetration"], kind="stable").reset_index(drop=True)
+    cells["model"] = [LABELS[c] for c in cells["controller"]]
+    cells["demand"] = [f"{d:g} veh/h" for d in cells["demand_vph"]]
+    cells["series"] = cells["model"] + ", " + cells["demand"]
+    half = cells[f"{metric}_ci95"].fillna(0.0)
+    cells["lo"], cells["hi"] = cells[metric] - half, cells[metric] + half
+    return cells[["penetration", "model", "demand", "demand_vph", "series", metric, f"{metric}_ci95", "lo", "hi"]]
+
+
+TRAINING_COLUMNS = {"charts/mean_reward": "reward", "losses/entropy": "entropy", "train/travel_time_s": "travel_time_s"}
+
+
+def training_curves(logs: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Every model's training log in long format: one row per (run, update) with the mean agent
+    reward, the policy entropy and the training episodes' travel time; runs named
+    <intersection>-p<rate>-<method>."""
+    frames = []
+    for run, log in sorted(logs.items()):
+        part = pd.DataFrame({"iteration": log["iteration"], "run": run, "method": run.rsplit("-", 1)[1]})
+        for src, dst in TRAINING_COLUMNS.items():
+            part[dst] = log[src] if src in log else float("nan")
+        frames.append(part)
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["iteration", "run", "method"])
 
 
 def return_curves(logs: dict[str, pd.DataFrame]) -> pd.DataFrame:

@@ -67,6 +67,91 @@ def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: s
     plt.close(fig)
 
 
+LINE_STYLES = ("-", "--", ":", "-.")
+REFERENCE_MARKERS = ("s", "D", "^", "v")
+
+
+def _colours(models: list[str]) -> dict[str, tuple]:
+    cmap = plt.get_cmap("tab10")
+    return {m: cmap(i % 10) for i, m in enumerate(models)}
+
+
+def _penetration_figure(path: Path, curves: pd.DataFrame, metric: str, title: str) -> None:
+    """Metric vs penetration: one colour per model, one line style per demand (veh/h per
+    entrance, ascending), the 95 % CI as a band; TL / NoTL as marks with CI bars at p = 1.0."""
+    fig, ax = plt.subplots(figsize=(7.5, 4.5), dpi=100)
+    models = list(dict.fromkeys(curves["model"]))
+    colours = _colours(models)
+    demands = sorted(curves["demand_vph"].unique())
+    references = {tables.LABELS[c] for c in tables.REFERENCES}
+    for k, model in enumerate(models):
+        part = curves[curves["model"] == model]
+        for d in demands:
+            line = part[part["demand_vph"] == d]
+            if line.empty:
+                continue
+            style = LINE_STYLES[demands.index(d) % len(LINE_STYLES)]
+            label = f"{model}, {d:g} veh/h"
+            if model in references:
+                j = demands.index(d)  # side by side: model, then demand
+                ax.errorbar(
+                    line["penetration"] + 0.012 * (k - len(models) + 1) + 0.004 * j,
+                    line[metric],
+                    yerr=line[f"{metric}_ci95"].fillna(0.0),
+                    fmt=REFERENCE_MARKERS[k % len(REFERENCE_MARKERS)],
+                    color=colours[model],
+                    mfc=colours[model] if j == 0 else "none",
+                    ms=4 + 2 * j,
+                    capsize=2,
+                    label=label,
+                )
+                continue
+            ax.plot(line["penetration"], line[metric], style, marker="o", ms=3, color=colours[model], label=label)
+            ax.fill_between(line["penetration"], line["lo"], line["hi"], color=colours[model], alpha=0.12, lw=0)
+    ax.set_xlabel("CAV penetration rate")
+    ax.set_ylabel(METRICS[metric].label)
+    ax.set_title(f"{title} (mean and 95 % CI over seeds; demand per entrance)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    fig.tight_layout()
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
+    plt.close(fig)
+
+
+def _training_figure(path: Path, curves: pd.DataFrame) -> None:
+    """Every model's training: mean agent reward, policy entropy and the training episodes'
+    travel time per update, one colour per method."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), dpi=100)
+    methods = list(dict.fromkeys(curves["method"]))
+    colours = _colours(methods)
+    for ax, (col, label) in zip(
+        axes,
+        (("reward", "mean agent reward"), ("entropy", "policy entropy"), ("travel_time_s", "training travel time [s]")),
+        strict=True,
+    ):
+        shown = set()
+        for _, part in curves.groupby("run", sort=True):
+            method = part["method"].iloc[0]
+            name = tables.LABELS.get(method, method)
+            ax.plot(
+                part["iteration"],
+                part[col],
+                color=colours[method],
+                alpha=0.7,
+                lw=1,
+                label=None if method in shown else name,
+            )
+            shown.add(method)
+        ax.set_xlabel("update")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("Training of every model (one line per intersection and penetration rate)")
+    fig.tight_layout()
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
+    plt.close(fig)
+
+
 def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
     a = cfg.ablation
     specs = []
@@ -99,10 +184,14 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
     _write_text(out / "metrics.json", json.dumps(metrics, indent=1) + "\n")
     for x in cfg.scenario.intersections:
         for m in PLOTTED_METRICS:
-            label = METRICS[m].label
             curves = tables.penetration_curves(rows, x, m)
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
-            _figure(out / "figures" / f"{x}_{m}.png", curves, label, f"Intersection {x}", "CAV penetration", "o")
+            _penetration_figure(out / "figures" / f"{x}_{m}.png", curves, m, f"Intersection {x}")
+    runs = {f.parent.name: pd.read_csv(f) for f in sorted(models.glob("*/train_log.csv"))}
+    if runs:
+        training = tables.training_curves(runs)
+        _write_csv(out / "plots" / "training.csv", training)
+        _training_figure(out / "figures" / "training.png", training)
     logs = {}
     for method in (*a.methods, "hgrl") if a.methods else ():
         log_file = models / f"{a.intersection}-p{a.penetration}-{method}" / "train_log.csv"

@@ -120,6 +120,22 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert list(rows["seed"]) == [100, 101]
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
+    assert (res / "figures" / "training.png").stat().st_size > 1000
+    # dvc plots: every plot once, every model and demand a series of its penetration plot
+    plots = json.loads(dvc(project, "plots", "show", "--json").stdout)["data"]
+    assert sorted(k for k in plots if k.startswith("training_")) == [
+        "training_entropy",
+        "training_reward",
+        "training_travel_time_s",
+    ]
+    (plot,) = plots["data/results/plots/II_travel_time_s.csv"]
+    series = {r["series"] for r in plot["content"]["data"]["values"]}
+    models = ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)"]
+    assert series == {f"{m}, 900 veh/h" for m in models}
+    assert plot["content"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
+    (training,) = plots["training_reward"]
+    runs = {r["run"] for r in training["content"]["data"]["values"]}
+    assert runs == {"II-p1.0-hgrl", "II-p1.0-wang", "II-p1.0-yan", "II-p1.0-drl"}
     assert "up to date" in dvc(project, "status").stdout
     trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.mcap")
     assert len(trace) == int(rows[rows["seed"] == 101]["decisions"].iloc[0])

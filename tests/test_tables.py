@@ -127,3 +127,35 @@ def test_vs_resolver_pairs_each_learned_row_with_the_resolver_by_seed(rows):
     assert row["d900_travel_vs_resolver_s"] == pytest.approx(diff.mean())
     assert row["d900_travel_vs_resolver_s_ci95"] == pytest.approx(4.302652729911275 * diff.std(ddof=1) / np.sqrt(3))
     assert row["d900_resolver_diff_share"] == pytest.approx(0.11)  # seeds 100-102: 0.10, 0.11, 0.12
+
+
+def test_penetration_curves_are_long_with_bands_and_references(rows):
+    curves = tables.penetration_curves(rows, "I", "travel_time_s")
+    assert list(dict.fromkeys(curves["model"])) == [
+        "Resolver",
+        "Wang",
+        "HGRL",
+        "TL",
+        "NoTL (priority)",
+        "NoTL (all-way stop)",
+    ]
+    # demands ascending within a model, references at full penetration only
+    assert list(curves[curves.model == "HGRL"]["demand"].unique()) == ["600 veh/h", "900 veh/h", "1200 veh/h"]
+    assert set(curves[curves.model == "TL"]["penetration"]) == {1.0}
+    row = curves[(curves.series == "HGRL, 900 veh/h") & (curves.penetration == 0.5)].iloc[0]
+    cell = rows[
+        (rows.controller == "hgrl") & (rows.intersection == "I") & (rows.penetration == 0.5) & (rows.demand_vph == 900)
+    ]
+    assert row["travel_time_s"] == pytest.approx(cell["travel_time_s"].mean())
+    assert row["hi"] - row["travel_time_s"] == pytest.approx(row["travel_time_s_ci95"])
+    assert row["travel_time_s"] - row["lo"] == pytest.approx(row["travel_time_s_ci95"])
+
+
+def test_training_curves_name_each_run_and_its_method():
+    log = pd.DataFrame({"iteration": [1, 2], "charts/mean_reward": [-0.5, -0.4], "losses/entropy": [0.69, 0.6]})
+    wang = pd.DataFrame({"iteration": [1], "charts/mean_reward": [-0.3], "train/travel_time_s": [50.0]})
+    curves = tables.training_curves({"I-p1.0-grl_sat": log, "II-p0.5-wang": wang})
+    assert list(curves["run"]) == ["I-p1.0-grl_sat", "I-p1.0-grl_sat", "II-p0.5-wang"]
+    assert list(curves["method"]) == ["grl_sat", "grl_sat", "wang"]
+    assert curves["entropy"].iloc[2] != curves["entropy"].iloc[2]  # DQN has no entropy: nan
+    assert curves["travel_time_s"].iloc[2] == 50.0 and curves["reward"].iloc[1] == -0.4
