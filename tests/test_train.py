@@ -187,6 +187,14 @@ def test_checkpoint_that_does_not_fit_is_refused(trained, tiny, tmp_path, capsys
     assert "takes 28 observation features, the scenario gives 16" in refused(
         "--controller", "hgrl", "--checkpoint", str(relabelled), "--intersection", "II"
     )
+    # trained by a version with a parameter this one does not have
+    payload = checkpoint.load(trained)
+    payload["meta"]["config"]["yan"]["platoon_gap_m"] = 10.0
+    older = tmp_path / "older"
+    checkpoint.save_atomic(older / checkpoint.FILE, payload)
+    assert "trained with params this version does not read (yan.platoon_gap_m: unknown key" in refused(
+        "--controller", "hgrl", "--checkpoint", str(older), "--intersection", "I"
+    )
     # a corrupted file
     broken = tmp_path / "broken"
     broken.mkdir()

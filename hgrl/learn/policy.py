@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from hgrl import checkpoint, config
-from hgrl.config import Config
+from hgrl.config import Config, ConfigError
 from hgrl.episode import Controller
 from hgrl.learn.registry import METHODS, obs_dim_of
 from hgrl.model import ModelDims
@@ -20,7 +20,12 @@ def load_controller(
     payload = checkpoint.load(directory)
     meta = payload["meta"]
     checkpoint.check_matches(payload, method, intersection, obs_dim_of(cfg, method, intersection, scenario_dir))
-    trained = config.from_dict(meta["config"])
+    try:
+        trained = config.from_dict(meta["config"])
+    except ConfigError as err:
+        raise checkpoint.CheckpointError(
+            f"--checkpoint: {directory} was trained with params this version does not read ({err}); retrain it"
+        ) from None
     entry = METHODS[method]
     net = entry.network(trained, ModelDims.from_config(trained, meta["obs_dim"]))
     try:
