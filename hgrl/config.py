@@ -479,7 +479,8 @@ def apply_scale(data: dict[str, Any]) -> dict[str, Any]:
     """params.yaml's data with the `smoke` overrides merged in when `scale` is smoke."""
     _require(isinstance(data, dict), "params", f"must be a mapping, got {data!r}")
     data = dict(data)
-    overrides = data.pop("smoke", None) or {}
+    overrides = data.pop("smoke", None)
+    overrides = {} if overrides is None else overrides
     _require(isinstance(overrides, dict), "smoke", f"must be a mapping of sections, got {overrides!r}")
     scale = data.get("scale", "default")
     _require(scale in SCALES, "scale", f"must be one of {', '.join(SCALES)}, got {scale!r}")

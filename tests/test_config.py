@@ -47,6 +47,7 @@ def test_default_scale_changes_nothing_and_drops_smoke(scale):
         ({"scale": "Smoke"}, "scale"),
         ({"scale": "smoke", "smoke": [{"ppo": {"iterations": 1}}]}, "smoke"),
         ({"scale": "default", "smoke": "ppo.iterations=1"}, "smoke"),  # checked even when not applied
+        ({"scale": "default", "smoke": []}, "smoke"),  # an empty list is not an empty mapping
         ({"scale": "smoke", "smoke": {"ppo": [1]}}, "smoke.ppo"),
         ({"scale": "smoke", "ppo": 3, "smoke": {"ppo": {"iterations": 1}}}, "ppo"),
         (["scale", "smoke"], "params"),
