@@ -136,3 +136,46 @@ def test_every_stage_lists_exactly_the_code_it_imports():
         )
         if "hgrl/recording/trace_writer.py" in code:
             assert "hgrl/schemas" in deps, f"{name}: writes traces, so it depends on hgrl/schemas"
+
+
+# The README's layer list ("How the code is laid out"), bottom first: a module imports only from
+# its own layer or the layers before it.
+LAYERS = [
+    ("hgrl", "hgrl.methods", "hgrl.atomic", "hgrl.config"),
+    ("hgrl.metrics", "hgrl.stats", "hgrl.study"),
+    ("hgrl.scenario", "hgrl.conflicts", "hgrl.sim"),
+    ("hgrl.env", "hgrl.env.state", "hgrl.env.resolver", "hgrl.env.reward", "hgrl.env.features"),
+    ("hgrl.env.core",),
+    ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
+    ("hgrl.episode",),
+    ("hgrl.baselines", "hgrl.baselines.rules", "hgrl.baselines.wang", "hgrl.baselines.yan"),
+    ("hgrl.learn", "hgrl.learn.jobs", "hgrl.learn.ppo", "hgrl.learn.dqn", "hgrl.learn.reinforce"),
+    ("hgrl.learn.registry",),
+    ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),
+    ("hgrl.controllers", "hgrl.evaluation", "hgrl.tables"),
+    (
+        "hgrl.recording",
+        "hgrl.recording.recorder",
+        "hgrl.recording.rerun_log",
+        "hgrl.recording.trace_writer",
+        "hgrl.recording.trace_reader",
+    ),
+    (
+        "hgrl.cli",
+        "hgrl.cli.common",
+        "hgrl.cli.run",
+        "hgrl.cli.train",
+        "hgrl.cli.evaluate",
+        "hgrl.cli.conflicts",
+        "hgrl.cli.bench",
+    ),
+]
+
+
+def test_each_module_imports_only_its_own_layer_or_those_below():
+    graph = import_graph()
+    layer = {m: k for k, names in enumerate(LAYERS) for m in names}
+    package = {m for m in graph if m.startswith("hgrl")}
+    assert package == set(layer), f"modules not in LAYERS: {sorted(package - set(layer))}"
+    upward = [(m, d, layer[m], layer[d]) for m in package for d in graph[m] if layer[d] > layer[m]]
+    assert upward == [], upward
