@@ -135,6 +135,15 @@ def test_rrd_holds_the_map_graph_decisions_on_sim_time(recorded):
             logs += [
                 (t.total_seconds(), text[0]) for t, text in zip(batch["sim_time"], batch["TextLog:text"], strict=True)
             ]
+    # the graph views: one row of nodes and edges per decision step, on the timeline
+    graph_rows = [
+        c.to_record_batch().to_pydict()
+        for c in chunks
+        if str(c.entity_path) == "/graph/conflict" and "GraphNodes:node_ids" in c.to_record_batch().to_pydict()
+    ]
+    steps = sorted(trace_reader.read_trace(mcap)["time_s"].unique())
+    times = sorted(t.total_seconds() for b in graph_rows for t in b["sim_time"])
+    assert times == steps and all(len(ids) > 0 for b in graph_rows for ids in b["GraphNodes:node_ids"])
     first = trace_reader.read_trace(mcap).iloc[0]
     want = f"{first['vehicle']} ({first['movement']}): P(Go)={first['go_prob']:.2f}"
     assert any(t == first["time_s"] and want in text for t, text in logs)

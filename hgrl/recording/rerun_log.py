@@ -74,6 +74,7 @@ class RerunLog:
         self._series: dict[str, tuple[list[float], list[float]]] = {}
         self._texts: list[tuple[float, str, str]] = []
         self._map: dict[str, dict] = {}
+        self._graphs: dict[str, dict[str, list]] = {}  # graph views, buffered per step like the map
         rid = f"{meta['controller']}-{scn.intersection}-d{scn.demand_vph:g}-p{scn.penetration:g}-s{scn.seed}"
         # Large batches: a few big chunks compress far better than one per step and entity.
         batching = rr.ChunkBatcherConfig(flush_tick=3600.0, flush_num_bytes=32 << 20)
@@ -157,6 +158,18 @@ class RerunLog:
                 columns=columns.partition(batch["lengths"]),
             )
 
+        for kind, g in self._graphs.items():
+            self.rec.log(f"/graph/{kind}", rr.GraphEdges.from_fields(graph_type="directed"), static=True)
+            nodes = rr.GraphNodes.columns(
+                node_ids=g["ids"], labels=g["labels"], colors=np.asarray(g["colors"], dtype=np.uint8).reshape(-1, 3)
+            )
+            edges = rr.GraphEdges.columns(edges=np.asarray(g["edges"], dtype=str).reshape(-1, 2))
+            self.rec.send_columns(
+                f"/graph/{kind}",
+                indexes=[rr.TimeColumn(TIMELINE, duration=g["times"])],
+                columns=[*nodes.partition(g["n_nodes"]), *edges.partition(g["n_edges"])],
+            )
+
         for entity, (times, values) in self._series.items():
             self.rec.send_columns(
                 entity, indexes=[rr.TimeColumn(TIMELINE, duration=times)], columns=rr.Scalars.columns(scalars=values)
@@ -192,18 +205,16 @@ class RerunLog:
                 continue  # only the homogeneous graph of the GNN ablation has this type
             edges = by_type.get(kind, [])
             self._rows(f"/map/graph/{kind}", t, strips=_segments(edges, pos))
-            rec.log(
-                f"/graph/{kind}",
-                rr.GraphNodes(
-                    [n["id"] for n in nodes],
-                    labels=[f"{n['id']} ({n['movement']})" for n in nodes],
-                    colors=[CAV_RGB if n["agent"] else LANE_RGB for n in nodes],
-                ),
-                rr.GraphEdges(
-                    np.array([(e["source"], e["target"]) for e in edges], dtype=str).reshape(-1, 2),
-                    graph_type="directed",
-                ),
+            g = self._graphs.setdefault(
+                kind, {k: [] for k in ("times", "n_nodes", "n_edges", "ids", "labels", "colors", "edges")}
             )
+            g["times"].append(t)
+            g["n_nodes"].append(len(nodes))
+            g["n_edges"].append(len(edges))
+            g["ids"] += [n["id"] for n in nodes]
+            g["labels"] += [f"{n['id']} ({n['movement']})" for n in nodes]
+            g["colors"] += [CAV_RGB if n["agent"] else LANE_RGB for n in nodes]
+            g["edges"] += [(e["source"], e["target"]) for e in edges]
         kept = [e for e in by_type.get("conflict", []) if e["attention"] is not None]
         self._rows(
             "/map/graph/attention",
