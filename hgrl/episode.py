@@ -141,9 +141,9 @@ def episode_row(
         decisions=counters.decisions,
         override_rate=counters.overrides / counters.decisions if counters.decisions else 0.0,
         resolver_diff_share=(
-            counters.resolver_diff / counters.decisions
-            if counters.decisions and env.has_resolver
-            else (0.0 if env.has_resolver else math.nan)
+            (counters.resolver_diff / counters.decisions if counters.decisions else 0.0)
+            if env.has_resolver
+            else math.nan
         ),
         deadlock_s=counters.deadlock_s,
         locked_up=int(counters.locked_up),

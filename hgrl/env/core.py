@@ -149,10 +149,16 @@ class IntersectionEnv(ParallelEnv):
             return {}, {}, {}, {}, {}
         acting = list(self.agents)
         before = self.snapshot
-        executed, reasons = self.resolve(actions, acting, before)
-        if self.has_resolver:  # what the resolver alone (everyone Go) would have executed instead
-            alone, _ = self.resolve(dict.fromkeys(acting, GO), acting, before)
+        if self.has_resolver:
+            occupying = self._occupying(acting, before)
+            executed, reasons = resolve(actions, acting, before, self.conflicts, self.movement_lane, *occupying)
+            # what the resolver alone (everyone Go) would have executed in the same state
+            alone, _ = resolve(
+                dict.fromkeys(acting, GO), acting, before, self.conflicts, self.movement_lane, *occupying
+            )
             self.counters.resolver_diff += sum(executed[a] != alone[a] for a in acting)
+        else:
+            executed, reasons = self.resolve(actions, acting, before)
         self.counters.decisions += len(acting)
         for a in acting:
             if reasons[a] is not None:
@@ -216,6 +222,11 @@ class IntersectionEnv(ParallelEnv):
         self, actions: dict[str, int], acting: list[str], snap: Snapshot
     ) -> tuple[dict[str, int], dict[str, str | None]]:
         """Executed action and override reason per agent (`hgrl.env.resolver.resolve`)."""
+        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, *self._occupying(acting, snap))
+
+    def _occupying(self, acting: list[str], snap: Snapshot) -> tuple[set[str], set[str]]:
+        """What counts as in the box besides the vehicles inside it: the committed agents (Go
+        earlier, can no longer stop) and the vehicles SUMO drives that are about to enter."""
         v, e = self.cfg.vehicles, self.cfg.env
         agents = set(acting)
         committed = {
@@ -224,7 +235,7 @@ class IntersectionEnv(ParallelEnv):
             if self._executed.get(a) == GO and is_committed(snap.vehicles[a], v.decel_mps2, e.stop_gap_m)
         }
         entering = {vid for vid, st in snap.vehicles.items() if vid not in agents and self._entering(st)}
-        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering)
+        return committed, entering
 
     def _sumo_driven(self, st: VehicleState) -> bool:
         """HDVs, and CAVs of movements that are never agents (right turns by default). CAVs of
@@ -256,12 +267,11 @@ class IntersectionEnv(ParallelEnv):
         ]
 
     def _sim_step(self) -> None:
-        """One SUMO step, the new snapshot, the lock-up watchdog, and right of way in the box."""
+        """One SUMO step, the new snapshot and the lock-up watchdog. Right of way in the box is
+        set after it, once per step: by `_release_entered` in a decision step, else here below."""
         self.sim.step()
         self.snapshot = self._observe()
         self._watch()
-        if self._box_mode:
-            self._box_right_of_way()
 
     def _watch(self) -> None:
         """Watchdog: time during which vehicles were in the box and none of them moved
@@ -295,6 +305,8 @@ class IntersectionEnv(ParallelEnv):
                 self._finish()
                 return
             self._sim_step()
+            if self._box_mode:
+                self._box_right_of_way()
 
     def _observe(self) -> Snapshot:
         raw = self.sim.junction_vehicles()
