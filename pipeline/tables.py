@@ -52,6 +52,13 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
     )
 
 
+def _save_png(fig, path: Path) -> None:
+    """Lay out, write atomically (no software tag: the bytes depend on the data only), close."""
+    fig.tight_layout()
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
+    plt.close(fig)
+
+
 def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: str, marker: str | None) -> None:
     fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
     x = curves.columns[0]
@@ -62,9 +69,7 @@ def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: s
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
-    plt.close(fig)
+    _save_png(fig, path)
 
 
 LINE_STYLES = ("-", "--", ":", "-.")
@@ -113,9 +118,7 @@ def _penetration_figure(path: Path, curves: pd.DataFrame, metric: str, title: st
     ax.set_title(f"{title} (mean and 95 % CI over seeds; demand per entrance)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
-    fig.tight_layout()
-    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
-    plt.close(fig)
+    _save_png(fig, path)
 
 
 def _training_figure(path: Path, curves: pd.DataFrame) -> None:
@@ -147,9 +150,7 @@ def _training_figure(path: Path, curves: pd.DataFrame) -> None:
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle("Training of every model (one line per intersection and penetration rate)")
-    fig.tight_layout()
-    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
-    plt.close(fig)
+    _save_png(fig, path)
 
 
 def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
