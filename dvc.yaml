@@ -34,7 +34,8 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --seed 0 --out data/models/${item.intersection}-p${item.penetration}-hgrl
+      seed: ${train.seeds}
+    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --seed ${item.seed} --out data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -72,6 +73,7 @@ stages:
       - hgrl/sim.py
     params:
       - scale
+      - train
       - smoke
       - sumo
       - scenario.demand_vph
@@ -86,15 +88,16 @@ stages:
       - model
       - ppo
     outs:
-      - data/models/${item.intersection}-p${item.penetration}-hgrl/checkpoint.pt
-      - data/models/${item.intersection}-p${item.penetration}-hgrl/train_log.csv:
+      - data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}/train_log.csv:
           cache: false
 
   train_wang:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --seed 0 --out data/models/${item.intersection}-p${item.penetration}-wang
+      seed: ${train.seeds}
+    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --seed ${item.seed} --out data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -132,6 +135,7 @@ stages:
       - hgrl/sim.py
     params:
       - scale
+      - train
       - smoke
       - sumo
       - scenario.demand_vph
@@ -149,14 +153,15 @@ stages:
       - ppo.torch_threads
       - wang
     outs:
-      - data/models/${item.intersection}-p${item.penetration}-wang/checkpoint.pt
-      - data/models/${item.intersection}-p${item.penetration}-wang/train_log.csv:
+      - data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}/train_log.csv:
           cache: false
 
   train_yan:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --seed 0 --out data/models/${item.intersection}-p1.0-yan
+      seed: ${train.seeds}
+    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --seed ${item.seed} --out data/models/${item.intersection}-p1.0-yan-s${item.seed}
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -194,6 +199,7 @@ stages:
       - hgrl/sim.py
     params:
       - scale
+      - train
       - smoke
       - sumo
       - scenario.demand_vph
@@ -211,14 +217,15 @@ stages:
       - ppo.torch_threads
       - yan
     outs:
-      - data/models/${item.intersection}-p1.0-yan/checkpoint.pt
-      - data/models/${item.intersection}-p1.0-yan/train_log.csv:
+      - data/models/${item.intersection}-p1.0-yan-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p1.0-yan-s${item.seed}/train_log.csv:
           cache: false
 
   train_ablation:
     matrix:
       method: ${ablation.methods}
-    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --seed 0 --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
+      seed: ${train.seeds}
+    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --seed ${item.seed} --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -256,6 +263,7 @@ stages:
       - hgrl/sim.py
     params:
       - scale
+      - train
       - smoke
       - sumo
       - scenario.demand_vph
@@ -270,18 +278,81 @@ stages:
       - model
       - ppo
     outs:
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/checkpoint.pt
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/train_log.csv:
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}/checkpoint.pt
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}/train_log.csv:
+          cache: false
+
+  train_team:  # beyond the paper: HGRL with the cooperative reward (team.w_team)
+    matrix:
+      intersection: ${scenario.intersections}
+      seed: ${train.seeds}
+    cmd: python -m pipeline.train --method hgrl_team --intersection ${item.intersection} --penetration 1.0 --seed ${item.seed} --out data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+    params:
+      - scale
+      - train
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+      - team
+    outs:
+      - data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}/train_log.csv:
           cache: false
 
   evaluate_hgrl:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
+      seed: ${train.seeds}
+    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed} --out data/eval/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p${item.penetration}-hgrl/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}/checkpoint.pt
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -331,17 +402,18 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p${item.penetration}-hgrl.csv:
+      - data/eval/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}.csv:
           cache: false
 
   evaluate_wang:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
+      seed: ${train.seeds}
+    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed} --out data/eval/${item.intersection}-p${item.penetration}-wang-s${item.seed}.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p${item.penetration}-wang/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}/checkpoint.pt
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -391,16 +463,17 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p${item.penetration}-wang.csv:
+      - data/eval/${item.intersection}-p${item.penetration}-wang-s${item.seed}.csv:
           cache: false
 
   evaluate_yan:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
+      seed: ${train.seeds}
+    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan-s${item.seed} --out data/eval/${item.intersection}-p1.0-yan-s${item.seed}.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p1.0-yan/checkpoint.pt
+      - data/models/${item.intersection}-p1.0-yan-s${item.seed}/checkpoint.pt
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -450,16 +523,17 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p1.0-yan.csv:
+      - data/eval/${item.intersection}-p1.0-yan-s${item.seed}.csv:
           cache: false
 
   evaluate_ablation:
     matrix:
       method: ${ablation.methods}
-    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
+      seed: ${train.seeds}
+    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}.csv
     deps:
       - data/scenarios
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}/checkpoint.pt
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}/checkpoint.pt
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -509,7 +583,67 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv:
+      - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}.csv:
+          cache: false
+
+  evaluate_team:
+    matrix:
+      intersection: ${scenario.intersections}
+      seed: ${train.seeds}
+    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed} --out data/eval/${item.intersection}-p1.0-hgrl_team-s${item.seed}.csv
+    deps:
+      - data/scenarios
+      - data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}/checkpoint.pt
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+    outs:
+      - data/eval/${item.intersection}-p1.0-hgrl_team-s${item.seed}.csv:
           cache: false
 
   evaluate_baseline:
@@ -646,6 +780,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/stats.py
+      - hgrl/study.py
       - hgrl/tables.py
     params:
       - scale
@@ -653,6 +788,7 @@ stages:
       - scenario.demand_vph
       - scenario.penetrations
       - eval.seeds
+      - train.seeds
       - ablation
     outs:
       - data/results/tables:
@@ -668,8 +804,8 @@ stages:
     cmd: python -m pipeline.record --models data/models --eval data/eval --out data/recordings
     deps:
       - data/scenarios
-      - data/eval/${record.intersection}-p${record.penetration}-${record.controller}.csv
-      - data/models/${record.intersection}-p${record.penetration}-${record.controller}/checkpoint.pt
+      - data/eval/${record.intersection}-p${record.penetration}-${record.controller}-s${record.train_seed}.csv
+      - data/models/${record.intersection}-p${record.penetration}-${record.controller}-s${record.train_seed}/checkpoint.pt
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/record.py
@@ -707,6 +843,7 @@ stages:
       - hgrl/recording/trace_writer.py
       - hgrl/scenario.py
       - hgrl/sim.py
+      - hgrl/study.py
       - hgrl/schemas
     params:
       - scale
@@ -731,42 +868,42 @@ plots:
       y: travel_time_s
       x_label: CAV penetration rate
       y_label: travel time [s]
-      title: Intersection I, travel time vs CAV penetration (mean, 95 % CI band)
+      title: Intersection I, travel time vs CAV penetration (IQM, 95 % bootstrap interval)
   - data/results/plots/I_waiting_time_s.csv:
       template: pipeline/plots/penetration.json
       x: penetration
       y: waiting_time_s
       x_label: CAV penetration rate
       y_label: waiting time [s]
-      title: Intersection I, waiting time vs CAV penetration (mean, 95 % CI band)
+      title: Intersection I, waiting time vs CAV penetration (IQM, 95 % bootstrap interval)
   - data/results/plots/I_fuel_ml.csv:
       template: pipeline/plots/penetration.json
       x: penetration
       y: fuel_ml
       x_label: CAV penetration rate
       y_label: fuel [mL]
-      title: Intersection I, fuel vs CAV penetration (mean, 95 % CI band)
+      title: Intersection I, fuel vs CAV penetration (IQM, 95 % bootstrap interval)
   - data/results/plots/II_travel_time_s.csv:
       template: pipeline/plots/penetration.json
       x: penetration
       y: travel_time_s
       x_label: CAV penetration rate
       y_label: travel time [s]
-      title: Intersection II, travel time vs CAV penetration (mean, 95 % CI band)
+      title: Intersection II, travel time vs CAV penetration (IQM, 95 % bootstrap interval)
   - data/results/plots/II_waiting_time_s.csv:
       template: pipeline/plots/penetration.json
       x: penetration
       y: waiting_time_s
       x_label: CAV penetration rate
       y_label: waiting time [s]
-      title: Intersection II, waiting time vs CAV penetration (mean, 95 % CI band)
+      title: Intersection II, waiting time vs CAV penetration (IQM, 95 % bootstrap interval)
   - data/results/plots/II_fuel_ml.csv:
       template: pipeline/plots/penetration.json
       x: penetration
       y: fuel_ml
       x_label: CAV penetration rate
       y_label: fuel [mL]
-      title: Intersection II, fuel vs CAV penetration (mean, 95 % CI band)
+      title: Intersection II, fuel vs CAV penetration (IQM, 95 % bootstrap interval)
   - training_reward:
       template: pipeline/plots/training.json
       x: iteration

@@ -38,6 +38,8 @@ reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
   w_j: -1.0
   jerk_norm_mps2: 7.1           # J_max: |a_t - a_{t-1}| is divided by this (accel + decel)
   conflict_penalty: -1.0        # p_c when the resolver overrides the agent's Go
+  w_team: 0.0                   # beyond the paper: weight of r_team = -(mean normalised queue wait of the
+                                # movements conflicting with the agent's); 0 = the paper's reward
 graph:
   rho_c_m: 50.0                 # cooperative edge range
   node_range_m: 30.0            # graph nodes: CAVs in the box and in the last this-many metres of the approaches
@@ -73,7 +75,8 @@ ppo:                            # SPEC section 6
   minibatches: 16
   norm_adv: true
   reward_scale: 0.1             # rewards x this for the critic and GAE (returns of -30 would swamp the update)
-  torch_threads: 1               # update threads; 2 is faster but its float sums differ in the 9th digit run to run
+  torch_threads: 1              # update threads (1: compiled kernels sum in a fixed order, bit-reproducible)
+  compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
 wang:                           # the Wang baseline: dueling double DQN (rollouts as ppo.workers / episodes / horizon)
   iterations: 15                # updates, each after workers x episodes_per_worker episodes
   hidden: [512, 512, 512]       # MLP of their RLlib run
@@ -97,6 +100,14 @@ yan:                            # the Yan baseline: the original's policy gradie
   ent_coef: 0.0                 # the original has no entropy bonus
   minibatches: 1                # one gradient step on the whole update batch (the original's n_gds = 1)
   collision_weight: 5.0         # reward per step = arrivals - this x collisions, centred and normalised
+team:                           # beyond the paper: the hgrl_team variant, HGRL trained with reward.w_team = w_team,
+  w_team: 1.0                   # at penetration 1.0 on every intersection (stages train_team, evaluate_team)
+train:                          # the training runs of every learned cell
+  seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
+  plateau_window: 5             # a run has plateaued when, between its last two windows of this many updates,
+  plateau_return_tol: 0.05      # the mean reward per decision changed by at most this (relative) and
+  plateau_entropy_tol: 0.02     # the mean policy entropy by at most this [nats]
+  stop_at_plateau: true         # end a run there (else it trains its whole budget)
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
   seeds: [100, 101, 102, 103, 104]  # scenario seeds of every evaluated cell (training uses seeds >= 1e6)
@@ -112,6 +123,7 @@ record:                         # evaluation episodes written as rerun recording
   penetration: 1.0
   demand_vph: 900
   seeds: [100]
+  train_seed: 0                 # the training run whose model is recorded
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}

@@ -142,9 +142,11 @@ class RewardConfig:
     w_j: float = -1.0
     jerk_norm_mps2: float = 7.1
     conflict_penalty: float = -1.0
+    w_team: float = 0.0  # beyond the paper: weight of the conflicting queues' waiting (0: off)
 
     def validate(self, key: str) -> None:
         _require(self.jerk_norm_mps2 > 0, f"{key}.jerk_norm_mps2", "must be > 0")
+        _require(self.w_team >= 0, f"{key}.w_team", "must be >= 0")
         _require(self.conflict_penalty <= 0, f"{key}.conflict_penalty", "must be <= 0")
 
 
@@ -214,7 +216,8 @@ class PPOConfig:
     minibatches: int = 16
     norm_adv: bool = True
     reward_scale: float = 0.1  # rewards are multiplied by this for the critic and GAE (logs stay unscaled)
-    torch_threads: int = 1  # threads of the update (2 is faster, not bit-reproducible)
+    torch_threads: int = 1  # threads of the update
+    compile: bool = True  # the update's forward and backward compiled by torch.compile (inductor)
 
     def validate(self, key: str) -> None:
         for name in ("iterations", "episodes_per_worker", "update_epochs", "minibatches", "torch_threads"):
@@ -223,6 +226,11 @@ class PPOConfig:
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
         _require(self.reward_scale > 0, f"{key}.reward_scale", "must be > 0")
+        _require(
+            not (self.compile and self.torch_threads > 1),
+            f"{key}.compile",
+            "needs torch_threads 1 (compiled kernels with more threads sum in a run-dependent order)",
+        )
         for name in ("gamma", "gae_lambda"):
             _require(0 <= getattr(self, name) <= 1, f"{key}.{name}", "must be in [0, 1]")
         for name in ("clip_coef", "ent_coef", "vf_coef", "max_grad_norm"):
@@ -281,6 +289,42 @@ class YanConfig:
 
 
 @dataclass(frozen=True)
+class TeamConfig:
+    """The `hgrl_team` variant (SPEC section 9): HGRL trained with reward.w_team set to `w_team`,
+    at penetration 1.0 on every intersection of the study."""
+
+    w_team: float = 1.0
+
+    def validate(self, key: str) -> None:
+        _require(self.w_team > 0, f"{key}.w_team", "must be > 0 (the variant is the cooperative reward)")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """The training runs of every learned cell, and when a run has converged (its plateau).
+
+    A run has plateaued when, between the last two windows of `plateau_window` updates, its
+    mean reward per decision changed by at most `plateau_return_tol` (relative to the earlier
+    window's magnitude) and its mean policy entropy by at most `plateau_entropy_tol` nats (the
+    value-based learner has no entropy: its return alone, once its exploration has decayed).
+    """
+
+    seeds: tuple[int, ...] = (0, 1, 2)  # training seeds of every learned cell (one model each)
+    plateau_window: int = 5
+    plateau_return_tol: float = 0.05
+    plateau_entropy_tol: float = 0.02
+    stop_at_plateau: bool = True  # end a run at its plateau (else train the full budget)
+
+    def validate(self, key: str) -> None:
+        _require(len(self.seeds) > 0, f"{key}.seeds", "must list at least one seed")
+        _require(all(s >= 0 for s in self.seeds), f"{key}.seeds", f"must be >= 0, got {list(self.seeds)}")
+        _require(len(set(self.seeds)) == len(self.seeds), f"{key}.seeds", "must not repeat a seed")
+        _require(self.plateau_window >= 1, f"{key}.plateau_window", "must be >= 1")
+        _require(self.plateau_return_tol >= 0, f"{key}.plateau_return_tol", "must be >= 0")
+        _require(self.plateau_entropy_tol >= 0, f"{key}.plateau_entropy_tol", "must be >= 0")
+
+
+@dataclass(frozen=True)
 class EvalConfig:
     greedy: bool = True  # learned policies act by argmax in evaluation
     seeds: tuple[int, ...] = (100, 101, 102, 103, 104)  # scenario seeds of every evaluated cell
@@ -319,6 +363,7 @@ class RecordConfig:
     penetration: float = 1.0
     demand_vph: float = 900.0
     seeds: tuple[int, ...] = (100,)
+    train_seed: int = 0  # the training run whose model is recorded
 
     def validate(self, key: str) -> None:
         _require(
@@ -344,6 +389,8 @@ class Config:
     ppo: PPOConfig = field(default_factory=PPOConfig)
     wang: WangConfig = field(default_factory=WangConfig)
     yan: YanConfig = field(default_factory=YanConfig)
+    team: TeamConfig = field(default_factory=TeamConfig)
+    train: TrainConfig = field(default_factory=TrainConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
     ablation: AblationConfig = field(default_factory=AblationConfig)
     record: RecordConfig = field(default_factory=RecordConfig)
@@ -354,6 +401,11 @@ class Config:
             if f.name != "scale":
                 getattr(self, f.name).validate(f.name)
         _require(self.scale in SCALES, "scale", f"must be one of {', '.join(SCALES)}, got {self.scale!r}")
+        _require(
+            self.record.train_seed in self.train.seeds,
+            "record.train_seed",
+            f"must be one of train.seeds {list(self.train.seeds)}, got {self.record.train_seed}",
+        )
 
     def replace(self, section: str, **changes: Any) -> Config:
         """A copy with some keys of one section changed (validated)."""

@@ -1,5 +1,5 @@
 """Evaluate a controller on scenario cells over several seeds: per-episode rows in cell order,
-over several processes, and their summary (mean +- 95 % CI per cell)."""
+over several processes, and their summary (IQM and 95 % interval per cell, hgrl.stats)."""
 
 from __future__ import annotations
 
@@ -15,12 +15,12 @@ from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.methods import LEARNED
 from hgrl.metrics import SUMMARY_METRICS
-from hgrl.stats import cell_stats
+from hgrl.stats import RUN, cell_stats
 from hgrl.study import Cell
 
 
 def summarize(rows: pd.DataFrame) -> pd.DataFrame:
-    """One row per (controller, intersection, demand, penetration) with mean and CI per metric."""
+    """One row per (controller, intersection, demand, penetration) with IQM and interval per metric."""
     return cell_stats(rows, ["controller", "intersection", "demand_vph", "penetration"], SUMMARY_METRICS, sort=False)
 
 
@@ -111,5 +111,8 @@ def _log_row(log, k: int, n: int, name: str, intersection: str, row: dict) -> No
 def _finish(rows: list[dict], checkpoint_dir: Path | None) -> pd.DataFrame:
     table = pd.DataFrame(rows)
     if checkpoint_dir is not None:
+        from hgrl import checkpoint  # noqa: PLC0415  (start-up cost: torch only for a learned controller)
+
         table["checkpoint"] = str(checkpoint_dir)
+        table[RUN] = int(checkpoint.load(checkpoint_dir)["meta"]["seed"])  # the training run (hgrl.stats)
     return table

@@ -33,9 +33,11 @@ VARIANTS: dict[str, Variant] = {
     "grl_sat": Variant("heterogeneous", "gcn", True),
     "hgrl": Variant("heterogeneous", "gat", True),
 }
+# Beyond the paper (SPEC section 9): HGRL's network trained with the cooperative reward term.
+EXTENSIONS = ("hgrl_team",)
 # Learned baselines (SPEC section 7), trained by the same command with their own learners.
 LEARNED_BASELINES = ("wang", "yan")
-LEARNED = (*VARIANTS, *LEARNED_BASELINES)
+LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
 # Controllers without a model: fixed-time signal, SUMO's unsignalized junction (priority, and
 # all-way stop), and the conflict resolver alone (every agent always Go).
 RULE_BASED = ("tl", "notl", "notl_allway", "resolver")
@@ -51,6 +53,7 @@ LABELS = {
     "yan": "Yan",
     "wang": "Wang",
     "hgrl": "HGRL",
+    "hgrl_team": "HGRL + team reward",
     "drl": "DRL",
     "gnn": "GNN",
     "grl": "GRL",

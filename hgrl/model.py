@@ -7,11 +7,12 @@ from dataclasses import dataclass
 
 import torch
 from torch import nn
-from torch_geometric.nn import GATv2Conv, GCNConv, HeteroConv, global_mean_pool
+from torch.nn import functional as F
+from torch_geometric.nn import GATv2Conv, GCNConv
 from torch_geometric.utils import softmax
 
 from hgrl.config import Config
-from hgrl.graph import CONF, COOP, EGO_DIM, HOMO, NODE
+from hgrl.graph import CONF, COOP, EGO_DIM, HOMO, GraphBatch, StepGraph
 from hgrl.methods import VARIANTS
 
 
@@ -70,6 +71,20 @@ class TopKConflictAttention(nn.Module):
         out.index_add_(0, dst, alpha.unsqueeze(-1) * v[src])
         return out + self.skip(h), torch.stack([src, dst]), alpha
 
+    def forward_dense(self, h: torch.Tensor, adjacency: torch.Tensor):
+        """`forward` on one graph given as an (N, N) mask [target, source]: the same kept edges
+        (ties: the smaller source index, as the edge order of the sparse form gives), weights and
+        output, with the kept edges in the sparse form's order (by target, then source)."""
+        n = h.size(0)
+        q, key, v = self.q(h), self.key(h), self.v(h)
+        score = (q @ key.T) * self.scale
+        masked = score.masked_fill(~adjacency, float("-inf"))
+        order = torch.argsort(masked, dim=1, descending=True, stable=True)[:, : min(self.k, n)]
+        keep = torch.zeros(n, n, dtype=torch.bool).scatter_(1, order, True) & adjacency
+        alpha = torch.softmax(score.masked_fill(~keep, float("-inf")), dim=1).nan_to_num(0.0)
+        dst, src = keep.nonzero(as_tuple=True)
+        return alpha @ v + self.skip(h), torch.stack([src, dst]), alpha[dst, src]
+
     def dense(self, h: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
         """Reference: full N x N scores, masked to the adjacency (adjacency[i, j]: j -> i) and
         to each row's top K. O(N^2) time and memory."""
@@ -104,6 +119,11 @@ class ActorCritic(nn.Module):
     Decision (SPEC section 5): the paper pools the graph into one vector z but acts per
     CAV; each agent's heads read [h_i || z], its own node embedding and the pooled context,
     so one forward pass gives every agent of the step its own action distribution and value.
+
+    Two forward paths compute the same function: a `GraphBatch` (many graphs, sparse edge
+    lists, PyG's layers) for the PPO update, and a single `StepGraph` (dense N x N masks,
+    the same weights) for acting, where a graph of a few dozen nodes costs less as a dozen
+    dense tensor operations than as sparse message passing.
     """
 
     def __init__(self, method: str, dims: ModelDims):
@@ -119,16 +139,15 @@ class ActorCritic(nn.Module):
             self.encoder = nn.Sequential(nn.Linear(f, h), nn.ReLU(), nn.Linear(h, h))
         elif v.graph == "homogeneous":
             self.encoder = GCNConv(f, h)
-        elif v.encoder == "gcn":
-            self.encoder = HeteroConv({COOP: GCNConv(f, h), CONF: GCNConv(f, h)}, aggr="sum")
+        elif v.encoder == "gcn":  # one layer per edge type, outputs summed
+            self.encoder = nn.ModuleDict({COOP: GCNConv(f, h), CONF: GCNConv(f, h)})
         else:  # H-GAT: a^T LeakyReLU(W [h_i || h_j]) per edge type (GATv2), with edge values
             heads = dims.gat_heads
-            self.encoder = HeteroConv(
+            self.encoder = nn.ModuleDict(
                 {
                     COOP: GATv2Conv(f, h // heads, heads=heads, edge_dim=1, add_self_loops=True),
                     CONF: GATv2Conv(f, h // heads, heads=heads, edge_dim=EGO_DIM, add_self_loops=True),
-                },
-                aggr="sum",
+                }
             )
         if v.sparse_attention:
             self.attention = TopKConflictAttention(h, dims.attention_dim, dims.top_k)
@@ -145,44 +164,78 @@ class ActorCritic(nn.Module):
         nn.init.orthogonal_(self.critic[2].weight, 1.0)
         nn.init.zeros_(self.critic[2].bias)
 
-    def encode(self, data) -> tuple[torch.Tensor, dict]:
-        """Node embeddings H (N, hidden) and, for the sparse variants, (N, attention_dim)."""
-        x = data[NODE].x
+    # -- the batched, sparse path -------------------------------------------------------------
+
+    def encode(self, g: GraphBatch) -> tuple[torch.Tensor, dict]:
+        """Node embeddings (N, attention_dim) of a batch and, for the sparse variants, the kept
+        conflict edges and their attention weights."""
+        x = g.x
         v = self.variant
         extras: dict = {}
         if v.encoder == "mlp":
             h = self.encoder(x)
         elif v.graph == "homogeneous":
-            h = self.encoder(x, data[HOMO].edge_index)
+            h = self.encoder(x, g.edges[HOMO][0])
+        elif v.encoder == "gat":
+            h = sum(conv(x, g.edges[rel][0], g.edges[rel][1]) for rel, conv in self.encoder.items())
         else:
-            edge_index = {COOP: data[COOP].edge_index, CONF: data[CONF].edge_index}
-            if v.encoder == "gat":
-                edge_attr = {COOP: data[COOP].edge_attr, CONF: data[CONF].edge_attr}
-                h = self.encoder({NODE: x}, edge_index, edge_attr_dict=edge_attr)[NODE]
-            else:
-                h = self.encoder({NODE: x}, edge_index)[NODE]
+            h = sum(conv(x, g.edges[rel][0]) for rel, conv in self.encoder.items())
         h = torch.relu(h + self.residual(x))  # residual aggregation into H (N x 128)
         if v.sparse_attention:
-            out, kept, alpha = self.attention(h, data[CONF].edge_index)
+            out, kept, alpha = self.attention(h, g.edges[CONF][0])
             extras["attention_edges"], extras["attention"] = kept, alpha
             h = torch.relu(out)
         else:
             h = torch.relu(self.project(h))
         return h, extras
 
-    def forward(self, data) -> tuple[torch.Tensor, torch.Tensor, dict]:
-        """Logits (A, 2) and values (A,) of the agent nodes, in node order."""
-        h, extras = self.encode(data)
-        store = data[NODE]
-        batch = store.batch if "batch" in store else torch.zeros(h.size(0), dtype=torch.long)
-        z = global_mean_pool(h, batch)  # (B, attention_dim)
-        agent = store.agent
+    def _heads(self, h: torch.Tensor, agent: torch.Tensor, batch: torch.Tensor, num_graphs: int):
+        counts = torch.zeros(num_graphs, dtype=h.dtype).index_add_(0, batch, torch.ones_like(batch, dtype=h.dtype))
+        z = torch.zeros(num_graphs, h.size(1), dtype=h.dtype).index_add_(0, batch, h) / counts.clamp(min=1)[:, None]
         features = torch.cat([h[agent], z[batch[agent]]], dim=-1)
-        return self.actor(features), self.critic(features).squeeze(-1), extras
+        return self.actor(features), self.critic(features).squeeze(-1)
+
+    # -- one graph, dense ---------------------------------------------------------------------
+
+    def encode_dense(self, g: StepGraph) -> tuple[torch.Tensor, dict]:
+        """As `encode`, for one graph from its dense relation masks."""
+        x = torch.from_numpy(g.x)
+        v = self.variant
+        extras: dict = {}
+        if v.encoder == "mlp":
+            h = self.encoder(x)
+        elif v.graph == "homogeneous":
+            h = _dense_gcn(self.encoder, x, torch.from_numpy(g.coop | g.conf))
+        elif v.encoder == "gat":
+            coop, conf = torch.from_numpy(g.coop), torch.from_numpy(g.conf)
+            h = _dense_gatv2(self.encoder[COOP], x, coop, _coop_values(coop, torch.from_numpy(g.coop_value)), None)
+            h = h + _dense_gatv2(self.encoder[CONF], x, conf, None, x[:, :EGO_DIM])
+        else:
+            h = _dense_gcn(self.encoder[COOP], x, torch.from_numpy(g.coop))
+            h = h + _dense_gcn(self.encoder[CONF], x, torch.from_numpy(g.conf))
+        h = torch.relu(h + self.residual(x))
+        if v.sparse_attention:
+            out, kept, alpha = self.attention.forward_dense(h, torch.from_numpy(g.conf))
+            extras["attention_edges"], extras["attention"] = kept, alpha
+            h = torch.relu(out)
+        else:
+            h = torch.relu(self.project(h))
+        return h, extras
+
+    def forward(self, g: GraphBatch | StepGraph) -> tuple[torch.Tensor, torch.Tensor, dict]:
+        """Logits (A, 2) and values (A,) of the agent nodes, in node order."""
+        if isinstance(g, StepGraph):
+            h, extras = self.encode_dense(g)
+            n = h.size(0)
+            logits, value = self._heads(h, torch.from_numpy(g.agent), torch.zeros(n, dtype=torch.long), 1)
+        else:
+            h, extras = self.encode(g)
+            logits, value = self._heads(h, g.agent, g.batch, g.num_graphs)
+        return logits, value, extras
 
     def get_action_and_value(
         self,
-        data,
+        data: GraphBatch | StepGraph,
         action: torch.Tensor | None = None,
         generator: torch.Generator | None = None,
         greedy: bool = False,
@@ -195,3 +248,51 @@ class ActorCritic(nn.Module):
             else:
                 action = torch.multinomial(dist.probs, 1, generator=generator).squeeze(-1)
         return action, dist.log_prob(action), dist.entropy(), value, dist.probs, extras
+
+
+def _coop_values(adjacency: torch.Tensor, value: torch.Tensor) -> torch.Tensor:
+    """Edge values (N, N, 1) of the cooperative relation, the diagonal holding each node's
+    self-loop value: the mean of its incoming edges' values (0 without any), as PyG's
+    `add_self_loops(fill_value="mean")` gives."""
+    a = adjacency.to(value.dtype)
+    degree = a.sum(1)
+    loop = (a * value).sum(1) / degree.clamp(min=1)
+    out = value.clone()
+    out.diagonal().copy_(loop)
+    return out.unsqueeze(-1)
+
+
+def _dense_gatv2(
+    conv: GATv2Conv,
+    x: torch.Tensor,
+    adjacency: torch.Tensor,
+    pair_values: torch.Tensor | None,
+    source_values: torch.Tensor | None,
+) -> torch.Tensor:
+    """GATv2Conv (self loops with mean-filled values) on one graph given as an (N, N) mask
+    [target, source]. Edge values are either per pair (N, N, D), the diagonal holding the
+    loops' values, or those of the edge's source node (N, D) (the conflict relation)."""
+    n, heads, c = x.size(0), conv.heads, conv.out_channels
+    xl = conv.lin_l(x).view(n, heads, c)
+    xr = conv.lin_r(x).view(n, heads, c)
+    z = xr[:, None] + xl[None, :]  # (target, source, heads, c): x_i + x_j
+    if pair_values is not None:
+        z = z + conv.lin_edge(pair_values).view(n, n, heads, c)
+    else:
+        a = adjacency.to(x.dtype)
+        loop = (a @ source_values) / a.sum(1, keepdim=True).clamp(min=1)
+        term = conv.lin_edge(source_values).view(1, n, heads, c).expand(n, n, heads, c).clone()
+        term.diagonal(0, 0, 1).copy_(conv.lin_edge(loop).view(n, heads, c).permute(1, 2, 0))
+        z = z + term
+    score = (F.leaky_relu(z, conv.negative_slope) * conv.att).sum(-1)  # (N, N, heads)
+    mask = adjacency | torch.eye(n, dtype=torch.bool)
+    alpha = torch.softmax(score.masked_fill(~mask[..., None], float("-inf")), dim=1)
+    out = torch.einsum("ijh,jhc->ihc", alpha, xl).reshape(n, heads * c)
+    return out + conv.bias
+
+
+def _dense_gcn(conv: GCNConv, x: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
+    """GCNConv (self loops, symmetric normalisation) on one graph given as an (N, N) mask."""
+    a = (adjacency | torch.eye(x.size(0), dtype=torch.bool)).to(x.dtype)
+    d = a.sum(1).rsqrt()
+    return (d[:, None] * a * d[None, :]) @ conv.lin(x) + conv.bias

@@ -1,4 +1,6 @@
-"""Cell statistics of per-episode rows: mean and 95 % confidence interval per metric."""
+"""Cell statistics of per-episode rows: the interquartile mean (IQM) with a stratified bootstrap
+95 % confidence interval over training runs, as the `rliable` package computes them
+(Agarwal et al., 2021), and the Student-t interval of a plain mean."""
 
 from __future__ import annotations
 
@@ -8,6 +10,10 @@ from collections.abc import Iterable
 import numpy as np
 import pandas as pd
 from scipy import stats
+
+BOOTSTRAP_SAMPLES = 2000
+BOOTSTRAP_SEED = 0  # the intervals are a pure function of the rows
+RUN = "train_seed"  # the column naming a cell's training run (absent or -1: one run, a rule)
 
 
 def mean_ci95(values) -> tuple[float, float]:
@@ -21,14 +27,56 @@ def mean_ci95(values) -> tuple[float, float]:
     return float(x.mean()), float(stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / math.sqrt(len(x)))
 
 
+def _iqm(samples: np.ndarray) -> np.ndarray:
+    """Interquartile mean along the last axis: the mean of the middle half (scipy's trim_mean
+    with 25 % cut from each end, as rliable)."""
+    return stats.trim_mean(samples, 0.25, axis=-1)
+
+
+def iqm_interval(scores: np.ndarray, samples: int = BOOTSTRAP_SAMPLES) -> tuple[float, float, float]:
+    """IQM of a (runs, tasks) score matrix and its 95 % percentile bootstrap interval.
+
+    With two or more runs the bootstrap is stratified as rliable's: each task's column is
+    resampled over the runs, so the interval reflects the spread of training runs (the tasks
+    here are the evaluation seeds, the same scenarios for every run). With one run (a rule, or
+    one trained model) the tasks themselves are resampled. NaN entries are dropped (an
+    incomplete matrix is flattened and its values resampled).
+    """
+    x = np.asarray(scores, dtype=float)
+    if x.ndim == 1:
+        x = x[None, :]
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    if np.isnan(x).any():
+        flat = x[~np.isnan(x)]
+        if flat.size == 0:
+            return math.nan, math.nan, math.nan
+        boot = flat[rng.integers(flat.size, size=(samples, flat.size))]
+        lo, hi = np.percentile(_iqm(boot), [2.5, 97.5])
+        return float(_iqm(flat)), float(lo), float(hi)
+    runs, tasks = x.shape
+    if runs >= 2:
+        boot = x[rng.integers(runs, size=(samples, runs, tasks)), np.arange(tasks)]
+    else:
+        boot = x[:, rng.integers(tasks, size=(samples, tasks))].transpose(1, 0, 2)
+    lo, hi = np.percentile(_iqm(boot.reshape(samples, -1)), [2.5, 97.5])
+    return float(_iqm(x.reshape(-1))), float(lo), float(hi)
+
+
+def score_matrix(group: pd.DataFrame, metric: str) -> np.ndarray:
+    """A cell's (runs, evaluation seeds) matrix of one metric; NaN where a run lacks a seed."""
+    run = group[RUN].fillna(-1) if RUN in group else pd.Series(-1, index=group.index)
+    return group.assign(_run=run).pivot_table(index="_run", columns="seed", values=metric, aggfunc="mean").to_numpy()
+
+
 def cell_stats(rows: pd.DataFrame, keys: list[str], metrics: Iterable[str], sort: bool) -> pd.DataFrame:
-    """One row per group of `keys`: the episode count, then `<metric>` (mean) and
-    `<metric>_ci95` for every metric."""
+    """One row per group of `keys`: the episode and run counts, then per metric `<metric>`
+    (IQM over runs x evaluation seeds) and `<metric>_lo`, `<metric>_hi` (its 95 % interval)."""
     out = []
     for cell, group in rows.groupby(keys, sort=sort):
         rec = dict(zip(keys, cell if isinstance(cell, tuple) else (cell,), strict=True))
         rec["episodes"] = len(group)
+        rec["runs"] = int(group[RUN].fillna(-1).nunique()) if RUN in group else 1
         for m in metrics:
-            rec[m], rec[f"{m}_ci95"] = mean_ci95(group[m])
+            rec[m], rec[f"{m}_lo"], rec[f"{m}_hi"] = iqm_interval(score_matrix(group, m))
         out.append(rec)
     return pd.DataFrame(out)

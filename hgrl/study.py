@@ -19,6 +19,11 @@ class Cell:
     seed: int
 
 
+def run_name(intersection: str, penetration: float, method: str, train_seed: int) -> str:
+    """The name of one trained model (its folder under data/models, its rows under data/eval)."""
+    return f"{intersection}-p{penetration}-{method}-s{train_seed}"
+
+
 def study_cells(cfg: Config, controller: str, intersection: str, penetration: float) -> list[Cell]:
     """The episodes the reproduction evaluates for one controller (SPEC section 8): a main model
     (HGRL, Wang) on every demand of its intersection at its rate, a baseline (TL, NoTL, Yan) on

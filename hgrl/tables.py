@@ -1,16 +1,19 @@
-"""Per-episode evaluation rows -> the paper's Tables 3, 4 and 6 with mean and 95 % CI per cell."""
+"""Per-episode evaluation rows -> the paper's Tables 3, 4 and 6: per cell the interquartile mean
+over training runs x evaluation seeds and its stratified bootstrap 95 % interval (hgrl.stats)."""
 
 from __future__ import annotations
 
 import pandas as pd
 
-from hgrl.methods import LABELS, VARIANTS
+from hgrl.methods import LABELS, LEARNED, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
-from hgrl.stats import cell_stats, mean_ci95
+from hgrl.stats import RUN, cell_stats, iqm_interval, score_matrix
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
-AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan")
+AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "hgrl_team")
+# The learned rows, compared with the resolver alone in "What learning changed".
+LEARNED_ROWS = tuple(c for c in (*AT_EVERY_RATE, *AT_FULL_PENETRATION) if c in LEARNED)
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 
 
@@ -23,7 +26,7 @@ def _wide(cells: pd.DataFrame, row_keys: list[str], demands) -> pd.DataFrame:
     frames = []
     for d in demands:
         part = cells[cells["demand_vph"] == d].set_index(row_keys)
-        cols = [c for m in TABLE_METRICS for c in (m, f"{m}_ci95")]
+        cols = [c for m in TABLE_METRICS for c in (m, f"{m}_lo", f"{m}_hi")]
         frames.append(part[cols].add_prefix(f"d{d:g}_"))
     return pd.concat(frames, axis=1)
 
@@ -62,42 +65,45 @@ def ablation_table(rows: pd.DataFrame, intersection: str = "I", demand: float = 
 def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
     """What learning changed, per learned row of a main table: the share of its decisions executed
     otherwise than the resolver alone would have (`resolver_diff_share`), and its travel time
-    minus the resolver row's, paired by evaluation seed (same scenario), mean and 95 % CI.
-    Columns d<demand>_resolver_diff_share[_ci95], d<demand>_travel_vs_resolver_s[_ci95]."""
+    minus the resolver row's, paired by evaluation seed (same scenario); IQM over training runs x
+    evaluation seeds with the stratified bootstrap interval. Columns
+    d<demand>_resolver_diff_share[_lo|_hi], d<demand>_travel_vs_resolver_s[_lo|_hi]."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
-    keys = ["penetration", "demand_vph", "seed"]
-    base = sel[sel["controller"] == "resolver"].set_index(keys)["travel_time_s"]
+    base = sel[sel["controller"] == "resolver"].groupby(["penetration", "demand_vph", "seed"])["travel_time_s"].mean()
     out = []
-    for c in (c for c in AT_EVERY_RATE if c != "resolver"):
-        for p in penetrations:
+    for c in LEARNED_ROWS:
+        for p in penetrations if c in AT_EVERY_RATE else (1.0,):
             rec = {"model": LABELS[c], "penetration": p}
             for d in demands:
                 mine = sel[(sel["controller"] == c) & (sel["penetration"] == p) & (sel["demand_vph"] == d)]
                 if mine.empty:
                     continue
-                paired = mine.set_index(keys)["travel_time_s"] - base
+                runs = mine[RUN].fillna(-1) if RUN in mine else pd.Series(-1, index=mine.index)
+                mine = mine.assign(_run=runs)
+                share = mine.pivot_table(index="_run", columns="seed", values="resolver_diff_share")
+                travel = mine.pivot_table(index="_run", columns="seed", values="travel_time_s")
+                paired = travel - base.reindex([(p, d, s) for s in travel.columns]).to_numpy()[None, :]
                 col = f"d{d:g}_"
-                rec[col + "resolver_diff_share"], rec[col + "resolver_diff_share_ci95"] = mean_ci95(
-                    mine["resolver_diff_share"]
-                )
-                rec[col + "travel_vs_resolver_s"], rec[col + "travel_vs_resolver_s_ci95"] = mean_ci95(
-                    paired.reindex(mine.set_index(keys).index)
-                )
+                for name, matrix in (("resolver_diff_share", share), ("travel_vs_resolver_s", paired)):
+                    rec[col + name], rec[col + name + "_lo"], rec[col + name + "_hi"] = iqm_interval(matrix.to_numpy())
             if len(rec) > 2:
                 out.append(rec)
     return pd.DataFrame(out)
 
 
 def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:
-    """Cells as 'mean ± ci'; a cell of one episode shows its mean alone."""
-    value_cols = [c for c in frame.columns if not c.endswith("_ci95") and f"{c}_ci95" in frame.columns]
-    head = [c for c in frame.columns if c not in value_cols and not c.endswith("_ci95") and c != "episodes"]
+    """Cells as 'IQM [lo, hi]' (the 95 % interval); a cell whose interval is one point shows
+    its value alone."""
+    value_cols = [c for c in frame.columns if f"{c}_lo" in frame.columns and f"{c}_hi" in frame.columns]
+    bounds = {f"{c}_{b}" for c in value_cols for b in ("lo", "hi")}
+    head = [c for c in frame.columns if c not in value_cols and c not in bounds and c not in ("episodes", "runs")]
     lines = ["| " + " | ".join(head + value_cols) + " |", "|" + "---|" * (len(head) + len(value_cols))]
     for _, r in frame.iterrows():
         cells = [f"{r[c]:g}" if isinstance(r[c], float) else str(r[c]) for c in head]
         for c in value_cols:
-            ci = r[f"{c}_ci95"]
-            cells.append(f"{r[c]:.{digits}f}" + ("" if pd.isna(ci) else f" ± {ci:.{digits}f}"))
+            lo, hi = r[f"{c}_lo"], r[f"{c}_hi"]
+            one_point = pd.isna(lo) or (round(lo, digits) == round(hi, digits) == round(r[c], digits))
+            cells.append(f"{r[c]:.{digits}f}" + ("" if one_point else f" [{lo:.{digits}f}, {hi:.{digits}f}]"))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -108,12 +114,13 @@ def metric_key(intersection: str, penetration: float, demand: float, controller:
 
 
 def flat_metrics(rows: pd.DataFrame) -> dict[str, float]:
-    """Mean of every cell and tracked metric (metrics.TRACKED_METRICS), keyed by `metric_key`, sorted."""
+    """The tables' value (IQM over runs x seeds) of every cell and tracked metric
+    (metrics.TRACKED_METRICS), keyed by `metric_key`, sorted."""
     out = {}
     keys = ["intersection", "penetration", "demand_vph", "controller"]
     for (x, p, d, c), group in rows.groupby(keys, sort=True):
         for m in TRACKED_METRICS:
-            out[metric_key(x, p, d, c, m)] = round(float(group[m].mean()), 4)
+            out[metric_key(x, p, d, c, m)] = round(iqm_interval(score_matrix(group, m), samples=1)[0], 4)
     return dict(sorted(out.items()))
 
 
@@ -122,42 +129,55 @@ REFERENCES = ("tl", "notl", "notl_allway")
 
 
 def penetration_curves(rows: pd.DataFrame, intersection: str, metric: str) -> pd.DataFrame:
-    """Paper Figs. 5-7 as long-format data: one row per (model, demand, penetration) with the mean
-    over seeds, its 95 % CI half-width and the band (lo, hi); the rows at every rate, and the
+    """Paper Figs. 5-7 as long-format data: one row per (model, demand, penetration) with the IQM
+    over runs x seeds and its 95 % interval as the band (lo, hi); the rows at every rate, and the
     references (TL, NoTL) at penetration 1.0. Rows ordered by model, demand, penetration."""
     order = [*AT_EVERY_RATE, *REFERENCES]
     sel = rows[(rows["intersection"] == intersection) & rows["controller"].isin(order)]
     sel = sel[sel["controller"].isin(AT_EVERY_RATE) | (sel["penetration"] == 1.0)]
     cells = cell_stats(sel, ["controller", "demand_vph", "penetration"], [metric], sort=True)
     if cells.empty:
-        return pd.DataFrame(columns=["penetration", "model", "demand", "series", metric, f"{metric}_ci95", "lo", "hi"])
+        return pd.DataFrame(columns=["penetration", "model", "demand", "demand_vph", "series", metric, "lo", "hi"])
     cells["rank"] = [order.index(c) for c in cells["controller"]]
     cells = cells.sort_values(["rank", "demand_vph", "penetration"], kind="stable").reset_index(drop=True)
     cells["model"] = [LABELS[c] for c in cells["controller"]]
     cells["demand"] = [f"{d:g} veh/h" for d in cells["demand_vph"]]
     cells["series"] = cells["model"] + ", " + cells["demand"]
-    half = cells[f"{metric}_ci95"].fillna(0.0)
-    cells["lo"], cells["hi"] = cells[metric] - half, cells[metric] + half
-    return cells[["penetration", "model", "demand", "demand_vph", "series", metric, f"{metric}_ci95", "lo", "hi"]]
+    cells["lo"], cells["hi"] = cells[f"{metric}_lo"], cells[f"{metric}_hi"]
+    return cells[["penetration", "model", "demand", "demand_vph", "series", metric, "lo", "hi"]]
 
 
-TRAINING_COLUMNS = {"charts/mean_reward": "reward", "losses/entropy": "entropy", "train/travel_time_s": "travel_time_s"}
+TRAINING_COLUMNS = {
+    "charts/mean_reward": "reward",
+    "losses/entropy": "entropy",
+    "train/travel_time_s": "travel_time_s",
+    "plateau": "plateau",
+}
 
 
 def training_curves(logs: dict[str, pd.DataFrame]) -> pd.DataFrame:
     """Every model's training log in long format: one row per (run, update) with the mean agent
-    reward, the policy entropy and the training episodes' travel time; runs named
-    <intersection>-p<rate>-<method>."""
+    reward, the policy entropy, the training episodes' travel time and whether the run had
+    reached its plateau (config.TrainConfig); runs named <intersection>-p<rate>-<method>-s<seed>."""
     frames = []
     for run, log in sorted(logs.items()):
-        part = pd.DataFrame({"iteration": log["iteration"], "run": run, "method": run.rsplit("-", 1)[1]})
+        _, method, seed = run.rsplit("-", 2)
+        part = pd.DataFrame({"iteration": log["iteration"], "run": run, "method": method, "train_seed": int(seed[1:])})
         for src, dst in TRAINING_COLUMNS.items():
             part[dst] = log[src] if src in log else float("nan")
         frames.append(part)
-    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["iteration", "run", "method"])
+    if not frames:
+        return pd.DataFrame(columns=["iteration", "run", "method", "train_seed", *TRAINING_COLUMNS.values()])
+    return pd.concat(frames, ignore_index=True)
 
 
-def return_curves(logs: dict[str, pd.DataFrame]) -> pd.DataFrame:
-    """Paper Fig. 8: mean agent reward per PPO update, one column per ablation variant."""
-    frames = [log.set_index("iteration")["charts/mean_reward"].rename(LABELS[name]) for name, log in logs.items()]
+def return_curves(logs: dict[str, list[pd.DataFrame]]) -> pd.DataFrame:
+    """Paper Fig. 8: mean agent reward per PPO update, one column per ablation variant, the mean
+    over its training runs (a run that stopped at its plateau leaves the later updates)."""
+    frames = [
+        pd.concat([log.set_index("iteration")["charts/mean_reward"] for log in runs], axis=1)
+        .mean(axis=1)
+        .rename(LABELS[name])
+        for name, runs in logs.items()
+    ]
     return pd.concat(frames, axis=1).reset_index()

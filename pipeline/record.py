@@ -17,6 +17,7 @@ from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.metrics import METRICS
 from hgrl.recording.recorder import EpisodeRecorder
+from hgrl.study import run_name
 from pipeline.common import run_stage
 
 
@@ -36,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     def body() -> None:
         cfg = config.load(args.params)
         r = cfg.record
-        key = f"{r.intersection}-p{r.penetration}-{r.controller}"
+        key = run_name(r.intersection, r.penetration, r.controller, r.train_seed)
         rows_file = args.eval / f"{key}.csv"
         if not rows_file.is_file():
             raise ConfigError(f"record: no evaluation rows {rows_file} (is the cell evaluated?)")

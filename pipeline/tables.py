@@ -18,6 +18,7 @@ from hgrl import config, tables
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.metrics import METRICS, PLOTTED_METRICS
+from hgrl.study import run_name
 from pipeline.common import run_stage
 
 
@@ -44,8 +45,11 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
         else "Scale: default"
     )
     return (
-        f"# {title}\n\n{scale}. Mean ± 95 % confidence interval (Student t) over the evaluation seeds "
-        f"{seeds}; travel and waiting time in s, fuel in mL, over every vehicle of the measured window; "
+        f"# {title}\n\n{scale}. Each cell: the interquartile mean (IQM) over training runs (seeds "
+        f"{', '.join(str(s) for s in cfg.train.seeds)}) x evaluation seeds {seeds}, and in brackets its 95 % "
+        "stratified bootstrap interval over the training runs (rliable's method; for a rule, which has no "
+        "training run, over the evaluation seeds). Travel and waiting time in s, fuel in mL, over every "
+        "vehicle of the measured window; "
         "depart delay (s, the insertion backlog) and unfinished trips (vehicles of the window that never "
         "left) show where a low travel time comes from keeping vehicles out. "
         f"{len(rows)} episodes in all.\n\n"
@@ -102,7 +106,7 @@ def _penetration_figure(path: Path, curves: pd.DataFrame, metric: str, title: st
                 ax.errorbar(
                     line["penetration"] + 0.012 * (k - len(models) + 1) + 0.004 * j,
                     line[metric],
-                    yerr=line[f"{metric}_ci95"].fillna(0.0),
+                    yerr=[(line[metric] - line["lo"]).fillna(0.0), (line["hi"] - line[metric]).fillna(0.0)],
                     fmt=REFERENCE_MARKERS[k % len(REFERENCE_MARKERS)],
                     color=colours[model],
                     mfc=colours[model] if j == 0 else "none",
@@ -145,11 +149,14 @@ def _training_figure(path: Path, curves: pd.DataFrame) -> None:
                 label=None if method in shown else name,
             )
             shown.add(method)
+            reached = part[part["plateau"] == 1]
+            if not reached.empty:  # where the run reached its plateau (config.TrainConfig)
+                ax.plot(reached["iteration"].iloc[:1], reached[col].iloc[:1], "o", color=colours[method], ms=4)
         ax.set_xlabel("update")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
-    fig.suptitle("Training of every model (one line per intersection and penetration rate)")
+    fig.suptitle("Training of every model (one line per run: intersection, penetration rate, seed; dot: plateau)")
     _save_png(fig, path)
 
 
@@ -175,8 +182,8 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
             text += (
                 "\n## What learning changed\n\nPer learned row: the share of its decisions executed otherwise than "
                 "the resolver alone (every CAV Go) would have executed them in the same state, and its travel "
-                "time minus the resolver row's (s), paired by evaluation seed; mean ± 95 % CI. A negative "
-                "travel difference whose interval excludes 0 is a gain learning made over the rule.\n\n"
+                "time minus the resolver row's (s), paired by evaluation seed; IQM [95 % interval] as above. A "
+                "negative travel difference whose interval excludes 0 is a gain learning made over the rule.\n\n"
                 + tables.to_markdown(effect, digits=2)
             )
         _write_text(out / "tables" / f"{name}.md", text)
@@ -193,12 +200,13 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)
         _training_figure(out / "figures" / "training.png", training)
-    logs = {}
+    logs: dict[str, list[pd.DataFrame]] = {}
     for method in (*a.methods, "hgrl") if a.methods else ():
-        log_file = models / f"{a.intersection}-p{a.penetration}-{method}" / "train_log.csv"
-        if not log_file.is_file():
-            raise ConfigError(f"--models: training log {log_file} is missing")
-        logs[method] = pd.read_csv(log_file)
+        for seed in cfg.train.seeds:
+            log_file = models / run_name(a.intersection, a.penetration, method, seed) / "train_log.csv"
+            if not log_file.is_file():
+                raise ConfigError(f"--models: training log {log_file} is missing")
+            logs.setdefault(method, []).append(pd.read_csv(log_file))
     if logs:
         returns = tables.return_curves(logs)
         _write_csv(out / "plots" / "ablation_returns.csv", returns)

@@ -132,18 +132,24 @@ def train_resumed(tmp_path):
 @pytest.fixture
 def random_graphs():
     """Random interaction graphs of Intersection I's movements (paper conflict table): one per
-    entry of `n_nodes`, 28 features per node, the first half of the nodes (at least one) agents."""
+    entry of `n_nodes`, 28 features per node, the first half of the nodes (at least one) agents;
+    with `twins` the last two nodes are identical."""
     cmap = conflict_map(paper_relation(), [f"{leg}-{t}" for leg in "NESW" for t in "RSL"])
 
-    def _make(n_nodes, heterogeneous, seed=0):
+    def _make(n_nodes, heterogeneous, seed=0, twins=False):
         rng = np.random.default_rng(seed)
         out = []
         for n in n_nodes:
+            moves = rng.choice(sorted(cmap), n)
+            xy = rng.uniform(-60, 60, (n, 2))
+            features = rng.normal(size=(n, 28)).astype(np.float32)
+            if twins:  # the last node a copy of the one before: equal scores everywhere
+                moves[-1], xy[-1], features[-1] = moves[-2], xy[-2], features[-2]
             inp = GraphInput(
                 ids=tuple(str(i) for i in range(n)),
-                movements=tuple(rng.choice(sorted(cmap), n)),
-                xy_m=rng.uniform(-60, 60, (n, 2)),
-                features=rng.normal(size=(n, 28)).astype(np.float32),
+                movements=tuple(moves),
+                xy_m=xy,
+                features=features,
                 agent=np.arange(n) < max(1, n // 2),
             )
             out.append(build_graph(inp, cmap, 50.0, heterogeneous=heterogeneous))

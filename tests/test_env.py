@@ -136,8 +136,13 @@ def test_reward_terms_by_hand(cfg):
     assert total_reward(rc, terms) == pytest.approx(0.15, abs=1e-4)
     # an overridden Go executes as Stop: -wait and the conflict penalty
     terms = reward_terms(rc, 0.25, STOP, True, 0.0, 0.0, 0.0)
-    assert terms == {"r_w": -0.25, "r_v": 0.0, "p_j": 0.0, "p_c": -1.0}
+    assert terms == {"r_w": -0.25, "r_v": 0.0, "p_j": 0.0, "p_c": -1.0, "r_team": -0.0}
     assert total_reward(rc, terms) == pytest.approx(-1.25)
+    # the cooperative term: off by default, else its weight times the crossing queues' wait
+    terms = reward_terms(rc, 0.25, STOP, False, 0.0, 0.0, 0.0, team_wait=0.4)
+    assert terms["r_team"] == -0.4 and total_reward(rc, terms) == pytest.approx(-0.25)
+    team = cfg.replace("reward", w_team=2.0).reward
+    assert total_reward(team, terms) == pytest.approx(-0.25 - 0.8)
 
 
 def test_env_reports_the_terms_it_rewards(make_env):
@@ -155,6 +160,8 @@ def test_env_reports_the_terms_it_rewards(make_env):
             w = min(env.movement_wait_s(before.vehicles[a].movement, before) / 60.0, 1.0)
             assert parts["r_w"] == pytest.approx(w if infos[a]["executed"] == GO else -w)
             assert parts["p_c"] == (-1.0 if infos[a]["override"] else 0.0)
+            crossing = env.conflicts[before.vehicles[a].movement]
+            assert -1.0 <= parts["r_team"] <= 0.0 and (crossing or parts["r_team"] == 0.0)
             after = env.snapshot.vehicles.get(a)
             if after is not None and a not in env._finished:
                 assert parts["r_v"] == pytest.approx(after.speed_mps / SPEED_LIMIT_MPS)

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
+
+import numpy as np
 import pytest
 import torch
-from torch_geometric.data import Batch
 
+from hgrl.graph import collate
 from hgrl.methods import VARIANTS
 from hgrl.model import ActorCritic, ModelDims, TopKConflictAttention, topk_mask
 
@@ -58,7 +61,7 @@ def test_every_variant_gives_per_agent_outputs(method, random_graphs):
     torch.manual_seed(0)
     model = ActorCritic(method, ModelDims(obs_dim=28))
     graphs = random_graphs([1, 4, 12], VARIANTS[method].graph != "homogeneous")
-    batch = Batch.from_data_list(graphs)
+    batch = collate([g.arrays() for g in graphs])
     n_agents = 1 + 2 + 6
     logits, value, extras = model(batch)
     assert logits.shape == (n_agents, 2) and value.shape == (n_agents,)
@@ -68,7 +71,7 @@ def test_every_variant_gives_per_agent_outputs(method, random_graphs):
     assert torch.equal(value, value2)
     assert ("attention" in extras) == VARIANTS[method].sparse_attention
     # a graph's agents do not depend on the other graphs of the batch
-    alone, _, _ = model(Batch.from_data_list(graphs[2:]))
+    alone, _, _ = model(collate([g.arrays() for g in graphs[2:]]))
     assert torch.allclose(alone, logits[3:], atol=1e-5)
 
 
@@ -93,18 +96,37 @@ def test_each_variant_builds_the_layers_its_ablation_row_names():
 def test_the_graph_less_variant_ignores_the_edges(random_graphs):
     torch.manual_seed(0)
     (graph,) = random_graphs([6], heterogeneous=True)
-    bare = graph.clone()
-    for rel in bare.edge_types:
-        bare[rel].edge_index = bare[rel].edge_index[:, :0]
-        bare[rel].edge_attr = bare[rel].edge_attr[:0]
+    none = np.zeros_like(graph.coop)
+    bare = dataclasses.replace(graph, coop=none, conf=none)
     for name, v in VARIANTS.items():
         if v.graph != "heterogeneous":
             continue
         model = ActorCritic(name, ModelDims(28))
-        a, _, _ = model(Batch.from_data_list([graph]))
-        b, _, _ = model(Batch.from_data_list([bare]))
+        a, _, _ = model(collate([graph.arrays()]))
+        b, _, _ = model(collate([bare.arrays()]))
         assert not torch.allclose(a, b), f"{name} should read its edges"
     drl = ActorCritic("drl", ModelDims(28))
-    a, _, _ = drl(Batch.from_data_list([graph]))
-    b, _, _ = drl(Batch.from_data_list([bare]))
+    a, _, _ = drl(collate([graph.arrays()]))
+    b, _, _ = drl(collate([bare.arrays()]))
     assert torch.equal(a, b)
+
+
+@pytest.mark.parametrize("method", sorted(VARIANTS))
+@pytest.mark.parametrize("heads", [1, 2])
+def test_the_dense_single_graph_path_equals_the_batched_sparse_one(method, heads, random_graphs):
+    """Acting reads one graph densely, the update reads batches sparsely: the same function."""
+    torch.manual_seed(0)
+    model = ActorCritic(method, ModelDims(28, gat_heads=heads))
+    heterogeneous = VARIANTS[method].graph != "homogeneous"
+    graphs = random_graphs([1, 2, 7, 20, 37], heterogeneous, seed=3)
+    graphs += random_graphs([9, 16], heterogeneous, seed=4, twins=True)  # ties in the Top-K scores
+    with torch.no_grad():
+        for g in graphs:
+            dense_logits, dense_value, dense_extras = model(g)
+            sparse_logits, sparse_value, sparse_extras = model(collate([g.arrays()]))
+            assert dense_logits.shape == (int(g.agent.sum()), 2)
+            assert torch.allclose(dense_logits, sparse_logits, atol=1e-5)
+            assert torch.allclose(dense_value, sparse_value, atol=1e-5)
+            if VARIANTS[method].sparse_attention:
+                assert torch.equal(dense_extras["attention_edges"], sparse_extras["attention_edges"])
+                assert torch.allclose(dense_extras["attention"], sparse_extras["attention"], atol=1e-6)

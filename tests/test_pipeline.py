@@ -60,12 +60,12 @@ def project(tmp_path) -> Path:
 
 def expected_stages(params: dict) -> set[str]:
     xs, ps = params["scenario"]["intersections"], params["scenario"]["penetrations"]
-    methods = params["ablation"]["methods"]
+    methods, seeds = params["ablation"]["methods"], params["train"]["seeds"]
     out = {"scenarios", "tables", "record"}
     for kind in ("train", "evaluate"):
-        out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
-        out |= {f"{kind}_yan@{x}" for x in xs}
-        out |= {f"{kind}_ablation@{m}" for m in methods}
+        out |= {f"{kind}_{m}@{x}-{p}-{s}" for m in ("hgrl", "wang") for x in xs for p in ps for s in seeds}
+        out |= {f"{kind}_{m}@{x}-{s}" for m in ("yan", "team") for x in xs for s in seeds}
+        out |= {f"{kind}_ablation@{m}-{s}" for m in methods for s in seeds}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
     return out
@@ -75,21 +75,23 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     params = yaml.safe_load((ROOT / "params.yaml").read_text())
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
-    assert len(listed) == len(set(listed)) == 83
+    assert len(params["train"]["seeds"]) == 3
+    assert len(listed) == len(set(listed)) == 3 + 2 * (2 * 12 * 3 + 2 * 3 + 2 * 3 + 5 * 3) + 6 + 12
     assert listed[0] == "scenarios" and set(listed[-2:]) == {"tables", "record"}
     # every training precedes the evaluation of its checkpoint
-    assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
+    assert listed.index("train_hgrl@I-0.7-2") < listed.index("evaluate_hgrl@I-0.7-2")
 
 
 REDUCED = {
     "scenario": {"intersections": ["II"], "penetrations": [1.0], "demand_vph": {"I": [600], "II": [900]}},
     "episode": {"horizon_s": 80.0, "warmup_s": 10.0, "drain_max_s": 80.0},
-    "ppo": {"iterations": 1, "horizon_s": 40.0, "workers": 0},
+    "ppo": {"iterations": 1, "horizon_s": 40.0, "workers": 0, "compile": False},
     "wang": {"iterations": 1, "learning_starts": 50},
     "yan": {"iterations": 1},
     "eval": {"seeds": [100, 101], "workers": 2},
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
+    "train": {"seeds": [0, 1]},
 }
 
 
@@ -107,18 +109,26 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert set(ran) == expected_stages(yaml.safe_load((project / "params.yaml").read_text()))
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
-    assert list(table4["model"]) == ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"]
+    assert list(table4["model"]) == [
+        *("Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
+        "HGRL + team reward",
+    ]
     assert table4["d900_depart_delay_s"].ge(0).all() and table4["d900_n_unfinished"].ge(0).all()
-    assert table4["d900_travel_time_s"].gt(0).all() and table4["d900_travel_time_s_ci95"].notna().all()
+    assert table4["d900_travel_time_s"].gt(0).all()
+    assert (table4["d900_travel_time_s_lo"] <= table4["d900_travel_time_s"]).all()
+    assert (table4["d900_travel_time_s"] <= table4["d900_travel_time_s_hi"]).all()
     md = (res / "tables" / "table4.md").read_text()
-    assert "Scale: default" in md and "±" in md and "## What learning changed" in md
+    assert "Scale: default" in md and "interquartile mean" in md and "## What learning changed" in md
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
-    assert list(effect["model"]) == ["Wang", "HGRL"] and effect["d900_resolver_diff_share"].between(0, 1).all()
-    assert list(pd.read_csv(res / "tables" / "table6.csv")["model"]) == ["DRL", "HGRL"]
+    assert list(effect["model"]) == ["Wang", "HGRL", "Yan", "HGRL + team reward"]
+    assert effect["d900_resolver_diff_share"].between(0, 1).all()
+    table6 = pd.read_csv(res / "tables" / "table6.csv")
+    assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
     metrics = json.loads((res / "metrics.json").read_text())
-    rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
-    assert list(rows["seed"]) == [100, 101]
-    assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)
+    rows = pd.concat([pd.read_csv(project / "data" / "eval" / f"II-p1.0-hgrl-s{s}.csv") for s in (0, 1)])
+    assert list(rows["seed"]) == [100, 101] * 2 and list(rows["train_seed"]) == [0, 0, 1, 1]
+    middle = sorted(rows["travel_time_s"])[1:3]  # IQM of 2 runs x 2 seeds: the middle two
+    assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(sum(middle) / 2, abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
     assert (res / "figures" / "training.png").stat().st_size > 1000
     # dvc plots: every plot once, every model and demand a series of its penetration plot
@@ -135,17 +145,19 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert plot["content"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
-    assert runs == {"II-p1.0-hgrl", "II-p1.0-wang", "II-p1.0-yan", "II-p1.0-drl"}
+    assert runs == {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
     assert "up to date" in dvc(project, "status").stdout
-    trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.mcap")
-    assert len(trace) == int(rows[rows["seed"] == 101]["decisions"].iloc[0])
-    assert (project / "data" / "recordings" / "II-p1.0-hgrl-d900-s101.rrd").stat().st_size > 10_000
+    trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-s0-d900-s101.mcap")
+    recorded = rows[(rows["seed"] == 101) & (rows["train_seed"] == 0)]
+    assert len(trace) == int(recorded["decisions"].iloc[0])
+    assert (project / "data" / "recordings" / "II-p1.0-hgrl-s0-d900-s101.rrd").stat().st_size > 10_000
 
     # A reward weight is read by the trainings and evaluations, not by scenarios or tables' inputs.
     write_params(project, {"reward": {"w_v": 0.5}})
     dry = set(stages_run(dvc(project, "repro", "--dry").stdout))
     assert "scenarios" not in dry
-    assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl"} <= dry
+    assert {"train_hgrl@II-1.0-0", "train_wang@II-1.0-1", "train_yan@II-0", "train_ablation@drl-1"} <= dry
+    assert "train_team@II-0" in dry
     diff = dvc(project, "params", "diff").stdout
     assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
 

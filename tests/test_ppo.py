@@ -91,10 +91,7 @@ def test_advantages_use_scaled_rewards_and_report_unscaled_returns():
 
 
 def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
-    from torch_geometric.data import Batch  # noqa: F401  (the update batches graphs)
-
     from hgrl.config import PPOConfig
-    from hgrl.graph import to_arrays
     from hgrl.learn.ppo import ppo_update
     from hgrl.model import ActorCritic, ModelDims
 
@@ -110,7 +107,7 @@ def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
         logp = torch.distributions.Categorical(logits=logits).log_prob(go)
         steps.append(
             StepRecord(
-                to_arrays(g),
+                g.arrays(),
                 [str(i) for i in range(n)],
                 go.numpy(),
                 logp.numpy(),
@@ -130,6 +127,40 @@ def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
     after = torch.softmax(model(graphs[0])[0], -1)[:, 1].mean()
     assert after > before  # Go had positive advantage everywhere
     assert stats["losses/approx_kl"] > 0 and 0 <= stats["losses/clipfrac"] <= 1
+
+
+def test_the_compiled_update_is_reproducible_and_matches_the_eager_one(cfg, random_graphs):
+    from hgrl.learn.ppo import PPOLearner
+    from hgrl.model import ModelDims
+
+    graphs = random_graphs([3, 8, 14, 21, 5, 11] * 3, True, seed=5)
+    rng = np.random.default_rng(0)
+    steps = []
+    for g in graphs:
+        n = int(g.agent.sum())
+        steps.append(
+            StepRecord(
+                g.arrays(),
+                [str(i) for i in range(n)],
+                rng.integers(0, 2, n),
+                np.log(np.full(n, 0.5, np.float32)),
+                np.zeros(n, np.float32),
+                advantages=rng.normal(size=n),
+                returns=rng.normal(size=n),
+            )
+        )
+    result = {"steps": steps, "agent_returns": [0.0], "metrics": {}, "decisions": 0, "rewards": []}
+    runs = {}
+    for name, compiled in (("compiled", True), ("again", True), ("eager", False)):
+        learner = PPOLearner(cfg.replace("ppo", compile=compiled), "hgrl", ModelDims(28), seed=0)
+        stats = learner.update([result], 0)
+        runs[name] = (stats, torch.cat([p.detach().flatten() for p in learner.net.parameters()]))
+    losses = [{k: v for k, v in runs[r][0].items() if k.startswith("losses/")} for r in ("compiled", "again")]
+    assert losses[0] == losses[1] and len(losses[0]) == 6
+    assert torch.equal(runs["compiled"][1], runs["again"][1])  # bit for bit
+    assert torch.allclose(runs["compiled"][1], runs["eager"][1], atol=1e-5)
+    untrained = PPOLearner(cfg.replace("ppo", compile=False), "hgrl", ModelDims(28), seed=0).net.parameters()
+    assert not torch.equal(runs["compiled"][1], torch.cat([p.detach().flatten() for p in untrained]))  # it learned
 
 
 def test_an_update_without_decisions_changes_nothing(cfg):

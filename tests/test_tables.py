@@ -7,13 +7,16 @@ import pandas as pd
 import pytest
 
 from hgrl import tables
+from hgrl.methods import LEARNED
+from hgrl.stats import iqm_interval
 
 PENETRATIONS = (0.5, 1.0)
 
 
 @pytest.fixture
 def rows() -> pd.DataFrame:
-    """Three seeds per cell; values depend on controller, demand, rate and seed in a fixed way."""
+    """Three evaluation seeds per cell, two training runs per learned cell; values depend on
+    controller, demand, rate, run and seed in a fixed way."""
     rng = np.random.default_rng(0)
     out = []
     base = {
@@ -35,26 +38,40 @@ def rows() -> pd.DataFrame:
             rates = PENETRATIONS if controller in ("resolver", "wang", "hgrl") else (1.0,)
             for p in rates:
                 for d in demands:
-                    for seed in (100, 101, 102):
-                        t = b + d / 100.0 - 10.0 * p + rng.normal(0, 2)
-                        out.append(
-                            {
-                                "controller": controller,
-                                "intersection": intersection,
-                                "demand_vph": d,
-                                "penetration": p,
-                                "seed": seed,
-                                "travel_time_s": round(t, 3),
-                                "waiting_time_s": round(t / 2, 3),
-                                "fuel_ml": round(t * 0.8, 3),
-                                "depart_delay_s": round(d / 300.0 + seed - 100, 3),
-                                "n_unfinished": (seed - 100) * int(controller == "yan"),
-                                "deadlock_s": 10.0 * (seed - 100) * int(controller == "yan"),
-                                "drain_limit_hit": int(controller == "yan" and seed == 102),
-                                "resolver_diff_share": 0.0 if controller == "resolver" else 0.1 + 0.01 * (seed - 100),
-                            }
-                        )
+                    for run in (0, 1) if controller in LEARNED else (None,):
+                        for seed in (100, 101, 102):
+                            t = b + d / 100.0 - 10.0 * p + 3.0 * (run or 0) + rng.normal(0, 2)
+                            out.append(
+                                {
+                                    "train_seed": run,
+                                    "controller": controller,
+                                    "intersection": intersection,
+                                    "demand_vph": d,
+                                    "penetration": p,
+                                    "seed": seed,
+                                    "travel_time_s": round(t, 3),
+                                    "waiting_time_s": round(t / 2, 3),
+                                    "fuel_ml": round(t * 0.8, 3),
+                                    "depart_delay_s": round(d / 300.0 + seed - 100, 3),
+                                    "n_unfinished": (seed - 100) * int(controller == "yan"),
+                                    "deadlock_s": 10.0 * (seed - 100) * int(controller == "yan"),
+                                    "drain_limit_hit": int(controller == "yan" and seed == 102),
+                                    "resolver_diff_share": 0.0
+                                    if controller == "resolver"
+                                    else 0.1 + 0.01 * (seed - 100),
+                                }
+                            )
     return pd.DataFrame(out)
+
+
+def _cell(rows, controller, penetration, demand, intersection="I"):
+    sel = rows[
+        (rows.controller == controller)
+        & (rows.penetration == penetration)
+        & (rows.demand_vph == demand)
+        & (rows.intersection == intersection)
+    ]
+    return sel.pivot_table(index=sel["train_seed"].fillna(-1), columns="seed", values="travel_time_s")
 
 
 def test_table3(rows, dataframe_regression):
@@ -64,69 +81,55 @@ def test_table3(rows, dataframe_regression):
         *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
     ]
     assert list(t3["penetration"]) == [0.5] * 3 + [1.0] * 7
-    assert "d1200_travel_time_s_ci95" in t3.columns and "controller" not in t3.columns
-    # one cell by hand: HGRL, p 1.0, 600 veh/h
-    cell = rows[
-        (rows.controller == "hgrl") & (rows.penetration == 1.0) & (rows.demand_vph == 600) & (rows.intersection == "I")
-    ]["travel_time_s"]
-    mean = cell.mean()
-    half = 4.302652729911275 * cell.std(ddof=1) / np.sqrt(3)  # t(0.975, 2)
+    assert {"d1200_travel_time_s_lo", "d1200_travel_time_s_hi"} <= set(t3.columns) and "controller" not in t3.columns
+    # one cell by hand: HGRL, p 1.0, 600 veh/h: 2 runs x 3 seeds, IQM = mean of the middle half
+    cell = np.sort(_cell(rows, "hgrl", 1.0, 600.0).to_numpy().reshape(-1))
     row = t3[(t3.model == "HGRL") & (t3.penetration == 1.0)].iloc[0]
-    assert row["d600_travel_time_s"] == pytest.approx(mean)
-    assert row["d600_travel_time_s_ci95"] == pytest.approx(half)
+    assert row["d600_travel_time_s"] == pytest.approx(cell[1:5].mean())  # 6 values, 1 cut from each end
+    assert row["d600_travel_time_s_lo"] <= row["d600_travel_time_s"] <= row["d600_travel_time_s_hi"]
     dataframe_regression.check(t3)
 
 
 def test_table4(rows, dataframe_regression):
     t4 = tables.main_table(rows, "II", (900.0,), PENETRATIONS)
+    metrics = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished", "deadlock_s")
     assert [c for c in t4.columns if c.startswith("d")] == [
-        "d900_travel_time_s",
-        "d900_travel_time_s_ci95",
-        "d900_waiting_time_s",
-        "d900_waiting_time_s_ci95",
-        "d900_fuel_ml",
-        "d900_fuel_ml_ci95",
-        "d900_depart_delay_s",
-        "d900_depart_delay_s_ci95",
-        "d900_n_unfinished",
-        "d900_n_unfinished_ci95",
-        "d900_deadlock_s",
-        "d900_deadlock_s_ci95",
-        "d900_drain_limit_hit",
-        "d900_drain_limit_hit_ci95",
+        f"d900_{m}{b}" for m in (*metrics, "drain_limit_hit") for b in ("", "_lo", "_hi")
     ]
     yan = t4[t4.model == "Yan"].iloc[0]
-    assert yan["d900_n_unfinished"] == pytest.approx(1.0)  # seeds 100-102 leave 0, 1, 2 trips unfinished
-    assert yan["d900_drain_limit_hit"] == pytest.approx(1 / 3)  # one episode of three hit the drain limit
+    # per run, seeds 100-102 leave 0, 1, 2 trips unfinished: IQM of (0, 0, 1, 1, 2, 2) = 1
+    assert yan["d900_n_unfinished"] == pytest.approx(1.0)
+    # one episode of three hit the drain limit in each run: IQM of (0, 0, 0, 0, 1, 1) = 0.25
+    assert yan["d900_drain_limit_hit"] == pytest.approx(0.25)
     dataframe_regression.check(t4)
 
 
 def test_table6(rows, dataframe_regression):
     t6 = tables.ablation_table(rows)
     assert list(t6["model"]) == ["DRL", "GNN", "GRL", "GRL_A", "GRL_SAT", "HGRL"]
-    assert (t6["episodes"] == 3).all()
+    assert (t6["episodes"] == 6).all() and (t6["runs"] == 2).all()
     dataframe_regression.check(t6)
 
 
-def test_markdown_cells_show_mean_and_ci(rows):
+def test_markdown_cells_show_iqm_and_interval(rows):
     md = tables.to_markdown(tables.ablation_table(rows))
     header, rule, first = md.splitlines()[:3]
     assert header.startswith("| model | travel_time_s | waiting_time_s | fuel_ml | depart_delay_s | n_unfinished |")
-    assert first.startswith("| DRL | ") and " ± " in first
+    assert first.startswith("| DRL | ") and " [" in first and "runs" not in header
 
 
 def test_vs_resolver_pairs_each_learned_row_with_the_resolver_by_seed(rows):
     effect = tables.vs_resolver(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
-    assert list(effect["model"]) == ["Wang", "Wang", "HGRL", "HGRL"]
-    assert list(effect["penetration"]) == [0.5, 1.0, 0.5, 1.0]
-    sel = rows[(rows.intersection == "I") & (rows.penetration == 1.0) & (rows.demand_vph == 900)]
-    hgrl = sel[sel.controller == "hgrl"].set_index("seed")["travel_time_s"]
-    resolver = sel[sel.controller == "resolver"].set_index("seed")["travel_time_s"]
-    diff = hgrl - resolver
+    assert list(effect["model"]) == ["Wang", "Wang", "HGRL", "HGRL", "Yan"]  # the rows the tables show
+    assert list(effect["penetration"]) == [0.5, 1.0, 0.5, 1.0, 1.0]
+    hgrl = _cell(rows, "hgrl", 1.0, 900.0)
+    resolver = _cell(rows, "resolver", 1.0, 900.0)
+    diff = hgrl.to_numpy() - resolver.to_numpy()  # (runs, seeds) minus (1, seeds): paired by seed
     row = effect[(effect.model == "HGRL") & (effect.penetration == 1.0)].iloc[0]
-    assert row["d900_travel_vs_resolver_s"] == pytest.approx(diff.mean())
-    assert row["d900_travel_vs_resolver_s_ci95"] == pytest.approx(4.302652729911275 * diff.std(ddof=1) / np.sqrt(3))
-    assert row["d900_resolver_diff_share"] == pytest.approx(0.11)  # seeds 100-102: 0.10, 0.11, 0.12
+    iqm, lo, hi = iqm_interval(diff)
+    assert (row["d900_travel_vs_resolver_s"], row["d900_travel_vs_resolver_s_lo"]) == pytest.approx((iqm, lo))
+    assert row["d900_travel_vs_resolver_s_hi"] == pytest.approx(hi)
+    assert row["d900_resolver_diff_share"] == pytest.approx(0.11)  # seeds 100-102: 0.10, 0.11, 0.12 per run
 
 
 def test_penetration_curves_are_long_with_bands_and_references(rows):
@@ -143,19 +146,29 @@ def test_penetration_curves_are_long_with_bands_and_references(rows):
     assert list(curves[curves.model == "HGRL"]["demand"].unique()) == ["600 veh/h", "900 veh/h", "1200 veh/h"]
     assert set(curves[curves.model == "TL"]["penetration"]) == {1.0}
     row = curves[(curves.series == "HGRL, 900 veh/h") & (curves.penetration == 0.5)].iloc[0]
-    cell = rows[
-        (rows.controller == "hgrl") & (rows.intersection == "I") & (rows.penetration == 0.5) & (rows.demand_vph == 900)
-    ]
-    assert row["travel_time_s"] == pytest.approx(cell["travel_time_s"].mean())
-    assert row["hi"] - row["travel_time_s"] == pytest.approx(row["travel_time_s_ci95"])
-    assert row["travel_time_s"] - row["lo"] == pytest.approx(row["travel_time_s_ci95"])
+    iqm, lo, hi = iqm_interval(_cell(rows, "hgrl", 0.5, 900.0).to_numpy())
+    assert (row["travel_time_s"], row["lo"], row["hi"]) == pytest.approx((iqm, lo, hi))
+    assert lo < iqm < hi
 
 
-def test_training_curves_name_each_run_and_its_method():
-    log = pd.DataFrame({"iteration": [1, 2], "charts/mean_reward": [-0.5, -0.4], "losses/entropy": [0.69, 0.6]})
+def test_training_curves_name_each_run_its_method_and_seed():
+    log = pd.DataFrame(
+        {"iteration": [1, 2], "charts/mean_reward": [-0.5, -0.4], "losses/entropy": [0.69, 0.6], "plateau": [0, 1]}
+    )
     wang = pd.DataFrame({"iteration": [1], "charts/mean_reward": [-0.3], "train/travel_time_s": [50.0]})
-    curves = tables.training_curves({"I-p1.0-grl_sat": log, "II-p0.5-wang": wang})
-    assert list(curves["run"]) == ["I-p1.0-grl_sat", "I-p1.0-grl_sat", "II-p0.5-wang"]
+    curves = tables.training_curves({"I-p1.0-grl_sat-s2": log, "II-p0.5-wang-s0": wang})
+    assert list(curves["run"]) == ["I-p1.0-grl_sat-s2", "I-p1.0-grl_sat-s2", "II-p0.5-wang-s0"]
     assert list(curves["method"]) == ["grl_sat", "grl_sat", "wang"]
+    assert list(curves["train_seed"]) == [2, 2, 0] and list(curves["plateau"].iloc[:2]) == [0, 1]
     assert curves["entropy"].iloc[2] != curves["entropy"].iloc[2]  # DQN has no entropy: nan
     assert curves["travel_time_s"].iloc[2] == 50.0 and curves["reward"].iloc[1] == -0.4
+
+
+def test_return_curves_average_the_runs_of_each_variant():
+    runs = [
+        pd.DataFrame({"iteration": [1, 2, 3], "charts/mean_reward": [-0.6, -0.4, -0.2]}),
+        pd.DataFrame({"iteration": [1, 2], "charts/mean_reward": [-0.4, -0.2]}),  # stopped at its plateau
+    ]
+    curves = tables.return_curves({"hgrl": runs})
+    assert list(curves["iteration"]) == [1, 2, 3]
+    assert list(curves["HGRL"]) == pytest.approx([-0.5, -0.3, -0.2])

@@ -9,9 +9,11 @@ import time
 from pathlib import Path
 
 from hgrl import config, scenario
+from hgrl.baselines.rules import ResolverOnly
 from hgrl.config import ConfigError
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO
+from hgrl.learn.jobs import episode_jobs, play
 from hgrl.sim import Simulation, SumoOutputs, sumo_args
 
 
@@ -59,47 +61,76 @@ def bench_env(cfg: config.Config, intersection: str, demand: float, penetration:
     }
 
 
-def bench_train(cfg: config.Config, intersection: str, penetration: float, method: str, seed: int) -> dict:
-    """Rollout collection with the (untrained) policy in the worker subprocesses, then one PPO update."""
+def _all_go_episode(args) -> tuple[int, float]:
+    """One training episode with every agent always Go (the resolver alone, no policy), as the
+    rollout plays it (scenario files included): (decisions, wall s)."""
+    cfg_dict, intersection, penetration, job = args
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        row = play(config.from_dict(cfg_dict), ResolverOnly(), intersection, penetration, job, Path(tmp))
+        return row["decisions"], time.perf_counter() - start
+
+
+def bench_train(
+    cfg: config.Config, intersection: str, penetration: float, method: str, seed: int, updates: int = 2
+) -> dict:
+    """Training as `hgrl.learn.train` runs it (rollouts in the worker subprocesses, the learner's
+    update, compiled if configured), timed over `updates` updates after a warm-up update; and
+    the same episodes with every agent Go and no policy, in as many processes, for comparison."""
     # Lazy for start-up cost: torch only for the learning benchmarks.
+    import multiprocessing as mp  # noqa: PLC0415
+
     import torch  # noqa: PLC0415
 
-    from hgrl.learn.jobs import episode_jobs  # noqa: PLC0415
-    from hgrl.learn.ppo import ppo_update  # noqa: PLC0415
     from hgrl.learn.registry import METHODS, obs_dim_of  # noqa: PLC0415
     from hgrl.learn.rollout import RolloutWorkers  # noqa: PLC0415
     from hgrl.model import ModelDims  # noqa: PLC0415
 
+    cfg = METHODS[method].configure(cfg)
     with tempfile.TemporaryDirectory() as tmp:
         dims = ModelDims.from_config(cfg, obs_dim_of(cfg, method, intersection, tmp))
-    torch.manual_seed(seed)
     torch.set_num_threads(cfg.ppo.torch_threads)
-    model = METHODS[method].network(cfg, dims)
+    learner = METHODS[method].learner(cfg, dims, seed)
     workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
+    rollout_s = update_s = 0.0
+    decisions = 0
+    jobs = []
     try:
-        workers.run(model, episode_jobs(cfg, intersection, seed, 0)[: max(cfg.ppo.workers, 1)])  # warm-up
-        jobs = episode_jobs(cfg, intersection, seed, 1)
-        start = time.perf_counter()
-        results = workers.run(model, jobs)
-        rollout_s = time.perf_counter() - start
+        for it in range(updates + 1):
+            its_jobs = episode_jobs(cfg, intersection, seed, it, learner.epsilon(it))
+            t0 = time.perf_counter()
+            results = workers.run(learner.net, its_jobs)
+            t1 = time.perf_counter()
+            learner.update(results, it)
+            t2 = time.perf_counter()
+            if it == 0:  # warm-up: worker start-up, compilation
+                warmup_s = t2 - t0
+                continue
+            jobs += its_jobs
+            rollout_s += t1 - t0
+            update_s += t2 - t1
+            decisions += sum(r["decisions"] for r in results)
     finally:
         workers.close()
-    steps = [s for r in results for s in r["steps"]]
-    decisions = sum(len(s.agents) for s in steps)
-    simulated_s = sum(r["metrics"]["sim_end_s"] for r in results)
-    optimizer = torch.optim.Adam(model.parameters(), lr=cfg.ppo.learning_rate)
-    start = time.perf_counter()
-    ppo_update(model, optimizer, steps, cfg.ppo, torch.Generator().manual_seed(seed))
-    update_s = time.perf_counter() - start
+    processes = max(cfg.ppo.workers, 1)
+    with mp.get_context("spawn").Pool(processes) as pool:
+        args = [(cfg.to_dict(), intersection, penetration, j) for j in jobs]
+        pool.map(_all_go_episode, args[:processes])  # warm-up: imports, SUMO start-up
+        start = time.perf_counter()
+        go = pool.map(_all_go_episode, args)
+        env_s = time.perf_counter() - start
     return {
-        "episodes": len(results),
+        "updates": updates,
+        "episodes": len(jobs),
         "workers": cfg.ppo.workers,
         "decisions": decisions,
-        "decisions_per_s": decisions / rollout_s,
-        "sim_s_per_wall_s": simulated_s / rollout_s,
+        "warmup_s": warmup_s,
         "rollout_s": rollout_s,
         "update_s": update_s,
-        "update_ms_per_sample": 1000 * update_s / decisions,
+        "rollout_per_s": decisions / rollout_s,
+        "update_per_s": decisions / update_s,
+        "end_to_end_per_s": decisions / (rollout_s + update_s),
+        "env_per_s": sum(d for d, _ in go) / env_s,
         "update_ms_per_sample_epoch": 1000 * update_s / (decisions * cfg.ppo.update_epochs),
     }
 
@@ -191,11 +222,12 @@ def main(argv: list[str] | None = None) -> int:
     e.add_argument("--penetration", type=float, default=1.0)
     e.add_argument("--seed", type=int, default=0)
     e.add_argument("--params", default="params.yaml")
-    t = sub.add_parser("train", help="rollout decisions/s and PPO update time per sample")
+    t = sub.add_parser("train", help="training decisions/s: rollout, update, end to end; the environment alone")
     t.add_argument("--intersection", default="I")
     t.add_argument("--penetration", type=float, default=1.0)
     t.add_argument("--method", default="hgrl")
     t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--updates", type=int, default=2, help="timed updates after the warm-up one")
     t.add_argument("--params", default="params.yaml")
     a = sub.add_parser("attention", help="Top-K sparse vs dense attention forward time")
     a.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
@@ -234,18 +266,21 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  sizes: rrd {r['rrd_mb']:.2f} MB, mcap {r['mcap_mb']:.2f} MB")
         return 0
     if args.what == "train":
-        r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed)
+        r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed, args.updates)
         print(
-            f"{args.method} on {args.intersection} p={args.penetration:g}: {r['episodes']} episodes on "
-            f"{r['workers']} workers, {r['decisions']} decisions"
+            f"{args.method} on {args.intersection} p={args.penetration:g}: {r['updates']} updates after a "
+            f"warm-up update ({r['warmup_s']:.1f} s), {r['episodes']} episodes on {r['workers']} workers, "
+            f"{r['decisions']} decisions"
         )
+        print(f"  rollout     {r['rollout_per_s']:8.0f} decisions/s  ({r['rollout_s']:.1f} s)")
         print(
-            f"  rollout  {r['decisions_per_s']:8.0f} decisions/s  {r['sim_s_per_wall_s']:6.0f} sim s/wall s"
-            f"  ({r['rollout_s']:.1f} s)"
+            f"  update      {r['update_per_s']:8.0f} decisions/s  ({r['update_s']:.1f} s, "
+            f"{r['update_ms_per_sample_epoch']:.3f} ms per sample and epoch)"
         )
+        print(f"  end to end  {r['end_to_end_per_s']:8.0f} decisions/s  (rollout + update)")
         print(
-            f"  update   {r['update_ms_per_sample']:8.3f} ms/sample ({r['update_ms_per_sample_epoch']:.3f} ms per "
-            f"sample and epoch, {r['update_s']:.1f} s)"
+            f"  all-Go environment alone, same episodes and processes {r['env_per_s']:8.0f} decisions/s "
+            f"(rollout / that = {r['rollout_per_s'] / r['env_per_s']:.2f})"
         )
         return 0
     r = bench_env(cfg, args.intersection, args.demand, args.penetration, args.seed)

@@ -71,11 +71,13 @@ def main(argv: list[str] | None = None) -> int:
     atomic_write(args.out, lambda tmp: table.to_csv(tmp, index=False))
     summary = summarize(table)
     with pd.option_context("display.width", 200, "display.max_columns", 30):
-        print("mean over seeds:")
+        print("interquartile mean over seeds:")
         print(summary[["controller", "demand_vph", *SUMMARY_METRICS]].round(2).to_string(index=False))
-        print("95 % CI half-widths of the table metrics:")
+        print("95 % bootstrap intervals of the table metrics:")
         print(
-            summary[["controller", "demand_vph", *(f"{m}_ci95" for m in TABLE_METRICS)]].round(2).to_string(index=False)
+            summary[["controller", "demand_vph", *(f"{m}_{b}" for m in TABLE_METRICS for b in ("lo", "hi"))]]
+            .round(2)
+            .to_string(index=False)
         )
     return 0
 

@@ -451,7 +451,10 @@ class IntersectionEnv(ParallelEnv):
         w_lane = min(self.movement_wait_s(st0.movement, before) / self.cfg.env.waiting_norm_s, 1.0)
         prev_acc = self._last_acc.get(agent, st0.acc_mps2)
         self._last_acc[agent] = st1.acc_mps2
+        crossing = self.conflicts.get(st0.movement, ())
+        norm = self.cfg.env.waiting_norm_s
+        team = np.mean([min(self.movement_wait_s(m, after) / norm, 1.0) for m in crossing]) if crossing else 0.0
         terms = reward_terms(
-            self.cfg.reward, w_lane, executed, reason is not None, st1.speed_mps, st1.acc_mps2, prev_acc
+            self.cfg.reward, w_lane, executed, reason is not None, st1.speed_mps, st1.acc_mps2, prev_acc, team
         )
         return total_reward(self.cfg.reward, terms), terms

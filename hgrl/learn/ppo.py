@@ -7,13 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from torch_geometric.data import Batch
 
 from hgrl.config import Config, PPOConfig
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.reward import REWARD_TERMS
 from hgrl.episode import BaseController, StepResult
-from hgrl.graph import from_arrays, graph_of, to_arrays
+from hgrl.graph import collate, graph_of
 from hgrl.learn.jobs import EpisodeJob, play
 from hgrl.model import ActorCritic, ModelDims
 
@@ -47,7 +46,7 @@ def compute_gae(
 class StepRecord:
     """One decision step of one episode: the graph and, per agent (node order), what happened."""
 
-    graph: dict[str, np.ndarray]  # hgrl.graph.to_arrays of the step's graph
+    graph: dict[str, np.ndarray]  # the step's graph in its sparse form (StepGraph.arrays)
     agents: list[str]
     actions: np.ndarray
     logprobs: np.ndarray
@@ -72,10 +71,10 @@ class RolloutCollector(BaseController):
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         data = graph_of(env, self.model.variant.heterogeneous)
-        with torch.no_grad():  # one graph needs no Batch: the model reads a missing batch vector as zeros
+        with torch.no_grad():
             action, logp, _, value, _, _ = self.model.get_action_and_value(data, generator=self.generator)
         agents = list(env.agents)  # node order: the agents come first, in env.agents order
-        self._pending = StepRecord(to_arrays(data), agents, action.numpy(), logp.numpy(), value.numpy())
+        self._pending = StepRecord(data.arrays(), agents, action.numpy(), logp.numpy(), value.numpy())
         return dict(zip(agents, action.tolist(), strict=True))
 
     def observe(self, env: IntersectionEnv, result: StepResult) -> None:
@@ -122,8 +121,8 @@ class GraphPolicyController(BaseController):
     """A trained actor-critic acting greedily (or sampling) over each step's graph; `last` keeps
     the step's graph, Go probabilities, values and attention for recordings."""
 
-    def __init__(self, model: ActorCritic, greedy: bool = True, seed: int = 0):
-        self.name = model.method
+    def __init__(self, model: ActorCritic, greedy: bool = True, seed: int = 0, name: str | None = None):
+        self.name = name or model.method
         self.model = model.eval()
         self.greedy = greedy
         self.generator = torch.Generator().manual_seed(seed)
@@ -135,7 +134,7 @@ class GraphPolicyController(BaseController):
             action, _, _, value, probs, extras = self.model.get_action_and_value(
                 data, generator=self.generator, greedy=self.greedy
             )
-        self.last = {"graph": data, "go_prob": probs[:, 1], "value": value, **extras}
+        self.last = {"graph": data.arrays(), "go_prob": probs[:, 1], "value": value, **extras}
         return dict(zip(env.agents, action.tolist(), strict=True))
 
 
@@ -166,6 +165,13 @@ class PPOLearner:
         self.net = ActorCritic(method, dims)
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
         self.iterations = cfg.ppo.iterations
+        # compiled once per run; the first update pays the compilation (inductor caches it on disk).
+        # Past dynamo's recompile limit a function would silently run eagerly, with other float
+        # sums: fail instead, so a run's numbers never depend on how often it recompiled.
+        self.forward = self.net
+        if cfg.ppo.compile:
+            torch._dynamo.config.fail_on_recompile_limit_hit = True
+            self.forward = torch.compile(self.net, dynamic=True)
 
     def epsilon(self, iteration: int) -> float:
         return 0.0
@@ -177,7 +183,12 @@ class PPOLearner:
             group["lr"] = lr
         steps = [s for r in results for s in r["steps"]]
         generator = torch.Generator().manual_seed(self.seed * 1_000_003 + iteration)
-        stats = ppo_update(self.net, self.optimizer, steps, p, generator)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(p.torch_threads)  # compiled kernels sum in an order set by the thread count
+        try:
+            stats = ppo_update(self.net, self.optimizer, steps, p, generator, forward=self.forward)
+        finally:
+            torch.set_num_threads(threads)
         terms = np.concatenate([s.terms for s in steps]) if steps else np.zeros((0, len(REWARD_TERMS)))
         returns = [x for r in results for x in r["agent_returns"]]
         return {
@@ -204,9 +215,12 @@ def ppo_update(
     steps: list[StepRecord],
     cfg: PPOConfig,
     generator: torch.Generator,
+    forward=None,
 ) -> dict[str, float]:
     """Clipped-surrogate PPO epochs over minibatches of decision steps (all agents of a step
-    stay together, so one batched graph forward serves them)."""
+    stay together, so one batched graph forward serves them). `forward` is the model or its
+    compiled form."""
+    forward = model if forward is None else forward
     names = ("policy_loss", "value_loss", "entropy", "approx_kl", "clipfrac", "explained_variance")
     n = len(steps)
     if n == 0:  # no agent acted in the update's episodes: nothing to learn from
@@ -214,17 +228,19 @@ def ppo_update(
     model.train()
     stats: dict[str, list[float]] = {k: [] for k in ("pg", "v", "ent", "kl", "clip")}
     mb_count = min(cfg.minibatches, n)
-    graphs = [from_arrays(r.graph) for r in steps]  # once per update, not once per epoch
+    graphs = [r.graph for r in steps]
     for _ in range(cfg.update_epochs):
         perm = torch.randperm(n, generator=generator).tolist()
         for mb in np.array_split(np.array(perm), mb_count):
             recs = [steps[i] for i in mb]
-            batch = Batch.from_data_list([graphs[i] for i in mb])
+            batch = collate([graphs[i] for i in mb])
             actions = torch.as_tensor(np.concatenate([r.actions for r in recs]), dtype=torch.long)
             old_logp = torch.as_tensor(np.concatenate([r.logprobs for r in recs]), dtype=torch.float32)
             adv = torch.as_tensor(np.concatenate([r.advantages for r in recs]), dtype=torch.float32)
             ret = torch.as_tensor(np.concatenate([r.returns for r in recs]), dtype=torch.float32)
-            _, new_logp, entropy, value, _, _ = model.get_action_and_value(batch, action=actions)
+            logits, value, _ = forward(batch)
+            dist = torch.distributions.Categorical(logits=logits)
+            new_logp, entropy = dist.log_prob(actions), dist.entropy()
             logratio = new_logp - old_logp
             ratio = logratio.exp()
             with torch.no_grad():

@@ -59,6 +59,7 @@ class Method:
     controller: Callable[[nn.Module, bool], Controller]  # (trained net, greedy)
     obs_dim: Callable[[Config, Path], int]  # (cfg, unsignalized net file)
     env_class: type[IntersectionEnv]
+    configure: Callable[[Config], Config] = lambda cfg: cfg  # the params the method trains with
 
 
 def _graph_obs_dim(cfg: Config, net_file: Path) -> int:
@@ -89,6 +90,16 @@ def _variant(name: str) -> Method:
 
 METHODS: dict[str, Method] = {
     **{name: _variant(name) for name in VARIANTS},
+    "hgrl_team": Method(
+        name="hgrl_team",
+        network=lambda cfg, dims: ActorCritic("hgrl", dims),
+        learner=lambda cfg, dims, seed: PPOLearner(cfg, "hgrl", dims, seed),
+        episode=run_ppo_episode,
+        controller=lambda net, greedy: GraphPolicyController(net, greedy, name="hgrl_team"),
+        obs_dim=_graph_obs_dim,
+        env_class=IntersectionEnv,
+        configure=lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team),
+    ),
     "wang": Method(
         name="wang",
         network=lambda cfg, dims: DuelingQNetwork(dims.obs_dim, tuple(cfg.wang.hidden)),

@@ -13,7 +13,7 @@ import torch_geometric
 
 from hgrl import __version__, checkpoint, scenario
 from hgrl.atomic import atomic_write
-from hgrl.config import Config, ConfigError
+from hgrl.config import Config, ConfigError, TrainConfig
 from hgrl.learn.jobs import episode_jobs
 from hgrl.learn.registry import METHODS, obs_dim_of
 from hgrl.learn.rollout import RolloutWorkers
@@ -41,12 +41,32 @@ def _write_log(path: Path, rows: list[dict]) -> None:
 
 
 def _comparable(cfg_dict: dict) -> dict:
-    """The config of a run, less the budget (a finished run may be extended)."""
+    """The config of a run, less the budget and its stopping rule (a finished run may be
+    extended) and the list of the study's training seeds (a run is one of them)."""
     d = {k: dict(v) if isinstance(v, dict) else v for k, v in cfg_dict.items()}
     d["ppo"].pop("iterations", None)
     d["wang"].pop("iterations", None)
     d["yan"].pop("iterations", None)
+    d.pop("train", None)
     return d
+
+
+def plateaued(rows: list[dict], cfg: TrainConfig, exploring: bool = False) -> bool:
+    """Whether the run's last two windows of updates differ by no more than the plateau
+    tolerances in mean reward per decision (relative; the training curve's return) and mean
+    policy entropy (nats); never while a value-based learner is still `exploring`. See
+    config.TrainConfig."""
+    w = cfg.plateau_window
+    if exploring or len(rows) < 2 * w:
+        return False
+    returns = np.array([r["charts/mean_reward"] for r in rows[-2 * w :]], dtype=float)
+    before, after = returns[:w].mean(), returns[w:].mean()
+    if not (np.isfinite(before) and abs(after - before) <= cfg.plateau_return_tol * max(abs(before), 1e-9)):
+        return False
+    if "losses/entropy" not in rows[-1]:
+        return True
+    entropy = np.array([r["losses/entropy"] for r in rows[-2 * w :]], dtype=float)
+    return bool(abs(entropy[w:].mean() - entropy[:w].mean()) <= cfg.plateau_entropy_tol)
 
 
 def train(
@@ -60,6 +80,7 @@ def train(
     log=print,
 ) -> dict:
     """Train (or resume) into `out`; returns the final checkpoint payload."""
+    cfg = METHODS[method].configure(cfg)
     out.mkdir(parents=True, exist_ok=True)
     ckpt_path = out / checkpoint.FILE
     obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir)
@@ -88,7 +109,7 @@ def train(
             raise ConfigError(f"--out: {out} holds a run trained with other params; use another --out or remove it")
         learner.load_state_dict(payload["learner"])
         start_it, rows = payload["iteration"], list(payload["log"])
-        if start_it >= budget:
+        if start_it >= budget or (cfg.train.stop_at_plateau and rows and rows[-1]["plateau"]):
             log(f"{out}: already trained ({start_it} updates)")
             _write_log(out / checkpoint.LOG_FILE, rows)
             return payload
@@ -122,11 +143,14 @@ def train(
                     },
                 }
             )
+            exploring = learner.epsilon(it) > learner.epsilon(budget - 1)
+            rows[-1]["plateau"] = int(plateaued(rows, cfg.train, exploring))
+            stop = it + 1 >= budget or (cfg.train.stop_at_plateau and bool(rows[-1]["plateau"]))
             payload = {
                 "format": checkpoint.FORMAT,
                 "meta": meta,
                 "iteration": it + 1,
-                "complete": it + 1 >= budget,
+                "complete": stop,
                 "learner": learner.state_dict(),
                 "log": rows,  # no wall time: a retrained checkpoint is byte-identical to the first
             }
@@ -140,7 +164,10 @@ def train(
                 f"update {it + 1}/{budget} | episodes {total_episodes} | decisions {total_decisions} | "
                 f"reward {r['charts/mean_reward']:.3f} | travel {r['train/travel_time_s']:.1f} s | {losses} | "
                 f"rollout {t1 - t0:.1f} s update {t2 - t1:.1f} s | left {left / 60:.1f} min"
+                + (" | plateau: stopping" if stop and it + 1 < budget else "")
             )
+            if stop:
+                break
     finally:
         workers.close()
     return payload

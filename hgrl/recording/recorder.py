@@ -23,7 +23,7 @@ from hgrl import __version__
 from hgrl.config import Config, ConfigError
 from hgrl.env.core import IntersectionEnv
 from hgrl.episode import Controller, StepResult
-from hgrl.graph import CONF, COOP, HOMO, build_graph
+from hgrl.graph import CONF, RELATIONS, build_graph
 from hgrl.recording.rerun_log import RerunLog
 from hgrl.recording.trace_writer import TraceWriter
 from hgrl.scenario import Scenario, sumo_version
@@ -209,9 +209,9 @@ class EpisodeRecorder:
         inp = self._inp
         if inp is None:
             return {"time_s": self._time, "nodes": [], "edges": []}
-        data = last.get("graph")
-        if data is None:
-            data = build_graph(inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=True)
+        arrays = last.get("graph")
+        if arrays is None:
+            arrays = build_graph(inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=True).arrays()
         ids = inp.ids
         attention = {}
         if "attention_edges" in last:
@@ -223,15 +223,15 @@ class EpisodeRecorder:
             for v, m, (x, y), ag in zip(ids, inp.movements, inp.xy_m, inp.agent, strict=True)
         ]
         edges = []
-        for rel in (COOP, CONF, HOMO):
-            if rel not in data.edge_types:
+        for rel in RELATIONS:
+            if f"{rel}.edge_index" not in arrays:
                 continue
-            index = data[rel].edge_index.numpy()
-            values = data[rel].edge_attr.numpy() if "edge_attr" in data[rel] else np.zeros((index.shape[1], 0))
+            index = arrays[f"{rel}.edge_index"]
+            values = arrays.get(f"{rel}.edge_attr", np.zeros((index.shape[1], 0)))
             for (s, d), val in zip(index.T, values, strict=True):
                 edges.append(
                     {
-                        "type": rel[1],
+                        "type": rel,
                         "source": ids[s],
                         "target": ids[d],
                         "value": [float(x) for x in val],
