@@ -77,7 +77,8 @@ ppo:                            # SPEC section 6
   reward_scale: 0.1             # rewards x this for the critic and GAE (returns of -30 would swamp the update)
   torch_threads: 1              # update threads (1: compiled kernels sum in a fixed order, bit-reproducible)
   compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
-wang:                           # the Wang baseline: dueling double DQN (rollouts as ppo.workers / episodes / horizon)
+wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
+                                # (rollouts as ppo.workers / episodes / horizon)
   iterations: 15                # updates, each after workers x episodes_per_worker episodes
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
@@ -91,6 +92,12 @@ wang:                           # the Wang baseline: dueling double DQN (rollout
   epsilon_end: 0.02
   epsilon_fraction: 0.5         # epsilon decays linearly over this share of the iterations
   max_grad_norm: 10.0
+  num_atoms: 51                 # distributional DQN (C51) over this many return atoms, as their RLlib run (1: expected value)
+  v_min: -10.0                  # the atoms' support (RLlib's defaults)
+  v_max: 10.0
+  prioritized_replay_alpha: 0.5  # their MultiAgentPrioritizedReplayBuffer (0: uniform replay)
+  prioritized_replay_beta: 0.4  # importance-sampling exponent (RLlib's default)
+  prioritized_replay_eps: 1.0e-6
 yan:                            # the Yan baseline: the original's policy gradient, full penetration only (rollouts as ppo.*)
   iterations: 15
   hidden: [64, 64]              # MLP, tanh (the original's FFN)
@@ -105,7 +112,8 @@ team:                           # beyond the paper: the hgrl_team variant, HGRL 
 train:                          # the training runs of every learned cell
   seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
   plateau_window: 5             # a run has plateaued when, between its last two windows of this many updates,
-  plateau_return_tol: 0.05      # the mean reward per decision changed by at most this (relative) and
+  plateau_return_tol: 0.05      # the mean reward per decision changed by at most this (relative) or within
+                                # the windows' noise (2 standard errors), and
   plateau_entropy_tol: 0.02     # the mean policy entropy by at most this [nats]
   stop_at_plateau: true         # end a run there (else it trains its whole budget)
 eval:

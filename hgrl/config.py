@@ -239,7 +239,8 @@ class PPOConfig:
 
 @dataclass(frozen=True)
 class WangConfig:
-    """The Wang baseline's dueling double DQN; rollouts use ppo.workers, episodes_per_worker, horizon_s."""
+    """The Wang baseline's dueling double DQN, distributional (C51) with prioritized replay as the
+    original's RLlib run; rollouts use ppo.workers, episodes_per_worker, horizon_s."""
 
     iterations: int = 40
     hidden: tuple[int, ...] = (512, 512, 512)
@@ -254,8 +255,19 @@ class WangConfig:
     epsilon_end: float = 0.02
     epsilon_fraction: float = 0.5  # share of the iterations over which epsilon decays
     max_grad_norm: float = 10.0
+    num_atoms: int = 51  # distributional (C51) return atoms; 1 = expected-value DQN
+    v_min: float = -10.0  # the atoms' support [v_min, v_max] (RLlib's defaults)
+    v_max: float = 10.0
+    prioritized_replay_alpha: float = 0.5  # 0 = uniform replay
+    prioritized_replay_beta: float = 0.4  # importance-sampling exponent
+    prioritized_replay_eps: float = 1.0e-6  # added to every priority
 
     def validate(self, key: str) -> None:
+        _require(self.num_atoms >= 1, f"{key}.num_atoms", "must be >= 1")
+        _require(self.v_max > self.v_min, f"{key}.v_max", "must be > v_min")
+        _require(self.prioritized_replay_alpha >= 0, f"{key}.prioritized_replay_alpha", "must be >= 0")
+        _require(0 <= self.prioritized_replay_beta <= 1, f"{key}.prioritized_replay_beta", "must be in [0, 1]")
+        _require(self.prioritized_replay_eps > 0, f"{key}.prioritized_replay_eps", "must be > 0")
         for name in ("iterations", "buffer_size", "batch_size", "train_every", "target_update"):
             _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
         _require(len(self.hidden) >= 1 and min(self.hidden) >= 1, f"{key}.hidden", "needs positive layer sizes")
@@ -305,7 +317,8 @@ class TrainConfig:
 
     A run has plateaued when, between the last two windows of `plateau_window` updates, its
     mean reward per decision changed by at most `plateau_return_tol` (relative to the earlier
-    window's magnitude) and its mean policy entropy by at most `plateau_entropy_tol` nats (the
+    window's magnitude) or by no more than the windows' noise (twice the standard error of the
+    difference), and its mean policy entropy by at most `plateau_entropy_tol` nats (the
     value-based learner has no entropy: its return alone, once its exploration has decayed).
     """
 

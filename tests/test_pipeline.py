@@ -121,7 +121,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert "Scale: default" in md and "interquartile mean" in md and "## What learning changed" in md
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
     assert list(effect["model"]) == ["Wang", "HGRL", "Yan", "HGRL + team reward"]
-    assert effect["d900_resolver_diff_share"].between(0, 1).all()
+    share = effect.set_index("model")["d900_resolver_diff_share"]
+    assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
     table6 = pd.read_csv(res / "tables" / "table6.csv")
     assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
     metrics = json.loads((res / "metrics.json").read_text())

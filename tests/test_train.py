@@ -219,3 +219,25 @@ def test_a_retrained_checkpoint_is_byte_identical(trained, tiny, tmp_path):
     again = tmp_path / "again"
     train(cfg, "I", 1.0, "hgrl", 0, again, scenario_dir=tmp_path / "scn", log=lambda s: None)
     assert (again / checkpoint.FILE).read_bytes() == (trained / checkpoint.FILE).read_bytes()
+
+
+def test_plateau_needs_a_flat_return_and_a_flat_entropy():
+    from hgrl.learn.train import plateaued
+
+    cfg = config.TrainConfig(plateau_window=5, plateau_return_tol=0.05, plateau_entropy_tol=0.02)
+
+    def log(returns, entropies=None):
+        rows = [{"charts/mean_reward": r} for r in returns]
+        for row, e in zip(rows, entropies or [], strict=False):
+            row["losses/entropy"] = e
+        return rows
+
+    noisy = [-0.30, -0.20, -0.25, -0.35, -0.22, -0.28, -0.21, -0.33, -0.26, -0.24]
+    assert plateaued(log(noisy, [0.1] * 10), cfg)  # the return moves within its noise
+    assert not plateaued(log(noisy[:9], [0.1] * 9), cfg)  # fewer than two windows
+    rising = [-0.50 + 0.04 * i for i in range(10)]
+    assert not plateaued(log(rising, [0.1] * 10), cfg)  # still improving, beyond noise and tolerance
+    falling_entropy = [0.5 - 0.03 * i for i in range(10)]
+    assert not plateaued(log(noisy, falling_entropy), cfg)  # the policy still sharpening
+    assert plateaued(log(noisy), cfg)  # no entropy (the DQN): the return alone
+    assert not plateaued(log(noisy), cfg, exploring=True)  # epsilon still decaying

@@ -12,7 +12,7 @@ import torch
 from hgrl.baselines import wang
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO, STOP
-from hgrl.learn.dqn import ReplayBuffer
+from hgrl.learn.dqn import PrioritizedReplay, ReplayBuffer
 
 
 @pytest.fixture
@@ -27,27 +27,35 @@ def test_rotation():
 
 
 def test_observation_on_a_hand_made_snapshot(env, make_state, make_snapshot):
-    # ego N-L waits; queues: N-L 2 vehicles (wait 50 s), E-S 4 (wait 300 s, clipped to 200); S-S in the box
+    # robot-vehicle queues within 100 m: N-L the ego and one more (accumulated waits 50, 30 s),
+    # E-S four CAVs (300 s each: clipped to 200) and an HDV (not counted); in the box an S-S
+    # vehicle three quarters along its lane and a right turner (not a keyword)
+    def cav(movement, dist, acc_wait, **kw):
+        return make_state(movement, dist)._replace(accumulated_waiting_s=acc_wait, **kw)
+
     vehicles = {
-        "ego": make_state("N-L", 2.0),
-        "box": make_state("S-S", 0.0, speed=5.0, in_box=True),
-        "r": make_state("W-R", 0.0, speed=5.0, in_box=True),
+        "ego": cav("N-L", 2.0, 50.0),
+        "n2": cav("N-L", 9.5, 30.0),
+        **{f"e{k}": cav("E-S", 2.0 + 7.5 * k, 300.0) for k in range(4)},
+        "hdv": cav("E-S", 40.0, 10.0, is_cav=False),
+        "box": cav("S-S", 0.0, 0.0, in_box=True, inbound=False, box_progress=0.75),
+        "r": cav("W-R", 0.0, 0.0, in_box=True, inbound=False, box_progress=0.2),
     }
-    snap = make_snapshot(env, vehicles, {"N-L": 50.0, "E-S": 300.0})
-    snap.queue_veh[env.move_by_name["N-L"].lane_id] = 2
-    snap.queue_veh[env.move_by_name["E-S"].lane_id] = 4
+    snap = make_snapshot(env, vehicles, {})
     obs = wang.observation(env, snap, "ego")
-    order = ["N-L", "E-R", "E-S", "E-L", "S-R", "S-S", "S-L", "W-R", "W-S", "W-L", "N-R", "N-S"]
-    assert obs.shape == (36,)
-    queue, wait, occupied = obs[:12], obs[12:24], obs[24:]
-    assert queue[order.index("N-L")] == 0.5 and queue[order.index("E-S")] == 1.0 and queue.sum() == 1.5
-    assert wait[0] == pytest.approx(50 / 200) and wait[order.index("E-S")] == 1.0
-    # S-S conflicts with N-L and is in the box; W-R is in the box but conflicts with nothing
-    assert occupied.tolist() == [1.0 if m == "S-S" else 0.0 for m in order]
+    order = ["N-L", "E-S", "E-L", "S-S", "S-L", "W-S", "W-L", "N-S"]  # rotated, right turns left out
+    assert wang.keywords(env, "N-L") == order
+    assert obs.shape == (8 * 12,) == (wang.obs_dim(8),)
+    length, wait, cells = obs[:8], obs[8:16], obs[16:].reshape(8, 10)
+    assert length[order.index("N-L")] == pytest.approx(0.5, abs=1e-5)
+    assert length[order.index("E-S")] == pytest.approx(1.0, abs=1e-5) and length.sum() == pytest.approx(1.5, abs=1e-5)
+    assert wait[0] == pytest.approx(40 / 200) and wait[order.index("E-S")] == 1.0
+    assert cells.sum() == 1.0 and cells[order.index("S-S"), 7] == 1.0
 
 
 def test_reward_by_hand(env, make_state, make_snapshot):
-    snap = make_snapshot(env, {"ego": make_state("N-L", 2.0)}, {"N-L": 50.0})
+    ego = make_state("N-L", 2.0)._replace(accumulated_waiting_s=50.0)
+    snap = make_snapshot(env, {"ego": ego}, {})
     assert wang.reward(env, snap, "ego", GO, False) == pytest.approx(0.25)
     assert wang.reward(env, snap, "ego", STOP, False) == pytest.approx(-0.25)
     assert wang.reward(env, snap, "ego", STOP, True) == pytest.approx(-1.25)
@@ -76,6 +84,62 @@ def test_dueling_head_mean_zero_advantage():
     q = net(obs)
     h = net.trunk(obs)
     assert torch.allclose(q.mean(-1, keepdim=True), net.value(h), atol=1e-6)
+    # C51: per atom, the logits' mean over actions is the value stream; Q is each distribution's mean
+    c51 = wang.DuelingQNetwork(6, (8,), num_atoms=5, v_min=-2.0, v_max=2.0)
+    logits = c51.logits(obs)
+    assert logits.shape == (5, 2, 5)
+    assert torch.allclose(logits.mean(1), c51.value(c51.trunk(obs)), atol=1e-6)
+    probs = torch.softmax(logits, -1)
+    assert torch.allclose(c51(obs), (probs * torch.linspace(-2, 2, 5)).sum(-1))
+
+
+def test_categorical_projection_by_hand():
+    z = torch.tensor([-1.0, 0.0, 1.0])
+    p = torch.tensor([[0.0, 1.0, 0.0], [0.2, 0.3, 0.5], [0.2, 0.3, 0.5]])
+    m = wang.project(p, torch.tensor([0.5, 0.5, 0.0]), torch.tensor([0.0, 1.0, 0.0]), 0.9, z)
+    # all mass at 0 -> 0.5: half to atom 0 and half to atom 1
+    assert m[0].tolist() == pytest.approx([0.0, 0.5, 0.5])
+    # terminal: every atom -> the reward 0.5, whatever p was
+    assert m[1].tolist() == pytest.approx([0.0, 0.5, 0.5])
+    # r = 0: -1 -> -0.9 (0.9 to atom -1, 0.1 to 0), 0 stays, 1 -> 0.9 (0.1 to 0, 0.9 to 1)
+    assert m[2].tolist() == pytest.approx([0.18, 0.02 + 0.3 + 0.05, 0.45])
+    assert m.sum(-1).tolist() == pytest.approx([1.0, 1.0, 1.0])
+
+
+def test_prioritized_replay_samples_in_proportion_and_weights_by_hand():
+    buf = PrioritizedReplay(4, 2, alpha=1.0, beta=0.5, eps=0.0)
+    buf.add(_transitions(0, 3))
+    assert buf.tree[1] == pytest.approx(3.0)  # new transitions at the largest priority (1)
+    buf.update_priorities(np.array([0, 1, 2]), np.array([1.0, 0.0, 3.0]))
+    idx, (obs, *_) = buf.sample(4000, torch.Generator().manual_seed(0))
+    counts = np.bincount(idx, minlength=4)
+    assert counts[1] == 0 and counts[3] == 0  # zero priority, and the empty slot, never drawn
+    assert counts[2] / counts[0] == pytest.approx(3.0, rel=0.1)
+    assert np.array_equal(obs[:, 0].numpy(), idx.astype(np.float32))  # rows of the drawn indices
+    # weights (N P(i))^-beta over the largest one (that of the smallest positive priority... here 0)
+    buf.update_priorities(np.array([1]), np.array([2.0]))  # priorities 1, 2, 3: P = 1/6, 2/6, 3/6
+    w = buf.weights(np.array([0, 1, 2])).numpy()
+    assert w.tolist() == pytest.approx([1.0, (1 / 2) ** 0.5, (1 / 3) ** 0.5], rel=1e-6)
+    buf.add(_transitions(3, 1))
+    assert buf.tree[buf.leaves + 3] == pytest.approx(3.0)  # the largest priority seen so far
+
+
+@pytest.mark.parametrize("n", [0, 3, 5, 7, 12], ids=lambda n: f"{n}-added")
+def test_prioritized_replay_state_round_trip(n):
+    buf = PrioritizedReplay(5, 2, alpha=0.5, beta=0.4, eps=1e-6)
+    buf.add(_transitions(0, n))
+    if n:
+        buf.update_priorities(np.arange(buf.size), np.arange(buf.size, dtype=float) + 0.5)
+    stream = io.BytesIO()
+    torch.save(buf.state_dict(), stream)
+    stream.seek(0)
+    copy = PrioritizedReplay(5, 2, alpha=0.5, beta=0.4, eps=1e-6)
+    copy.load_state_dict(torch.load(stream, weights_only=True))
+    _same_buffer(buf, copy)
+    assert np.array_equal(buf.tree, copy.tree) and buf.max_priority == copy.max_priority
+    if n:
+        a, b = (x.sample(64, torch.Generator().manual_seed(7))[0] for x in (buf, copy))
+        assert np.array_equal(a, b)
 
 
 def test_stop_halts_at_the_stop_line(cfg, build, tmp_path):
@@ -111,7 +175,7 @@ def test_wang_training_is_seeded(cfg, tmp_path):
     b = train(tiny, "II", 1.0, "wang", 3, tmp_path / "b", scenario_dir=tmp_path / "scn", log=lambda s: None)
     assert a["log"] == b["log"] and a["log"][-1]["charts/gradient_steps"] > 0
     assert all(torch.equal(a["learner"]["model"][k], b["learner"]["model"][k]) for k in a["learner"]["model"])
-    assert a["meta"]["obs_dim"] == 3 * 6
+    assert a["meta"]["obs_dim"] == wang.obs_dim(4)  # the T: four straight and left movements
 
 
 def _transitions(first: int, n: int, obs_dim: int = 2):
@@ -163,7 +227,7 @@ def test_replay_buffer_state_round_trip(n):
     copy = _round_trip(buf)
     _same_buffer(buf, copy)
     if n:
-        batches = [b.sample(64, torch.Generator().manual_seed(7)) for b in (buf, copy)]
+        batches = [b.sample(64, torch.Generator().manual_seed(7))[1] for b in (buf, copy)]
         for x, y in zip(*batches, strict=True):
             assert torch.equal(x, y)
         assert set(batches[0][0][:, 0].tolist()) <= set(buf.obs[: buf.size, 0].tolist())  # filled rows only

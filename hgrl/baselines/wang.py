@@ -5,26 +5,34 @@ traffic through robot vehicles at complex and unsignalized intersections"; their
 code, `DQN_run.py` / `Env.py`):
 - robot vehicles (our CAVs) within 30 m of the stop line on straight and left movements are
   the agents; actions Stop/Go; an agent's trajectory ends when it enters the box;
-- observation: per-movement queue lengths normalised by the largest, per-movement average
-  waits clipped at 200 s and divided by 200, and the box occupancy of every movement that
-  conflicts with the ego's; each block rotated so that the ego's movement comes first;
-- reward: + the normalised wait of the ego's movement for Go, - for Stop, -1 when the
-  conflict check overrides the action;
+- observation (`Env.py`, `step`/`_update_obs`): over the straight and left movements, rotated
+  so that the ego's comes first, the number of robot vehicles within 100 m of the line
+  (`control_zone_length`) over the largest such queue (+1e-5), their mean cumulative wait
+  clipped at 200 s and divided by 200 (`max_wait_time`, `norm_value`), and each movement's
+  occupancy map of the box, 10 cells along its internal lane (`inner_lane_occmap`): 12
+  values per movement (96 on a four-leg junction, their `n_obs`);
+- reward (`reward_compute`, its `wait_only` mode): + the ego movement's normalised
+  robot-vehicle wait for Go, - for Stop, -1 more when the conflict check overrides the action;
 - the conflict check before execution: a Go becomes a (comfortable) stop while a
   conflicting movement occupies the box;
-- one shared Q-network, MLP [512, 512, 512] with dueling heads, double-Q targets,
-  experience replay of 50 000 transitions, Adam 5e-4, gamma 0.99, target sync every 500
-  updates, epsilon-greedy from 1.0 to 0.02 (RLlib's defaults their script runs with).
+- one shared Q-network, MLP [512, 512, 512] with dueling heads, double-Q targets, as their
+  `DQN_run.py` configures RLlib's DQN: distributional over 51 atoms on [-10, 10] (RLlib's
+  support defaults) and prioritized replay (alpha 0.5, RLlib's beta 0.4, capacity 50 000),
+  Adam 5e-4, gamma 0.99, target sync every 500 updates, epsilon-greedy from 1.0 to 0.02
+  (`wang` in params.yaml; `num_atoms: 1` and `prioritized_replay_alpha: 0` give the
+  expected-value DQN with uniform replay).
 
 Changed, and why:
-- their RLlib run is distributional (51 atoms) with prioritized replay; we use expected-value
-  dueling double DQN with uniform replay: simpler, and the issue asks for DQN with double Q
-  and dueling heads;
+- RLlib trains on batches of 32 with its own replay ratio; we take one gradient step of 64
+  per 32 new transitions (`batch_size`, `train_every`), sized for the budget here;
 - the resolver is ours (the same box check, plus the longest-wait rule when several
   conflicting agents choose Go in one step), so every controller is held to one execution
   check; overrides are counted the same way;
 - their map is a real-world network with several junctions; here it is our Intersection I
-  or II, and the budget is sized for a two-core machine (`wang` in params.yaml).
+  or II, and the budget is sized for a two-core machine (`wang` in params.yaml);
+- the cumulative wait is SUMO's accumulated waiting time (its 100 s memory), where theirs
+  counts the steps a vehicle has waited since it appeared; a left turn's path through the box
+  can span two internal lanes, and its map cell is its position along the current one.
 """
 
 from __future__ import annotations
@@ -37,7 +45,10 @@ from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO, Snapshot
 from hgrl.episode import BaseController
 
-WAIT_CLIP_S = 200.0
+WAIT_CLIP_S = 200.0  # the original's max_wait_time
+CONTROL_ZONE_M = 100.0  # the original's control_zone_length: the robot vehicles a movement's queue counts
+BOX_CELLS = 10  # cells of each movement's occupancy map in the box
+EPSILON = 1e-5  # the original's, guarding the queue normalisation
 
 
 def rotated(names: list[str], ego: str) -> list[str]:
@@ -46,45 +57,92 @@ def rotated(names: list[str], ego: str) -> list[str]:
     return names[i:] + names[:i]
 
 
+def keywords(env: IntersectionEnv, ego: str) -> list[str]:
+    """The movements the observation covers, the ego's first: the agents' movements (the
+    original's straight and left keywords of every approach), in the junction's order rotated."""
+    return [m for m in rotated([m.name for m in env.moves], ego) if m in env.agent_movements]
+
+
+def _control_queues(snap: Snapshot) -> dict[str, list[float]]:
+    """Movement -> accumulated waits of its robot vehicles (CAVs) within 100 m of the stop line."""
+    out: dict[str, list[float]] = {}
+    for st in snap.vehicles.values():
+        if st.is_cav and st.inbound and st.dist_m <= CONTROL_ZONE_M:
+            out.setdefault(st.movement, []).append(st.accumulated_waiting_s)
+    return out
+
+
+def _norm_wait(waits: list[float]) -> float:
+    return min(max(float(np.mean(waits)), 0.0), WAIT_CLIP_S) / WAIT_CLIP_S if waits else 0.0
+
+
 def observation(env: IntersectionEnv, snap: Snapshot, agent: str) -> np.ndarray:
-    """[queue / max queue] + [min(wait, 200) / 200] + [box occupied by a conflicting movement],
-    each over the movements in rotated order (3 x n_movements values)."""
-    ego = snap.vehicles[agent].movement
-    order = rotated([m.name for m in env.moves], ego)
-    lanes = [env.move_by_name[m].lane_id for m in order]
-    queue = np.array([snap.queue_veh[lane] for lane in lanes], dtype=np.float32)
-    top = queue.max()
-    queue = queue / top if top > 0 else queue
-    wait = np.array([min(snap.queue_wait_s[lane], WAIT_CLIP_S) / WAIT_CLIP_S for lane in lanes], dtype=np.float32)
-    in_box = {v.movement for v in snap.vehicles.values() if v.in_box}
-    foes = env.conflicts[ego]
-    occupied = np.array([1.0 if m in in_box and m in foes else 0.0 for m in order], dtype=np.float32)
-    return np.concatenate([queue, wait, occupied])
+    """The original's observation over the movements of `keywords` (K of them): the length of
+    each movement's robot-vehicle queue over the longest, their mean accumulated wait clipped at
+    200 s and divided by 200, and each movement's occupancy map of the box (10 cells along its
+    internal lane: 1 where a vehicle of that movement is); 12 K values."""
+    order = keywords(env, snap.vehicles[agent].movement)
+    queues = _control_queues(snap)
+    length = np.array([len(queues.get(m, ())) for m in order], dtype=np.float32)
+    length = length / (length.max() + EPSILON)
+    wait = np.array([_norm_wait(queues.get(m, [])) for m in order], dtype=np.float32)
+    cells = np.zeros((len(order), BOX_CELLS), dtype=np.float32)
+    row = {m: i for i, m in enumerate(order)}
+    for st in snap.vehicles.values():
+        if st.in_box and st.movement in row:
+            cells[row[st.movement], min(int(BOX_CELLS * st.box_progress), BOX_CELLS - 1)] = 1.0
+    return np.concatenate([length, wait, cells.reshape(-1)])
+
+
+def obs_dim(n_keywords: int) -> int:
+    return (2 + BOX_CELLS) * n_keywords
 
 
 def reward(env: IntersectionEnv, before: Snapshot, agent: str, executed: int, overridden: bool) -> float:
-    ego = before.vehicles[agent].movement
-    w = min(env.movement_wait_s(ego, before), WAIT_CLIP_S) / WAIT_CLIP_S
+    """The original's `reward_compute` (its `wait_only` mode): + the ego movement's normalised
+    robot-vehicle wait for Go, - for Stop, and -1 more when the conflict check overrode it."""
+    w = _norm_wait(_control_queues(before).get(before.vehicles[agent].movement, []))
     return (w if executed == GO else -w) - (1.0 if overridden else 0.0)
 
 
 class DuelingQNetwork(nn.Module):
-    """Q(s, a) = V(s) + A(s, a) - mean_a A(s, a) over an MLP trunk."""
+    """Dueling heads over an MLP trunk. With one atom, Q(s, a) = V(s) + A(s, a) - mean_a A(s, a);
+    with `num_atoms` > 1 (C51) the same combination per atom gives the logits of each action's
+    return distribution over the fixed support [v_min, v_max] (as RLlib's distributional dueling
+    head), and Q is its mean."""
 
-    def __init__(self, obs_dim: int, hidden: tuple[int, ...] = (512, 512, 512), n_actions: int = 2):
+    def __init__(
+        self,
+        obs_dim: int,
+        hidden: tuple[int, ...] = (512, 512, 512),
+        n_actions: int = 2,
+        num_atoms: int = 1,
+        v_min: float = -10.0,
+        v_max: float = 10.0,
+    ):
         super().__init__()
         layers, last = [], obs_dim
         for h in hidden:
             layers += [nn.Linear(last, h), nn.ReLU()]
             last = h
         self.trunk = nn.Sequential(*layers)
-        self.value = nn.Linear(last, 1)
-        self.advantage = nn.Linear(last, n_actions)
+        self.n_actions, self.num_atoms = n_actions, num_atoms
+        self.value = nn.Linear(last, num_atoms)
+        self.advantage = nn.Linear(last, n_actions * num_atoms)
+        self.register_buffer("support", torch.linspace(v_min, v_max, num_atoms), persistent=False)
+
+    def logits(self, obs: torch.Tensor) -> torch.Tensor:
+        """(B, actions, atoms): per atom V + A - mean_a A."""
+        h = self.trunk(obs)
+        a = self.advantage(h).view(-1, self.n_actions, self.num_atoms)
+        return self.value(h).unsqueeze(1) + a - a.mean(1, keepdim=True)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        h = self.trunk(obs)
-        a = self.advantage(h)
-        return self.value(h) + a - a.mean(-1, keepdim=True)
+        """Q values (B, actions)."""
+        logits = self.logits(obs)
+        if self.num_atoms == 1:
+            return logits.squeeze(-1)
+        return (torch.softmax(logits, -1) * self.support).sum(-1)
 
 
 def double_q_target(
@@ -100,6 +158,37 @@ def double_q_target(
         best = online(next_obs).argmax(-1, keepdim=True)
         q_next = target(next_obs).gather(-1, best).squeeze(-1)
         return reward + gamma * (1.0 - done) * q_next
+
+
+def categorical_target(
+    online: DuelingQNetwork,
+    target: DuelingQNetwork,
+    reward: torch.Tensor,
+    next_obs: torch.Tensor,
+    done: torch.Tensor,
+    gamma: float,
+) -> torch.Tensor:
+    """The C51 target (B, atoms): the target network's return distribution of the online
+    network's greedy next action (double Q), shifted by r + gamma (1 - done) z and projected
+    back onto the support (Bellemare et al., 2017)."""
+    with torch.no_grad():
+        best = online(next_obs).argmax(-1)
+        p = torch.softmax(target.logits(next_obs), -1)[torch.arange(len(best)), best]  # (B, atoms)
+        return project(p, reward, done, gamma, target.support)
+
+
+def project(p: torch.Tensor, reward: torch.Tensor, done: torch.Tensor, gamma: float, z: torch.Tensor) -> torch.Tensor:
+    """The distribution p (B, atoms) over support z moved to r + gamma (1 - done) z, clipped to
+    [z_0, z_-1], and each shifted atom's mass split between its two neighbouring atoms."""
+    v_min, v_max, n = float(z[0]), float(z[-1]), z.numel()
+    tz = (reward[:, None] + gamma * (1.0 - done[:, None]) * z[None, :]).clamp(v_min, v_max)
+    b = (tz - v_min) / ((v_max - v_min) / (n - 1))
+    lo, hi = b.floor().long(), b.ceil().long()
+    same = (lo == hi).to(p.dtype)  # b on an atom: all its mass there
+    m = torch.zeros_like(p)
+    m.scatter_add_(1, lo, p * (hi.to(p.dtype) - b + same))
+    m.scatter_add_(1, hi, p * (b - lo.to(p.dtype)))
+    return m
 
 
 class WangCollector(BaseController):

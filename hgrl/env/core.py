@@ -74,6 +74,7 @@ class IntersectionEnv(ParallelEnv):
         self.inbound_lanes = [m.lane_id for m in self.moves]
         self.lane_movement = {m.lane_id: m.name for m in self.moves}
         self.agent_movements = {m.name for m in self.moves if m.turn != "R" or cfg.env.right_turn_agents}
+        self._lane_lengths: dict[str, float] = {}  # internal lane -> length, read from SUMO once
         rel = conflicts.relation(cfg.env.conflict_source, scn.net_file)
         self.conflicts = conflicts.conflict_map(rel, [m.name for m in self.moves])
         self.obs_dim = features.obs_dim(len(self.inbound_lanes))
@@ -319,6 +320,7 @@ class IntersectionEnv(ParallelEnv):
             speed = d[tc.VAR_SPEED]
             inbound = lane in queue
             dist = LANE_LENGTH_M - d[tc.VAR_LANEPOSITION] if inbound else 0.0
+            in_box = lane.startswith(BOX_PREFIX)
             st = VehicleState(
                 movement=d[tc.VAR_ROUTE_ID],
                 is_cav=d[tc.VAR_TYPE] == "cav",
@@ -329,8 +331,10 @@ class IntersectionEnv(ParallelEnv):
                 lane=lane,
                 dist_m=dist,
                 waiting_s=d[tc.VAR_WAITING_TIME],
-                in_box=lane.startswith(BOX_PREFIX),
+                in_box=in_box,
                 inbound=inbound,
+                accumulated_waiting_s=d[tc.VAR_ACCUMULATED_WAITING_TIME],
+                box_progress=min(d[tc.VAR_LANEPOSITION] / self._lane_length(lane), 1.0) if in_box else 0.0,
             )
             vehicles[vid] = st
             if inbound and speed < HALTING_SPEED_MPS:
@@ -340,6 +344,11 @@ class IntersectionEnv(ParallelEnv):
             if n:
                 wait[lane] /= n
         return Snapshot(self.sim.time_s(), vehicles, queue, wait)
+
+    def _lane_length(self, lane: str) -> float:
+        if lane not in self._lane_lengths:
+            self._lane_lengths[lane] = max(self.sim.lane.getLength(lane), 1e-6)
+        return self._lane_lengths[lane]
 
     def _begin_step(self) -> None:
         """Hook for subclasses: a decision step starts."""

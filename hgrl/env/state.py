@@ -25,6 +25,8 @@ class VehicleState(NamedTuple):
     waiting_s: float
     in_box: bool
     inbound: bool  # on an inbound lane of the junction
+    accumulated_waiting_s: float = 0.0  # SUMO's waiting time summed over the last 100 s
+    box_progress: float = 0.0  # in the box: position / length of its internal lane, in [0, 1]
 
 
 @dataclass

@@ -1,4 +1,6 @@
-"""Dueling double DQN with uniform experience replay, for the shared policy of the Wang baseline."""
+"""Dueling double DQN for the shared policy of the Wang baseline: distributional (C51) with
+proportional prioritized replay as the original's RLlib run, or expected-value with uniform
+replay (`wang.num_atoms: 1`, `wang.prioritized_replay_alpha: 0`)."""
 
 from __future__ import annotations
 
@@ -8,7 +10,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from hgrl.baselines.wang import DuelingQNetwork, WangCollector, double_q_target
+from hgrl.baselines.wang import DuelingQNetwork, WangCollector, categorical_target, double_q_target
 from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob, play
 
@@ -37,8 +39,12 @@ class ReplayBuffer:
             self.pos = (i + 1) % self.capacity
             self.size = min(self.size + 1, self.capacity)
 
-    def sample(self, batch: int, generator: torch.Generator) -> tuple[torch.Tensor, ...]:
+    def sample(self, batch: int, generator: torch.Generator) -> tuple[np.ndarray, tuple[torch.Tensor, ...]]:
+        """Uniform: (indices, (obs, action, reward, next_obs, done))."""
         idx = torch.randint(self.size, (batch,), generator=generator).numpy()
+        return idx, self._take(idx)
+
+    def _take(self, idx: np.ndarray) -> tuple[torch.Tensor, ...]:
         return tuple(torch.from_numpy(a[idx]) for a in (self.obs, self.action, self.reward, self.next_obs, self.done))
 
     def state_dict(self) -> dict:
@@ -53,6 +59,80 @@ class ReplayBuffer:
         for k in ("obs", "next_obs", "action", "reward", "done"):
             getattr(self, k)[:n] = state[k].numpy()
         self.pos, self.size = state["pos"], n
+
+
+class PrioritizedReplay(ReplayBuffer):
+    """Proportional prioritized replay (Schaul et al., 2016) as RLlib's: P(i) = p_i^alpha / sum,
+    new transitions at the largest priority so far, importance weights (N P(i))^-beta divided
+    by their largest possible value; a sum tree over the ring buffer makes sampling O(log N)."""
+
+    def __init__(self, capacity: int, obs_dim: int, alpha: float, beta: float, eps: float):
+        super().__init__(capacity, obs_dim)
+        self.alpha, self.beta, self.eps = alpha, beta, eps
+        self.leaves = 1 << max(0, (capacity - 1).bit_length())
+        self.tree = np.zeros(2 * self.leaves, dtype=np.float64)  # tree[1] = total; leaves at [leaves:]
+        self.max_priority = 1.0
+
+    def add(self, transitions) -> None:
+        start = self.pos
+        transitions = list(transitions)
+        super().add(transitions)
+        idx = (start + np.arange(len(transitions))) % self.capacity
+        self._set(idx, np.full(len(idx), self.max_priority**self.alpha))
+
+    def _set(self, idx: np.ndarray, values: np.ndarray) -> None:
+        if len(idx) == 0:
+            return
+        node = idx + self.leaves
+        self.tree[node] = values
+        node = np.unique(node // 2)
+        while node[0] >= 1:
+            self.tree[node] = self.tree[2 * node] + self.tree[2 * node + 1]
+            if node[0] == 1:
+                break
+            node = np.unique(node // 2)
+
+    def sample(self, batch: int, generator: torch.Generator) -> tuple[np.ndarray, tuple[torch.Tensor, ...]]:
+        """Indices drawn in proportion to priority, and the transitions."""
+        mass = torch.rand(batch, generator=generator, dtype=torch.float64).numpy() * self.tree[1]
+        node = np.ones(batch, dtype=np.int64)
+        while node[0] < self.leaves:  # descend: left if the mass fits there, else right with the rest
+            left = 2 * node
+            go_right = mass >= self.tree[left]
+            mass = np.where(go_right, mass - self.tree[left], mass)
+            node = np.where(go_right, left + 1, left)
+        idx = np.minimum(node - self.leaves, self.size - 1)  # float round-off past the last leaf
+        return idx, self._take(idx)
+
+    def weights(self, idx: np.ndarray) -> torch.Tensor:
+        """Importance-sampling weights of sampled indices, normalised by the largest possible."""
+        p = self.tree[idx + self.leaves] / self.tree[1]
+        p_min = self.tree[self.leaves : self.leaves + self.size].min() / self.tree[1]
+        w = (self.size * p) ** -self.beta / (self.size * p_min) ** -self.beta
+        return torch.from_numpy(w.astype(np.float32))
+
+    def update_priorities(self, idx: np.ndarray, priorities: np.ndarray) -> None:
+        p = np.abs(priorities) + self.eps
+        self._set(idx, p**self.alpha)
+        self.max_priority = max(self.max_priority, float(p.max()))
+
+    def state_dict(self) -> dict:
+        return {
+            **super().state_dict(),
+            "priorities": torch.from_numpy(self.tree[self.leaves : self.leaves + self.size].copy()),
+            "max_priority": self.max_priority,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        super().load_state_dict(state)
+        self.tree[:] = 0.0
+        self._set(np.arange(self.size), state["priorities"].numpy())
+        self.max_priority = state["max_priority"]
+
+
+def q_network(cfg: Config, obs_dim: int) -> DuelingQNetwork:
+    w = cfg.wang
+    return DuelingQNetwork(obs_dim, tuple(w.hidden), num_atoms=w.num_atoms, v_min=w.v_min, v_max=w.v_max)
 
 
 def run_dqn_episode(
@@ -75,11 +155,15 @@ class DQNLearner:
         self.cfg, self.seed = cfg, seed
         w = cfg.wang
         torch.manual_seed(seed)
-        self.net = DuelingQNetwork(obs_dim, tuple(w.hidden))
-        self.target = DuelingQNetwork(obs_dim, tuple(w.hidden))
+        self.net = q_network(cfg, obs_dim)
+        self.target = q_network(cfg, obs_dim)
         self.target.load_state_dict(self.net.state_dict())
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=w.learning_rate)
-        self.replay = ReplayBuffer(w.buffer_size, obs_dim)
+        if w.prioritized_replay_alpha > 0:
+            a, b, e = w.prioritized_replay_alpha, w.prioritized_replay_beta, w.prioritized_replay_eps
+            self.replay: ReplayBuffer = PrioritizedReplay(w.buffer_size, obs_dim, a, b, e)
+        else:
+            self.replay = ReplayBuffer(w.buffer_size, obs_dim)
         self.updates = 0
         self.iterations = w.iterations
 
@@ -98,11 +182,22 @@ class DQNLearner:
         losses, qs = [], []
         n_updates = len(new) // w.train_every if self.replay.size >= w.learning_starts else 0
         self.net.train()
+        prioritized = isinstance(self.replay, PrioritizedReplay)
         for _ in range(n_updates):
-            obs, action, reward, next_obs, done = self.replay.sample(w.batch_size, generator)
-            target = double_q_target(self.net, self.target, reward, next_obs, done, w.gamma)
-            q = self.net(obs).gather(-1, action.unsqueeze(-1)).squeeze(-1)
-            loss = nn.functional.smooth_l1_loss(q, target)
+            idx, (obs, action, reward, next_obs, done) = self.replay.sample(w.batch_size, generator)
+            if w.num_atoms > 1:  # cross-entropy to the projected target distribution
+                target = categorical_target(self.net, self.target, reward, next_obs, done, w.gamma)
+                logp = torch.log_softmax(self.net.logits(obs), -1)[torch.arange(len(action)), action]
+                per_sample = -(target * logp).sum(-1)
+                q = (logp.exp() * self.net.support).sum(-1)
+            else:
+                target = double_q_target(self.net, self.target, reward, next_obs, done, w.gamma)
+                q = self.net(obs).gather(-1, action.unsqueeze(-1)).squeeze(-1)
+                per_sample = nn.functional.smooth_l1_loss(q, target, reduction="none")
+            weight = self.replay.weights(idx) if prioritized else torch.ones_like(per_sample)
+            loss = (weight * per_sample).mean()
+            if prioritized:  # the sample's loss is its new priority (RLlib's td_error for C51)
+                self.replay.update_priorities(idx, per_sample.detach().numpy().astype(np.float64))
             self.optimizer.zero_grad()
             loss.backward()
             nn.utils.clip_grad_norm_(self.net.parameters(), w.max_grad_norm)

@@ -12,13 +12,14 @@ from typing import Any, Protocol
 from torch import nn
 
 from hgrl import conflicts, scenario
-from hgrl.baselines.wang import DuelingQNetwork, WangController
+from hgrl.baselines.wang import WangController
+from hgrl.baselines.wang import obs_dim as wang_obs_dim
 from hgrl.baselines.yan import PolicyMLP, YanController, YanEnv
 from hgrl.config import Config
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.features import obs_dim
 from hgrl.episode import Controller
-from hgrl.learn.dqn import DQNLearner, run_dqn_episode
+from hgrl.learn.dqn import DQNLearner, q_network, run_dqn_episode
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.ppo import GraphPolicyController, PPOLearner, run_ppo_episode
 from hgrl.learn.reinforce import ReinforceLearner, run_reinforce_episode
@@ -67,7 +68,8 @@ def _graph_obs_dim(cfg: Config, net_file: Path) -> int:
 
 
 def _wang_obs_dim(cfg: Config, net_file: Path) -> int:
-    return 3 * len(scenario.movements(net_file))  # queue, wait, box occupancy per movement
+    agent_moves = [m for m in scenario.movements(net_file) if m.turn != "R" or cfg.env.right_turn_agents]
+    return wang_obs_dim(len(agent_moves))  # queue, wait and a box occupancy map per agent movement
 
 
 def _yan_obs_dim(cfg: Config, net_file: Path) -> int:
@@ -102,7 +104,7 @@ METHODS: dict[str, Method] = {
     ),
     "wang": Method(
         name="wang",
-        network=lambda cfg, dims: DuelingQNetwork(dims.obs_dim, tuple(cfg.wang.hidden)),
+        network=lambda cfg, dims: q_network(cfg, dims.obs_dim),
         learner=lambda cfg, dims, seed: DQNLearner(cfg, dims.obs_dim, seed),
         episode=run_dqn_episode,
         controller=lambda net, greedy: WangController(net),  # greedy in Q by construction

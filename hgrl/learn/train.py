@@ -52,16 +52,21 @@ def _comparable(cfg_dict: dict) -> dict:
 
 
 def plateaued(rows: list[dict], cfg: TrainConfig, exploring: bool = False) -> bool:
-    """Whether the run's last two windows of updates differ by no more than the plateau
-    tolerances in mean reward per decision (relative; the training curve's return) and mean
-    policy entropy (nats); never while a value-based learner is still `exploring`. See
-    config.TrainConfig."""
+    """Whether the run has reached its plateau (see config.TrainConfig): between its last two
+    windows of updates, the mean reward per decision (the training curve's return) moved by no
+    more than `plateau_return_tol` of its magnitude or than the windows' noise (twice the
+    standard error of the difference of their means: training episodes draw their demand level,
+    so the curve is noisy), and the mean policy entropy by no more than `plateau_entropy_tol`
+    nats. Never while a value-based learner is still `exploring`."""
     w = cfg.plateau_window
     if exploring or len(rows) < 2 * w:
         return False
     returns = np.array([r["charts/mean_reward"] for r in rows[-2 * w :]], dtype=float)
-    before, after = returns[:w].mean(), returns[w:].mean()
-    if not (np.isfinite(before) and abs(after - before) <= cfg.plateau_return_tol * max(abs(before), 1e-9)):
+    before, after = returns[:w], returns[w:]
+    if not np.isfinite(returns).all():
+        return False
+    noise = 2.0 * np.sqrt((before.var(ddof=1) + after.var(ddof=1)) / w) if w > 1 else 0.0
+    if abs(after.mean() - before.mean()) > max(cfg.plateau_return_tol * abs(before.mean()), noise):
         return False
     if "losses/entropy" not in rows[-1]:
         return True
@@ -109,7 +114,7 @@ def train(
             raise ConfigError(f"--out: {out} holds a run trained with other params; use another --out or remove it")
         learner.load_state_dict(payload["learner"])
         start_it, rows = payload["iteration"], list(payload["log"])
-        if start_it >= budget or (cfg.train.stop_at_plateau and rows and rows[-1]["plateau"]):
+        if start_it >= budget or (cfg.train.stop_at_plateau and rows and rows[-1].get("plateau")):
             log(f"{out}: already trained ({start_it} updates)")
             _write_log(out / checkpoint.LOG_FILE, rows)
             return payload
