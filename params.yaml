@@ -98,6 +98,7 @@ wang:                           # the Wang baseline: distributional dueling doub
   prioritized_replay_alpha: 0.5  # their MultiAgentPrioritizedReplayBuffer (0: uniform replay)
   prioritized_replay_beta: 0.4  # importance-sampling exponent (RLlib's default)
   prioritized_replay_eps: 1.0e-6
+  torch_threads: 2              # update threads (the rollout workers idle meanwhile; the same sums every run)
 yan:                            # the Yan baseline: the original's policy gradient, full penetration only (rollouts as ppo.*)
   iterations: 15
   hidden: [64, 64]              # MLP, tanh (the original's FFN)

@@ -261,6 +261,7 @@ class WangConfig:
     prioritized_replay_alpha: float = 0.5  # 0 = uniform replay
     prioritized_replay_beta: float = 0.4  # importance-sampling exponent
     prioritized_replay_eps: float = 1.0e-6  # added to every priority
+    torch_threads: int = 2  # threads of the (eager) update; its sums do not depend on the run
 
     def validate(self, key: str) -> None:
         _require(self.num_atoms >= 1, f"{key}.num_atoms", "must be >= 1")
@@ -268,7 +269,7 @@ class WangConfig:
         _require(self.prioritized_replay_alpha >= 0, f"{key}.prioritized_replay_alpha", "must be >= 0")
         _require(0 <= self.prioritized_replay_beta <= 1, f"{key}.prioritized_replay_beta", "must be in [0, 1]")
         _require(self.prioritized_replay_eps > 0, f"{key}.prioritized_replay_eps", "must be > 0")
-        for name in ("iterations", "buffer_size", "batch_size", "train_every", "target_update"):
+        for name in ("iterations", "buffer_size", "batch_size", "train_every", "target_update", "torch_threads"):
             _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
         _require(len(self.hidden) >= 1 and min(self.hidden) >= 1, f"{key}.hidden", "needs positive layer sizes")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")

@@ -175,6 +175,14 @@ class DQNLearner:
         return w.epsilon_start + frac * (w.epsilon_end - w.epsilon_start)
 
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:
+        threads = torch.get_num_threads()
+        torch.set_num_threads(self.cfg.wang.torch_threads)  # the rollout workers idle meanwhile
+        try:
+            return self._update(results, iteration)
+        finally:
+            torch.set_num_threads(threads)
+
+    def _update(self, results: list[dict], iteration: int) -> dict[str, float]:
         w = self.cfg.wang
         new = [t for r in results for t in r["transitions"]]
         self.replay.add(new)
