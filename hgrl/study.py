@@ -3,6 +3,7 @@ cell of Tables 3, 4 and 6 (SPEC section 8), from params.yaml alone."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from hgrl import config
@@ -17,6 +18,9 @@ class Cell:
     demand_vph: float
     penetration: float
     seed: int
+
+
+RUN_NAME = re.compile(r"[A-Za-z]+-p[0-9.]+-[a-z_]+-s[0-9]+")  # what run_name gives
 
 
 def run_name(intersection: str, penetration: float, method: str, train_seed: int) -> str:

@@ -17,16 +17,27 @@ import pandas as pd
 from hgrl import config, tables
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
+from hgrl.methods import LEARNED
 from hgrl.metrics import METRICS, PLOTTED_METRICS
-from hgrl.study import run_name
+from hgrl.stats import RUN
+from hgrl.study import RUN_NAME, run_name
 from pipeline.common import run_stage
 
 
 def read_rows(eval_dir: Path) -> pd.DataFrame:
+    """Every per-episode CSV in `eval_dir`; a learned controller's rows must name their training
+    run (`train_seed`): rows of an earlier single-seed layout are refused, not mixed in."""
     files = sorted(eval_dir.glob("*.csv"))
     if not files:
         raise ConfigError(f"--eval: no per-episode CSV files in {eval_dir}")
-    return pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
+    frames = []
+    for f in files:
+        rows = pd.read_csv(f)
+        learned = rows["controller"].isin(LEARNED)
+        if learned.any() and (RUN not in rows or rows.loc[learned, RUN].isna().any()):
+            raise ConfigError(f"--eval: {f} has learned-controller rows without `{RUN}` (a stale file? remove it)")
+        frames.append(rows)
+    return pd.concat(frames, ignore_index=True)
 
 
 def _write_text(path: Path, text: str) -> None:
@@ -196,6 +207,9 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
             _penetration_figure(out / "figures" / f"{x}_{m}.png", curves, m, f"Intersection {x}")
     runs = {f.parent.name: pd.read_csv(f) for f in sorted(models.glob("*/train_log.csv"))}
+    stale = [name for name in runs if not RUN_NAME.fullmatch(name)]
+    if stale:
+        raise ConfigError(f"--models: {', '.join(stale)} not named <I>-p<rate>-<method>-s<seed> (stale? remove them)")
     if runs:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)

@@ -172,3 +172,18 @@ def test_return_curves_average_the_runs_of_each_variant():
     curves = tables.return_curves({"hgrl": runs})
     assert list(curves["iteration"]) == [1, 2, 3]
     assert list(curves["HGRL"]) == pytest.approx([-0.5, -0.3, -0.2])
+
+
+def test_the_tables_stage_refuses_rows_and_logs_of_an_earlier_layout(rows, tmp_path):
+    from hgrl.config import ConfigError
+    from pipeline.tables import read_rows
+
+    ok = tmp_path / "ok"
+    ok.mkdir()
+    rows.to_csv(ok / "rows.csv", index=False)
+    assert len(read_rows(ok)) == len(rows)
+    stale = tmp_path / "stale"
+    stale.mkdir()
+    rows[rows.controller == "hgrl"].drop(columns="train_seed").to_csv(stale / "I-p1.0-hgrl.csv", index=False)
+    with pytest.raises(ConfigError, match="I-p1.0-hgrl.csv has learned-controller rows without `train_seed`"):
+        read_rows(stale)
