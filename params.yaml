@@ -116,7 +116,8 @@ train:                          # the training runs of every learned cell
   plateau_return_tol: 0.05      # the mean reward per decision changed by at most this (relative) or within
                                 # the windows' noise (2 standard errors), and
   plateau_entropy_tol: 0.02     # the mean policy entropy by at most this [nats]
-  stop_at_plateau: true         # end a run there (else it trains its whole budget)
+  stop_at_plateau: false        # end a run there; off: a flat curve can also be a policy that has not started
+                                # to learn (I, p 0.5: entropy flat at 0.65, "plateau" at update 10)
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
   seeds: [100, 101, 102, 103, 104]  # scenario seeds of every evaluated cell (training uses seeds >= 1e6)

@@ -327,7 +327,7 @@ class TrainConfig:
     plateau_window: int = 5
     plateau_return_tol: float = 0.05
     plateau_entropy_tol: float = 0.02
-    stop_at_plateau: bool = True  # end a run at its plateau (else train the full budget)
+    stop_at_plateau: bool = False  # end a run at its plateau (else train the full budget)
 
     def validate(self, key: str) -> None:
         _require(len(self.seeds) > 0, f"{key}.seeds", "must list at least one seed")

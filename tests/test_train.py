@@ -241,3 +241,19 @@ def test_plateau_needs_a_flat_return_and_a_flat_entropy():
     assert not plateaued(log(noisy, falling_entropy), cfg)  # the policy still sharpening
     assert plateaued(log(noisy), cfg)  # no entropy (the DQN): the return alone
     assert not plateaued(log(noisy), cfg, exploring=True)  # epsilon still decaying
+
+
+def test_a_run_can_end_at_its_plateau(tiny, tmp_path):
+    cfg, _ = tiny
+    cfg = cfg.replace("ppo", iterations=3, compile=False)
+    # windows of one update and wide tolerances: the plateau is reached at update 2 of 3
+    cfg = cfg.replace("train", plateau_window=1, plateau_return_tol=1e9, plateau_entropy_tol=1e9, stop_at_plateau=True)
+    lines: list[str] = []
+    out = tmp_path / "I-p1.0-hgrl-s0"
+    payload = train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=lines.append)
+    assert (payload["iteration"], payload["complete"]) == (2, True)
+    assert [r["plateau"] for r in payload["log"]] == [0, 1]
+    assert "plateau: stopping" in lines[-1]
+    again: list[str] = []
+    train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=again.append)
+    assert again == [f"{out}: already trained (2 updates)"]
