@@ -108,11 +108,6 @@ def graph_of(env: IntersectionEnv, heterogeneous: bool, agents: list[str] | None
     return build_graph(env.graph_input(agents), env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=heterogeneous)
 
 
-def to_arrays(graph: StepGraph) -> dict[str, np.ndarray]:
-    """The graph as plain numpy arrays: compact to store and to send between processes."""
-    return graph.arrays()
-
-
 @dataclass(frozen=True, eq=False)
 class GraphBatch:
     """Graphs joined into one disjoint graph of tensors (nodes renumbered graph after graph).
@@ -149,7 +144,3 @@ def collate(graphs: list[dict[str, np.ndarray]]) -> GraphBatch:
         num_graphs=len(graphs),
         edges=edges,
     )
-
-
-def from_arrays(arrays: dict[str, np.ndarray]) -> GraphBatch:
-    return collate([arrays])

@@ -33,6 +33,13 @@ def _iqm(samples: np.ndarray) -> np.ndarray:
     return stats.trim_mean(samples, 0.25, axis=-1)
 
 
+def iqm(scores) -> float:
+    """The IQM of all non-NaN scores (nan if none)."""
+    x = np.asarray(scores, dtype=float).reshape(-1)
+    x = x[~np.isnan(x)]
+    return float(_iqm(x)) if x.size else math.nan
+
+
 def iqm_interval(scores: np.ndarray, samples: int = BOOTSTRAP_SAMPLES) -> tuple[float, float, float]:
     """IQM of a (runs, tasks) score matrix and its 95 % percentile bootstrap interval.
 
@@ -52,20 +59,28 @@ def iqm_interval(scores: np.ndarray, samples: int = BOOTSTRAP_SAMPLES) -> tuple[
             return math.nan, math.nan, math.nan
         boot = flat[rng.integers(flat.size, size=(samples, flat.size))]
         lo, hi = np.percentile(_iqm(boot), [2.5, 97.5])
-        return float(_iqm(flat)), float(lo), float(hi)
+        return iqm(flat), float(lo), float(hi)
     runs, tasks = x.shape
     if runs >= 2:
         boot = x[rng.integers(runs, size=(samples, runs, tasks)), np.arange(tasks)]
     else:
         boot = x[:, rng.integers(tasks, size=(samples, tasks))].transpose(1, 0, 2)
     lo, hi = np.percentile(_iqm(boot.reshape(samples, -1)), [2.5, 97.5])
-    return float(_iqm(x.reshape(-1))), float(lo), float(hi)
+    return iqm(x), float(lo), float(hi)
+
+
+def runs(rows: pd.DataFrame) -> pd.Series:
+    """Each row's training run: its `train_seed`, or -1 for a rule (which has none)."""
+    return rows[RUN].fillna(-1) if RUN in rows else pd.Series(-1, index=rows.index)
+
+
+def score_frame(group: pd.DataFrame, metric: str) -> pd.DataFrame:
+    """A cell's runs x evaluation seeds table of one metric; NaN where a run lacks a seed."""
+    return group.assign(_run=runs(group)).pivot_table(index="_run", columns="seed", values=metric, aggfunc="mean")
 
 
 def score_matrix(group: pd.DataFrame, metric: str) -> np.ndarray:
-    """A cell's (runs, evaluation seeds) matrix of one metric; NaN where a run lacks a seed."""
-    run = group[RUN].fillna(-1) if RUN in group else pd.Series(-1, index=group.index)
-    return group.assign(_run=run).pivot_table(index="_run", columns="seed", values=metric, aggfunc="mean").to_numpy()
+    return score_frame(group, metric).to_numpy()
 
 
 def cell_stats(rows: pd.DataFrame, keys: list[str], metrics: Iterable[str], sort: bool) -> pd.DataFrame:
@@ -75,7 +90,7 @@ def cell_stats(rows: pd.DataFrame, keys: list[str], metrics: Iterable[str], sort
     for cell, group in rows.groupby(keys, sort=sort):
         rec = dict(zip(keys, cell if isinstance(cell, tuple) else (cell,), strict=True))
         rec["episodes"] = len(group)
-        rec["runs"] = int(group[RUN].fillna(-1).nunique()) if RUN in group else 1
+        rec["runs"] = int(runs(group).nunique())
         for m in metrics:
             rec[m], rec[f"{m}_lo"], rec[f"{m}_hi"] = iqm_interval(score_matrix(group, m))
         out.append(rec)

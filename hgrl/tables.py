@@ -7,7 +7,7 @@ import pandas as pd
 
 from hgrl.methods import LABELS, LEARNED, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
-from hgrl.stats import RUN, cell_stats, iqm_interval, score_matrix
+from hgrl.stats import cell_stats, iqm, iqm_interval, score_frame, score_matrix
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
@@ -78,10 +78,8 @@ def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) ->
                 mine = sel[(sel["controller"] == c) & (sel["penetration"] == p) & (sel["demand_vph"] == d)]
                 if mine.empty:
                     continue
-                runs = mine[RUN].fillna(-1) if RUN in mine else pd.Series(-1, index=mine.index)
-                mine = mine.assign(_run=runs)
-                share = mine.pivot_table(index="_run", columns="seed", values="resolver_diff_share")
-                travel = mine.pivot_table(index="_run", columns="seed", values="travel_time_s")
+                share = score_frame(mine, "resolver_diff_share")
+                travel = score_frame(mine, "travel_time_s")
                 paired = travel - base.reindex([(p, d, s) for s in travel.columns]).to_numpy()[None, :]
                 col = f"d{d:g}_"
                 for name, matrix in (("resolver_diff_share", share), ("travel_vs_resolver_s", paired)):
@@ -120,7 +118,7 @@ def flat_metrics(rows: pd.DataFrame) -> dict[str, float]:
     keys = ["intersection", "penetration", "demand_vph", "controller"]
     for (x, p, d, c), group in rows.groupby(keys, sort=True):
         for m in TRACKED_METRICS:
-            out[metric_key(x, p, d, c, m)] = round(iqm_interval(score_matrix(group, m), samples=1)[0], 4)
+            out[metric_key(x, p, d, c, m)] = round(iqm(score_matrix(group, m)), 4)
     return dict(sorted(out.items()))
 
 

@@ -37,6 +37,8 @@ Changed, and why:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import torch
 from torch import nn
@@ -63,45 +65,68 @@ def keywords(env: IntersectionEnv, ego: str) -> list[str]:
     return [m for m in rotated([m.name for m in env.moves], ego) if m in env.agent_movements]
 
 
-def _control_queues(snap: Snapshot) -> dict[str, list[float]]:
-    """Movement -> accumulated waits of its robot vehicles (CAVs) within 100 m of the stop line."""
-    out: dict[str, list[float]] = {}
+@dataclass(frozen=True)
+class MovementView:
+    """What the original observes of each movement at one snapshot, before the ego's rotation:
+    its robot vehicles (CAVs) within 100 m of the stop line, their normalised mean accumulated
+    wait, and its occupancy map of the box. Computed once per snapshot for all its agents."""
+
+    queue: dict[str, int]
+    wait: dict[str, float]  # min(mean accumulated wait, 200 s) / 200
+    cells: dict[str, np.ndarray]  # (BOX_CELLS,) 1 where a vehicle of the movement is
+
+
+def movement_view(env: IntersectionEnv, snap: Snapshot) -> MovementView:
+    waits: dict[str, list[float]] = {}
+    cells = {m: np.zeros(BOX_CELLS, dtype=np.float32) for m in env.agent_movements}
     for st in snap.vehicles.values():
         if st.is_cav and st.inbound and st.dist_m <= CONTROL_ZONE_M:
-            out.setdefault(st.movement, []).append(st.accumulated_waiting_s)
-    return out
+            waits.setdefault(st.movement, []).append(st.accumulated_waiting_s)
+        elif st.in_box and st.movement in cells:
+            cells[st.movement][min(int(BOX_CELLS * st.box_progress), BOX_CELLS - 1)] = 1.0
+    return MovementView(
+        queue={m: len(w) for m, w in waits.items()},
+        wait={m: min(max(sum(w) / len(w), 0.0), WAIT_CLIP_S) / WAIT_CLIP_S for m, w in waits.items()},
+        cells=cells,
+    )
 
 
-def _norm_wait(waits: list[float]) -> float:
-    return min(max(float(np.mean(waits)), 0.0), WAIT_CLIP_S) / WAIT_CLIP_S if waits else 0.0
-
-
-def observation(env: IntersectionEnv, snap: Snapshot, agent: str) -> np.ndarray:
+def observation(env: IntersectionEnv, snap: Snapshot, agent: str, view: MovementView | None = None) -> np.ndarray:
     """The original's observation over the movements of `keywords` (K of them): the length of
     each movement's robot-vehicle queue over the longest, their mean accumulated wait clipped at
     200 s and divided by 200, and each movement's occupancy map of the box (10 cells along its
-    internal lane: 1 where a vehicle of that movement is); 12 K values."""
+    internal lane: 1 where a vehicle of that movement is); 12 K values. `view`: the snapshot's
+    `movement_view`, when several agents of one step are observed."""
+    view = movement_view(env, snap) if view is None else view
     order = keywords(env, snap.vehicles[agent].movement)
-    queues = _control_queues(snap)
-    length = np.array([len(queues.get(m, ())) for m in order], dtype=np.float32)
+    length = np.array([view.queue.get(m, 0) for m in order], dtype=np.float32)
     length = length / (length.max() + EPSILON)
-    wait = np.array([_norm_wait(queues.get(m, [])) for m in order], dtype=np.float32)
-    cells = np.zeros((len(order), BOX_CELLS), dtype=np.float32)
-    row = {m: i for i, m in enumerate(order)}
-    for st in snap.vehicles.values():
-        if st.in_box and st.movement in row:
-            cells[row[st.movement], min(int(BOX_CELLS * st.box_progress), BOX_CELLS - 1)] = 1.0
-    return np.concatenate([length, wait, cells.reshape(-1)])
+    wait = np.array([view.wait.get(m, 0.0) for m in order], dtype=np.float32)
+    return np.concatenate([length, wait, *(view.cells[m] for m in order)])
+
+
+def observations(env: IntersectionEnv, snap: Snapshot, agents: list[str]) -> np.ndarray:
+    """(len(agents), 12 K): every agent's observation of one snapshot."""
+    view = movement_view(env, snap)
+    return np.stack([observation(env, snap, a, view) for a in agents])
 
 
 def obs_dim(n_keywords: int) -> int:
     return (2 + BOX_CELLS) * n_keywords
 
 
-def reward(env: IntersectionEnv, before: Snapshot, agent: str, executed: int, overridden: bool) -> float:
+def reward(
+    env: IntersectionEnv,
+    before: Snapshot,
+    agent: str,
+    executed: int,
+    overridden: bool,
+    view: MovementView | None = None,
+) -> float:
     """The original's `reward_compute` (its `wait_only` mode): + the ego movement's normalised
     robot-vehicle wait for Go, - for Stop, and -1 more when the conflict check overrode it."""
-    w = _norm_wait(_control_queues(before).get(before.vehicles[agent].movement, []))
+    view = movement_view(env, before) if view is None else view
+    w = view.wait.get(before.vehicles[agent].movement, 0.0)
     return (w if executed == GO else -w) - (1.0 if overridden else 0.0)
 
 
@@ -208,7 +233,7 @@ class WangCollector(BaseController):
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         snap = env.snapshot
         agents = list(env.agents)
-        obs = np.stack([observation(env, snap, a) for a in agents])
+        obs = observations(env, snap, agents)
         with torch.no_grad():
             greedy = self.net(torch.from_numpy(obs)).argmax(-1).numpy()
         explore = self.rng.random(len(agents)) < self.epsilon
@@ -221,11 +246,12 @@ class WangCollector(BaseController):
     def observe(self, env: IntersectionEnv, result) -> None:
         _, _, terminated, truncated, infos = result
         snap = env.snapshot
+        before, after = movement_view(env, self._before), movement_view(env, snap)
         for a, (obs, action) in self._pending.items():
-            r = reward(env, self._before, a, infos[a]["executed"], infos[a]["override"] is not None)
+            r = reward(env, self._before, a, infos[a]["executed"], infos[a]["override"] is not None, before)
             self.rewards.append(r)
             if a in snap.vehicles:
-                next_obs = observation(env, snap, a)
+                next_obs = observation(env, snap, a, after)
             else:  # the agent has left the junction's neighbourhood: terminal anyway
                 next_obs = np.zeros_like(obs)
             self.transitions.append((obs, action, r, next_obs, 1.0 if terminated[a] else 0.0))
@@ -242,7 +268,7 @@ class WangController(BaseController):
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         agents = list(env.agents)
-        obs = np.stack([observation(env, env.snapshot, a) for a in agents])
+        obs = observations(env, env.snapshot, agents)
         with torch.no_grad():
             actions = self.net(torch.from_numpy(obs)).argmax(-1).tolist()
         return dict(zip(agents, actions, strict=True))

@@ -462,7 +462,9 @@ class IntersectionEnv(ParallelEnv):
         self._last_acc[agent] = st1.acc_mps2
         crossing = self.conflicts.get(st0.movement, ())
         norm = self.cfg.env.waiting_norm_s
-        team = np.mean([min(self.movement_wait_s(m, after) / norm, 1.0) for m in crossing]) if crossing else 0.0
+        team = (
+            sum(min(self.movement_wait_s(m, after) / norm, 1.0) for m in crossing) / len(crossing) if crossing else 0.0
+        )
         terms = reward_terms(
             self.cfg.reward, w_lane, executed, reason is not None, st1.speed_mps, st1.acc_mps2, prev_acc, team
         )
