@@ -72,7 +72,8 @@ class TopKConflictAttention(nn.Module):
         return out + self.skip(h), torch.stack([src, dst]), alpha
 
     def forward_dense(self, h: torch.Tensor, adjacency: torch.Tensor):
-        """`forward` on one graph given as an (N, N) mask [target, source]: the same kept edges
+        """`forward` on one graph given as an (N, N) mask [target, source], with full N x N scores
+        (O(N^2) time and memory, against O(|E_conf|) for the sparse path): the same kept edges
         (ties: the smaller source index, as the edge order of the sparse form gives), weights and
         output, with the kept edges in the sparse form's order (by target, then source)."""
         n = h.size(0)
@@ -84,18 +85,6 @@ class TopKConflictAttention(nn.Module):
         alpha = torch.softmax(score.masked_fill(~keep, float("-inf")), dim=1).nan_to_num(0.0)
         dst, src = keep.nonzero(as_tuple=True)
         return alpha @ v + self.skip(h), torch.stack([src, dst]), alpha[dst, src]
-
-    def dense(self, h: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
-        """Reference: full N x N scores, masked to the adjacency (adjacency[i, j]: j -> i) and
-        to each row's top K. O(N^2) time and memory."""
-        q, key, v = self.q(h), self.key(h), self.v(h)
-        score = (q @ key.T) * self.scale
-        score = score.masked_fill(~adjacency, float("-inf"))
-        k = min(self.k, h.size(0))
-        kth = torch.topk(score, k, dim=1).values[:, -1:]
-        score = score.masked_fill(score < kth, float("-inf"))
-        alpha = torch.softmax(score, dim=1).nan_to_num(0.0)  # rows without neighbours: 0
-        return alpha @ v + self.skip(h)
 
 
 @dataclass(frozen=True)

@@ -47,7 +47,7 @@ def test_sparse_attention_equals_the_dense_reference(k):
     adjacency = torch.zeros(n, n, dtype=torch.bool)
     adjacency[edges[1], edges[0]] = True  # row = target, column = source
     sparse, kept, alpha = att(h, edges)
-    dense = att.dense(h, adjacency)
+    dense = att.forward_dense(h, adjacency)[0]
     assert torch.allclose(sparse, dense, atol=1e-5)
     degree = adjacency.sum(1)
     assert kept.size(1) == int(torch.clamp(degree, max=k).sum())

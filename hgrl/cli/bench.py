@@ -162,7 +162,7 @@ def bench_attention(sizes=(10, 100, 1000, 10000), degree: int = 8, k: int = 4, r
         adjacency[dst, src] = True
         with torch.no_grad():
             sparse_s = _timed(lambda: att(h, edges), repeats)  # noqa: B023  (called right here)
-            dense_s = _timed(lambda: att.dense(h, adjacency), repeats)  # noqa: B023
+            dense_s = _timed(lambda: att.forward_dense(h, adjacency)[0], repeats)  # noqa: B023
         rows.append({"n": n, "edges": int(edges.size(1)), "sparse_ms": 1000 * sparse_s, "dense_ms": 1000 * dense_s})
     return rows
 
