@@ -3,7 +3,6 @@ over several processes, and their summary (IQM and 95 % interval per cell, hgrl.
 
 from __future__ import annotations
 
-import multiprocessing as mp
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -15,6 +14,7 @@ from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.methods import LEARNED
 from hgrl.metrics import SUMMARY_METRICS
+from hgrl.sim import worker_context
 from hgrl.stats import RUN, cell_stats
 from hgrl.study import Cell
 
@@ -87,7 +87,7 @@ def evaluate_cells(
         for k, cell in enumerate(cells):
             record(k, _run_cell(cell))
         return _finish(rows, checkpoint_dir)
-    ctx = mp.get_context("spawn")
+    ctx = worker_context()
     with ProcessPoolExecutor(workers - 1, mp_context=ctx, initializer=_init_worker, initargs=initargs) as pool:
         futures = {k: pool.submit(_run_cell, c) for k, c in enumerate(cells) if k % workers != 0}
         for k in range(0, len(cells), workers):

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import multiprocessing as mp
 from dataclasses import dataclass
+from multiprocessing.context import BaseContext
 from pathlib import Path
 
 import libsumo
@@ -35,6 +37,16 @@ _active: Simulation | None = None
 
 class SimulationAlreadyRunning(RuntimeError):
     """libsumo holds one simulation per process; a second start would silently replace the first."""
+
+
+def worker_context() -> BaseContext:
+    """The start method of processes that run simulations (rollout and evaluation workers).
+    Fork where the OS has it: the child starts with this process's imports (PyTorch and PyTorch
+    Geometric take about 10 s to import; a spawned worker pays that again). Fork copies a
+    running libsumo simulation too, so this process must not hold one."""
+    if _active is not None:
+        raise SimulationAlreadyRunning("start worker processes before this process starts a simulation")
+    return mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import itertools
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +17,8 @@ from hgrl.env.core import IntersectionEnv
 from hgrl.env.resolver import BOX_OCCUPIED, YIELD_PRIORITY
 from hgrl.env.reward import reward_terms, total_reward
 from hgrl.env.state import GO, SPEED_LIMIT_MPS, STOP
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture
@@ -167,6 +173,40 @@ def test_env_reports_the_terms_it_rewards(make_env):
                 assert parts["r_v"] == pytest.approx(after.speed_mps / SPEED_LIMIT_MPS)
             checked += 1
     assert checked >= 100
+
+
+_HASH_SEED_EPISODE = """
+import sys
+from hgrl import config, scenario
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import GO
+cfg = config.load(sys.argv[1]).replace("episode", horizon_s=100.0, warmup_s=10.0, drain_max_s=0.0)
+env = IntersectionEnv(cfg, scenario.build(cfg, "I", 1200.0, 1.0, 0, out_dir=sys.argv[2]), output_dir=sys.argv[3])
+env.reset()
+while not env.done:
+    _, rewards, _, _, infos = env.step(dict.fromkeys(env.agents, GO))
+    for a in sorted(rewards):
+        print(a, repr(rewards[a]), repr(infos[a].get("reward_terms")))
+env.close()
+"""
+
+
+def test_rewards_do_not_depend_on_the_hash_seed(tmp_path):
+    """Python randomises the iteration order of sets of strings per process (PYTHONHASHSEED), and
+    forked workers inherit the parent's: no reward may depend on it (a float sum over a set of
+    movements in hash order would)."""
+    procs = []
+    for hash_seed in ("1", "2"):
+        d = tmp_path / hash_seed
+        cmd = [sys.executable, "-c", _HASH_SEED_EPISODE, str(ROOT / "params.yaml"), str(d / "scn"), str(d / "out")]
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed}
+        procs.append(
+            subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        )
+    (out1, err1), (out2, _) = (p.communicate(timeout=300) for p in procs)
+    assert procs[0].returncode == 0, err1
+    assert len(out1.splitlines()) > 500 and "r_team" in out1
+    assert out1 == out2
 
 
 def test_second_simulation_in_one_process_is_refused(make_env):

@@ -460,7 +460,7 @@ class IntersectionEnv(ParallelEnv):
         w_lane = min(self.movement_wait_s(st0.movement, before) / self.cfg.env.waiting_norm_s, 1.0)
         prev_acc = self._last_acc.get(agent, st0.acc_mps2)
         self._last_acc[agent] = st1.acc_mps2
-        crossing = self.conflicts.get(st0.movement, ())
+        crossing = sorted(self.conflicts.get(st0.movement, ()))  # a set: sum in one order, whatever the hash seed
         norm = self.cfg.env.waiting_norm_s
         team = (
             sum(min(self.movement_wait_s(m, after) / norm, 1.0) for m in crossing) / len(crossing) if crossing else 0.0

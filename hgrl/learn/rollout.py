@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import tempfile
 from pathlib import Path
 
@@ -14,6 +13,7 @@ from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.registry import METHODS
 from hgrl.model import ModelDims
+from hgrl.sim import worker_context
 
 
 def _network(cfg: Config, method: str, dims: ModelDims) -> nn.Module:
@@ -47,7 +47,7 @@ class RolloutWorkers:
         self.n = cfg.ppo.workers
         self.conns, self.procs = [], []
         self._tmp = tempfile.TemporaryDirectory()
-        ctx = mp.get_context("spawn")
+        ctx = worker_context()
         for _ in range(self.n):
             parent, child = ctx.Pipe()
             p = ctx.Process(
