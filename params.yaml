@@ -32,6 +32,9 @@ env:
   waiting_norm_s: 60.0          # waiting times are divided by this (and clipped to 1) in obs/reward
   queue_norm_veh: 13.0          # queue lengths are divided by this (100 m lane / 7.5 m per vehicle)
   position_norm_m: 130.0        # x, y relative to the junction centre are divided by this
+  max_hold_s: 10.0              # execution level, beyond the paper: a CAV standing this long under its own Stop
+                                # is released, its Stops executed as Go (the resolver still checks every Go)
+                                # until it enters the box; 0 = the paper's unbounded Stop
 reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
   w_w: 1.0
   w_v: 0.3

@@ -119,8 +119,10 @@ class EnvConfig:
     waiting_norm_s: float = 60.0
     queue_norm_veh: float = 13.0
     position_norm_m: float = 130.0
+    max_hold_s: float = 10.0
 
     def validate(self, key: str) -> None:
+        _require(self.max_hold_s >= 0, f"{key}.max_hold_s", "must be >= 0 (0: no bound)")
         _require(0 < self.control_zone_m <= 100, f"{key}.control_zone_m", "must be in (0, 100]")
         _require(self.decision_interval_s > 0, f"{key}.decision_interval_s", "must be > 0")
         _require(self.entry_ready_m >= 0, f"{key}.entry_ready_m", "must be >= 0")

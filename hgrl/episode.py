@@ -140,6 +140,7 @@ def episode_row(
         overrides=counters.overrides,
         decisions=counters.decisions,
         override_rate=counters.overrides / counters.decisions if counters.decisions else 0.0,
+        hold_releases=counters.hold_releases,
         resolver_diff_share=(
             (counters.resolver_diff / counters.decisions if counters.decisions else 0.0)
             if env.has_resolver

@@ -49,6 +49,8 @@ METRICS: dict[str, Metric] = {
     "overrides": Metric("resolver overrides"),
     "decisions": Metric("decisions"),
     "override_rate": Metric("override rate", summary=True),
+    # The liveness bound (env.max_hold_s): agents whose own Stops were released to Go.
+    "hold_releases": Metric("hold releases", summary=True),
     # What learning changed: the share of decisions executed otherwise than the resolver alone
     # (every agent Go) would have executed them in the same state (nan without a resolver).
     "resolver_diff_share": Metric("decisions differing from the resolver alone", summary=True, tracked=True),

@@ -175,6 +175,30 @@ def test_env_reports_the_terms_it_rewards(make_env):
     assert checked >= 100
 
 
+def test_a_stop_held_past_the_bound_is_released(cfg, make_env):
+    """Every agent always chooses Stop: an agent standing env.max_hold_s is released and crosses
+    through the resolver, with no conflict penalty for a Go it did not choose."""
+    env = make_env(cfg=cfg.replace("env", max_hold_s=5.0), intersection="I", demand=600, penetration=1.0, seed=3)
+    env.reset()
+    released, crossed = set(), set()
+    while not env.done and env.sim.time_s() < 100:
+        before = env.snapshot
+        _, _, terms, _, infos = env.step(dict.fromkeys(env.agents, STOP))
+        for a, info in infos.items():
+            if "chosen" not in info:
+                continue
+            assert info["chosen"] == STOP and info["override"] is None and info["reward_terms"]["p_c"] == 0.0
+            if info["released"] and a not in released:
+                released.add(a)
+                assert before.vehicles[a].waiting_s >= 5.0  # stood the bound out first
+            if info["executed"] == GO:
+                assert a in released
+            if terms[a]:
+                crossed.add(a)
+    assert released and crossed and crossed <= released
+    assert env.counters.hold_releases == len(released)
+
+
 _HASH_SEED_EPISODE = """
 import sys
 from hgrl import config, scenario

@@ -143,7 +143,9 @@ def test_prioritized_replay_state_round_trip(n):
 
 
 def test_stop_halts_at_the_stop_line(cfg, build, tmp_path):
-    """Every agent always chooses Stop: CAVs halt before the line and never enter the box."""
+    """Every agent always chooses Stop, without the hold bound: CAVs halt before the line and
+    never enter the box."""
+    cfg = cfg.replace("env", max_hold_s=0.0)
     env = IntersectionEnv(cfg, build("I", demand=600, penetration=1.0, seed=3, horizon_s=60), tmp_path / "s")
     env.reset()
     halted = {}

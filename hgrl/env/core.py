@@ -92,6 +92,7 @@ class IntersectionEnv(ParallelEnv):
         self._executed: dict[str, int] = {}  # agent -> action executed in its last step
         self._last_acc: dict[str, float] = {}
         self._released: set[str] = set()  # agents handed back to car following in the box
+        self._hold_released: set[str] = set()  # agents past env.max_hold_s: their Stops execute as Go
         self._standstill_s = 0.0  # current run of steps with a standing, occupied box
         self._box_mode: dict[str, int] = {}  # released CAV still in the box -> its speed mode
 
@@ -150,9 +151,14 @@ class IntersectionEnv(ParallelEnv):
             return {}, {}, {}, {}, {}
         acting = list(self.agents)
         before = self.snapshot
+        chosen = actions
         if self.has_resolver:
             occupying = self._occupying(acting, before)
+            actions = self._release_holds(actions, acting, before)
             executed, reasons = resolve(actions, acting, before, self.conflicts, self.movement_lane, *occupying)
+            for a in self._hold_released.intersection(acting):
+                if chosen.get(a, STOP) == STOP:
+                    reasons[a] = None  # a refused release is the agent's own Stop, not an override
             # what the resolver alone (everyone Go) would have executed in the same state
             alone, _ = resolve(
                 dict.fromkeys(acting, GO), acting, before, self.conflicts, self.movement_lane, *occupying
@@ -183,7 +189,8 @@ class IntersectionEnv(ParallelEnv):
             terms[a] = entered
             infos[a] = {
                 **self._agent_info(a),
-                "chosen": int(actions.get(a, STOP)),
+                "chosen": int(chosen.get(a, STOP)),
+                "released": a in self._hold_released,
                 "executed": executed[a],
                 "override": reasons[a],
                 "reward_terms": parts,
@@ -224,6 +231,24 @@ class IntersectionEnv(ParallelEnv):
     ) -> tuple[dict[str, int], dict[str, str | None]]:
         """Executed action and override reason per agent (`hgrl.env.resolver.resolve`)."""
         return resolve(actions, acting, snap, self.conflicts, self.movement_lane, *self._occupying(acting, snap))
+
+    def _release_holds(self, actions: dict[str, int], acting: list[str], snap: Snapshot) -> dict[str, int]:
+        """The liveness bound of the execution level (env.max_hold_s; beyond the paper): an agent
+        that has stood `max_hold_s` under its own Stop is released, and from then on until it
+        enters the box its Stops are executed as the resolver alone would execute them (as Go,
+        through the same resolver check; no conflict penalty: the agent did not choose that Go).
+        Without it, a policy that Stops in a state whose way is clear holds its lane, and the
+        vehicles SUMO drives behind it, until the episode ends."""
+        bound = self.cfg.env.max_hold_s
+        if bound <= 0:
+            return actions
+        for a in acting:
+            if a in self._hold_released or actions.get(a, STOP) != STOP:
+                continue
+            if snap.vehicles[a].waiting_s >= bound and self._executed.get(a) == STOP:
+                self._hold_released.add(a)
+                self.counters.hold_releases += 1
+        return {a: GO if a in self._hold_released else actions.get(a, STOP) for a in acting}
 
     def _occupying(self, acting: list[str], snap: Snapshot) -> tuple[set[str], set[str]]:
         """What counts as in the box besides the vehicles inside it: the committed agents (Go

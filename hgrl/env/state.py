@@ -47,6 +47,7 @@ class StepCounters:
     overrides: int = 0
     overrides_by_reason: dict[str, int] = field(default_factory=dict)
     resolver_diff: int = 0  # decisions executed otherwise than under the resolver alone
+    hold_releases: int = 0  # agents released after standing env.max_hold_s under their own Stop
     deadlock_s: float = 0.0  # time with vehicles in the box and none of them moving
     locked_up: bool = False  # the box stood still for episode.lockup_s: the episode was ended
     drain_limit_hit: bool = False  # the episode ended at the drain limit with vehicles left

@@ -144,7 +144,7 @@ def train(
                     **stats,
                     **{
                         f"train/{k}": float(np.mean([m[k] for m in episodes]))
-                        for k in ("demand_vph", "travel_time_s", "waiting_time_s", "override_rate")
+                        for k in ("demand_vph", "travel_time_s", "waiting_time_s", "override_rate", "hold_releases")
                     },
                 }
             )

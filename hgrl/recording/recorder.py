@@ -135,6 +135,7 @@ class EpisodeRecorder:
                     "action": int(info["chosen"]),
                     "executed": int(info["executed"]),
                     "override": info["override"],
+                    "released": bool(info.get("released", False)),
                     "reward": float(rewards[a]),
                     "reward_terms": {n: float(v) for n, v in sorted(info["reward_terms"].items())},
                 }

@@ -234,6 +234,7 @@ class RerunLog:
                 + ("" if d["go_prob"] is None else f"P(Go)={d['go_prob']:.2f} ")
                 + f"chose {ACTIONS[d['action']]}, executed {ACTIONS[d['executed']]}"
                 + ("" if d["override"] is None else f" [resolver: {d['override']}]")
+                + (" [released: held past env.max_hold_s]" if d.get("released") else "")
                 + f", reward {d['reward']:.3f}"
             )
             self._texts.append((t, line, "WARN" if d["override"] else "INFO"))

@@ -10,6 +10,7 @@ notl:
   drain_max_s: 120.0
   emergency_brakes: 0
   fuel_ml: 33.676466
+  hold_releases: 0
   horizon_s: 120.0
   intersection: I
   junction_type: priority
@@ -44,6 +45,7 @@ resolver:
   drain_max_s: 120.0
   emergency_brakes: 2
   fuel_ml: 38.546121
+  hold_releases: 0
   horizon_s: 120.0
   intersection: I
   junction_type: priority
@@ -78,6 +80,7 @@ tl:
   drain_max_s: 120.0
   emergency_brakes: 1
   fuel_ml: 56.472672
+  hold_releases: 0
   horizon_s: 120.0
   intersection: I
   junction_type: traffic_light
