@@ -34,8 +34,7 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --seed ${item.seed} --out data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}
+    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --out data/models/${item.intersection}-p${item.penetration}-hgrl --logs data/logs/${item.intersection}-p${item.penetration}-hgrl
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -88,16 +87,15 @@ stages:
       - model
       - ppo
     outs:
-      - data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}/checkpoint.pt
-      - data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}/train_log.csv:
+      - data/models/${item.intersection}-p${item.penetration}-hgrl
+      - data/logs/${item.intersection}-p${item.penetration}-hgrl:
           cache: false
 
   train_wang:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --seed ${item.seed} --out data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}
+    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --out data/models/${item.intersection}-p${item.penetration}-wang --logs data/logs/${item.intersection}-p${item.penetration}-wang
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -153,15 +151,14 @@ stages:
       - ppo.torch_threads
       - wang
     outs:
-      - data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}/checkpoint.pt
-      - data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}/train_log.csv:
+      - data/models/${item.intersection}-p${item.penetration}-wang
+      - data/logs/${item.intersection}-p${item.penetration}-wang:
           cache: false
 
   train_yan:
     matrix:
       intersection: ${scenario.intersections}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --seed ${item.seed} --out data/models/${item.intersection}-p1.0-yan-s${item.seed}
+    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --out data/models/${item.intersection}-p1.0-yan --logs data/logs/${item.intersection}-p1.0-yan
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -217,15 +214,14 @@ stages:
       - ppo.torch_threads
       - yan
     outs:
-      - data/models/${item.intersection}-p1.0-yan-s${item.seed}/checkpoint.pt
-      - data/models/${item.intersection}-p1.0-yan-s${item.seed}/train_log.csv:
+      - data/models/${item.intersection}-p1.0-yan
+      - data/logs/${item.intersection}-p1.0-yan:
           cache: false
 
   train_ablation:
     matrix:
       method: ${ablation.methods}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --seed ${item.seed} --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}
+    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --logs data/logs/${ablation.intersection}-p${ablation.penetration}-${item.method}
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -278,15 +274,14 @@ stages:
       - model
       - ppo
     outs:
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}/checkpoint.pt
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}/train_log.csv:
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
+      - data/logs/${ablation.intersection}-p${ablation.penetration}-${item.method}:
           cache: false
 
   train_team:  # beyond the paper: HGRL with the cooperative reward (team.w_team)
     matrix:
       intersection: ${scenario.intersections}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.train --method hgrl_team --intersection ${item.intersection} --penetration 1.0 --seed ${item.seed} --out data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}
+    cmd: python -m pipeline.train --method hgrl_team --intersection ${item.intersection} --penetration 1.0 --out data/models/${item.intersection}-p1.0-hgrl_team --logs data/logs/${item.intersection}-p1.0-hgrl_team
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -340,19 +335,18 @@ stages:
       - ppo
       - team
     outs:
-      - data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}/checkpoint.pt
-      - data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}/train_log.csv:
+      - data/models/${item.intersection}-p1.0-hgrl_team
+      - data/logs/${item.intersection}-p1.0-hgrl_team:
           cache: false
 
   evaluate_hgrl:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed} --out data/eval/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}.csv
+    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-hgrl
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -390,6 +384,7 @@ stages:
       - hgrl/stats.py
       - hgrl/study.py
     params:
+      - train.seeds
       - scale
       - smoke
       - sumo
@@ -402,18 +397,17 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p${item.penetration}-hgrl-s${item.seed}.csv:
+      - data/eval/${item.intersection}-p${item.penetration}-hgrl.csv:
           cache: false
 
   evaluate_wang:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed} --out data/eval/${item.intersection}-p${item.penetration}-wang-s${item.seed}.csv
+    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p${item.penetration}-wang-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p${item.penetration}-wang
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -451,6 +445,7 @@ stages:
       - hgrl/stats.py
       - hgrl/study.py
     params:
+      - train.seeds
       - scale
       - smoke
       - sumo
@@ -463,17 +458,16 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p${item.penetration}-wang-s${item.seed}.csv:
+      - data/eval/${item.intersection}-p${item.penetration}-wang.csv:
           cache: false
 
   evaluate_yan:
     matrix:
       intersection: ${scenario.intersections}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan-s${item.seed} --out data/eval/${item.intersection}-p1.0-yan-s${item.seed}.csv
+    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p1.0-yan-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p1.0-yan
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -511,6 +505,7 @@ stages:
       - hgrl/stats.py
       - hgrl/study.py
     params:
+      - train.seeds
       - scale
       - smoke
       - sumo
@@ -523,17 +518,16 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p1.0-yan-s${item.seed}.csv:
+      - data/eval/${item.intersection}-p1.0-yan.csv:
           cache: false
 
   evaluate_ablation:
     matrix:
       method: ${ablation.methods}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}.csv
+    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
     deps:
       - data/scenarios
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}/checkpoint.pt
+      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -571,6 +565,7 @@ stages:
       - hgrl/stats.py
       - hgrl/study.py
     params:
+      - train.seeds
       - scale
       - smoke
       - sumo
@@ -583,17 +578,16 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}-s${item.seed}.csv:
+      - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv:
           cache: false
 
   evaluate_team:
     matrix:
       intersection: ${scenario.intersections}
-      seed: ${train.seeds}
-    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed} --out data/eval/${item.intersection}-p1.0-hgrl_team-s${item.seed}.csv
+    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-hgrl_team --out data/eval/${item.intersection}-p1.0-hgrl_team.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p1.0-hgrl_team-s${item.seed}/checkpoint.pt
+      - data/models/${item.intersection}-p1.0-hgrl_team
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -631,6 +625,7 @@ stages:
       - hgrl/stats.py
       - hgrl/study.py
     params:
+      - train.seeds
       - scale
       - smoke
       - sumo
@@ -643,7 +638,7 @@ stages:
       - eval
       - ablation
     outs:
-      - data/eval/${item.intersection}-p1.0-hgrl_team-s${item.seed}.csv:
+      - data/eval/${item.intersection}-p1.0-hgrl_team.csv:
           cache: false
 
   evaluate_baseline:
@@ -767,10 +762,10 @@ stages:
           cache: false
 
   tables:
-    cmd: python -m pipeline.tables --eval data/eval --models data/models --out data/results
+    cmd: python -m pipeline.tables --eval data/eval --logs data/logs --out data/results
     deps:
       - data/eval
-      - data/models
+      - data/logs
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/tables.py
@@ -804,8 +799,8 @@ stages:
     cmd: python -m pipeline.record --models data/models --eval data/eval --out data/recordings
     deps:
       - data/scenarios
-      - data/eval/${record.intersection}-p${record.penetration}-${record.controller}-s${record.train_seed}.csv
-      - data/models/${record.intersection}-p${record.penetration}-${record.controller}-s${record.train_seed}/checkpoint.pt
+      - data/eval/${record.intersection}-p${record.penetration}-${record.controller}.csv
+      - data/models/${record.intersection}-p${record.penetration}-${record.controller}
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/record.py

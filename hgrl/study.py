@@ -23,9 +23,15 @@ class Cell:
 RUN_NAME = re.compile(r"[A-Za-z]+-p[0-9.]+-[a-z_]+-s[0-9]+")  # what run_name gives
 
 
+def cell_name(intersection: str, penetration: float, method: str) -> str:
+    """The name of one method's cell: its folder of training runs under data/models (one
+    s<seed> folder each) and data/logs (one s<seed>.csv each), its rows under data/eval."""
+    return f"{intersection}-p{penetration}-{method}"
+
+
 def run_name(intersection: str, penetration: float, method: str, train_seed: int) -> str:
-    """The name of one trained model (its folder under data/models, its rows under data/eval)."""
-    return f"{intersection}-p{penetration}-{method}-s{train_seed}"
+    """The name of one trained model: <cell>-s<seed> (cell_name; its folder <cell>/s<seed>)."""
+    return f"{cell_name(intersection, penetration, method)}-s{train_seed}"
 
 
 def study_cells(cfg: Config, controller: str, intersection: str, penetration: float) -> list[Cell]:

@@ -17,7 +17,7 @@ from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.metrics import METRICS
 from hgrl.recording.recorder import EpisodeRecorder
-from hgrl.study import run_name
+from hgrl.study import cell_name, run_name
 from pipeline.common import run_stage
 
 
@@ -38,11 +38,15 @@ def main(argv: list[str] | None = None) -> int:
         cfg = config.load(args.params)
         r = cfg.record
         key = run_name(r.intersection, r.penetration, r.controller, r.train_seed)
-        rows_file = args.eval / f"{key}.csv"
+        cell = cell_name(r.intersection, r.penetration, r.controller)
+        rows_file = args.eval / f"{cell}.csv"
         if not rows_file.is_file():
             raise ConfigError(f"record: no evaluation rows {rows_file} (is the cell evaluated?)")
         rows = pd.read_csv(rows_file)
-        checkpoint = args.models / key
+        if "train_seed" not in rows or not (rows["train_seed"] == r.train_seed).any():
+            raise ConfigError(f"record.train_seed: no rows of training run {r.train_seed} in {rows_file}")
+        rows = rows[rows["train_seed"] == r.train_seed]
+        checkpoint = args.models / cell / f"s{r.train_seed}"
         controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
         for seed in r.seeds:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]

@@ -20,7 +20,7 @@ from hgrl.config import Config, ConfigError
 from hgrl.methods import LEARNED
 from hgrl.metrics import METRICS, PLOTTED_METRICS
 from hgrl.stats import RUN
-from hgrl.study import RUN_NAME, run_name
+from hgrl.study import RUN_NAME, cell_name
 from pipeline.common import run_stage
 
 
@@ -171,7 +171,7 @@ def _training_figure(path: Path, curves: pd.DataFrame) -> None:
     _save_png(fig, path)
 
 
-def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
+def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path) -> None:
     a = cfg.ablation
     specs = []
     for name, x in (("table3", "I"), ("table4", "II")):
@@ -206,10 +206,10 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
             curves = tables.penetration_curves(rows, x, m)
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
             _penetration_figure(out / "figures" / f"{x}_{m}.png", curves, m, f"Intersection {x}")
-    runs = {f.parent.name: pd.read_csv(f) for f in sorted(models.glob("*/train_log.csv"))}
+    runs = {f"{f.parent.name}-{f.stem}": pd.read_csv(f) for f in sorted(logs_dir.glob("*/*.csv"))}
     stale = [name for name in runs if not RUN_NAME.fullmatch(name)]
     if stale:
-        raise ConfigError(f"--models: {', '.join(stale)} not named <I>-p<rate>-<method>-s<seed> (stale? remove them)")
+        raise ConfigError(f"--logs: {', '.join(stale)} not <I>-p<rate>-<method>/s<seed>.csv (stale? remove them)")
     if runs:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)
@@ -217,9 +217,9 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
     logs: dict[str, list[pd.DataFrame]] = {}
     for method in (*a.methods, "hgrl") if a.methods else ():
         for seed in cfg.train.seeds:
-            log_file = models / run_name(a.intersection, a.penetration, method, seed) / "train_log.csv"
+            log_file = logs_dir / cell_name(a.intersection, a.penetration, method) / f"s{seed}.csv"
             if not log_file.is_file():
-                raise ConfigError(f"--models: training log {log_file} is missing")
+                raise ConfigError(f"--logs: training log {log_file} is missing")
             logs.setdefault(method, []).append(pd.read_csv(log_file))
     if logs:
         returns = tables.return_curves(logs)
@@ -232,14 +232,14 @@ def build(cfg: Config, rows: pd.DataFrame, models: Path, out: Path) -> None:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m pipeline.tables", description=__doc__)
     p.add_argument("--eval", type=Path, default=Path("data/eval"), help="folder of per-episode CSV files")
-    p.add_argument("--models", type=Path, default=Path("data/models"), help="folder of model folders")
+    p.add_argument("--logs", type=Path, default=Path("data/logs"), help="folder of the cells' training logs")
     p.add_argument("--out", type=Path, default=Path("data/results"))
     p.add_argument("--params", default="params.yaml")
     args = p.parse_args(argv)
 
     def body() -> None:
         cfg = config.load(args.params)
-        build(cfg, read_rows(args.eval), args.models, args.out)
+        build(cfg, read_rows(args.eval), args.logs, args.out)
 
     return run_stage("tables", body)
 

@@ -60,12 +60,12 @@ def project(tmp_path) -> Path:
 
 def expected_stages(params: dict) -> set[str]:
     xs, ps = params["scenario"]["intersections"], params["scenario"]["penetrations"]
-    methods, seeds = params["ablation"]["methods"], params["train"]["seeds"]
+    methods = params["ablation"]["methods"]
     out = {"scenarios", "tables", "record"}
-    for kind in ("train", "evaluate"):
-        out |= {f"{kind}_{m}@{x}-{p}-{s}" for m in ("hgrl", "wang") for x in xs for p in ps for s in seeds}
-        out |= {f"{kind}_{m}@{x}-{s}" for m in ("yan", "team") for x in xs for s in seeds}
-        out |= {f"{kind}_ablation@{m}-{s}" for m in methods for s in seeds}
+    for kind in ("train", "evaluate"):  # one stage per cell; its training seeds run inside it
+        out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
+        out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
+        out |= {f"{kind}_ablation@{m}" for m in methods}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
     return out
@@ -76,10 +76,10 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 3 + 2 * (2 * 12 * 3 + 2 * 3 + 2 * 3 + 5 * 3) + 6 + 12
+    assert len(listed) == len(set(listed)) == 3 + 2 * (2 * 12 + 2 + 2 + 5) + 6 + 12
     assert listed[0] == "scenarios" and set(listed[-2:]) == {"tables", "record"}
-    # every training precedes the evaluation of its checkpoint
-    assert listed.index("train_hgrl@I-0.7-2") < listed.index("evaluate_hgrl@I-0.7-2")
+    # every training precedes the evaluation of its checkpoints
+    assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
 
 
 REDUCED = {
@@ -126,8 +126,20 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     table6 = pd.read_csv(res / "tables" / "table6.csv")
     assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
     metrics = json.loads((res / "metrics.json").read_text())
-    rows = pd.concat([pd.read_csv(project / "data" / "eval" / f"II-p1.0-hgrl-s{s}.csv") for s in (0, 1)])
+    rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
     assert list(rows["seed"]) == [100, 101] * 2 and list(rows["train_seed"]) == [0, 0, 1, 1]
+    # the cell's runs, one folder each, their logs in git beside them
+    logs = project / "data" / "logs" / "II-p1.0-hgrl"
+    assert sorted(p.name for p in logs.iterdir()) == ["s0.csv", "s1.csv"]
+    for s in (0, 1):
+        assert (logs / f"s{s}.csv").read_bytes() == (
+            project / f"data/models/II-p1.0-hgrl/s{s}/train_log.csv"
+        ).read_bytes()
+    # seed 1 trained after seed 0 in the stage's process is seed 1 trained alone
+    alone = project / "alone"
+    args = ("--method", "hgrl", "--intersection", "II", "--penetration", "1.0", "--seed", "1", "--out", str(alone))
+    run(project, sys.executable, "-m", "hgrl.cli.train", *args, "--scenario-dir", str(project / "alone-scn"))
+    assert (alone / "train_log.csv").read_bytes() == (logs / "s1.csv").read_bytes()
     middle = sorted(rows["travel_time_s"])[1:3]  # IQM of 2 runs x 2 seeds: the middle two
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(sum(middle) / 2, abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
@@ -157,8 +169,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     write_params(project, {"reward": {"w_v": 0.5}})
     dry = set(stages_run(dvc(project, "repro", "--dry").stdout))
     assert "scenarios" not in dry
-    assert {"train_hgrl@II-1.0-0", "train_wang@II-1.0-1", "train_yan@II-0", "train_ablation@drl-1"} <= dry
-    assert "train_team@II-0" in dry
+    assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl", "train_team@II"} <= dry
     diff = dvc(project, "params", "diff").stdout
     assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
 
