@@ -28,13 +28,14 @@ stages:
       - eval.seeds
       - ablation
     outs:
-      - data/scenarios
+      - data/scenarios:  # in git (about 5 MB): a fresh clone evaluates without regenerating them
+          cache: false
 
   train_hgrl:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --out data/models/${item.intersection}-p${item.penetration}-hgrl --logs data/logs/${item.intersection}-p${item.penetration}-hgrl
+    cmd: python -m pipeline.train --method hgrl --intersection ${item.intersection} --penetration ${item.penetration} --out data/policies/${item.intersection}-p${item.penetration}-hgrl --logs data/logs/${item.intersection}-p${item.penetration}-hgrl --state data/runs/train/${item.intersection}-p${item.penetration}-hgrl
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -87,7 +88,8 @@ stages:
       - model
       - ppo
     outs:
-      - data/models/${item.intersection}-p${item.penetration}-hgrl
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl:
+          cache: false
       - data/logs/${item.intersection}-p${item.penetration}-hgrl:
           cache: false
 
@@ -95,7 +97,7 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --out data/models/${item.intersection}-p${item.penetration}-wang --logs data/logs/${item.intersection}-p${item.penetration}-wang
+    cmd: python -m pipeline.train --method wang --intersection ${item.intersection} --penetration ${item.penetration} --out data/policies/${item.intersection}-p${item.penetration}-wang --logs data/logs/${item.intersection}-p${item.penetration}-wang --state data/runs/train/${item.intersection}-p${item.penetration}-wang
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -151,14 +153,15 @@ stages:
       - ppo.torch_threads
       - wang
     outs:
-      - data/models/${item.intersection}-p${item.penetration}-wang
+      - data/policies/${item.intersection}-p${item.penetration}-wang:
+          cache: false
       - data/logs/${item.intersection}-p${item.penetration}-wang:
           cache: false
 
   train_yan:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --out data/models/${item.intersection}-p1.0-yan --logs data/logs/${item.intersection}-p1.0-yan
+    cmd: python -m pipeline.train --method yan --intersection ${item.intersection} --penetration 1.0 --out data/policies/${item.intersection}-p1.0-yan --logs data/logs/${item.intersection}-p1.0-yan --state data/runs/train/${item.intersection}-p1.0-yan
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -214,14 +217,15 @@ stages:
       - ppo.torch_threads
       - yan
     outs:
-      - data/models/${item.intersection}-p1.0-yan
+      - data/policies/${item.intersection}-p1.0-yan:
+          cache: false
       - data/logs/${item.intersection}-p1.0-yan:
           cache: false
 
   train_ablation:
     matrix:
       method: ${ablation.methods}
-    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --out data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --logs data/logs/${ablation.intersection}-p${ablation.penetration}-${item.method}
+    cmd: python -m pipeline.train --method ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --out data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method} --logs data/logs/${ablation.intersection}-p${ablation.penetration}-${item.method} --state data/runs/train/${ablation.intersection}-p${ablation.penetration}-${item.method}
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -274,14 +278,15 @@ stages:
       - model
       - ppo
     outs:
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
+      - data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method}:
+          cache: false
       - data/logs/${ablation.intersection}-p${ablation.penetration}-${item.method}:
           cache: false
 
   train_team:  # beyond the paper: HGRL with the cooperative reward (team.w_team)
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.train --method hgrl_team --intersection ${item.intersection} --penetration 1.0 --out data/models/${item.intersection}-p1.0-hgrl_team --logs data/logs/${item.intersection}-p1.0-hgrl_team
+    cmd: python -m pipeline.train --method hgrl_team --intersection ${item.intersection} --penetration 1.0 --out data/policies/${item.intersection}-p1.0-hgrl_team --logs data/logs/${item.intersection}-p1.0-hgrl_team --state data/runs/train/${item.intersection}-p1.0-hgrl_team
     deps:
       - scenarios
       - pipeline/__init__.py
@@ -335,7 +340,8 @@ stages:
       - ppo
       - team
     outs:
-      - data/models/${item.intersection}-p1.0-hgrl_team
+      - data/policies/${item.intersection}-p1.0-hgrl_team:
+          cache: false
       - data/logs/${item.intersection}-p1.0-hgrl_team:
           cache: false
 
@@ -343,10 +349,10 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
+    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p${item.penetration}-hgrl
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -404,10 +410,10 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/models/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
+    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p${item.penetration}-wang
+      - data/policies/${item.intersection}-p${item.penetration}-wang
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -464,10 +470,10 @@ stages:
   evaluate_yan:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
+    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p1.0-yan
+      - data/policies/${item.intersection}-p1.0-yan
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -524,10 +530,10 @@ stages:
   evaluate_ablation:
     matrix:
       method: ${ablation.methods}
-    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/models/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
+    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
     deps:
       - data/scenarios
-      - data/models/${ablation.intersection}-p${ablation.penetration}-${item.method}
+      - data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method}
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -584,10 +590,10 @@ stages:
   evaluate_team:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/models/${item.intersection}-p1.0-hgrl_team --out data/eval/${item.intersection}-p1.0-hgrl_team.csv
+    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-hgrl_team --out data/eval/${item.intersection}-p1.0-hgrl_team.csv
     deps:
       - data/scenarios
-      - data/models/${item.intersection}-p1.0-hgrl_team
+      - data/policies/${item.intersection}-p1.0-hgrl_team
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/evaluate.py
@@ -796,11 +802,11 @@ stages:
       - data/results/metrics.json:
           cache: false
   record:
-    cmd: python -m pipeline.record --models data/models --eval data/eval --out data/recordings
+    cmd: python -m pipeline.record --policies data/policies --eval data/eval --out data/recordings
     deps:
       - data/scenarios
       - data/eval/${record.intersection}-p${record.penetration}-${record.controller}.csv
-      - data/models/${record.intersection}-p${record.penetration}-${record.controller}
+      - data/policies/${record.intersection}-p${record.penetration}-${record.controller}
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/record.py

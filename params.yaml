@@ -62,7 +62,7 @@ model:                          # SPEC section 5; the variant (hgrl, drl, gnn, g
   top_k: 4                      # conflict neighbours kept per node by the sparse attention
   gat_heads: 1
 ppo:                            # SPEC section 6
-  iterations: 15                # training budget: PPO updates (sized so the default `dvc repro` fits 2 h here)
+  iterations: 10                # training budget: PPO updates (what fits the default `dvc repro` in 2 h here, see README)
   workers: 2                    # rollout subprocesses (one libsumo each)
   episodes_per_worker: 1        # episodes per worker per update
   horizon_s: 300.0              # demand horizon of a training episode (demand level drawn per episode)
@@ -82,7 +82,7 @@ ppo:                            # SPEC section 6
   compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
 wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
                                 # (rollouts as ppo.workers / episodes / horizon)
-  iterations: 15                # updates, each after workers x episodes_per_worker episodes
+  iterations: 10                # updates, each after workers x episodes_per_worker episodes (the 2 h budget, as ppo)
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
   gamma: 0.99
@@ -103,7 +103,7 @@ wang:                           # the Wang baseline: distributional dueling doub
   prioritized_replay_eps: 1.0e-6
   torch_threads: 2              # update threads (the rollout workers idle meanwhile; the same sums every run)
 yan:                            # the Yan baseline: the original's policy gradient, full penetration only (rollouts as ppo.*)
-  iterations: 15
+  iterations: 10                # as ppo.iterations
   hidden: [64, 64]              # MLP, tanh (the original's FFN)
   accelerations: [-3.5, 0.0, 1.5]  # the three levels [m/s^2]
   learning_rate: 1.0e-3         # RMSprop, as the original
@@ -123,7 +123,7 @@ train:                          # the training runs of every learned cell
                                 # to learn (I, p 0.5: entropy flat at 0.65, "plateau" at update 10)
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
-  seeds: [100, 101, 102, 103, 104]  # scenario seeds of every evaluated cell (training uses seeds >= 1e6)
+  seeds: [100, 101, 102]        # scenario seeds of every evaluated cell (training uses seeds >= 1e6)
   workers: 2                    # evaluation episodes run in this many processes at once
 ablation:                       # paper Table 6: the variants trained and evaluated at one cell
   intersection: I

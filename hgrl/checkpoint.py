@@ -1,4 +1,10 @@
-"""Training checkpoints: written atomically, read back with clear errors, matched to the scenario."""
+"""Training checkpoints and the policies they ship: written atomically, read back with clear
+errors, matched to the scenario.
+
+A training run writes two files per update: `checkpoint.pt`, its whole resumable state (the
+learner's weights and optimizer, a replay buffer), and `policy.pt`, the weights alone with the
+run's metadata, which evaluation and recording load and the pipeline keeps in git. Neither
+holds a wall time, so a retrained run writes both byte for byte again."""
 
 from __future__ import annotations
 
@@ -14,6 +20,8 @@ from hgrl.config import ConfigError
 FORMAT = 2  # 2: weights and optimizer under "learner" (PPO, DQN or PG state)
 FILE = "checkpoint.pt"
 LOG_FILE = "train_log.csv"
+POLICY_FORMAT = "hgrl-policy-1"
+POLICY_FILE = "policy.pt"
 
 
 class CheckpointError(ConfigError):
@@ -40,6 +48,33 @@ def load(directory: str | Path) -> dict[str, Any]:
         raise CheckpointError(f"--checkpoint: {path} is corrupted or not a checkpoint ({err})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise CheckpointError(f"--checkpoint: {path} is not an hgrl checkpoint (format {FORMAT})")
+    return payload
+
+
+def policy_of(payload: dict[str, Any]) -> dict[str, Any]:
+    """The shipped part of a training checkpoint: the acting network's weights and the metadata."""
+    return {
+        "format": POLICY_FORMAT,
+        "meta": payload["meta"],
+        "iteration": payload["iteration"],
+        "complete": payload["complete"],
+        "weights": payload["learner"]["model"],
+    }
+
+
+def load_policy(path: str | Path) -> dict[str, Any]:
+    """A policy file, or the policy of a run folder (its `policy.pt`)."""
+    path = Path(path)
+    if path.is_dir():
+        path = path / POLICY_FILE
+    if not path.is_file():
+        raise CheckpointError(f"--checkpoint: no policy at {path}")
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # any failure to read means the file is unusable
+        raise CheckpointError(f"--checkpoint: {path} is corrupted or not a policy file ({err})") from None
+    if not isinstance(payload, dict) or payload.get("format") != POLICY_FORMAT:
+        raise CheckpointError(f"--checkpoint: {path} is not an hgrl policy file ({POLICY_FORMAT})")
     return payload
 
 

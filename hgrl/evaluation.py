@@ -114,5 +114,5 @@ def _finish(rows: list[dict], checkpoint_dir: Path | None) -> pd.DataFrame:
         from hgrl import checkpoint  # noqa: PLC0415  (start-up cost: torch only for a learned controller)
 
         table["checkpoint"] = str(checkpoint_dir)
-        table[RUN] = int(checkpoint.load(checkpoint_dir)["meta"]["seed"])  # the training run (hgrl.stats)
+        table[RUN] = int(checkpoint.load_policy(checkpoint_dir)["meta"]["seed"])  # the training run (hgrl.stats)
     return table

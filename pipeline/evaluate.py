@@ -1,6 +1,6 @@
 """Stage `evaluate_*`: one controller on every cell the study evaluates it on (all evaluation
 seeds), episodes spread over `eval.workers` processes; per-episode rows as CSV. A learned
-controller is evaluated once per training run of its cell (<--checkpoint>/s<seed> for every
+controller is evaluated once per training run of its cell (<--checkpoint>/s<seed>.pt for every
 seed of `train.seeds`), its rows tagged with `train_seed`."""
 
 from __future__ import annotations
@@ -25,7 +25,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--controller", required=True, help=f"one of {', '.join(CONTROLLERS)}")
     p.add_argument("--intersection", required=True)
     p.add_argument("--penetration", type=float, required=True)
-    p.add_argument("--checkpoint", type=Path, default=None, help="the cell's model folder of a learned controller")
+    p.add_argument(
+        "--checkpoint",
+        type=Path,
+        default=None,
+        help="the cell's folder of policy files (s<seed>.pt) of a learned controller",
+    )
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
@@ -38,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError("--checkpoint: given for, and only for, a learned controller")
         cfg = config.load(args.params)
         cells = study_cells(cfg, args.controller, args.intersection, args.penetration)
-        runs = [None] if args.checkpoint is None else [args.checkpoint / f"s{s}" for s in cfg.train.seeds]
+        runs = [None] if args.checkpoint is None else [args.checkpoint / f"s{s}.pt" for s in cfg.train.seeds]
         rows = pd.concat(
             [
                 evaluate_cells(

@@ -27,7 +27,7 @@ def _same(a: float, b: float) -> bool:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m pipeline.record", description=__doc__)
-    p.add_argument("--models", type=Path, default=Path("data/models"))
+    p.add_argument("--policies", type=Path, default=Path("data/policies"))
     p.add_argument("--eval", type=Path, default=Path("data/eval"))
     p.add_argument("--out", type=Path, default=Path("data/recordings"))
     p.add_argument("--params", default="params.yaml")
@@ -46,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
         if "train_seed" not in rows or not (rows["train_seed"] == r.train_seed).any():
             raise ConfigError(f"record.train_seed: no rows of training run {r.train_seed} in {rows_file}")
         rows = rows[rows["train_seed"] == r.train_seed]
-        checkpoint = args.models / cell / f"s{r.train_seed}"
+        checkpoint = args.policies / cell / f"s{r.train_seed}.pt"
         controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
         for seed in r.seeds:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]

@@ -49,7 +49,7 @@ def project(tmp_path) -> Path:
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
     for name in ("hgrl", "pipeline", "scenarios"):
         shutil.copytree(ROOT / name, repo / name, ignore=ignore)
-    for name in ("dvc.yaml", "params.yaml"):
+    for name in ("dvc.yaml", "params.yaml", ".gitignore"):
         shutil.copy(ROOT / name, repo / name)
     run(repo, "git", "init", "-q")
     dvc(repo, "init", "-q")
@@ -128,18 +128,20 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     metrics = json.loads((res / "metrics.json").read_text())
     rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
     assert list(rows["seed"]) == [100, 101] * 2 and list(rows["train_seed"]) == [0, 0, 1, 1]
-    # the cell's runs, one folder each, their logs in git beside them
-    logs = project / "data" / "logs" / "II-p1.0-hgrl"
+    # the cell's runs: a policy file and a log each, in git; the resumable state outside DVC
+    logs, policies = project / "data/logs/II-p1.0-hgrl", project / "data/policies/II-p1.0-hgrl"
     assert sorted(p.name for p in logs.iterdir()) == ["s0.csv", "s1.csv"]
+    assert sorted(p.name for p in policies.iterdir()) == ["s0.pt", "s1.pt"]
     for s in (0, 1):
-        assert (logs / f"s{s}.csv").read_bytes() == (
-            project / f"data/models/II-p1.0-hgrl/s{s}/train_log.csv"
-        ).read_bytes()
-    # seed 1 trained after seed 0 in the stage's process is seed 1 trained alone
-    alone = project / "alone"
+        state = project / f"data/runs/train/II-p1.0-hgrl/s{s}"
+        assert (logs / f"s{s}.csv").read_bytes() == (state / "train_log.csv").read_bytes()
+        assert (policies / f"s{s}.pt").stat().st_size < (state / "checkpoint.pt").stat().st_size
+    # seed 1 trained after seed 0 in the stage's process is seed 1 trained alone, byte for byte
+    alone = project / "data/runs/alone"
     args = ("--method", "hgrl", "--intersection", "II", "--penetration", "1.0", "--seed", "1", "--out", str(alone))
-    run(project, sys.executable, "-m", "hgrl.cli.train", *args, "--scenario-dir", str(project / "alone-scn"))
+    run(project, sys.executable, "-m", "hgrl.cli.train", *args, "--scenario-dir", str(project / "data/runs/alone-scn"))
     assert (alone / "train_log.csv").read_bytes() == (logs / "s1.csv").read_bytes()
+    assert (alone / "policy.pt").read_bytes() == (policies / "s1.pt").read_bytes()
     middle = sorted(rows["travel_time_s"])[1:3]  # IQM of 2 runs x 2 seeds: the middle two
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(sum(middle) / 2, abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
@@ -160,6 +162,17 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     assert runs == {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
     assert "up to date" in dvc(project, "status").stdout
+
+    # A fresh clone (no DVC cache, no training state) re-runs only the recording, the one output
+    # not in git.
+    run(project, "git", "add", "-A")
+    run(project, "git", "commit", "-qm", "results")
+    fresh = project.parent / "fresh"
+    run(project.parent, "git", "clone", "-q", str(project), str(fresh))
+    assert stages_run(dvc(fresh, "repro", "--dry").stdout) == ["record"]
+    assert stages_run(dvc(fresh, "repro").stdout) == ["record"]
+    assert (fresh / "data/recordings/II-p1.0-hgrl-s0-d900-s101.rrd").stat().st_size > 10_000
+    assert "up to date" in dvc(fresh, "status").stdout
     trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-s0-d900-s101.mcap")
     recorded = rows[(rows["seed"] == 101) & (rows["train_seed"] == 0)]
     assert len(trace) == int(recorded["decisions"].iloc[0])

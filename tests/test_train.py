@@ -101,7 +101,7 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     out = tmp_path / "killed"
     proc = _train_cli(params, out, tmp_path / "scn", start_new_session=True)
     deadline = time.time() + 300
-    while not (out / checkpoint.FILE).exists():
+    while not (out / checkpoint.POLICY_FILE).exists():  # written right after the checkpoint
         assert proc.poll() is None, proc.communicate()
         assert time.time() < deadline
         time.sleep(0.2)
@@ -180,27 +180,27 @@ def test_checkpoint_that_does_not_fit_is_refused(trained, tiny, tmp_path, capsys
         "--controller", "drl", "--checkpoint", str(trained), "--intersection", "I"
     )
     # other feature size: the same weights labelled for the T (16 features)
-    payload = checkpoint.load(trained)
+    payload = checkpoint.load_policy(trained)
     payload["meta"]["intersection"] = "II"
     relabelled = tmp_path / "relabelled"
-    checkpoint.save_atomic(relabelled / checkpoint.FILE, payload)
+    checkpoint.save_atomic(relabelled / checkpoint.POLICY_FILE, payload)
     assert "takes 28 observation features, the scenario gives 16" in refused(
         "--controller", "hgrl", "--checkpoint", str(relabelled), "--intersection", "II"
     )
     # trained by a version with a parameter this one does not have
-    payload = checkpoint.load(trained)
+    payload = checkpoint.load_policy(trained)
     payload["meta"]["config"]["yan"]["platoon_gap_m"] = 10.0
-    older = tmp_path / "older"
-    checkpoint.save_atomic(older / checkpoint.FILE, payload)
+    older = tmp_path / "older.pt"  # a policy file given by its own name
+    checkpoint.save_atomic(older, payload)
     assert "trained with params this version does not read (yan.platoon_gap_m: unknown key" in refused(
         "--controller", "hgrl", "--checkpoint", str(older), "--intersection", "I"
     )
     # a corrupted file
     broken = tmp_path / "broken"
     broken.mkdir()
-    data = (trained / checkpoint.FILE).read_bytes()
-    (broken / checkpoint.FILE).write_bytes(data[: len(data) // 2])
-    assert "is corrupted or not a checkpoint" in refused(
+    data = (trained / checkpoint.POLICY_FILE).read_bytes()
+    (broken / checkpoint.POLICY_FILE).write_bytes(data[: len(data) // 2])
+    assert "is corrupted or not a policy file" in refused(
         "--controller", "hgrl", "--checkpoint", str(broken), "--intersection", "I"
     )
     assert "--checkpoint: required" in refused("--controller", "hgrl", "--intersection", "I")
@@ -219,6 +219,10 @@ def test_a_retrained_checkpoint_is_byte_identical(trained, tiny, tmp_path):
     again = tmp_path / "again"
     train(cfg, "I", 1.0, "hgrl", 0, again, scenario_dir=tmp_path / "scn", log=lambda s: None)
     assert (again / checkpoint.FILE).read_bytes() == (trained / checkpoint.FILE).read_bytes()
+    assert (again / checkpoint.POLICY_FILE).read_bytes() == (trained / checkpoint.POLICY_FILE).read_bytes()
+    policy = checkpoint.load_policy(trained)
+    assert set(policy) == {"format", "meta", "iteration", "complete", "weights"}  # no optimizer
+    assert policy["weights"].keys() == checkpoint.load(trained)["learner"]["model"].keys()
 
 
 def test_plateau_needs_a_flat_return_and_a_flat_entropy():

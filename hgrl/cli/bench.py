@@ -234,7 +234,7 @@ def main(argv: list[str] | None = None) -> int:
     a.add_argument("--degree", type=int, default=8)
     a.add_argument("--k", type=int, default=4)
     r = sub.add_parser("record", help="an evaluation episode's wall time without and with recording, file sizes")
-    r.add_argument("--checkpoint", type=Path, required=True, help="an HGRL model folder")
+    r.add_argument("--checkpoint", type=Path, required=True, help="an HGRL policy file or run folder")
     r.add_argument("--intersection", default="I")
     r.add_argument("--demand", type=float, default=900.0)
     r.add_argument("--penetration", type=float, default=1.0)

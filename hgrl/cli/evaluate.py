@@ -27,7 +27,7 @@ def main(argv: list[str] | None = None) -> int:
         type=Path,
         action="append",
         default=[],
-        help="model folder of a learned controller (once per learned controller, in order)",
+        help="policy file or run folder of a learned controller (once per learned controller, in order)",
     )
     p.add_argument("--intersection", required=True)
     p.add_argument("--demands", type=float, nargs="+", required=True)

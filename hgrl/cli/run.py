@@ -19,7 +19,12 @@ from hgrl.metrics import METRICS
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     p = argparse.ArgumentParser(prog="python -m hgrl.cli.run", description=__doc__)
     p.add_argument("--controller", required=True, help=f"one of {', '.join(CONTROLLERS)}")
-    p.add_argument("--checkpoint", type=Path, default=None, help="model folder of a learned controller")
+    p.add_argument(
+        "--checkpoint",
+        type=Path,
+        default=None,
+        help="a learned controller's policy file, or its run folder (policy.pt)",
+    )
     p.add_argument("--intersection", required=True, help="I or II")
     p.add_argument("--demand", type=float, required=True, help="veh/h per entrance")
     p.add_argument("--penetration", type=float, required=True, help="CAV share in [0, 1]")

@@ -19,7 +19,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--penetration", type=float, required=True)
     p.add_argument("--method", required=True, help=f"one of {', '.join(LEARNED)}")
     p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint + training log)")
+    p.add_argument("--out", type=Path, required=True, help="run folder (checkpoint.pt, policy.pt, train_log.csv)")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
     args = p.parse_args(argv)

@@ -1,4 +1,4 @@
-"""A trained checkpoint as a controller, checked against the scenario it is asked to drive."""
+"""A trained policy as a controller, checked against the scenario it is asked to drive."""
 
 from __future__ import annotations
 
@@ -14,10 +14,11 @@ from hgrl.model import ModelDims
 def load_controller(
     cfg: Config, directory: str | Path, method: str, intersection: str, scenario_dir: str | Path
 ) -> Controller:
-    """The controller of the checkpoint in `directory` for the scenarios of `cfg`; a
-    CheckpointError if the file is missing, corrupted, unfinished, or was trained for another
-    method, intersection or feature size. The network is built from the checkpoint's own params."""
-    payload = checkpoint.load(directory)
+    """The controller of the policy file `directory` (or a run folder's policy.pt) for the
+    scenarios of `cfg`; a CheckpointError if the file is missing, corrupted, unfinished, or was
+    trained for another method, intersection or feature size. The network is built from the
+    run's own params."""
+    payload = checkpoint.load_policy(directory)
     meta = payload["meta"]
     checkpoint.check_matches(payload, method, intersection, obs_dim_of(cfg, method, intersection, scenario_dir))
     try:
@@ -29,7 +30,7 @@ def load_controller(
     entry = METHODS[method]
     net = entry.network(trained, ModelDims.from_config(trained, meta["obs_dim"]))
     try:
-        net.load_state_dict(payload["learner"]["model"])
+        net.load_state_dict(payload["weights"])
     except RuntimeError as err:
         raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
     net.eval()

@@ -117,6 +117,7 @@ def train(
         if start_it >= budget or (cfg.train.stop_at_plateau and rows and rows[-1].get("plateau")):
             log(f"{out}: already trained ({start_it} updates)")
             _write_log(out / checkpoint.LOG_FILE, rows)
+            checkpoint.save_atomic(out / checkpoint.POLICY_FILE, checkpoint.policy_of(payload))
             return payload
         log(f"{out}: resuming after update {start_it} of {budget}")
 
@@ -161,6 +162,7 @@ def train(
             }
             _write_log(out / checkpoint.LOG_FILE, rows)
             checkpoint.save_atomic(ckpt_path, payload)
+            checkpoint.save_atomic(out / checkpoint.POLICY_FILE, checkpoint.policy_of(payload))
             session_s += t2 - t0
             left = (budget - it - 1) * session_s / (it + 1 - start_it)
             r = rows[-1]
