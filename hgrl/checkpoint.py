@@ -36,19 +36,25 @@ def save_atomic(path: Path, payload: dict[str, Any]) -> None:
     atomic_write(path, lambda tmp: Path(tmp).write_bytes(buffer.getvalue()))
 
 
-def load(directory: str | Path) -> dict[str, Any]:
-    path = Path(directory)
+def _read(path: str | Path, name: str, fmt: int | str, kind: str) -> dict[str, Any]:
+    """The payload of file `path` (or of `path`/`name` for a folder), if it is an hgrl `kind`."""
+    path = Path(path)
     if path.is_dir():
-        path = path / FILE
+        path = path / name
     if not path.is_file():
-        raise CheckpointError(f"--checkpoint: no checkpoint at {path}")
+        raise CheckpointError(f"--checkpoint: no {kind} at {path}")
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:  # any failure to read means the file is unusable
-        raise CheckpointError(f"--checkpoint: {path} is corrupted or not a checkpoint ({err})") from None
-    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
-        raise CheckpointError(f"--checkpoint: {path} is not an hgrl checkpoint (format {FORMAT})")
+        raise CheckpointError(f"--checkpoint: {path} is corrupted or not a {kind} ({err})") from None
+    if not isinstance(payload, dict) or payload.get("format") != fmt:
+        raise CheckpointError(f"--checkpoint: {path} is not an hgrl {kind} (format {fmt})")
     return payload
+
+
+def load(directory: str | Path) -> dict[str, Any]:
+    """A training checkpoint, or that of a run folder (its `checkpoint.pt`)."""
+    return _read(directory, FILE, FORMAT, "checkpoint")
 
 
 def policy_of(payload: dict[str, Any]) -> dict[str, Any]:
@@ -64,18 +70,7 @@ def policy_of(payload: dict[str, Any]) -> dict[str, Any]:
 
 def load_policy(path: str | Path) -> dict[str, Any]:
     """A policy file, or the policy of a run folder (its `policy.pt`)."""
-    path = Path(path)
-    if path.is_dir():
-        path = path / POLICY_FILE
-    if not path.is_file():
-        raise CheckpointError(f"--checkpoint: no policy at {path}")
-    try:
-        payload = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # any failure to read means the file is unusable
-        raise CheckpointError(f"--checkpoint: {path} is corrupted or not a policy file ({err})") from None
-    if not isinstance(payload, dict) or payload.get("format") != POLICY_FORMAT:
-        raise CheckpointError(f"--checkpoint: {path} is not an hgrl policy file ({POLICY_FORMAT})")
-    return payload
+    return _read(path, POLICY_FILE, POLICY_FORMAT, "policy file")
 
 
 def check_matches(payload: dict[str, Any], method: str, intersection: str, obs_dim: int) -> None:
