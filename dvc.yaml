@@ -801,6 +801,27 @@ stages:
     metrics:
       - data/results/metrics.json:
           cache: false
+  curves:  # every training run's curves, logged with DVCLive from the training logs
+    cmd: python -m pipeline.curves --logs data/logs --out data/results/curves
+    deps:
+      - data/logs
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/curves.py
+      - hgrl/__init__.py
+      - hgrl/config.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - hgrl/tables.py
+    metrics:
+      - data/results/curves/metrics.json:
+          cache: false
+    plots:
+      - data/results/curves/plots/metrics:
+          cache: false
+          x: step
   record:
     cmd: python -m pipeline.record --policies data/policies --eval data/eval --out data/recordings
     deps:

@@ -61,7 +61,7 @@ def project(tmp_path) -> Path:
 def expected_stages(params: dict) -> set[str]:
     xs, ps = params["scenario"]["intersections"], params["scenario"]["penetrations"]
     methods = params["ablation"]["methods"]
-    out = {"scenarios", "tables", "record"}
+    out = {"scenarios", "tables", "curves", "record"}
     for kind in ("train", "evaluate"):  # one stage per cell; its training seeds run inside it
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
         out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
@@ -76,8 +76,8 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 3 + 2 * (2 * 12 + 2 + 2 + 5) + 6 + 12
-    assert listed[0] == "scenarios" and set(listed[-2:]) == {"tables", "record"}
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5) + 6 + 12
+    assert listed[0] == "scenarios" and set(listed[-3:]) >= {"tables", "record"}
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
 
@@ -158,6 +158,15 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     models = ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)"]
     assert series == {f"{m}, 900 veh/h" for m in models}
     assert plot["content"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
+    # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
+    curves = json.loads((res / "curves" / "metrics.json").read_text())
+    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
+    assert names <= set(curves) and curves["step"] == 0  # one update per run at this scale
+    log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s1.csv")
+    assert curves["II-p1.0-hgrl-s1"]["reward"] == pytest.approx(log["charts/mean_reward"].iloc[-1])
+    shown = json.loads(dvc(project, "metrics", "show", "--json").stdout)
+    assert "II-p1.0-wang-s0" in json.dumps(shown) and "data/results/curves/metrics.json" in json.dumps(shown)
+    assert "data/results/curves/plots/metrics/II-p1.0-hgrl-s0/reward.tsv" in plots
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     assert runs == {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
