@@ -123,10 +123,13 @@ def test_rrd_holds_the_map_graph_decisions_on_sim_time(recorded):
         "/decisions",
         "/conflicts",
         "/episode",
-        "/metrics/decisions",
+        "/agents",
+        "/metrics/cumulative/decisions",
+        "/metrics/counts/agents",
+        "/metrics/speed/mean_speed_mps",
     ):
         assert e in entities, e
-    assert any(e.startswith("/agents/") and e.endswith("/go_prob") for e in entities)
+    assert not any(e.startswith("/agents/") for e in entities)  # no series per agent: one table per step
     logs = []
     for c in chunks:
         if str(c.entity_path) == "/decisions":
@@ -149,6 +152,46 @@ def test_rrd_holds_the_map_graph_decisions_on_sim_time(recorded):
     assert any(t == first["time_s"] and want in text for t, text in logs)
     done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(rrd)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def _views(container) -> list:
+    """Every view of a blueprint container, depth first."""
+    out = []
+    for item in container.contents:
+        out += _views(item) if hasattr(item, "contents") and not hasattr(item, "origin") else [item]
+    return out
+
+
+def test_the_default_layout_names_only_what_the_recording_holds(recorded):
+    """What a person would see without eyes: every view of the blueprint shows entities that the
+    recording holds, and no text-document view is given two documents (the viewer then shows an
+    error instead of the text)."""
+    import rerun.blueprint as rrb
+    import rerun.chunk as rc
+
+    from hgrl.recording import rerun_log
+
+    _, rrd, _ = recorded
+    chunks = rc.RrdReader(rrd).store().stream().to_chunks()
+    components: dict[str, set[str]] = {}
+    for c in chunks:
+        components.setdefault(str(c.entity_path), set()).update(c.to_record_batch().to_pydict())
+    views = _views(rerun_log.blueprint(((-120.0, -120.0), (120.0, 120.0))).root_container)
+    assert len(views) >= 9
+    for view in views:
+        origin = str(view.origin).rstrip("/")
+        below = [e for e in components if e == origin or e.startswith(origin + "/")]
+        assert below, f"view {view.name} shows {origin}, which the recording does not hold"
+        if isinstance(view, rrb.TextDocumentView):
+            documents = [e for e in below if any(k.startswith("TextDocument:") for k in components[e])]
+            assert len(documents) == 1, f"view {view.name} is given {documents}"
+    # the map fits the network; its cooperative and conflict layers are in the recording, hidden
+    # by default (the attention layer shows)
+    (spatial,) = [v for v in views if isinstance(v, rrb.Spatial2DView)]
+    assert "VisualBounds2D" in spatial.properties
+    hidden = set(spatial.visualizer_overrides)
+    assert {"/map/graph/cooperative", "/map/graph/conflict"} <= hidden and "/map/graph/attention" not in hidden
+    assert all(f"/map/graph/{k}" in components for k in ("cooperative", "conflict", "attention"))
 
 
 def run_cli(setup, tmp_path, capsys, *extra):

@@ -1,12 +1,14 @@
 """The rerun recording of one episode: the only module that imports rerun.
 
-A ready layout (blueprint): the map (lane shapes, the box outline), the vehicles (CAV blue, HDV
-black, labelled id and movement), the interaction graph on the map and as graph views (one
-entity per edge type), the Top-K attention of the kept conflict edges, each agent's Go
-probability, the decisions and the resolver's reasons as a log, the reward terms, per-lane
-queues and waits and running metrics, all on the `sim_time` timeline (simulated seconds). Map y
-points up (SUMO's y is negated for the viewer). Per-step data is buffered and sent as columns at
-the end: one call per entity instead of one per step.
+A ready layout (`blueprint`): the map (lane shapes, the box outline), the vehicles (HDV black,
+CAV blue, the agents of the step by what was executed: Go green, Stop red, overridden orange,
+released purple; labelled with id, action and P(Go)), the interaction graph on the map (one
+layer per edge type) and as a graph view at the vehicles' map positions, the Top-K attention
+of the kept conflict edges, a table of the step's agents (P(Go), chosen, executed, why), the
+decisions and the resolver's reasons as a log, the reward terms, per-lane queues and waits and
+running metrics grouped by scale, all on the `sim_time` timeline (simulated seconds). Map y
+points up (SUMO's y is negated for the viewer). Per-step data is buffered and sent as columns
+at the end: one call per entity instead of one per step.
 """
 
 from __future__ import annotations
@@ -41,26 +43,59 @@ def _flip(xy) -> np.ndarray:
     return a
 
 
-def blueprint():
+GRAPH_KINDS = ("cooperative", "conflict", "interacts")  # "interacts": the homogeneous graph (GNN ablation)
+GO_RGB = (30, 160, 60)  # an agent's executed Go
+STOP_RGB = (200, 30, 30)  # an agent's executed Stop, its own choice
+OVERRIDE_RGB = (255, 140, 0)  # the resolver turned the agent's Go into a Stop
+RELEASE_RGB = (150, 60, 200)  # the hold bound executed a Go for an agent held past env.max_hold_s
+MAP_MARGIN_M = 5.0
+
+
+def blueprint(bounds: tuple[tuple[float, float], tuple[float, float]]) -> rrb.Blueprint:
+    """The default layout. Left: the map, fitted to the network (`bounds`, viewer coordinates),
+    with the attention edges shown and the cooperative and conflict edges as layers hidden by
+    default (the eye icon in the blueprint panel shows them), and the decision log. Middle:
+    the interaction graph at the vehicles' map positions, and the agents of the current step.
+    Right: time series, each of quantities on one scale, then the episode and the conflict
+    relation, one document per view."""
+    (x0, y0), (x1, y1) = bounds
+    hidden = {f"/map/graph/{k}": rrb.EntityBehavior(visible=False) for k in GRAPH_KINDS}
+    legend = rrb.PlotLegend(corner=rrb.Corner2D.RightTop)
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(
-                rrb.Spatial2DView(origin="/map", name="Intersection"),
+                rrb.Spatial2DView(
+                    origin="/map",
+                    name="Intersection (vehicles: decision of the step; layers in the blueprint panel)",
+                    visual_bounds=rrb.VisualBounds2D(x_range=(x0, x1), y_range=(y0, y1)),
+                    overrides=hidden,
+                ),
                 rrb.TextLogView(origin="/decisions", name="Decisions"),
                 row_shares=[3, 1],
             ),
             rrb.Vertical(
-                rrb.GraphView(origin="/graph", name="Interaction graph"),
-                rrb.TimeSeriesView(origin="/agents", name="Go probability per agent"),
-                rrb.TimeSeriesView(origin="/reward", name="Reward terms (mean over agents)"),
-                rrb.TimeSeriesView(origin="/lanes", name="Queues and waits per lane"),
-                rrb.TimeSeriesView(origin="/metrics", name="Running metrics"),
+                rrb.GraphView(
+                    origin="/graph",
+                    name="Interaction graph (map positions; cooperative edges hidden)",
+                    overrides={"/graph/cooperative": rrb.EntityBehavior(visible=False)},
+                ),
+                rrb.TextDocumentView(origin="/agents", name="Agents of this step"),
+                row_shares=[3, 2],
             ),
             rrb.Vertical(
-                rrb.TextDocumentView(origin="/episode", name="Episode"),
-                rrb.TextDocumentView(origin="/conflicts", name="Conflict relation"),
+                rrb.TimeSeriesView(origin="/reward", name="Reward terms (mean over agents)", plot_legend=legend),
+                rrb.TimeSeriesView(origin="/metrics/counts", name="Vehicles, CAVs, agents", plot_legend=legend),
+                rrb.TimeSeriesView(origin="/metrics/speed", name="Mean speed [m/s]", plot_legend=legend),
+                rrb.TimeSeriesView(
+                    origin="/metrics/cumulative", name="Decisions, overrides (cumulative)", plot_legend=legend
+                ),
+                rrb.TimeSeriesView(origin="/lanes", name="Queues [veh] and waits [s] per lane", plot_legend=legend),
+                rrb.Tabs(
+                    rrb.TextDocumentView(origin="/episode", name="Episode"),
+                    rrb.TextDocumentView(origin="/conflicts", name="Conflict relation"),
+                ),
             ),
-            column_shares=[3, 2, 1],
+            column_shares=[3, 2, 2],
         ),
         collapse_panels=True,
     )
@@ -79,9 +114,10 @@ class RerunLog:
         # Large batches: a few big chunks compress far better than one per step and entity.
         batching = rr.ChunkBatcherConfig(flush_tick=3600.0, flush_num_bytes=32 << 20)
         self.rec = rr.RecordingStream("hgrl", recording_id=rid, batcher_config=batching)
-        self.rec.save(path, default_blueprint=blueprint())
-        rec = self.rec
         net = sumolib.net.readNet(str(scn.net_file), withInternal=False)
+        (x0, y0, x1, y1), m = net.getBoundary(), MAP_MARGIN_M
+        self.rec.save(path, default_blueprint=blueprint(((x0 - m, -y1 - m), (x1 + m, -y0 + m))))
+        rec = self.rec
         strips = [_flip(lane.getShape()) for edge in net.getEdges() for lane in edge.getLanes()]
         rec.log("/map/lanes", rr.LineStrips2D(strips, colors=LANE_RGB, radii=0.15, draw_order=0.0), static=True)
         box = list(net.getNode(JUNCTION_ID).getShape())
@@ -98,11 +134,10 @@ class RerunLog:
             static=True,
         )
         info = "\n".join(f"| {k} | {v} |" for k, v in sorted(meta.items()))
-        rec.log(
-            "/episode", rr.TextDocument(f"| key | value |\n|---|---|\n{info}", media_type="text/markdown"), static=True
-        )
+        self._episode = f"## Episode\n\n| key | value |\n|---|---|\n{info}\n"
+        rec.log("/episode", rr.TextDocument(self._episode + "\n(running)", media_type="text/markdown"), static=True)
         rec.log("/map/vehicles", rr.Points2D.from_fields(radii=1.2, draw_order=10.0), static=True)
-        for kind, rgb in (("cooperative", COOP_RGB), ("conflict", CONF_RGB), ("interacts", COOP_RGB)):
+        for kind, rgb in zip(GRAPH_KINDS, (COOP_RGB, CONF_RGB, COOP_RGB), strict=True):
             rec.log(
                 f"/map/graph/{kind}", rr.LineStrips2D.from_fields(colors=rgb, radii=0.2, draw_order=5.0), static=True
             )
@@ -110,13 +145,18 @@ class RerunLog:
         for lane in self.lanes:
             rec.log(f"/lanes/{lane}/queue_veh", rr.SeriesLines(names=f"{lane} queue [veh]"), static=True)
             rec.log(f"/lanes/{lane}/wait_s", rr.SeriesLines(names=f"{lane} wait [s]"), static=True)
+        self._agents_times: list[float] = []
+        self._agents_texts: list[str] = []
 
     def finish(self, final: dict) -> None:
-        """The result table, then every buffered column; flush and close the file."""
+        """The episode document with its result (one document), then every buffered column;
+        flush and close the file."""
         text = "\n".join(f"| {k} | {v} |" for k, v in sorted(final.items()))
         self.rec.log(
-            "/episode/result",
-            rr.TextDocument("| metric | value |\n|---|---|\n" + text, media_type="text/markdown"),
+            "/episode",
+            rr.TextDocument(
+                f"{self._episode}\n## Result\n\n| metric | value |\n|---|---|\n{text}\n", media_type="text/markdown"
+            ),
             static=True,
         )
         self._send_columns()
@@ -161,7 +201,10 @@ class RerunLog:
         for kind, g in self._graphs.items():
             self.rec.log(f"/graph/{kind}", rr.GraphEdges.from_fields(graph_type="directed"), static=True)
             nodes = rr.GraphNodes.columns(
-                node_ids=g["ids"], labels=g["labels"], colors=np.asarray(g["colors"], dtype=np.uint8).reshape(-1, 3)
+                node_ids=g["ids"],
+                labels=g["labels"],
+                colors=np.asarray(g["colors"], dtype=np.uint8).reshape(-1, 3),
+                positions=np.asarray(g["positions"], dtype=np.float32).reshape(-1, 2),
             )
             edges = rr.GraphEdges.columns(edges=np.asarray(g["edges"], dtype=str).reshape(-1, 2))
             self.rec.send_columns(
@@ -173,6 +216,14 @@ class RerunLog:
         for entity, (times, values) in self._series.items():
             self.rec.send_columns(
                 entity, indexes=[rr.TimeColumn(TIMELINE, duration=times)], columns=rr.Scalars.columns(scalars=values)
+            )
+        if self._agents_times:
+            self.rec.send_columns(
+                "/agents",
+                indexes=[rr.TimeColumn(TIMELINE, duration=self._agents_times)],
+                columns=rr.TextDocument.columns(
+                    text=self._agents_texts, media_type=["text/markdown"] * len(self._agents_texts)
+                ),
             )
         if self._texts:
             times, texts, levels = zip(*self._texts, strict=True)
@@ -186,34 +237,36 @@ class RerunLog:
         """One decision step: map, graph, attention, decisions, reward terms, lanes, running metrics."""
         rec = self.rec
         rec.set_time(TIMELINE, duration=t)
+        decided = {d["vehicle"]: d for d in decisions}
         ids = sorted(snap.vehicles)
         states = [snap.vehicles[v] for v in ids]
         self._rows(
             "/map/vehicles",
             t,
             positions=_flip([(s.x_m, s.y_m) for s in states]),
-            colors=[CAV_RGB if s.is_cav else HDV_RGB for s in states],
-            labels=[f"{v} ({s.movement})" for v, s in zip(ids, states, strict=True)],
+            colors=[_vehicle_rgb(s.is_cav, decided.get(v)) for v, s in zip(ids, states, strict=True)],
+            labels=[_vehicle_label(v, decided[v]) if v in decided else "" for v in ids],  # agents only: fewer overlaps
         )
         pos = {n["id"]: (n["x_m"], -n["y_m"]) for n in graph["nodes"]}
         by_type: dict[str, list[dict]] = {}
         for e in graph["edges"]:
             by_type.setdefault(e["type"], []).append(e)
         nodes = graph["nodes"]
-        for kind in ("cooperative", "conflict", "interacts"):
+        for kind in GRAPH_KINDS:
             if kind == "interacts" and kind not in by_type:
                 continue  # only the homogeneous graph of the GNN ablation has this type
             edges = by_type.get(kind, [])
             self._rows(f"/map/graph/{kind}", t, strips=_segments(edges, pos))
             g = self._graphs.setdefault(
-                kind, {k: [] for k in ("times", "n_nodes", "n_edges", "ids", "labels", "colors", "edges")}
+                kind, {k: [] for k in ("times", "n_nodes", "n_edges", "ids", "labels", "colors", "positions", "edges")}
             )
             g["times"].append(t)
             g["n_nodes"].append(len(nodes))
             g["n_edges"].append(len(edges))
             g["ids"] += [n["id"] for n in nodes]
             g["labels"] += [f"{n['id']} ({n['movement']})" for n in nodes]
-            g["colors"] += [CAV_RGB if n["agent"] else LANE_RGB for n in nodes]
+            g["colors"] += [_vehicle_rgb(True, decided.get(n["id"])) if n["agent"] else LANE_RGB for n in nodes]
+            g["positions"] += [pos[n["id"]] for n in nodes]
             g["edges"] += [(e["source"], e["target"]) for e in edges]
         kept = [e for e in by_type.get("conflict", []) if e["attention"] is not None]
         self._rows(
@@ -224,11 +277,14 @@ class RerunLog:
             labels=[f"{e['attention']:.2f}" for e in kept],
         )
         terms: dict[str, list[float]] = {}
+        table = ["| agent | movement | P(Go) | chose | executed | why |", "|---|---|---|---|---|---|"]
         for d in decisions:
-            if d["go_prob"] is not None:
-                self._scalar(f"/agents/{d['vehicle']}/go_prob", t, d["go_prob"])
             for name, v in d["reward_terms"].items():
                 terms.setdefault(name, []).append(v)
+            why = d["override"] or ("released" if d.get("released") else "")
+            prob = "" if d["go_prob"] is None else f"{d['go_prob']:.2f}"
+            chose, executed = ACTIONS[d["action"]], ACTIONS[d["executed"]]
+            table.append(f"| {d['vehicle']} | {d['movement']} | {prob} | {chose} | {executed} | {why} |")
             line = (
                 f"t={t:.1f} s {d['vehicle']} ({d['movement']}): "
                 + ("" if d["go_prob"] is None else f"P(Go)={d['go_prob']:.2f} ")
@@ -238,13 +294,34 @@ class RerunLog:
                 + f", reward {d['reward']:.3f}"
             )
             self._texts.append((t, line, "WARN" if d["override"] else "INFO"))
+        self._agents_times.append(t)
+        self._agents_texts.append(f"t = {t:.1f} s, {len(decisions)} agents\n\n" + "\n".join(table))
         for name, values in terms.items():
             self._scalar(f"/reward/{name}", t, float(np.mean(values)))
         for lane in self.lanes:
             self._scalar(f"/lanes/{lane}/queue_veh", t, metrics["queue_veh"][lane])
             self._scalar(f"/lanes/{lane}/wait_s", t, metrics["wait_s"][lane])
-        for k in ("vehicles", "cavs", "agents", "decisions", "overrides", "mean_speed_mps"):
-            self._scalar(f"/metrics/{k}", t, float(metrics[k]))
+        for k in ("vehicles", "cavs", "agents"):
+            self._scalar(f"/metrics/counts/{k}", t, float(metrics[k]))
+        self._scalar("/metrics/speed/mean_speed_mps", t, float(metrics["mean_speed_mps"]))
+        for k in ("decisions", "overrides"):
+            self._scalar(f"/metrics/cumulative/{k}", t, float(metrics[k]))
+
+
+def _vehicle_rgb(is_cav: bool, decision: dict | None) -> tuple[int, int, int]:
+    """HDV black, CAV blue; an agent of the step by what was executed and why."""
+    if decision is None:
+        return CAV_RGB if is_cav else HDV_RGB
+    if decision["override"] is not None:
+        return OVERRIDE_RGB
+    if decision.get("released") and decision["action"] != decision["executed"]:
+        return RELEASE_RGB
+    return GO_RGB if decision["executed"] == 1 else STOP_RGB
+
+
+def _vehicle_label(vehicle: str, decision: dict) -> str:
+    prob = "" if decision["go_prob"] is None else f" {decision['go_prob']:.2f}"
+    return f"{vehicle} {ACTIONS[decision['executed']]}{prob}"
 
 
 def _segments(edges: list[dict], pos: dict[str, tuple[float, float]]) -> np.ndarray:
