@@ -121,6 +121,9 @@ train:                          # the training runs of every learned cell
   plateau_entropy_tol: 0.02     # the mean policy entropy by at most this [nats]
   stop_at_plateau: false        # end a run there; off: a flat curve can also be a policy that has not started
                                 # to learn (I, p 0.5: entropy flat at 0.65, "plateau" at update 10)
+  hold_bound: false             # training episodes with the hold bound (env.max_hold_s) too; off: it is a
+                                # shield of evaluation only. Trained with it, HGRL learns to Stop and be released
+                                # (I p1.0, 15 updates: 40.1 / 59.6 / 87.5 s for all three seeds, the resolver 22.9 / 31.0 / 47.1)
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
   seeds: [100, 101, 102]        # scenario seeds of every evaluated cell (training uses seeds >= 1e6)

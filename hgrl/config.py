@@ -330,6 +330,7 @@ class TrainConfig:
     plateau_return_tol: float = 0.05
     plateau_entropy_tol: float = 0.02
     stop_at_plateau: bool = False  # end a run at its plateau (else train the full budget)
+    hold_bound: bool = False  # training episodes with env.max_hold_s too (else it applies to evaluation only)
 
     def validate(self, key: str) -> None:
         _require(len(self.seeds) > 0, f"{key}.seeds", "must list at least one seed")

@@ -89,7 +89,9 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert (log["global_step"].diff().dropna() > 0).all()
     payload = checkpoint.load(trained)
     assert payload["complete"] and payload["iteration"] == 2
-    assert payload["meta"]["config"] == cfg.to_dict()
+    # trained without the hold bound (train.hold_bound off): a shield of evaluation only
+    assert cfg.env.max_hold_s == 10.0 and not cfg.train.hold_bound
+    assert payload["meta"]["config"] == cfg.replace("env", max_hold_s=0.0).to_dict()
     assert payload["meta"]["versions"]["sumo"] == "1.28.0" and "torch" in payload["meta"]["versions"]
     assert payload["meta"]["obs_dim"] == 28
 

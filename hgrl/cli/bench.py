@@ -84,9 +84,10 @@ def bench_train(
 
     from hgrl.learn.registry import METHODS, obs_dim_of  # noqa: PLC0415
     from hgrl.learn.rollout import RolloutWorkers  # noqa: PLC0415
+    from hgrl.learn.train import training_config  # noqa: PLC0415
     from hgrl.model import ModelDims  # noqa: PLC0415
 
-    cfg = METHODS[method].configure(cfg)
+    cfg = training_config(cfg, method)
     with tempfile.TemporaryDirectory() as tmp:
         dims = ModelDims.from_config(cfg, obs_dim_of(cfg, method, intersection, tmp))
     torch.set_num_threads(cfg.ppo.torch_threads)

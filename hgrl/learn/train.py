@@ -74,6 +74,14 @@ def plateaued(rows: list[dict], cfg: TrainConfig, exploring: bool = False) -> bo
     return bool(abs(entropy[w:].mean() - entropy[:w].mean()) <= cfg.plateau_entropy_tol)
 
 
+def training_config(cfg: Config, method: str) -> Config:
+    """The params a run of `method` trains with: its registry entry's (`Method.configure`), and
+    without the hold bound unless `train.hold_bound` (the bound is then a shield of evaluation:
+    trained with it, a policy learns to Stop and be released, see params.yaml)."""
+    cfg = METHODS[method].configure(cfg)
+    return cfg if cfg.train.hold_bound else cfg.replace("env", max_hold_s=0.0)
+
+
 def train(
     cfg: Config,
     intersection: str,
@@ -85,7 +93,7 @@ def train(
     log=print,
 ) -> dict:
     """Train (or resume) into `out`; returns the final checkpoint payload."""
-    cfg = METHODS[method].configure(cfg)
+    cfg = training_config(cfg, method)
     out.mkdir(parents=True, exist_ok=True)
     ckpt_path = out / checkpoint.FILE
     obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir)
