@@ -168,6 +168,7 @@ LAYERS = [
         "hgrl.cli.evaluate",
         "hgrl.cli.conflicts",
         "hgrl.cli.bench",
+        "hgrl.cli.shots",
     ),
 ]
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -282,3 +283,18 @@ def test_a_failed_recorded_episode_leaves_nothing_behind(setup, tmp_path):
     with pytest.raises(RuntimeError, match="controller failed"):
         run_episode(cfg, _FailsMidway(), *CELL, scenario_dir=scn, observer=observer)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(shutil.which("chromium") is None, reason="needs Debian's chromium (apt-get install chromium)")
+def test_the_recording_renders_in_a_browser_without_viewer_errors(recorded, tmp_path):
+    """The recording served on 127.0.0.1 and opened in headless Chromium (`hgrl.cli.shots`):
+    the screenshot is a drawn page, not a blank one, and the console shows no viewer error."""
+    from hgrl.cli import shots
+
+    _, rrd, mcap = recorded
+    t = float(sorted(trace_reader.read_trace(mcap)["time_s"].unique())[10])
+    lines = shots.shoot(rrd, [t], tmp_path, wait_s=40.0, size=(1280, 800))
+    (png,) = tmp_path.glob("*.png")
+    assert png.stat().st_size > 50_000  # a blank page is a few kB
+    assert any("Wasm loaded" in line for line in lines)  # the viewer started
+    assert shots.viewer_errors(lines) == []

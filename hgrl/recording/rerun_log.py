@@ -51,14 +51,18 @@ RELEASE_RGB = (150, 60, 200)  # the hold bound executed a Go for an agent held p
 MAP_MARGIN_M = 5.0
 
 
-def blueprint(bounds: tuple[tuple[float, float], tuple[float, float]]) -> rrb.Blueprint:
+Bounds = tuple[tuple[float, float], tuple[float, float]]  # ((x0, y0), (x1, y1)), viewer coordinates
+
+
+def blueprint(bounds: Bounds, graph_bounds: Bounds | None = None) -> rrb.Blueprint:
     """The default layout. Left: the map, fitted to the network (`bounds`, viewer coordinates),
     with the attention edges shown and the cooperative and conflict edges as layers hidden by
     default (the eye icon in the blueprint panel shows them), and the decision log. Middle:
     the interaction graph at the vehicles' map positions, and the agents of the current step.
     Right: time series, each of quantities on one scale, then the episode and the conflict
-    relation, one document per view."""
+    relation, one document per view. `graph_bounds`: the graph view's extent (default `bounds`)."""
     (x0, y0), (x1, y1) = bounds
+    (gx0, gy0), (gx1, gy1) = graph_bounds or bounds
     hidden = {f"/map/graph/{k}": rrb.EntityBehavior(visible=False) for k in GRAPH_KINDS}
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightTop)
     return rrb.Blueprint(
@@ -77,6 +81,7 @@ def blueprint(bounds: tuple[tuple[float, float], tuple[float, float]]) -> rrb.Bl
                 rrb.GraphView(
                     origin="/graph",
                     name="Interaction graph (map positions; cooperative edges hidden)",
+                    visual_bounds=rrb.VisualBounds2D(x_range=(gx0, gx1), y_range=(gy0, gy1)),
                     overrides={"/graph/cooperative": rrb.EntityBehavior(visible=False)},
                 ),
                 rrb.TextDocumentView(origin="/agents", name="Agents of this step"),
@@ -116,7 +121,10 @@ class RerunLog:
         self.rec = rr.RecordingStream("hgrl", recording_id=rid, batcher_config=batching)
         net = sumolib.net.readNet(str(scn.net_file), withInternal=False)
         (x0, y0, x1, y1), m = net.getBoundary(), MAP_MARGIN_M
-        self.rec.save(path, default_blueprint=blueprint(((x0 - m, -y1 - m), (x1 + m, -y0 + m))))
+        cx, cy = net.getNode(JUNCTION_ID).getCoord()
+        r = cfg.graph.node_range_m + 20.0  # graph nodes: within node_range_m of the line, or in the box
+        layout = blueprint(((x0 - m, -y1 - m), (x1 + m, -y0 + m)), ((cx - r, -cy - r), (cx + r, -cy + r)))
+        self.rec.save(path, default_blueprint=layout)
         rec = self.rec
         strips = [_flip(lane.getShape()) for edge in net.getEdges() for lane in edge.getLanes()]
         rec.log("/map/lanes", rr.LineStrips2D(strips, colors=LANE_RGB, radii=0.15, draw_order=0.0), static=True)
@@ -200,6 +208,8 @@ class RerunLog:
 
         for kind, g in self._graphs.items():
             self.rec.log(f"/graph/{kind}", rr.GraphEdges.from_fields(graph_type="directed"), static=True)
+            # nodes as dots at their map positions (labels on hover: a few dozen overlap otherwise)
+            self.rec.log(f"/graph/{kind}", rr.GraphNodes.from_fields(show_labels=False, radii=1.2), static=True)
             nodes = rr.GraphNodes.columns(
                 node_ids=g["ids"],
                 labels=g["labels"],
@@ -264,7 +274,7 @@ class RerunLog:
             g["n_nodes"].append(len(nodes))
             g["n_edges"].append(len(edges))
             g["ids"] += [n["id"] for n in nodes]
-            g["labels"] += [f"{n['id']} ({n['movement']})" for n in nodes]
+            g["labels"] += [n["id"] for n in nodes]
             g["colors"] += [_vehicle_rgb(True, decided.get(n["id"])) if n["agent"] else LANE_RGB for n in nodes]
             g["positions"] += [pos[n["id"]] for n in nodes]
             g["edges"] += [(e["source"], e["target"]) for e in edges]
