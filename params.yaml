@@ -66,6 +66,8 @@ ppo:                            # SPEC section 6
   workers: 2                    # rollout subprocesses (one libsumo each)
   episodes_per_worker: 1        # episodes per worker per update
   horizon_s: 300.0              # demand horizon of a training episode (demand level drawn per episode)
+  drain_s: 120.0                # a training episode ends at most this long after its horizon (episode.drain_max_s
+                                # is for evaluation); agents still acting are truncated, their return bootstrapped
   learning_rate: 3.0e-4
   anneal_lr: true
   gamma: 0.99

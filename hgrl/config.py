@@ -206,6 +206,7 @@ class PPOConfig:
     workers: int = 2  # rollout subprocesses, one libsumo each (0: in the training process)
     episodes_per_worker: int = 1
     horizon_s: float = 600.0  # demand horizon of a training episode
+    drain_s: float = 120.0  # a training episode ends at most this long after its horizon (agents left: truncated)
     learning_rate: float = 3.0e-4
     anneal_lr: bool = True
     gamma: float = 0.99
@@ -226,6 +227,7 @@ class PPOConfig:
             _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
         _require(self.workers >= 0, f"{key}.workers", "must be >= 0")
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
+        _require(self.drain_s >= 0, f"{key}.drain_s", "must be >= 0")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
         _require(self.reward_scale > 0, f"{key}.reward_scale", "must be > 0")
         _require(

@@ -91,7 +91,9 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert payload["complete"] and payload["iteration"] == 2
     # trained without the hold bound (train.hold_bound off): a shield of evaluation only
     assert cfg.env.max_hold_s == 10.0 and not cfg.train.hold_bound
-    assert payload["meta"]["config"] == cfg.replace("env", max_hold_s=0.0).to_dict()
+    # and with the training drain (ppo.drain_s) in place of the evaluation's
+    trained_with = cfg.replace("env", max_hold_s=0.0).replace("episode", drain_max_s=cfg.ppo.drain_s)
+    assert payload["meta"]["config"] == trained_with.to_dict()
     assert payload["meta"]["versions"]["sumo"] == "1.28.0" and "torch" in payload["meta"]["versions"]
     assert payload["meta"]["obs_dim"] == 28
 

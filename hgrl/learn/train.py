@@ -75,10 +75,12 @@ def plateaued(rows: list[dict], cfg: TrainConfig, exploring: bool = False) -> bo
 
 
 def training_config(cfg: Config, method: str) -> Config:
-    """The params a run of `method` trains with: its registry entry's (`Method.configure`), and
-    without the hold bound unless `train.hold_bound` (the bound is then a shield of evaluation:
-    trained with it, a policy learns to Stop and be released, see params.yaml)."""
-    cfg = METHODS[method].configure(cfg)
+    """The params a run of `method` trains with: its registry entry's (`Method.configure`), the
+    training drain (`ppo.drain_s`: an episode whose policy holds vehicles would otherwise run
+    the whole evaluation drain), and without the hold bound unless `train.hold_bound` (the
+    bound is then a shield of evaluation: trained with it, a policy learns to Stop and be
+    released, see params.yaml)."""
+    cfg = METHODS[method].configure(cfg).replace("episode", drain_max_s=cfg.ppo.drain_s)
     return cfg if cfg.train.hold_bound else cfg.replace("env", max_hold_s=0.0)
 
 
