@@ -3,11 +3,15 @@ over training runs x evaluation seeds and its stratified bootstrap 95 % interval
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pandas as pd
 
+from hgrl.config import ConfigError
 from hgrl.methods import LABELS, LEARNED, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
 from hgrl.stats import cell_stats, iqm, iqm_interval, score_frame, score_matrix
+from hgrl.study import RUN_NAME
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
@@ -151,6 +155,16 @@ TRAINING_COLUMNS = {
     "train/travel_time_s": "travel_time_s",
     "plateau": "plateau",
 }
+
+
+def read_logs(logs_dir: Path) -> dict[str, pd.DataFrame]:
+    """Every training run's log (<logs_dir>/<cell>/s<seed>.csv) by run name (<cell>-s<seed>);
+    a misnamed file is refused."""
+    runs = {f"{f.parent.name}-{f.stem}": pd.read_csv(f) for f in sorted(Path(logs_dir).glob("*/*.csv"))}
+    stale = [name for name in runs if not RUN_NAME.fullmatch(name)]
+    if stale:
+        raise ConfigError(f"--logs: {', '.join(stale)} not <I>-p<rate>-<method>/s<seed>.csv (stale? remove them)")
+    return runs
 
 
 def training_curves(logs: dict[str, pd.DataFrame]) -> pd.DataFrame:

@@ -15,22 +15,10 @@ from pathlib import Path
 import pandas as pd
 
 from hgrl.config import ConfigError
-from hgrl.study import RUN_NAME
-from hgrl.tables import TRAINING_COLUMNS
+from hgrl.tables import TRAINING_COLUMNS, read_logs
 from pipeline.common import run_stage
 
 CURVES = {src: dst for src, dst in TRAINING_COLUMNS.items() if dst != "plateau"}
-
-
-def read_logs(logs_dir: Path) -> dict[str, pd.DataFrame]:
-    """Every run's training log by run name (<cell>-s<seed>); a misnamed file is refused."""
-    runs = {f"{f.parent.name}-{f.stem}": pd.read_csv(f) for f in sorted(logs_dir.glob("*/*.csv"))}
-    stale = [name for name in runs if not RUN_NAME.fullmatch(name)]
-    if stale:
-        raise ConfigError(f"--logs: {', '.join(stale)} not <I>-p<rate>-<method>/s<seed>.csv (stale? remove them)")
-    if not runs:
-        raise ConfigError(f"--logs: no training logs in {logs_dir}")
-    return runs
 
 
 def log_curves(runs: dict[str, pd.DataFrame], out: Path) -> None:
@@ -57,6 +45,8 @@ def main(argv: list[str] | None = None) -> int:
 
     def body() -> None:
         runs = read_logs(args.logs)
+        if not runs:
+            raise ConfigError(f"--logs: no training logs in {args.logs}")
         log_curves(runs, args.out)
         print(f"wrote {args.out} ({len(runs)} runs)")
 

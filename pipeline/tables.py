@@ -20,7 +20,7 @@ from hgrl.config import Config, ConfigError
 from hgrl.methods import LEARNED
 from hgrl.metrics import METRICS, PLOTTED_METRICS
 from hgrl.stats import RUN
-from hgrl.study import RUN_NAME, cell_name
+from hgrl.study import cell_name
 from pipeline.common import run_stage
 
 
@@ -206,10 +206,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path) -> None:
             curves = tables.penetration_curves(rows, x, m)
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
             _penetration_figure(out / "figures" / f"{x}_{m}.png", curves, m, f"Intersection {x}")
-    runs = {f"{f.parent.name}-{f.stem}": pd.read_csv(f) for f in sorted(logs_dir.glob("*/*.csv"))}
-    stale = [name for name in runs if not RUN_NAME.fullmatch(name)]
-    if stale:
-        raise ConfigError(f"--logs: {', '.join(stale)} not <I>-p<rate>-<method>/s<seed>.csv (stale? remove them)")
+    runs = tables.read_logs(logs_dir)
     if runs:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)
