@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import jsonschema
+import numpy as np
 import pytest
 import yaml
 from mcap.reader import make_reader
@@ -193,6 +194,19 @@ def test_the_default_layout_names_only_what_the_recording_holds(recorded):
     hidden = set(spatial.visualizer_overrides)
     assert {"/map/graph/cooperative", "/map/graph/conflict"} <= hidden and "/map/graph/attention" not in hidden
     assert all(f"/map/graph/{k}" in components for k in ("cooperative", "conflict", "attention"))
+    # the viewer opens paused at the first decision, its time field on the bottom row (where
+    # hgrl.cli.shots types a time); the graph view's nodes fill its panel (scene units, centred)
+    panel = rerun_log.blueprint(((-1.0, -1.0), (1.0, 1.0))).time_panel
+    assert (str(panel.state), str(panel.timeline), str(panel.play_state)) == ("collapsed", "sim_time", "paused")
+    rows = [
+        row
+        for c in chunks
+        if str(c.entity_path) == "/graph/conflict"
+        for row in c.to_record_batch().to_pydict().get("GraphNodes:positions", [])
+    ]
+    xy = np.array([p for row in rows if row for p in row], dtype=float)
+    span = np.abs(xy).max() / rerun_log.GRAPH_SCALE  # metres from the junction centre
+    assert 20.0 < span < 250.0
 
 
 def run_cli(setup, tmp_path, capsys, *extra):

@@ -155,8 +155,9 @@ def _seek(tools: DevTools, session: str, size: tuple[int, int], t: float) -> Non
     _key(tools, session, "Enter", "Enter", 13, text="\r")
 
 
-def shoot(rrd: Path, times: list[float], out: Path, wait_s: float, size: tuple[int, int]) -> list[str]:
-    """One PNG per time in `out`; returns the browser console's lines."""
+def shoot(rrd: Path, times: list[float | None], out: Path, wait_s: float, size: tuple[int, int]) -> list[str]:
+    """One PNG per time in `out` (`None`: the time the viewer opens at, `<stem>-open.png`);
+    returns the browser console's lines."""
     browser = shutil.which("chromium") or shutil.which("chromium-headless-shell")
     if browser is None:
         raise SystemExit("error: no Chromium on PATH (Debian: apt-get install chromium)")
@@ -203,10 +204,14 @@ def shoot(rrd: Path, times: list[float], out: Path, wait_s: float, size: tuple[i
                     )
                     tools.call("Page.navigate", session, url=url)
                     time.sleep(wait_s)  # real time: the viewer loads, decodes and draws
-                    _seek(tools, session, size, t)
-                    time.sleep(min(wait_s, 20.0))  # and draws the new time
+                    if t is None:  # as the viewer opens the recording
+                        name = "open"
+                    else:
+                        _seek(tools, session, size, t)
+                        time.sleep(min(wait_s, 20.0))  # and draws the new time
+                        name = f"t{t:g}"
                     png = tools.call("Page.captureScreenshot", session, format="png")["data"]
-                    path = out / f"{rrd.stem}-t{t:g}.png"
+                    path = out / f"{rrd.stem}-{name}.png"
                     path.write_bytes(base64.b64decode(png))
                     print(f"wrote {path}", flush=True)
                     tools.call("Target.closeTarget", targetId=target)
@@ -226,6 +231,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("rrd", type=Path)
     p.add_argument("--times", type=float, nargs="+", default=[60.0, 300.0, 600.0], help="sim_time [s] of each shot")
+    p.add_argument("--opening", action="store_true", help="also one shot as the viewer opens (`<stem>-open.png`)")
     p.add_argument("--out", type=Path, default=Path("data/runs/shots"))
     p.add_argument("--wait-s", type=float, default=60.0)
     p.add_argument("--size", type=int, nargs=2, default=[1600, 1000], metavar=("W", "H"))
@@ -233,7 +239,8 @@ def main(argv: list[str] | None = None) -> int:
     if not args.rrd.is_file():
         print(f"error: {args.rrd} does not exist", file=sys.stderr)
         return 2
-    lines = shoot(args.rrd, args.times, args.out, args.wait_s, tuple(args.size))
+    times = ([None] if args.opening else []) + args.times
+    lines = shoot(args.rrd, times, args.out, args.wait_s, tuple(args.size))
     errors = viewer_errors(lines)
     for line in errors:
         print(f"console: {line}", file=sys.stderr)

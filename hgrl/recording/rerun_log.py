@@ -49,6 +49,10 @@ STOP_RGB = (200, 30, 30)  # an agent's executed Stop, its own choice
 OVERRIDE_RGB = (255, 140, 0)  # the resolver turned the agent's Go into a Stop
 RELEASE_RGB = (150, 60, 200)  # the hold bound executed a Go for an agent held past env.max_hold_s
 MAP_MARGIN_M = 5.0
+# The graph view draws one scene unit per screen point and, in rerun 0.41, does not apply the
+# blueprint's visual bounds: graph nodes sit at (map position - junction centre) x GRAPH_SCALE,
+# so the approaches' last node_range_m metres fill the view (checked with hgrl.cli.shots).
+GRAPH_SCALE = 4.0
 
 
 Bounds = tuple[tuple[float, float], tuple[float, float]]  # ((x0, y0), (x1, y1)), viewer coordinates
@@ -60,7 +64,8 @@ def blueprint(bounds: Bounds, graph_bounds: Bounds | None = None) -> rrb.Bluepri
     default (the eye icon in the blueprint panel shows them), and the decision log. Middle:
     the interaction graph at the vehicles' map positions, and the agents of the current step.
     Right: time series, each of quantities on one scale, then the episode and the conflict
-    relation, one document per view. `graph_bounds`: the graph view's extent (default `bounds`)."""
+    relation, one document per view. `graph_bounds`: the graph view's extent in its scene units
+    (default `bounds`). The time panel starts collapsed and paused at the start of the episode."""
     (x0, y0), (x1, y1) = bounds
     (gx0, gy0), (gx1, gy1) = graph_bounds or bounds
     hidden = {f"/map/graph/{k}": rrb.EntityBehavior(visible=False) for k in GRAPH_KINDS}
@@ -102,6 +107,7 @@ def blueprint(bounds: Bounds, graph_bounds: Bounds | None = None) -> rrb.Bluepri
             ),
             column_shares=[3, 2, 2],
         ),
+        rrb.TimePanel(state="collapsed", timeline=TIMELINE, play_state="paused"),
         collapse_panels=True,
     )
 
@@ -121,9 +127,9 @@ class RerunLog:
         self.rec = rr.RecordingStream("hgrl", recording_id=rid, batcher_config=batching)
         net = sumolib.net.readNet(str(scn.net_file), withInternal=False)
         (x0, y0, x1, y1), m = net.getBoundary(), MAP_MARGIN_M
-        cx, cy = net.getNode(JUNCTION_ID).getCoord()
-        r = cfg.graph.node_range_m + 20.0  # graph nodes: within node_range_m of the line, or in the box
-        layout = blueprint(((x0 - m, -y1 - m), (x1 + m, -y0 + m)), ((cx - r, -cy - r), (cx + r, -cy + r)))
+        self._centre = net.getNode(JUNCTION_ID).getCoord()
+        r = (cfg.graph.node_range_m + 20.0) * GRAPH_SCALE  # graph nodes: within node_range_m of the line, or in the box
+        layout = blueprint(((x0 - m, -y1 - m), (x1 + m, -y0 + m)), ((-r, -r), (r, r)))
         self.rec.save(path, default_blueprint=layout)
         rec = self.rec
         strips = [_flip(lane.getShape()) for edge in net.getEdges() for lane in edge.getLanes()]
@@ -209,7 +215,7 @@ class RerunLog:
         for kind, g in self._graphs.items():
             self.rec.log(f"/graph/{kind}", rr.GraphEdges.from_fields(graph_type="directed"), static=True)
             # nodes as dots at their map positions (labels on hover: a few dozen overlap otherwise)
-            self.rec.log(f"/graph/{kind}", rr.GraphNodes.from_fields(show_labels=False, radii=1.2), static=True)
+            self.rec.log(f"/graph/{kind}", rr.GraphNodes.from_fields(show_labels=False, radii=5.0), static=True)
             nodes = rr.GraphNodes.columns(
                 node_ids=g["ids"],
                 labels=g["labels"],
@@ -258,6 +264,8 @@ class RerunLog:
             labels=[_vehicle_label(v, decided[v]) if v in decided else "" for v in ids],  # agents only: fewer overlaps
         )
         pos = {n["id"]: (n["x_m"], -n["y_m"]) for n in graph["nodes"]}
+        (cx, cy), k = self._centre, GRAPH_SCALE
+        scene = {n["id"]: ((n["x_m"] - cx) * k, (cy - n["y_m"]) * k) for n in graph["nodes"]}
         by_type: dict[str, list[dict]] = {}
         for e in graph["edges"]:
             by_type.setdefault(e["type"], []).append(e)
@@ -276,7 +284,7 @@ class RerunLog:
             g["ids"] += [n["id"] for n in nodes]
             g["labels"] += [n["id"] for n in nodes]
             g["colors"] += [_vehicle_rgb(True, decided.get(n["id"])) if n["agent"] else LANE_RGB for n in nodes]
-            g["positions"] += [pos[n["id"]] for n in nodes]
+            g["positions"] += [scene[n["id"]] for n in nodes]
             g["edges"] += [(e["source"], e["target"]) for e in edges]
         kept = [e for e in by_type.get("conflict", []) if e["attention"] is not None]
         self._rows(
