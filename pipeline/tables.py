@@ -138,36 +138,55 @@ def _penetration_figure(path: Path, curves: pd.DataFrame, metric: str, title: st
 
 def _training_figure(path: Path, curves: pd.DataFrame) -> None:
     """Every model's training: mean agent reward, policy entropy and the training episodes'
-    travel time per update, one colour per method."""
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4), dpi=100)
+    travel time per update; one row of plots per intersection, one colour per method, one line
+    per cell (the mean over its training seeds) with the spread over the seeds (min to max) as a
+    band; a dot where a run reached its plateau."""
+    curves = curves.assign(
+        cell=curves["run"].str.rsplit("-", n=1).str[0], intersection=curves["run"].str.split("-").str[0]
+    )
+    intersections = sorted(curves["intersection"].unique())
+    fig, axes = plt.subplots(len(intersections), 3, figsize=(13, 3.6 * len(intersections)), dpi=100, squeeze=False)
     methods = list(dict.fromkeys(curves["method"]))
     colours = _colours(methods)
-    for ax, (col, label) in zip(
-        axes,
-        (("reward", "mean agent reward"), ("entropy", "policy entropy"), ("travel_time_s", "training travel time [s]")),
-        strict=True,
-    ):
-        shown = set()
-        for _, part in curves.groupby("run", sort=True):
-            method = part["method"].iloc[0]
-            name = tables.LABELS.get(method, method)
-            ax.plot(
-                part["iteration"],
-                part[col],
-                color=colours[method],
-                alpha=0.7,
-                lw=1,
-                label=None if method in shown else name,
-            )
-            shown.add(method)
-            reached = part[part["plateau"] == 1]
-            if not reached.empty:  # where the run reached its plateau (config.TrainConfig)
-                ax.plot(reached["iteration"].iloc[:1], reached[col].iloc[:1], "o", color=colours[method], ms=4)
-        ax.set_xlabel("update")
-        ax.set_ylabel(label)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7)
-    fig.suptitle("Training of every model (one line per run: intersection, penetration rate, seed; dot: plateau)")
+    columns = (
+        ("reward", "mean agent reward"),
+        ("entropy", "policy entropy"),
+        ("travel_time_s", "training travel time [s]"),
+    )
+    for row, x in zip(axes, intersections, strict=True):
+        part_x = curves[curves["intersection"] == x]
+        for ax, (col, label) in zip(row, columns, strict=True):
+            shown = set()
+            for _, cell in part_x.groupby("cell", sort=True):
+                method = cell["method"].iloc[0]
+                colour = colours[method]
+                by_update = cell.groupby("iteration")[col]
+                mean = by_update.mean()
+                ax.plot(
+                    mean.index,
+                    mean.to_numpy(),
+                    color=colour,
+                    alpha=0.8,
+                    lw=1,
+                    label=None if method in shown else tables.LABELS.get(method, method),
+                )
+                shown.add(method)
+                if cell["train_seed"].nunique() > 1:
+                    ax.fill_between(mean.index, by_update.min(), by_update.max(), color=colour, alpha=0.12, lw=0)
+                for _, run in cell.groupby("run"):
+                    reached = run[run["plateau"] == 1]
+                    if not reached.empty:  # where the run reached its plateau (config.TrainConfig)
+                        ax.plot(reached["iteration"].iloc[:1], reached[col].iloc[:1], "o", color=colour, ms=3)
+            ax.set_xlabel("update")
+            ax.set_ylabel(label)
+            ax.set_title(f"Intersection {x}", fontsize=9)
+            ax.grid(alpha=0.3)
+        row[0].legend(fontsize=7)
+    fig.suptitle(
+        "Training of every model (line: one cell, the mean over its training seeds; band: min to max over "
+        "the seeds; dot: a run's plateau)",
+        fontsize=10,
+    )
     _save_png(fig, path)
 
 
