@@ -835,6 +835,8 @@ stages:
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
       - hgrl/baselines/rules.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/common.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py

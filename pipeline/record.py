@@ -12,6 +12,7 @@ from pathlib import Path
 import pandas as pd
 
 from hgrl import config
+from hgrl.cli.common import act_on_one_thread
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
@@ -48,6 +49,7 @@ def main(argv: list[str] | None = None) -> int:
         rows = rows[rows["train_seed"] == r.train_seed]
         checkpoint = args.policies / cell / f"s{r.train_seed}.pt"
         controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
+        act_on_one_thread()
         for seed in r.seeds:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]
             if len(ref) != 1:

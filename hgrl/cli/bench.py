@@ -10,6 +10,7 @@ from pathlib import Path
 
 from hgrl import config, scenario
 from hgrl.baselines.rules import ResolverOnly
+from hgrl.cli.common import act_on_one_thread
 from hgrl.config import ConfigError
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO
@@ -186,6 +187,7 @@ def bench_record(
 
     with tempfile.TemporaryDirectory() as scn:
         controller = make_controller(cfg, "hgrl", checkpoint, intersection, scn)
+        act_on_one_thread()
         run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn)  # warm-up
 
         def plain() -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 from pathlib import Path
 
 from hgrl.atomic import atomic_write
@@ -30,3 +31,11 @@ def check_output_path(path: Path, key: str = "--out") -> None:
         raise ConfigError(f"{key}: {parent} is a file, not a folder")
     if not os.access(parent, os.W_OK):
         raise ConfigError(f"{key}: {path.parent} is not writable")
+
+
+def act_on_one_thread() -> None:
+    """A single episode acts as the evaluation workers do: on one torch thread (the graphs are
+    small; two threads beside a busy core slow each forward pass manyfold). Call after the
+    controller is made; a controller without torch leaves torch unimported."""
+    if "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(1)

@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 
 from hgrl import config
-from hgrl.cli.common import check_output_path, write_json_atomic
+from hgrl.cli.common import act_on_one_thread, check_output_path, write_json_atomic
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
@@ -55,6 +55,7 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}")
         check_output_path(args.out)
         controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
+        act_on_one_thread()
         observer = None
         if args.record is not None or args.trace is not None:
             # Lazy for start-up cost: rerun and mcap load only when recording.
