@@ -207,38 +207,48 @@ class EpisodeRecorder:
         return per_agent("go_prob"), per_agent("value")
 
     def _graph(self, env, last: dict) -> dict:
+        """The step's graph as columns (hgrl/schemas/graph.json): nodes, and per relation its
+        edges' sources, targets and values (conflict edges: also their Top-K attention)."""
         inp = self._inp
+        empty = {"id": [], "movement": [], "x_m": [], "y_m": [], "agent": []}
         if inp is None:
-            return {"time_s": self._time, "nodes": [], "edges": []}
+            return {"time_s": self._time, "nodes": empty, "edges": {}}
         arrays = last.get("graph")
         if arrays is None:
             arrays = build_graph(inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=True).arrays()
-        ids = inp.ids
+        ids = np.asarray(inp.ids, dtype=object)
+        xy = np.asarray(inp.xy_m, dtype=np.float64).reshape(-1, 2)
+        nodes = {
+            "id": list(inp.ids),
+            "movement": list(inp.movements),
+            "x_m": xy[:, 0].tolist(),
+            "y_m": xy[:, 1].tolist(),
+            "agent": np.asarray(inp.agent, dtype=bool).tolist(),
+        }
         attention = {}
         if "attention_edges" in last:
             kept = last["attention_edges"].detach().numpy()
-            alpha = last["attention"].detach().numpy()
-            attention = {(int(s), int(d)): float(w) for s, d, w in zip(kept[0], kept[1], alpha, strict=True)}
-        nodes = [
-            {"id": v, "movement": m, "x_m": float(x), "y_m": float(y), "agent": bool(ag)}
-            for v, m, (x, y), ag in zip(ids, inp.movements, inp.xy_m, inp.agent, strict=True)
-        ]
-        edges = []
+            alpha = last["attention"].detach().numpy().astype(np.float64)
+            attention = dict(zip(zip(kept[0].tolist(), kept[1].tolist(), strict=True), alpha.tolist(), strict=True))
+        edges = {}
         for rel in RELATIONS:
             if f"{rel}.edge_index" not in arrays:
                 continue
-            index = arrays[f"{rel}.edge_index"]
-            values = arrays.get(f"{rel}.edge_attr", np.zeros((index.shape[1], 0)))
-            for (s, d), val in zip(index.T, values, strict=True):
-                edges.append(
-                    {
-                        "type": rel,
-                        "source": ids[s],
-                        "target": ids[d],
-                        "value": [float(x) for x in val],
-                        "attention": attention.get((int(s), int(d))) if rel == CONF else None,
-                    }
-                )
+            index = np.asarray(arrays[f"{rel}.edge_index"], dtype=np.int64).reshape(2, -1)
+            values = arrays.get(f"{rel}.edge_attr")
+            values = np.zeros((index.shape[1], 0)) if values is None else np.asarray(values, dtype=np.float64)
+            if values.ndim == 1:
+                values = values[:, None]
+            columns = {
+                "source": ids[index[0]].tolist(),
+                "target": ids[index[1]].tolist(),
+                "value": values.tolist(),
+            }
+            if rel == CONF:
+                columns["attention"] = [
+                    attention.get(e) for e in zip(index[0].tolist(), index[1].tolist(), strict=True)
+                ]
+            edges[rel] = columns
         return {"time_s": self._time, "nodes": nodes, "edges": edges}
 
     def _metrics(self, t: float, snap, agents: int) -> dict:

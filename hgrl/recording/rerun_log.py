@@ -220,7 +220,7 @@ class RerunLog:
                 node_ids=g["ids"],
                 labels=g["labels"],
                 colors=np.asarray(g["colors"], dtype=np.uint8).reshape(-1, 3),
-                positions=np.asarray(g["positions"], dtype=np.float32).reshape(-1, 2),
+                positions=np.concatenate(g["positions"]).astype(np.float32).reshape(-1, 2),
             )
             edges = rr.GraphEdges.columns(edges=np.asarray(g["edges"], dtype=str).reshape(-1, 2))
             self.rec.send_columns(
@@ -263,36 +263,46 @@ class RerunLog:
             colors=[_vehicle_rgb(s.is_cav, decided.get(v)) for v, s in zip(ids, states, strict=True)],
             labels=[_vehicle_label(v, decided[v]) if v in decided else "" for v in ids],  # agents only: fewer overlaps
         )
-        pos = {n["id"]: (n["x_m"], -n["y_m"]) for n in graph["nodes"]}
+        nodes, by_type = graph["nodes"], graph["edges"]  # columns (hgrl/schemas/graph.json)
+        xy = np.column_stack([nodes["x_m"], nodes["y_m"]]).reshape(-1, 2)
+        pos = _flip(xy)
         (cx, cy), k = self._centre, GRAPH_SCALE
-        scene = {n["id"]: ((n["x_m"] - cx) * k, (cy - n["y_m"]) * k) for n in graph["nodes"]}
-        by_type: dict[str, list[dict]] = {}
-        for e in graph["edges"]:
-            by_type.setdefault(e["type"], []).append(e)
-        nodes = graph["nodes"]
+        scene = _flip((xy - (cx, cy)) * k)
+        row = {v: i for i, v in enumerate(nodes["id"])}
+        n_nodes = len(nodes["id"])
+        colors = [
+            _vehicle_rgb(True, decided.get(v)) if agent else LANE_RGB
+            for v, agent in zip(nodes["id"], nodes["agent"], strict=True)
+        ]
         for kind in GRAPH_KINDS:
             if kind == "interacts" and kind not in by_type:
                 continue  # only the homogeneous graph of the GNN ablation has this type
-            edges = by_type.get(kind, [])
-            self._rows(f"/map/graph/{kind}", t, strips=_segments(edges, pos))
+            edges = by_type.get(kind, {"source": [], "target": []})
+            src = np.array([row[v] for v in edges["source"]], dtype=np.intp)
+            dst = np.array([row[v] for v in edges["target"]], dtype=np.intp)
+            self._rows(f"/map/graph/{kind}", t, strips=_segments(pos, src, dst))
             g = self._graphs.setdefault(
                 kind, {k: [] for k in ("times", "n_nodes", "n_edges", "ids", "labels", "colors", "positions", "edges")}
             )
             g["times"].append(t)
-            g["n_nodes"].append(len(nodes))
-            g["n_edges"].append(len(edges))
-            g["ids"] += [n["id"] for n in nodes]
-            g["labels"] += [n["id"] for n in nodes]
-            g["colors"] += [_vehicle_rgb(True, decided.get(n["id"])) if n["agent"] else LANE_RGB for n in nodes]
-            g["positions"] += [scene[n["id"]] for n in nodes]
-            g["edges"] += [(e["source"], e["target"]) for e in edges]
-        kept = [e for e in by_type.get("conflict", []) if e["attention"] is not None]
+            g["n_nodes"].append(n_nodes)
+            g["n_edges"].append(len(src))
+            g["ids"] += nodes["id"]
+            g["labels"] += nodes["id"]
+            g["colors"] += colors
+            g["positions"].append(scene)
+            g["edges"] += zip(edges["source"], edges["target"], strict=True)
+        conflict = by_type.get("conflict", {"source": [], "target": [], "attention": []})
+        kept = [i for i, w in enumerate(conflict["attention"]) if w is not None]
+        weights = [conflict["attention"][i] for i in kept]
+        src = np.array([row[conflict["source"][i]] for i in kept], dtype=np.intp)
+        dst = np.array([row[conflict["target"][i]] for i in kept], dtype=np.intp)
         self._rows(
             "/map/graph/attention",
             t,
-            strips=_segments(kept, pos),
-            radii=[0.1 + 0.6 * e["attention"] for e in kept],
-            labels=[f"{e['attention']:.2f}" for e in kept],
+            strips=_segments(pos, src, dst),
+            radii=[0.1 + 0.6 * w for w in weights],
+            labels=[f"{w:.2f}" for w in weights],
         )
         terms: dict[str, list[float]] = {}
         table = ["| agent | movement | P(Go) | chose | executed | why |", "|---|---|---|---|---|---|"]
@@ -342,6 +352,7 @@ def _vehicle_label(vehicle: str, decision: dict) -> str:
     return f"{vehicle} {ACTIONS[decision['executed']]}{prob}"
 
 
-def _segments(edges: list[dict], pos: dict[str, tuple[float, float]]) -> np.ndarray:
-    """Edges as an (E, 2, 2) array of line segments: rerun's fast path for many strips."""
-    return np.array([(pos[e["source"]], pos[e["target"]]) for e in edges], dtype=np.float32).reshape(-1, 2, 2)
+def _segments(pos: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """Edges (node rows `src` -> `dst` of `pos`) as an (E, 2, 2) array of line segments: rerun's
+    fast path for many strips."""
+    return np.stack([pos[src], pos[dst]], axis=1).astype(np.float32).reshape(-1, 2, 2)

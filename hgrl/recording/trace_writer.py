@@ -3,9 +3,9 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+import orjson
 from mcap.writer import CompressionType, Writer
 
 from hgrl import __version__
@@ -19,7 +19,9 @@ def _schema(name: str) -> bytes:
 
 
 def _json(data: dict) -> bytes:
-    return json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=False).encode()
+    """Compact JSON with sorted keys; the same bytes for the same data. orjson writes NaN and
+    infinity as null, which every schema's `number` field refuses (the schema test reads them)."""
+    return orjson.dumps(data, option=orjson.OPT_SORT_KEYS)
 
 
 class TraceWriter:
