@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import signal
+import socket
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import jsonschema
 import numpy as np
 import pytest
+import rerun.chunk as rc
 import yaml
 from mcap.reader import make_reader
 
@@ -312,3 +317,83 @@ def test_the_recording_renders_in_a_browser_without_viewer_errors(recorded, tmp_
     assert png.stat().st_size > 50_000  # a blank page is a few kB
     assert any("Wasm loaded" in line for line in lines)  # the viewer started
     assert shots.viewer_errors(lines) == []
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _download(url: str, out: Path, timeout_s: float = 120.0) -> Path:
+    """What a rerun server holds, by `rerun download`: it writes the stream into a file as it
+    arrives and stays on the open stream (a server keeps it for late viewers), so it is stopped
+    once the file has stopped growing for 3 s."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "rerun", "download", url, "-o", str(out)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    deadline, size, still = time.monotonic() + timeout_s, -1, 0.0
+    try:
+        while time.monotonic() < deadline and still < 3.0 and proc.poll() is None:
+            time.sleep(0.5)
+            now = sum(f.stat().st_size for f in out.glob("*.rrd")) if out.is_dir() else 0
+            still = still + 0.5 if now == size and now > 0 else 0.0
+            size = now
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGINT)
+        proc.wait(timeout=30)
+    (rrd,) = out.glob("*.rrd")
+    return rrd
+
+
+def test_connect_streams_the_episode_step_by_step_to_a_rerun_server(setup, tmp_path):
+    """`--connect` sends each decision step as it happens to a running rerun gRPC server; what
+    the server holds afterwards (`rerun download`) is the whole episode."""
+    port = _free_port()
+    url = f"rerun+http://127.0.0.1:{port}/proxy"
+    server = subprocess.Popen(
+        [sys.executable, "-m", "rerun", "--serve-grpc", "--port", str(port)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    try:
+        for _ in range(100):
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=1.0).close()
+                break
+            except OSError:
+                time.sleep(0.2)
+        # its own process, as a person runs it: the SDK closes the stream when the process ends
+        _, params, model, scn = setup
+        command = [sys.executable, "-m", "hgrl.cli.run", "--controller", "hgrl", "--checkpoint", str(model)]
+        command += ["--intersection", "I", "--demand", "900", "--penetration", "1.0", "--seed", "100"]
+        command += ["--out", str(tmp_path / "row.json"), "--params", str(params), "--scenario-dir", str(scn)]
+        done = subprocess.run([*command, "--connect", url], capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+        row = json.loads((tmp_path / "row.json").read_text())
+        rrd = _download(url, tmp_path / "dl")
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        server.wait(timeout=30)
+    chunks: dict[str, int] = {}
+    rows: dict[str, int] = {}
+    for c in rc.RrdReader(rrd).stream().to_chunks():
+        name, batch = str(c.entity_path), c.to_record_batch()
+        chunks[name] = chunks.get(name, 0) + 1
+        rows[name] = rows.get(name, 0) + batch.num_rows
+    assert rows["/decisions"] == row["decisions"] > 20  # one log line per decision
+    assert chunks["/map/vehicles"] > 10  # sent during the episode, not as one batch at its end
+    assert "/episode" in rows and "/graph/conflict" in rows
+
+
+def test_connect_to_nothing_fails_before_the_episode(setup, tmp_path, capsys):
+    code, err = run_cli(setup, tmp_path, capsys, "--connect", f"rerun+http://127.0.0.1:{_free_port()}/proxy")
+    assert code == 2 and "nothing listens at 127.0.0.1" in err
+    code, err = run_cli(setup, tmp_path, capsys, "--connect", "http://127.0.0.1:9876")
+    assert code == 2 and "is not a rerun URL" in err
+    assert not (tmp_path / "row.json").exists()

@@ -35,6 +35,13 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     p.add_argument("--scenario-dir", default="data/scenarios")
     p.add_argument("--record", type=Path, default=None, help="rerun recording (.rrd) of the episode to write")
     p.add_argument("--trace", type=Path, default=None, help="MCAP decision trace (.mcap) of the episode to write")
+    p.add_argument(
+        "--connect",
+        default=None,
+        metavar="URL",
+        help="stream the recording live, step by step, to a rerun viewer or server "
+        "(`rerun` or `rerun --serve-web` listen on rerun+http://127.0.0.1:9876/proxy)",
+    )
     p.add_argument("--overwrite", action="store_true", help="replace existing --record / --trace files")
     return p.parse_args(argv)
 
@@ -57,12 +64,17 @@ def main(argv: list[str] | None = None) -> int:
         controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
         act_on_one_thread()
         observer = None
-        if args.record is not None or args.trace is not None:
+        if args.record is not None or args.trace is not None or args.connect is not None:
             # Lazy for start-up cost: rerun and mcap load only when recording.
             from hgrl.recording.recorder import EpisodeRecorder  # noqa: PLC0415
 
             observer = EpisodeRecorder(
-                cfg, rrd=args.record, mcap=args.trace, overwrite=args.overwrite, checkpoint=args.checkpoint
+                cfg,
+                rrd=args.record,
+                mcap=args.trace,
+                overwrite=args.overwrite,
+                checkpoint=args.checkpoint,
+                connect=args.connect,
             )
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)

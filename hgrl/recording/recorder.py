@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import contextlib
 import os
+import socket
+import urllib.parse
 from importlib import metadata as importlib_metadata
 from pathlib import Path
 
@@ -63,6 +65,22 @@ def _num(x) -> float | None:
     return x if np.isfinite(x) else None
 
 
+def check_listening(url: str) -> None:
+    """A clear error before the episode if nothing listens at a rerun URL (the rerun SDK would
+    otherwise wait for the server for good when the recording is flushed)."""
+    parts = urllib.parse.urlsplit(url)
+    if parts.scheme not in ("rerun", "rerun+http", "rerun+https") or parts.hostname is None:
+        raise ConfigError(f"--connect: {url!r} is not a rerun URL (such as rerun+http://127.0.0.1:9876/proxy)")
+    port = parts.port or 9876
+    try:
+        socket.create_connection((parts.hostname, port), timeout=2.0).close()
+    except OSError as err:
+        raise ConfigError(
+            f"--connect: nothing listens at {parts.hostname}:{port} ({err.strerror or err}); start a viewer "
+            "(`rerun`) or a server (`rerun --serve-web` or `rerun --serve-grpc`) first"
+        ) from None
+
+
 class EpisodeRecorder:
     """Observer of one episode writing the rerun recording and/or the MCAP trace."""
 
@@ -73,16 +91,19 @@ class EpisodeRecorder:
         mcap: Path | None = None,
         overwrite: bool = False,
         checkpoint: Path | None = None,
+        connect: str | None = None,
     ):
-        if rrd is None and mcap is None:
-            raise ConfigError("--record / --trace: give at least one output")
+        if rrd is None and mcap is None and connect is None:
+            raise ConfigError("--record / --trace / --connect: give at least one output")
+        if connect is not None:
+            check_listening(connect)
         rrd = None if rrd is None else Path(rrd)
         mcap = None if mcap is None else Path(mcap)
         check_output(rrd, ".rrd", overwrite, "--record")
         check_output(mcap, ".mcap", overwrite, "--trace")
         if rrd is not None and mcap is not None and rrd.resolve() == mcap.resolve():
             raise ConfigError("--record / --trace: must be different files")
-        self.cfg, self.rrd, self.mcap, self.checkpoint = cfg, rrd, mcap, checkpoint
+        self.cfg, self.rrd, self.mcap, self.checkpoint, self.connect = cfg, rrd, mcap, checkpoint, connect
         self.rerun: RerunLog | None = None
         self.trace: TraceWriter | None = None
         self._tmp: dict[Path, Path] = {}
@@ -108,8 +129,9 @@ class EpisodeRecorder:
                 self._tmp[path] = path.with_name(f".{path.name}.partial")
         if self.mcap is not None:
             self.trace = TraceWriter(self._tmp[self.mcap], meta)
-        if self.rrd is not None:
-            self.rerun = RerunLog(self._tmp[self.rrd], self.cfg, env, scn, meta)
+        if self.rrd is not None or self.connect is not None:
+            path = None if self.rrd is None else self._tmp[self.rrd]
+            self.rerun = RerunLog(path, self.cfg, env, scn, meta, connect=self.connect)
         self._prepare(env)
 
     def step(self, env: IntersectionEnv, result: StepResult, controller: Controller) -> None:
@@ -163,7 +185,8 @@ class EpisodeRecorder:
         if self.rerun is not None:
             self.rerun.finish(final)
             self.rerun = None
-            os.replace(self._tmp.pop(self.rrd), self.rrd)
+            if self.rrd is not None:
+                os.replace(self._tmp.pop(self.rrd), self.rrd)
 
     def abort(self) -> None:
         """The episode failed: close the writers and remove the partial files."""

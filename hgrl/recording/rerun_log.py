@@ -113,24 +113,42 @@ def blueprint(bounds: Bounds, graph_bounds: Bounds | None = None) -> rrb.Bluepri
 
 
 class RerunLog:
-    """Writes one episode's recording to `path` (the caller renames it into place when complete)."""
+    """Writes one episode's recording to `path` (the caller renames it into place when complete)
+    and/or streams it live to the rerun viewer or gRPC server at `connect` (a
+    `rerun+http://host:port/proxy` URL): live, every step is sent as it is decided; to a file
+    alone, steps are buffered and sent as columns at the end (fewer, larger chunks)."""
 
-    def __init__(self, path: Path, cfg: Config, env: IntersectionEnv, scn: Scenario, meta: dict[str, str]):
+    def __init__(
+        self,
+        path: Path | None,
+        cfg: Config,
+        env: IntersectionEnv,
+        scn: Scenario,
+        meta: dict[str, str],
+        connect: str | None = None,
+    ):
         self.lanes = sorted({m.lane_id for m in env.moves})
         self._series: dict[str, tuple[list[float], list[float]]] = {}
         self._texts: list[tuple[float, str, str]] = []
         self._map: dict[str, dict] = {}
         self._graphs: dict[str, dict[str, list]] = {}  # graph views, buffered per step like the map
         rid = f"{meta['controller']}-{scn.intersection}-d{scn.demand_vph:g}-p{scn.penetration:g}-s{scn.seed}"
-        # Large batches: a few big chunks compress far better than one per step and entity.
-        batching = rr.ChunkBatcherConfig(flush_tick=3600.0, flush_num_bytes=32 << 20)
+        self._live = connect is not None
+        # To a file: large batches (a few big chunks compress far better than one per step and
+        # entity); live: rerun's default batching, so that the viewer follows the episode.
+        batching = None if self._live else rr.ChunkBatcherConfig(flush_tick=3600.0, flush_num_bytes=32 << 20)
         self.rec = rr.RecordingStream("hgrl", recording_id=rid, batcher_config=batching)
         net = sumolib.net.readNet(str(scn.net_file), withInternal=False)
         (x0, y0, x1, y1), m = net.getBoundary(), MAP_MARGIN_M
         self._centre = net.getNode(JUNCTION_ID).getCoord()
         r = (cfg.graph.node_range_m + 20.0) * GRAPH_SCALE  # graph nodes: within node_range_m of the line, or in the box
         layout = blueprint(((x0 - m, -y1 - m), (x1 + m, -y0 + m)), ((-r, -r), (r, r)))
-        self.rec.save(path, default_blueprint=layout)
+        if not self._live:
+            self.rec.save(path, default_blueprint=layout)
+        else:
+            sinks = [rr.GrpcSink(connect)] + ([] if path is None else [rr.FileSink(path)])
+            self.rec.set_sinks(*sinks)
+            self.rec.send_blueprint(layout, make_active=True, make_default=True)
         rec = self.rec
         strips = [_flip(lane.getShape()) for edge in net.getEdges() for lane in edge.getLanes()]
         rec.log("/map/lanes", rr.LineStrips2D(strips, colors=LANE_RGB, radii=0.15, draw_order=0.0), static=True)
@@ -156,6 +174,10 @@ class RerunLog:
                 f"/map/graph/{kind}", rr.LineStrips2D.from_fields(colors=rgb, radii=0.2, draw_order=5.0), static=True
             )
         rec.log("/map/graph/attention", rr.LineStrips2D.from_fields(colors=ATTN_RGB, draw_order=6.0), static=True)
+        for kind in GRAPH_KINDS:
+            rec.log(f"/graph/{kind}", rr.GraphEdges.from_fields(graph_type="directed"), static=True)
+            # nodes as dots at their map positions (labels on hover: a few dozen overlap otherwise)
+            rec.log(f"/graph/{kind}", rr.GraphNodes.from_fields(show_labels=False, radii=5.0), static=True)
         for lane in self.lanes:
             rec.log(f"/lanes/{lane}/queue_veh", rr.SeriesLines(names=f"{lane} queue [veh]"), static=True)
             rec.log(f"/lanes/{lane}/wait_s", rr.SeriesLines(names=f"{lane} wait [s]"), static=True)
@@ -213,9 +235,6 @@ class RerunLog:
             )
 
         for kind, g in self._graphs.items():
-            self.rec.log(f"/graph/{kind}", rr.GraphEdges.from_fields(graph_type="directed"), static=True)
-            # nodes as dots at their map positions (labels on hover: a few dozen overlap otherwise)
-            self.rec.log(f"/graph/{kind}", rr.GraphNodes.from_fields(show_labels=False, radii=5.0), static=True)
             nodes = rr.GraphNodes.columns(
                 node_ids=g["ids"],
                 labels=g["labels"],
@@ -334,6 +353,15 @@ class RerunLog:
         self._scalar("/metrics/speed/mean_speed_mps", t, float(metrics["mean_speed_mps"]))
         for k in ("decisions", "overrides"):
             self._scalar(f"/metrics/cumulative/{k}", t, float(metrics[k]))
+        if self._live:  # send the step now and start the buffers afresh
+            self._send_columns()
+            self._clear()
+
+    def _clear(self) -> None:
+        for buffer in (self._series, self._map, self._graphs):
+            buffer.clear()
+        for rows in (self._texts, self._agents_times, self._agents_texts):
+            rows.clear()
 
 
 def _vehicle_rgb(is_cav: bool, decision: dict | None) -> tuple[int, int, int]:
