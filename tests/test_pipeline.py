@@ -7,6 +7,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -203,3 +204,32 @@ def test_bad_parameter_fails_the_first_stage_clearly(project):
     assert stages_run(done.stdout) == ["scenarios"]
     assert "ppo.learning_rate" in done.stderr + done.stdout
     assert not (project / "data" / "scenarios" / "routes").exists()
+
+
+def test_queued_experiments_run_in_parallel_without_clobbering_each_other(project):
+    """A sweep on DVC's queue: two experiments of the reduced study, queued with different
+    `reward.w_v` and run by two workers at once (`dvc queue start -j 2`), each in its own
+    workspace copy; `dvc exp show` lists both with the training curves of their own reward."""
+    write_params(project, {**REDUCED, "train": {"seeds": [0]}})
+    run(project, "git", "commit", "-qam", "reduced study")
+    for name, w_v in (("low", "0.1"), ("high", "0.5")):
+        dvc(project, "exp", "run", "--queue", "-S", f"reward.w_v={w_v}", "-n", name)
+    dvc(project, "queue", "start", "-j", "2")
+    deadline = time.monotonic() + 900
+    while time.monotonic() < deadline:
+        status = dvc(project, "queue", "status").stdout
+        if "Running" not in status and "Queued" not in status:
+            break
+        time.sleep(5)
+    assert status.count("Success") == 2, status
+    shown = json.loads(dvc(project, "exp", "show", "--json").stdout)
+    revs = {r["name"]: r["data"] for c in shown for e in c.get("experiments") or [] for r in e["revs"]}
+    assert set(revs) == {"low", "high"}
+    reward = {}
+    for name, data in revs.items():
+        assert data["params"]["params.yaml"]["data"]["reward"]["w_v"] == {"low": 0.1, "high": 0.5}[name]
+        curves = data["metrics"]["data/results/curves/metrics.json"]["data"]
+        reward[name] = curves["II-p1.0-hgrl-s0"]["reward"]
+        assert data["metrics"]["data/results/metrics.json"]["data"]["II_p1p0_d900_hgrl_travel_time_s"] > 0
+    # each experiment trained on its own reward: the speed term's weight raises the mean reward
+    assert reward["high"] > reward["low"]
