@@ -22,6 +22,7 @@ from mcap.reader import make_reader
 from hgrl import config
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.cli import run as cli_run
+from hgrl.cli.shots import free_port
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.learn.train import train
@@ -319,12 +320,6 @@ def test_the_recording_renders_in_a_browser_without_viewer_errors(recorded, tmp_
     assert shots.viewer_errors(lines) == []
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def _download(url: str, out: Path, timeout_s: float = 120.0) -> Path:
     """What a rerun server holds, by `rerun download`: it writes the stream into a file as it
     arrives and stays on the open stream (a server keeps it for late viewers), so it is stopped
@@ -353,7 +348,7 @@ def _download(url: str, out: Path, timeout_s: float = 120.0) -> Path:
 def test_connect_streams_the_episode_step_by_step_to_a_rerun_server(setup, tmp_path):
     """`--connect` sends each decision step as it happens to a running rerun gRPC server; what
     the server holds afterwards (`rerun download`) is the whole episode."""
-    port = _free_port()
+    port = free_port()
     url = f"rerun+http://127.0.0.1:{port}/proxy"
     server = subprocess.Popen(
         [sys.executable, "-m", "rerun", "--serve-grpc", "--port", str(port)],
@@ -392,7 +387,7 @@ def test_connect_streams_the_episode_step_by_step_to_a_rerun_server(setup, tmp_p
 
 
 def test_connect_to_nothing_fails_before_the_episode(setup, tmp_path, capsys):
-    code, err = run_cli(setup, tmp_path, capsys, "--connect", f"rerun+http://127.0.0.1:{_free_port()}/proxy")
+    code, err = run_cli(setup, tmp_path, capsys, "--connect", f"rerun+http://127.0.0.1:{free_port()}/proxy")
     assert code == 2 and "nothing listens at 127.0.0.1" in err
     code, err = run_cli(setup, tmp_path, capsys, "--connect", "http://127.0.0.1:9876")
     assert code == 2 and "is not a rerun URL" in err

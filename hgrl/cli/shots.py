@@ -41,7 +41,8 @@ CHROMIUM_FLAGS = (
 )
 
 
-def _free_port() -> int:
+def free_port() -> int:
+    """A TCP port of 127.0.0.1 that nothing listens on now."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -161,7 +162,7 @@ def shoot(rrd: Path, times: list[float | None], out: Path, wait_s: float, size: 
     browser = shutil.which("chromium") or shutil.which("chromium-headless-shell")
     if browser is None:
         raise SystemExit("error: no Chromium on PATH (Debian: apt-get install chromium)")
-    web, grpc = _free_port(), _free_port()
+    web, grpc = free_port(), free_port()
     server = subprocess.Popen(  # its own process group: the wrapper starts the viewer binary as a child
         [
             sys.executable,

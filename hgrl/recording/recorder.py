@@ -140,7 +140,7 @@ class EpisodeRecorder:
         acting = [a for a in self._agents if a in infos and "chosen" in infos[a]]
         last = controller.last
         go_prob, value = self._policy_outputs(last, acting)
-        graph = self._graph(env, last)
+        graph, edge_rows = self._graph(env, last)
         decisions = []
         for k, a in enumerate(acting):
             info = infos[a]
@@ -170,7 +170,7 @@ class EpisodeRecorder:
             self.trace.message("/graph", t, graph)
             self.trace.message("/metrics", t, metrics)
         if self.rerun is not None:
-            self.rerun.log_step(t, snap_before, decisions, graph, metrics)
+            self.rerun.log_step(t, snap_before, decisions, graph, metrics, edge_rows)
         self._prepare(env, obs)
 
     def end(self, row: dict) -> None:
@@ -229,13 +229,14 @@ class EpisodeRecorder:
 
         return per_agent("go_prob"), per_agent("value")
 
-    def _graph(self, env, last: dict) -> dict:
+    def _graph(self, env, last: dict) -> tuple[dict, dict[str, np.ndarray]]:
         """The step's graph as columns (hgrl/schemas/graph.json): nodes, and per relation its
-        edges' sources, targets and values (conflict edges: also their Top-K attention)."""
+        edges' sources, targets and values (conflict edges: also their Top-K attention); and per
+        relation its (2, E) node-row index, which the rerun log draws from."""
         inp = self._inp
         empty = {"id": [], "movement": [], "x_m": [], "y_m": [], "agent": []}
         if inp is None:
-            return {"time_s": self._time, "nodes": empty, "edges": {}}
+            return {"time_s": self._time, "nodes": empty, "edges": {}}, {}
         arrays = last.get("graph")
         if arrays is None:
             arrays = build_graph(inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=True).arrays()
@@ -253,7 +254,7 @@ class EpisodeRecorder:
             kept = last["attention_edges"].detach().numpy()
             alpha = last["attention"].detach().numpy().astype(np.float64)
             attention = dict(zip(zip(kept[0].tolist(), kept[1].tolist(), strict=True), alpha.tolist(), strict=True))
-        edges = {}
+        edges, rows = {}, {}
         for rel in RELATIONS:
             if f"{rel}.edge_index" not in arrays:
                 continue
@@ -271,8 +272,8 @@ class EpisodeRecorder:
                 columns["attention"] = [
                     attention.get(e) for e in zip(index[0].tolist(), index[1].tolist(), strict=True)
                 ]
-            edges[rel] = columns
-        return {"time_s": self._time, "nodes": nodes, "edges": edges}
+            edges[rel], rows[rel] = columns, index
+        return {"time_s": self._time, "nodes": nodes, "edges": edges}, rows
 
     def _metrics(self, t: float, snap, agents: int) -> dict:
         speeds = [st.speed_mps for st in snap.vehicles.values()]

@@ -268,8 +268,18 @@ class RerunLog:
                 columns=rr.TextLog.columns(text=list(texts), level=list(levels)),
             )
 
-    def log_step(self, t: float, snap: Snapshot, decisions: list[dict], graph: dict, metrics: dict) -> None:
-        """One decision step: map, graph, attention, decisions, reward terms, lanes, running metrics."""
+    def log_step(
+        self,
+        t: float,
+        snap: Snapshot,
+        decisions: list[dict],
+        graph: dict,
+        metrics: dict,
+        edge_rows: dict[str, np.ndarray],
+    ) -> None:
+        """One decision step: map, graph, attention, decisions, reward terms, lanes, running
+        metrics. `graph` is the step's trace message; `edge_rows` its edges per relation as
+        (2, E) rows of its node columns."""
         rec = self.rec
         rec.set_time(TIMELINE, duration=t)
         decided = {d["vehicle"]: d for d in decisions}
@@ -287,7 +297,6 @@ class RerunLog:
         pos = _flip(xy)
         (cx, cy), k = self._centre, GRAPH_SCALE
         scene = _flip((xy - (cx, cy)) * k)
-        row = {v: i for i, v in enumerate(nodes["id"])}
         n_nodes = len(nodes["id"])
         colors = [
             _vehicle_rgb(True, decided.get(v)) if agent else LANE_RGB
@@ -297,8 +306,7 @@ class RerunLog:
             if kind == "interacts" and kind not in by_type:
                 continue  # only the homogeneous graph of the GNN ablation has this type
             edges = by_type.get(kind, {"source": [], "target": []})
-            src = np.array([row[v] for v in edges["source"]], dtype=np.intp)
-            dst = np.array([row[v] for v in edges["target"]], dtype=np.intp)
+            src, dst = edge_rows.get(kind, np.zeros((2, 0), dtype=np.int64))
             self._rows(f"/map/graph/{kind}", t, strips=_segments(pos, src, dst))
             g = self._graphs.setdefault(
                 kind, {k: [] for k in ("times", "n_nodes", "n_edges", "ids", "labels", "colors", "positions", "edges")}
@@ -311,11 +319,10 @@ class RerunLog:
             g["colors"] += colors
             g["positions"].append(scene)
             g["edges"] += zip(edges["source"], edges["target"], strict=True)
-        conflict = by_type.get("conflict", {"source": [], "target": [], "attention": []})
-        kept = [i for i, w in enumerate(conflict["attention"]) if w is not None]
-        weights = [conflict["attention"][i] for i in kept]
-        src = np.array([row[conflict["source"][i]] for i in kept], dtype=np.intp)
-        dst = np.array([row[conflict["target"][i]] for i in kept], dtype=np.intp)
+        attention = by_type.get("conflict", {}).get("attention", [])
+        kept = [i for i, w in enumerate(attention) if w is not None]
+        weights = [attention[i] for i in kept]
+        src, dst = edge_rows.get("conflict", np.zeros((2, 0), dtype=np.int64))[:, kept]
         self._rows(
             "/map/graph/attention",
             t,
