@@ -3,7 +3,9 @@
 #   uv run dvc repro                       the default scale (see README for the wall time)
 #   uv run dvc exp run -S scale=smoke      the whole graph with tiny budgets
 # Command lines carry only paths, ids and seeds; every parameter lives in params.yaml and each
-# stage lists the keys it reads and the code it runs (the lists are spelled out per stage).
+# stage lists the keys it reads and the code it runs (the lists are spelled out per stage),
+# except `runtime`: where the episodes run (this machine or a Ray cluster) changes nothing they
+# compute, so switching backends re-runs nothing (`dvc repro --force` regenerates on a cluster).
 stages:
   scenarios:
     cmd: python -m pipeline.scenarios --out data/scenarios
@@ -52,6 +54,7 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -69,6 +72,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
     params:
@@ -81,6 +85,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode.warmup_s
@@ -114,6 +119,7 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -131,6 +137,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
     params:
@@ -143,12 +150,13 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode.warmup_s
       - episode.drain_max_s
       - ppo.workers
-      - ppo.episodes_per_worker
+      - ppo.episodes_per_update
       - ppo.horizon_s
       - ppo.torch_threads
       - wang
@@ -178,6 +186,7 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -195,6 +204,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
     params:
@@ -207,12 +217,13 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode.warmup_s
       - episode.drain_max_s
       - ppo.workers
-      - ppo.episodes_per_worker
+      - ppo.episodes_per_update
       - ppo.horizon_s
       - ppo.torch_threads
       - yan
@@ -242,6 +253,7 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -259,6 +271,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
     params:
@@ -271,6 +284,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode.warmup_s
@@ -303,6 +317,7 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -320,6 +335,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
     params:
@@ -332,6 +348,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode.warmup_s
@@ -368,6 +385,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -385,6 +403,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -397,11 +416,13 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
+      - safety
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-hgrl.csv:
           cache: false
@@ -429,6 +450,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -446,6 +468,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -458,11 +481,13 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
+      - safety
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-wang.csv:
           cache: false
@@ -489,6 +514,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -506,6 +532,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -518,11 +545,13 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
+      - safety
     outs:
       - data/eval/${item.intersection}-p1.0-yan.csv:
           cache: false
@@ -549,6 +578,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -566,6 +596,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -578,11 +609,13 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
+      - safety
     outs:
       - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv:
           cache: false
@@ -609,6 +642,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -626,6 +660,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -638,11 +673,13 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
+      - safety
     outs:
       - data/eval/${item.intersection}-p1.0-hgrl_team.csv:
           cache: false
@@ -669,6 +706,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -686,6 +724,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -697,12 +736,14 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
       - tl
+      - safety
     outs:
       - data/eval/${item.intersection}-p1.0-${item.controller}.csv:
           cache: false
@@ -729,6 +770,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -746,6 +788,7 @@ stages:
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
+      - hgrl/ray_pool.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -757,12 +800,14 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval
       - ablation
       - tl
+      - safety
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-resolver.csv:
           cache: false
@@ -791,6 +836,7 @@ stages:
       - eval.seeds
       - train.seeds
       - ablation
+      - safety
     outs:
       - data/results/tables:
           cache: false
@@ -845,6 +891,7 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -876,13 +923,353 @@ stages:
       - scenario
       - vehicles
       - env
+      - faults
       - reward
       - graph
       - episode
       - eval.greedy
       - record
+      - safety
     outs:
       - data/recordings
+
+  # Beyond the paper: the models trained without faults under one fault at a time, and HGRL
+  # trained under one fault level (params.yaml `robustness`, `faults`).
+  robustness_baseline:  # the fault-free rows of the same cells (level 0 of every fault)
+    cmd: python -m pipeline.robustness evaluate --fault none --out data/robustness/rows/none.csv
+    deps:
+      - data/scenarios
+      - data/policies
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/robustness.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - hgrl/tables.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - train.seeds
+      - tl
+      - safety
+      - robustness
+    outs:
+      - data/robustness/rows/none.csv:
+          cache: false
+  robustness_evaluate:
+    matrix:
+      fault: ${robustness.faults}
+    cmd: python -m pipeline.robustness evaluate --fault ${item.fault} --out data/robustness/rows/${item.fault}.csv
+    deps:
+      - data/scenarios
+      - data/policies
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/robustness.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - hgrl/tables.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - train.seeds
+      - tl
+      - safety
+      - robustness
+    outs:
+      - data/robustness/rows/${item.fault}.csv:
+          cache: false
+  robustness_train:
+    matrix:
+      penetration: ${robustness.penetrations}
+    cmd: python -m pipeline.robustness train --penetration ${item.penetration} --out data/robustness/policies/${robustness.intersection}-p${item.penetration}-hgrl_robust --logs data/robustness/logs/${robustness.intersection}-p${item.penetration}-hgrl_robust --state data/runs/train/${robustness.intersection}-p${item.penetration}-hgrl_robust
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/robustness.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - hgrl/tables.py
+    params:
+      - scale
+      - train
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+      - robustness
+    outs:
+      - data/robustness/policies/${robustness.intersection}-p${item.penetration}-hgrl_robust:
+          cache: false
+      - data/robustness/logs/${robustness.intersection}-p${item.penetration}-hgrl_robust:
+          cache: false
+  robustness_trained:
+    matrix:
+      penetration: ${robustness.penetrations}
+    cmd: python -m pipeline.robustness trained --penetration ${item.penetration} --checkpoint data/robustness/policies/${robustness.intersection}-p${item.penetration}-hgrl_robust --out data/robustness/rows/trained-p${item.penetration}.csv
+    deps:
+      - data/scenarios
+      - data/robustness/policies/${robustness.intersection}-p${item.penetration}-hgrl_robust
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/robustness.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - hgrl/tables.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - train.seeds
+      - safety
+      - robustness
+    outs:
+      - data/robustness/rows/trained-p${item.penetration}.csv:
+          cache: false
+  robustness_table:
+    cmd: python -m pipeline.robustness table --robustness data/robustness/rows --out data/results/robustness
+    deps:
+      - data/robustness/rows
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/robustness.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - hgrl/tables.py
+    params:
+      - scale
+      - eval.seeds
+      - robustness
+    outs:
+      - data/results/robustness:
+          cache: false
 
 plots:
   # one long-format file per figure; the templates draw every model (colour) and demand (dash)

@@ -52,6 +52,13 @@ episode:
   drain_max_s: 600.0            # after the horizon, run until the measured vehicles leave, at most this
   lockup_s: 120.0               # watchdog: the box standing still (occupied, nobody moving) this long ends
                                 # the episode, flagged `locked_up` in its row
+safety:                         # surrogate safety measures of every evaluation row (SUMO's ssm device on every vehicle)
+  range_m: 50.0                 # encounters closer than this are traced (SUMO's default)
+  ttc_log_s: 3.0                # SUMO logs an encounter once its time-to-collision falls below this (SUMO's default)
+  pet_log_s: 2.0                # or its post-encroachment time below this; a vehicle with no logged value counts
+                                # as these caps in the minimum and 5th percentile
+  ttc_conflict_s: 1.5           # a TTC conflict: a vehicle pair whose minimum TTC fell below this
+  pet_conflict_s: 1.0           # a PET conflict: a pair whose PET fell below this
 tl:
   green_s: 30.0
   yellow_s: 3.0
@@ -63,8 +70,9 @@ model:                          # SPEC section 5; the variant (hgrl, drl, gnn, g
   gat_heads: 1
 ppo:                            # SPEC section 6
   iterations: 10                # training budget: PPO updates (what fits the default `dvc repro` in 2 h here, see README)
-  workers: 2                    # rollout subprocesses (one libsumo each)
-  episodes_per_worker: 1        # episodes per worker per update
+  workers: 2                    # rollout subprocesses or Ray actors (one libsumo each; on Ray, more than the cores)
+  episodes_per_update: 2        # episodes per update (the algorithm's batch); the workers share them, so more workers
+                                # run them sooner and change no result (a worker beyond this many idles)
   horizon_s: 300.0              # demand horizon of a training episode (demand level drawn per episode)
   drain_s: 120.0                # a training episode ends at most this long after its horizon (episode.drain_max_s
                                 # is for evaluation); agents still acting are truncated, their return bootstrapped
@@ -84,7 +92,7 @@ ppo:                            # SPEC section 6
   compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
 wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
                                 # (rollouts as ppo.workers / episodes / horizon)
-  iterations: 10                # updates, each after workers x episodes_per_worker episodes (the 2 h budget, as ppo)
+  iterations: 10                # updates, each after ppo.episodes_per_update episodes (the 2 h budget, as ppo)
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
   gamma: 0.99
@@ -129,7 +137,7 @@ train:                          # the training runs of every learned cell
 eval:
   greedy: true                  # learned policies take the most probable action in evaluation
   seeds: [100, 101, 102]        # scenario seeds of every evaluated cell (training uses seeds >= 1e6)
-  workers: 2                    # evaluation episodes run in this many processes at once
+  workers: 2                    # evaluation episodes run in this many processes (or Ray actors) at once
 ablation:                       # paper Table 6: the variants trained and evaluated at one cell
   intersection: I
   penetration: 1.0
@@ -142,10 +150,44 @@ record:                         # evaluation episodes written as rerun recording
   demand_vph: 900
   seeds: [100]
   train_seed: 0                 # the training run whose model is recorded
+robustness:                     # beyond the paper: the models trained without faults, evaluated under each fault
+  intersection: I               # alone at each level (stages robustness_*, table data/results/robustness)
+  demand_vph: 900
+  penetrations: [1.0, 0.7]
+  learned: [hgrl, wang]         # they observe: evaluated under every fault level
+  rules: [resolver, tl, notl]   # the truth drives them: evaluated under HDV variability only
+  faults: [position_noise_m, speed_noise_mps, delay_steps, loss_prob, hdv_variability]   # a stage each
+  levels:                       # per fault; level 0 (stage robustness_evaluate@none) is fault-free;
+                                # hdv_variability (faults.hdv) is on or off
+    position_noise_m: [1.0, 3.0]
+    speed_noise_mps: [1.0, 3.0]
+    delay_steps: [1, 3]
+    loss_prob: [0.2, 0.5]
+  train_fault: loss_prob        # HGRL also trained under this fault (train.seeds), and evaluated at its levels
+  train_level: 0.5
+runtime:                        # where training and evaluation episodes run; never what they compute
+  backend: local                # local: subprocesses of this machine | ray: one Ray actor per libsumo simulation
+  ray_address: null             # ray: null starts a local instance (a CPU per worker); else a cluster's address
+faults:                         # beyond the paper: what the policy observes is faulted, never what SUMO, the
+                                # resolver, the reward or the metrics use; all off = the paper's setting
+  position_noise_m: 0.0         # std of Gaussian noise on every observed x, y [m] (ego and V2X messages)
+  speed_noise_mps: 0.0          # std of Gaussian noise on every observed speed [m/s] (clipped at 0)
+  delay_steps: 0                # V2X latency: other vehicles and the lane queues are observed as they were
+                                # this many decision intervals (env.decision_interval_s) ago; the ego is not delayed
+  loss_prob: 0.0                # a vehicle's V2X message is lost at a decision step with this probability, in
+                                # [0, 1); its last received state is used (none received yet: not observed)
+  hdv_variability: false        # each HDV draws its IDM accel, decel, tau and SUMO's driver imperfection sigma
+  hdv:                          # at departure, from these truncated normals (mean null = the vehicles.* value)
+    accel_mps2: {std: 0.3, low: 1.5, high: 3.5}
+    decel_mps2: {std: 0.5, low: 3.0, high: 6.0}
+    tau_s: {std: 0.2, low: 0.5, high: 2.0}
+    speed_factor: {mean: 1.0, std: 0.1, low: 0.8, high: 1.2}   # desired speed / lane limit (IDM's v0)
+    sigma: {mean: 0.5, std: 0.1, low: 0.0, high: 1.0}   # SUMO's driver imperfection; set, but SUMO's IDM
+                                                        # has no dawdling and ignores it (Krauss uses it)
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}
-  ppo: {iterations: 1, horizon_s: 60.0, workers: 0}   # episodes in the trainer: no worker start-up
+  ppo: {iterations: 1, horizon_s: 60.0, workers: 0, episodes_per_update: 1}   # episodes in the trainer: no worker start-up
   wang: {iterations: 1, learning_starts: 100}
   yan: {iterations: 1}
   eval: {seeds: [100, 101], workers: 1}

@@ -26,6 +26,8 @@ JUNCTION_TYPES = ("priority", "allway_stop")
 # `scale: smoke` applies the `smoke` section of params.yaml on top of the rest: tiny budgets for
 # a first look at the whole pipeline.
 SCALES = ("default", "smoke")
+# Where the episodes of training and evaluation run (params.yaml `runtime`).
+BACKENDS = ("local", "ray")
 
 
 class ConfigError(ValueError):
@@ -177,6 +179,32 @@ class EpisodeConfig:
 
 
 @dataclass(frozen=True)
+class SafetyConfig:
+    """Surrogate safety measures of evaluation episodes (SUMO's ssm device, hgrl.metrics)."""
+
+    range_m: float = 50.0
+    ttc_log_s: float = 3.0
+    pet_log_s: float = 2.0
+    ttc_conflict_s: float = 1.5
+    pet_conflict_s: float = 1.0
+
+    def validate(self, key: str) -> None:
+        _require(self.range_m > 0, f"{key}.range_m", "must be > 0")
+        _require(self.ttc_log_s > 0, f"{key}.ttc_log_s", "must be > 0")
+        _require(self.pet_log_s > 0, f"{key}.pet_log_s", "must be > 0")
+        _require(
+            0 < self.ttc_conflict_s <= self.ttc_log_s,
+            f"{key}.ttc_conflict_s",
+            f"must be in (0, ttc_log_s = {self.ttc_log_s}]: SUMO logs no encounter above ttc_log_s",
+        )
+        _require(
+            0 < self.pet_conflict_s <= self.pet_log_s,
+            f"{key}.pet_conflict_s",
+            f"must be in (0, pet_log_s = {self.pet_log_s}]: SUMO logs no encounter above pet_log_s",
+        )
+
+
+@dataclass(frozen=True)
 class TLConfig:
     green_s: float = 30.0
     yellow_s: float = 3.0
@@ -202,9 +230,9 @@ class ModelConfig:
 
 @dataclass(frozen=True)
 class PPOConfig:
-    iterations: int = 40  # training budget: updates; each runs workers x episodes_per_worker episodes
-    workers: int = 2  # rollout subprocesses, one libsumo each (0: in the training process)
-    episodes_per_worker: int = 1
+    iterations: int = 40  # training budget: updates of episodes_per_update episodes each
+    workers: int = 2  # rollout subprocesses or Ray actors, one libsumo each (0: in the training process)
+    episodes_per_update: int = 2  # the algorithm's batch; workers only say how many run at once
     horizon_s: float = 600.0  # demand horizon of a training episode
     drain_s: float = 120.0  # a training episode ends at most this long after its horizon (agents left: truncated)
     learning_rate: float = 3.0e-4
@@ -223,7 +251,7 @@ class PPOConfig:
     compile: bool = True  # the update's forward and backward compiled by torch.compile (inductor)
 
     def validate(self, key: str) -> None:
-        for name in ("iterations", "episodes_per_worker", "update_epochs", "minibatches", "torch_threads"):
+        for name in ("iterations", "episodes_per_update", "update_epochs", "minibatches", "torch_threads"):
             _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
         _require(self.workers >= 0, f"{key}.workers", "must be >= 0")
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
@@ -244,7 +272,7 @@ class PPOConfig:
 @dataclass(frozen=True)
 class WangConfig:
     """The Wang baseline's dueling double DQN, distributional (C51) with prioritized replay as the
-    original's RLlib run; rollouts use ppo.workers, episodes_per_worker, horizon_s."""
+    original's RLlib run; rollouts use ppo.workers, episodes_per_update, horizon_s."""
 
     iterations: int = 40
     hidden: tuple[int, ...] = (512, 512, 512)
@@ -284,7 +312,7 @@ class WangConfig:
 
 @dataclass(frozen=True)
 class YanConfig:
-    """The Yan baseline's policy gradient; rollouts use ppo.workers, episodes_per_worker, horizon_s."""
+    """The Yan baseline's policy gradient; rollouts use ppo.workers, episodes_per_update, horizon_s."""
 
     iterations: int = 40
     hidden: tuple[int, ...] = (64, 64)
@@ -373,6 +401,77 @@ class AblationConfig:
             _require(m in VARIANTS, f"{key}.methods", f"unknown variant {m!r} (one of {', '.join(VARIANTS)})")
 
 
+# The faults of `faults` a robustness study may set to levels, and the switch of HDV variability.
+ROBUSTNESS_FAULTS = ("position_noise_m", "speed_noise_mps", "delay_steps", "loss_prob")
+HDV_VARIABILITY = "hdv_variability"
+
+
+@dataclass(frozen=True)
+class RobustnessConfig:
+    """The robustness study (beyond the paper): models trained without faults, evaluated under
+    each fault alone at each of its levels; HGRL also trained under one fault level."""
+
+    intersection: str = "I"
+    demand_vph: float = 900.0
+    penetrations: tuple[float, ...] = (1.0, 0.7)
+    learned: tuple[str, ...] = ("hgrl", "wang")  # they observe: evaluated under every fault
+    rules: tuple[str, ...] = ("resolver", "tl", "notl")  # driven by the truth: under HDV variability only
+    faults: tuple[str, ...] = (*ROBUSTNESS_FAULTS, HDV_VARIABILITY)  # one stage each
+    levels: dict[str, tuple[float, ...]] = field(
+        default_factory=lambda: {
+            "position_noise_m": (1.0, 3.0),
+            "speed_noise_mps": (1.0, 3.0),
+            "delay_steps": (1.0, 3.0),
+            "loss_prob": (0.2, 0.5),
+        }
+    )
+    train_fault: str = "loss_prob"  # HGRL also trained under this fault,
+    train_level: float = 0.5  # at this level
+
+    def fault(self, name: str, level: float) -> dict[str, Any]:
+        """The `faults` keys of one level of one fault."""
+        if name == HDV_VARIABILITY:
+            return {HDV_VARIABILITY: bool(level)}
+        return {name: int(level) if name == "delay_steps" else float(level)}
+
+    def validate(self, key: str) -> None:
+        check_intersection(self.intersection, f"{key}.intersection")
+        check_demand(self.demand_vph, f"{key}.demand_vph")
+        for p in self.penetrations:
+            check_penetration(p, f"{key}.penetrations")
+        for m in self.learned:
+            _require(m in ("hgrl", "wang"), f"{key}.learned", f"must be hgrl or wang, got {m!r}")
+        for m in self.rules:
+            _require(m in ("resolver", "tl", "notl", "notl_allway"), f"{key}.rules", f"not a rule: {m!r}")
+        for name in self.faults:
+            _require(
+                name == HDV_VARIABILITY or name in self.levels,
+                f"{key}.faults",
+                f"{name!r} has no levels (robustness.levels) and is not {HDV_VARIABILITY}",
+            )
+        for name, levels in self.levels.items():
+            _require(
+                name in ROBUSTNESS_FAULTS,
+                f"{key}.levels",
+                f"unknown fault {name!r} (one of {', '.join(ROBUSTNESS_FAULTS)})",
+            )
+            _require(len(levels) > 0 and all(v > 0 for v in levels), f"{key}.levels.{name}", "must be levels > 0")
+            if name == "delay_steps":
+                _require(all(float(v).is_integer() for v in levels), f"{key}.levels.{name}", "must be whole steps")
+            if name == "loss_prob":
+                _require(all(v < 1 for v in levels), f"{key}.levels.{name}", "must be probabilities < 1")
+        _require(
+            self.train_fault in self.levels,
+            f"{key}.train_fault",
+            f"must be one of levels ({', '.join(self.levels)}), got {self.train_fault!r}",
+        )
+        _require(
+            self.train_level in self.levels[self.train_fault],
+            f"{key}.train_level",
+            f"must be one of levels.{self.train_fault} {list(self.levels[self.train_fault])}, got {self.train_level}",
+        )
+
+
 @dataclass(frozen=True)
 class RecordConfig:
     """The evaluation episodes written as rerun recordings and MCAP traces (stage `record`)."""
@@ -395,6 +494,96 @@ class RecordConfig:
 
 
 @dataclass(frozen=True)
+class RuntimeConfig:
+    """Where the episodes of training and evaluation run, not what they compute: the same seeds
+    and worker counts give the same results on every backend."""
+
+    backend: str = "local"  # local: subprocesses of this machine | ray: one Ray actor per simulation
+    ray_address: str | None = None  # ray: None starts a local instance; else an existing cluster's address
+
+    def validate(self, key: str) -> None:
+        _require(
+            self.backend in BACKENDS,
+            f"{key}.backend",
+            f"must be one of {', '.join(BACKENDS)}, got {self.backend!r}",
+        )
+        _require(
+            self.ray_address is None or self.ray_address.strip() != "",
+            f"{key}.ray_address",
+            "must be null (start a local Ray instance) or a cluster address",
+        )
+
+
+@dataclass(frozen=True)
+class Spread:
+    """A truncated normal: N(mean, std) redrawn until it falls in [low, high]; `mean` null = the
+    matching `vehicles` value."""
+
+    std: float = 0.0
+    low: float = 0.0
+    high: float = 0.0
+    mean: float | None = None
+
+    def validate(self, key: str) -> None:
+        _require(math.isfinite(self.std) and self.std >= 0, f"{key}.std", f"must be >= 0, got {self.std}")
+        _require(self.low <= self.high, f"{key}.low", f"must be <= high ({self.high}), got {self.low}")
+        if self.mean is not None:
+            _require(
+                self.low <= self.mean <= self.high,
+                f"{key}.mean",
+                f"must be in [low, high] = [{self.low}, {self.high}], got {self.mean}",
+            )
+
+
+@dataclass(frozen=True)
+class HDVSpreadConfig:
+    """Per-HDV car-following parameters (`faults.hdv_variability`), drawn once per vehicle."""
+
+    accel_mps2: Spread = field(default_factory=lambda: Spread(std=0.3, low=1.5, high=3.5))
+    decel_mps2: Spread = field(default_factory=lambda: Spread(std=0.5, low=3.0, high=6.0))
+    tau_s: Spread = field(default_factory=lambda: Spread(std=0.2, low=0.5, high=2.0))
+    speed_factor: Spread = field(default_factory=lambda: Spread(std=0.1, low=0.8, high=1.2, mean=1.0))
+    sigma: Spread = field(default_factory=lambda: Spread(std=0.1, low=0.0, high=1.0, mean=0.5))
+
+    def validate(self, key: str) -> None:
+        for f in dataclasses.fields(self):
+            getattr(self, f.name).validate(f"{key}.{f.name}")
+        for name in ("accel_mps2", "decel_mps2", "tau_s", "speed_factor"):
+            _require(getattr(self, name).low > 0, f"{key}.{name}.low", "must be > 0")
+        for name in ("speed_factor", "sigma"):
+            _require(getattr(self, name).mean is not None, f"{key}.{name}.mean", "must be given (no vehicles.* value)")
+        _require(0 <= self.sigma.low and self.sigma.high <= 1, f"{key}.sigma", "low and high must be in [0, 1]")
+
+
+@dataclass(frozen=True)
+class FaultsConfig:
+    """Sensing and V2X faults of what the policy observes, and HDV variability (beyond the paper;
+    all off by default: the paper's setting)."""
+
+    position_noise_m: float = 0.0  # std of Gaussian noise on observed x, y
+    speed_noise_mps: float = 0.0  # std of Gaussian noise on observed speeds
+    delay_steps: int = 0  # the V2X part of the observation is this many decision intervals old
+    loss_prob: float = 0.0  # probability that a vehicle's V2X message is lost at a decision step
+    hdv_variability: bool = False  # per-HDV IDM parameters and sigma drawn from `hdv`
+    hdv: HDVSpreadConfig = field(default_factory=HDVSpreadConfig)
+
+    def validate(self, key: str) -> None:
+        for name in ("position_noise_m", "speed_noise_mps"):
+            v = getattr(self, name)
+            _require(math.isfinite(v) and v >= 0, f"{key}.{name}", f"must be a std >= 0, got {v}")
+        _require(self.delay_steps >= 0, f"{key}.delay_steps", f"must be >= 0 decision steps, got {self.delay_steps}")
+        _require(
+            0.0 <= self.loss_prob < 1.0, f"{key}.loss_prob", f"must be a probability in [0, 1), got {self.loss_prob}"
+        )
+        self.hdv.validate(f"{key}.hdv")
+
+    @property
+    def observation_faults(self) -> bool:
+        """Any fault of what the policy observes is on."""
+        return bool(self.position_noise_m or self.speed_noise_mps or self.delay_steps or self.loss_prob)
+
+
+@dataclass(frozen=True)
 class Config:
     sumo: SumoConfig = field(default_factory=SumoConfig)
     scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
@@ -403,6 +592,7 @@ class Config:
     reward: RewardConfig = field(default_factory=RewardConfig)
     graph: GraphConfig = field(default_factory=GraphConfig)
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+    safety: SafetyConfig = field(default_factory=SafetyConfig)
     tl: TLConfig = field(default_factory=TLConfig)
     model: ModelConfig = field(default_factory=ModelConfig)
     ppo: PPOConfig = field(default_factory=PPOConfig)
@@ -413,6 +603,9 @@ class Config:
     eval: EvalConfig = field(default_factory=EvalConfig)
     ablation: AblationConfig = field(default_factory=AblationConfig)
     record: RecordConfig = field(default_factory=RecordConfig)
+    robustness: RobustnessConfig = field(default_factory=RobustnessConfig)
+    runtime: RuntimeConfig = field(default_factory=RuntimeConfig)
+    faults: FaultsConfig = field(default_factory=FaultsConfig)
     scale: str = "default"  # default | smoke (params.yaml's `smoke` overrides applied by `load`)
 
     def validate(self, key: str = "") -> None:
@@ -433,7 +626,14 @@ class Config:
         return new
 
     def to_dict(self) -> dict[str, Any]:
-        return _plain(dataclasses.asdict(self))
+        """The params of a run as plain data (a checkpoint's `meta.config`), less `runtime`: where
+        the episodes ran changes nothing they compute, so a run trained on Ray resumes locally and
+        its checkpoint is the same bytes; less `faults` too while they are all off."""
+        d = _plain(dataclasses.asdict(self))
+        d.pop("runtime")
+        if self.faults == FaultsConfig():
+            d.pop("faults")  # the paper's setting: the checkpoints trained without faults keep their bytes
+        return d
 
 
 def check_intersection(name: str, key: str = "intersection") -> str:

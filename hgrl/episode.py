@@ -84,9 +84,13 @@ def run_episode(
     scenario_dir: str | Path = "data/scenarios",
     sumo_dir: str | Path | None = None,
     observer: Observer | None = None,
+    ssm: bool = True,
+    gui: bool = False,
 ) -> tuple[dict, pd.DataFrame]:
-    """One episode; returns (result row, per-vehicle table). An observer of a failed episode is
-    told to abort before the error propagates."""
+    """One episode; returns (result row, per-vehicle table). With `ssm` the row has the surrogate
+    safety measures (metrics.SAFETY_METRICS; training episodes skip the device, which costs about
+    half a simulation). With `gui` it runs in sumo-gui (hgrl.sim). An observer of a failed
+    episode is told to abort before the error propagates."""
     if controller.junction_type is not None:
         cfg = cfg.replace("scenario", junction_type=controller.junction_type)
     scn = scenario.build(
@@ -102,7 +106,7 @@ def run_episode(
     try:
         with tempfile.TemporaryDirectory() as tmp:
             out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
-            env = controller.env_class(cfg, scn, output_dir=out_dir, control=controller.controls_cavs)
+            env = controller.env_class(cfg, scn, output_dir=out_dir, control=controller.controls_cavs, ssm=ssm, gui=gui)
             try:
                 env.reset()
                 if observer is not None:
@@ -151,6 +155,18 @@ def episode_row(
         drain_limit_hit=int(counters.drain_limit_hit),
         sim_end_s=stats["sim_end_s"],
     )
+    if env.outputs.ssm is not None:
+        s = cfg.safety
+        row.update(
+            metrics.safety_metrics(
+                metrics.read_ssm(env.outputs.ssm),
+                vehicles,
+                cfg.episode.warmup_s,
+                scn.horizon_s,
+                caps_s=(s.ttc_log_s, s.pet_log_s),
+                conflict_s=(s.ttc_conflict_s, s.pet_conflict_s),
+            )
+        )
     row.update(
         controller=controller,
         intersection=scn.intersection,
@@ -163,6 +179,12 @@ def episode_row(
         step_length_s=cfg.sumo.step_length_s,
         conflict_source=cfg.env.conflict_source,
         junction_type="traffic_light" if scn.signalized else cfg.scenario.junction_type,
+        # the faults of the run (params.yaml `faults`; all 0 / false: the paper's setting)
+        fault_position_noise_m=cfg.faults.position_noise_m,
+        fault_speed_noise_mps=cfg.faults.speed_noise_mps,
+        fault_delay_steps=cfg.faults.delay_steps,
+        fault_loss_prob=cfg.faults.loss_prob,
+        fault_hdv_variability=int(cfg.faults.hdv_variability),
         sumo_version=scenario.sumo_version(),
         hgrl_version=__version__,
     )

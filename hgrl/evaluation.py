@@ -1,5 +1,6 @@
 """Evaluate a controller on scenario cells over several seeds: per-episode rows in cell order,
-over several processes, and their summary (IQM and 95 % interval per cell, hgrl.stats)."""
+over several processes or Ray actors, and their summary (IQM and 95 % interval per cell,
+hgrl.stats)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.methods import LEARNED
 from hgrl.metrics import SUMMARY_METRICS
+from hgrl.ray_pool import ActorPool
 from hgrl.sim import worker_context
 from hgrl.stats import RUN, cell_stats
 from hgrl.study import Cell
@@ -53,6 +55,11 @@ def _run_cell(cell: Cell) -> dict:
     return row
 
 
+# A Ray actor's state is this module's `_WORKER` in its process.
+def _actor_run(_state: None, cell: Cell) -> dict:
+    return _run_cell(cell)
+
+
 def evaluate_cells(
     cfg: Config,
     name: str,
@@ -62,9 +69,9 @@ def evaluate_cells(
     workers: int,
     log=print,
 ) -> pd.DataFrame:
-    """Per-episode rows of one controller on `cells`, in cell order, over `workers` processes
-    (each holds one libsumo). Episodes are independent and seeded, so the rows do not depend on
-    how many workers ran them."""
+    """Per-episode rows of one controller on `cells`, in cell order, over `workers` processes or
+    Ray actors (`cfg.runtime.backend`; each holds one libsumo). Episodes are independent and
+    seeded, so the rows do not depend on how many workers ran them, nor where."""
     intersections = {c.intersection for c in cells}
     if len(intersections) != 1:
         raise ConfigError(f"cells: one intersection per evaluation, got {sorted(intersections)}")
@@ -83,6 +90,9 @@ def evaluate_cells(
         _log_row(log, done, len(cells), name, intersection, row)
 
     _init_worker(*initargs)  # a bad checkpoint fails here, before any worker starts
+    if cfg.runtime.backend == "ray":
+        _evaluate_on_ray(cfg, cells, initargs, workers, record)
+        return _finish(rows, checkpoint_dir)
     if workers == 1:
         for k, cell in enumerate(cells):
             record(k, _run_cell(cell))
@@ -98,6 +108,17 @@ def evaluate_cells(
         for j, f in futures.items():
             record(j, f.result())
     return _finish(rows, checkpoint_dir)
+
+
+def _evaluate_on_ray(cfg: Config, cells: list[Cell], initargs: tuple, workers: int, record) -> None:
+    """Cell k on actor k % workers; each actor runs its cells in order, `record` as they finish."""
+    pool = ActorPool(cfg.runtime, workers, _init_worker, initargs)
+    try:
+        refs = [pool.submit(k % workers, _actor_run, c) for k, c in enumerate(cells)]
+        for k, row in pool.as_completed(refs):
+            record(k, row)
+    finally:
+        pool.close()
 
 
 def _log_row(log, k: int, n: int, name: str, intersection: str, row: dict) -> None:

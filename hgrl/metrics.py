@@ -13,6 +13,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 
@@ -59,7 +60,15 @@ METRICS: dict[str, Metric] = {
     "locked_up": Metric("locked up (episode ended by the watchdog)", summary=True, tracked=True),
     "drain_limit_hit": Metric("ended at the drain limit", summary=True, table=True, tracked=True),
     "sim_end_s": Metric("simulation end [s]"),
+    # Surrogate safety measures (SUMO's ssm device, evaluation episodes only; `read_ssm`).
+    "min_ttc_s": Metric("minimum time-to-collision [s]", summary=True, table=True, tracked=True),
+    "ttc_p5_s": Metric("5th-percentile time-to-collision [s]", summary=True, table=True),
+    "min_pet_s": Metric("minimum post-encroachment time [s]", summary=True, table=True, tracked=True),
+    "pet_p5_s": Metric("5th-percentile post-encroachment time [s]", summary=True, table=True),
+    "ttc_conflicts": Metric("TTC conflicts", summary=True, table=True, tracked=True),
+    "pet_conflicts": Metric("PET conflicts", summary=True, table=True, tracked=True),
 }
+SAFETY_METRICS = ("min_ttc_s", "ttc_p5_s", "min_pet_s", "pet_p5_s", "ttc_conflicts", "pet_conflicts")
 SUMMARY_METRICS = tuple(k for k, m in METRICS.items() if m.summary)
 TABLE_METRICS = tuple(k for k, m in METRICS.items() if m.table)
 TRACKED_METRICS = tuple(k for k, m in METRICS.items() if m.tracked)
@@ -178,3 +187,57 @@ def episode_metrics(vehicles: pd.DataFrame, warmup_s: float, horizon_s: float) -
         "n_unfinished": int((~w["arrived"]).sum()),
         "n_not_inserted": int((~w["inserted"]).sum()),
     }
+
+
+def read_ssm(ssm_file: str | Path) -> pd.DataFrame:
+    """One row per logged encounter and ego vehicle of SUMO's ssm output: its minimum TTC and its
+    PET (nan where SUMO measured none)."""
+    rows = []
+    for c in ET.parse(ssm_file).getroot().iter("conflict"):
+        ttc, pet = c.find("minTTC"), c.find("PET")
+        rows.append(
+            {
+                "ego": c.get("ego"),
+                "foe": c.get("foe"),
+                "ttc_s": float(ttc.get("value")) if ttc is not None else math.nan,
+                "pet_s": float(pet.get("value")) if pet is not None else math.nan,
+            }
+        )
+    return pd.DataFrame(rows, columns=["ego", "foe", "ttc_s", "pet_s"])
+
+
+def safety_metrics(
+    encounters: pd.DataFrame,
+    vehicles: pd.DataFrame,
+    warmup_s: float,
+    horizon_s: float,
+    caps_s: tuple[float, float],
+    conflict_s: tuple[float, float],
+) -> dict[str, float | int]:
+    """Surrogate safety over the vehicles of the measured window (as `episode_metrics`).
+
+    Each vehicle's TTC (PET) is the minimum over the encounters it took part in, as ego or foe;
+    a vehicle SUMO logged no value for counts as the logging threshold `caps_s` (no encounter
+    came closer), so the minimum and the 5th percentile are over every measured vehicle. A
+    conflict is a vehicle pair, at least one of it measured, whose TTC (PET) fell below
+    `conflict_s`; SUMO reports a pair once per ego, it counts once."""
+    w = vehicles[(vehicles["scheduled_s"] >= warmup_s) & (vehicles["scheduled_s"] < horizon_s)]
+    measured = set(w["vehicle"])
+    out: dict[str, float | int] = {}
+    both = pd.concat(
+        [encounters, encounters.rename(columns={"ego": "foe", "foe": "ego"})], ignore_index=True
+    )  # each encounter under both of its vehicles
+    pair = encounters[["ego", "foe"]].apply(lambda r: "|".join(sorted(r)), axis=1) if len(encounters) else None
+    for name, cap, below in zip(("ttc", "pet"), caps_s, conflict_s, strict=True):
+        col = f"{name}_s"
+        per_vehicle = both.groupby("ego")[col].min() if len(both) else pd.Series(dtype=float)
+        values = per_vehicle.reindex(sorted(measured)).fillna(cap).clip(upper=cap).to_numpy(float)
+        out[f"min_{name}_s"] = float(values.min()) if len(values) else math.nan
+        out[f"{name}_p5_s"] = float(np.percentile(values, 5)) if len(values) else math.nan
+        if pair is None:
+            out[f"{name}_conflicts"] = 0
+            continue
+        hit = encounters[col] < below
+        inside = encounters["ego"].isin(measured) | encounters["foe"].isin(measured)
+        out[f"{name}_conflicts"] = int(pair[hit & inside].nunique())
+    return out

@@ -35,6 +35,10 @@ VEHICLE_VARS = (
 _active: Simulation | None = None
 
 
+class SimulationFailed(RuntimeError):
+    """SUMO could not be started."""
+
+
 class SimulationAlreadyRunning(RuntimeError):
     """libsumo holds one simulation per process; a second start would silently replace the first."""
 
@@ -54,10 +58,57 @@ class SumoOutputs:
     tripinfo: Path
     collisions: Path
     statistics: Path
+    ssm: Path | None = None  # surrogate safety measures (SUMO's ssm device), None: no device
 
 
-def sumo_args(scn: Scenario, step_length_s: float, emergency_threshold: float, out: SumoOutputs) -> list[str]:
-    """SUMO command line for one episode (SPEC section 2)."""
+@dataclass(frozen=True)
+class SsmDevice:
+    """SUMO's ssm device on every vehicle: an encounter within `range_m` is logged once its
+    time-to-collision falls below `ttc_s` or its post-encroachment time below `pet_s`, with the
+    extreme values only (no trajectories). It measures and never acts: trajectories are the same
+    with and without it (a test checks it)."""
+
+    range_m: float
+    ttc_s: float
+    pet_s: float
+
+
+def sumo_args(
+    scn: Scenario,
+    step_length_s: float,
+    emergency_threshold: float,
+    out: SumoOutputs,
+    ssm: SsmDevice | None = None,
+) -> list[str]:
+    """SUMO command line for one episode (SPEC section 2); with `ssm` (and `out.ssm`), the
+    surrogate safety measures of every vehicle."""
+    return _base_args(scn, step_length_s, emergency_threshold, out) + _ssm_args(ssm, out.ssm)
+
+
+def _ssm_args(ssm: SsmDevice | None, file: Path | None) -> list[str]:
+    if ssm is None:
+        return []
+    if file is None:
+        raise ValueError("sumo_args: an ssm device needs SumoOutputs.ssm, the file it writes")
+    return [
+        "--device.ssm.probability",
+        "1",  # its equipment draw has an RNG of its own: the scenario's randomness is untouched
+        "--device.ssm.measures",
+        "TTC PET",
+        "--device.ssm.thresholds",
+        f"{ssm.ttc_s} {ssm.pet_s}",
+        "--device.ssm.range",
+        str(ssm.range_m),
+        "--device.ssm.trajectories",
+        "false",
+        "--device.ssm.write-na",
+        "false",
+        "--device.ssm.file",
+        str(file),
+    ]
+
+
+def _base_args(scn: Scenario, step_length_s: float, emergency_threshold: float, out: SumoOutputs) -> list[str]:
     return [
         sumo_binary("sumo"),
         "--net-file",
@@ -98,53 +149,66 @@ def sumo_args(scn: Scenario, step_length_s: float, emergency_threshold: float, o
 
 
 class Simulation:
-    """One running SUMO simulation in this process, through libsumo."""
+    """One running SUMO simulation in this process, through libsumo; with `gui`, in sumo-gui
+    through TraCI instead (same API, a socket per call: for watching an episode, not for speed)."""
 
-    vehicle = libsumo.vehicle
-    lane = libsumo.lane
-    simulation = libsumo.simulation
-    trafficlight = libsumo.trafficlight
-
-    def __init__(self, args: list[str]):
+    def __init__(self, args: list[str], gui: bool = False):
         global _active
         if _active is not None:
             raise SimulationAlreadyRunning(
                 "a SUMO simulation is already running in this process; libsumo holds only one. "
                 "Close it first, or run parallel environments in subprocesses."
             )
-        libsumo.start(args)
+        if gui:
+            import traci  # noqa: PLC0415  (start-up cost: only a watched episode talks TraCI)
+
+            # sumo-gui starts playing at once and closes at the end (its toolbar's delay slows it).
+            args = [sumo_binary("sumo-gui"), *args[1:], "--start", "--quit-on-end"]
+            try:
+                traci.start(args)
+            except (traci.exceptions.FatalTraCIError, OSError) as err:
+                raise SimulationFailed(
+                    f"sumo-gui did not start (it needs a display: DISPLAY is unset?): {err}"
+                ) from None
+            api = traci
+        else:
+            libsumo.start(args)
+            api = libsumo
+        self.api = api
+        self.vehicle, self.lane = api.vehicle, api.lane
+        self.simulation, self.trafficlight = api.simulation, api.trafficlight
         _active = self
         self.closed = False
 
     def subscribe_junction(self, radius_m: float) -> None:
         """Subscribe the vehicle variables of every vehicle within radius_m of the junction."""
-        libsumo.junction.subscribeContext(JUNCTION_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS))
+        self.api.junction.subscribeContext(JUNCTION_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS))
 
     def junction_vehicles(self) -> dict[str, dict[int, object]]:
-        return libsumo.junction.getContextSubscriptionResults(JUNCTION_ID)
+        return self.api.junction.getContextSubscriptionResults(JUNCTION_ID)
 
     def step(self, until_s: float = 0.0) -> None:
-        libsumo.simulationStep(until_s)
+        self.api.simulationStep(until_s)
 
     def time_s(self) -> float:
-        return libsumo.simulation.getTime()
+        return self.simulation.getTime()
 
     def arrived_number(self) -> int:
         """Vehicles that left the network in the last step."""
-        return libsumo.simulation.getArrivedNumber()
+        return self.simulation.getArrivedNumber()
 
     def collision_number(self) -> int:
         """Collisions SUMO detected in the last step."""
-        return len(libsumo.simulation.getCollisions())
+        return len(self.simulation.getCollisions())
 
     def min_expected(self) -> int:
         """Vehicles in the network plus those still waiting to be inserted."""
-        return libsumo.simulation.getMinExpectedNumber()
+        return self.simulation.getMinExpectedNumber()
 
     def close(self) -> None:
         global _active
         if not self.closed:
-            libsumo.close()
+            self.api.close()
             self.closed = True
             if _active is self:
                 _active = None

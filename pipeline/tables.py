@@ -18,7 +18,7 @@ from hgrl import config, tables
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.methods import LEARNED
-from hgrl.metrics import METRICS, PLOTTED_METRICS
+from hgrl.metrics import METRICS, PLOTTED_METRICS, SAFETY_METRICS
 from hgrl.stats import RUN
 from hgrl.study import cell_name
 from pipeline.common import run_stage
@@ -64,6 +64,31 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
         "depart delay (s, the insertion backlog) and unfinished trips (vehicles of the window that never "
         "left) show where a low travel time comes from keeping vehicles out. "
         f"{len(rows)} episodes in all.\n\n"
+    )
+
+
+def _split_safety(frame: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame | None]:
+    """A table's columns without and with the surrogate safety measures (one Markdown block each;
+    the CSV keeps them together)."""
+    is_safety = [
+        any(c.endswith(m) or c.endswith(f"{m}_lo") or c.endswith(f"{m}_hi") for m in SAFETY_METRICS)
+        for c in frame.columns
+    ]
+    head = [c for c in frame.columns if c in ("model", "penetration")]
+    safety_cols = [c for c, s in zip(frame.columns, is_safety, strict=True) if s]
+    general = frame[[c for c, s in zip(frame.columns, is_safety, strict=True) if not s]]
+    return general, (frame[head + safety_cols] if safety_cols else None)
+
+
+def _safety_caption(cfg: Config) -> str:
+    s = cfg.safety
+    return (
+        "\n## Surrogate safety\n\nSUMO's ssm device on every vehicle (range "
+        f"{s.range_m:g} m). Per measured vehicle its minimum time-to-collision (TTC) and post-encroachment "
+        f"time (PET) over its encounters; a vehicle with no encounter below {s.ttc_log_s:g} s TTC / "
+        f"{s.pet_log_s:g} s PET counts as that cap. min_*: the episode's minimum, *_p5: its 5th percentile "
+        f"over the measured vehicles (s). Conflicts: vehicle pairs whose TTC fell below {s.ttc_conflict_s:g} s "
+        f"or PET below {s.pet_conflict_s:g} s. IQM [95 % interval] as above.\n\n"
     )
 
 
@@ -206,7 +231,10 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path) -> None:
         )
     for name, title, frame, effect in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
-        text = _caption(cfg, title, rows) + tables.to_markdown(frame)
+        general, safety = _split_safety(frame)
+        text = _caption(cfg, title, rows) + tables.to_markdown(general)
+        if safety is not None:
+            text += _safety_caption(cfg) + tables.to_markdown(safety, digits=2)
         if effect is not None and not effect.empty:
             _write_csv(out / "tables" / f"{name}_vs_resolver.csv", effect)
             text += (

@@ -90,3 +90,30 @@ def test_a_bad_smoke_budget_is_refused_at_the_default_scale_too(tmp_path):
     path.write_text(yaml.safe_dump(raw))
     with pytest.raises(ConfigError, match=r"params\.yaml: with scale smoke: ppo\.iterations: must be >= 1"):
         config.load(path)
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"train_level": 0.3}, r"robustness.train_level: must be one of levels.loss_prob \[0.2, 0.5\]"),
+        ({"train_fault": "hdv_variability"}, r"robustness.train_fault: must be one of levels"),
+        ({"faults": ("rain",)}, r"robustness.faults: 'rain' has no levels"),
+        ({"levels": {"delay_steps": (1.5,)}, "train_fault": "delay_steps", "train_level": 1.5}, "whole steps"),
+        ({"levels": {"glare": (1.0,)}}, r"robustness.levels: unknown fault 'glare'"),
+        ({"levels": {"loss_prob": (1.0,)}, "train_level": 1.0}, "probabilities < 1"),
+        ({"learned": ("yan",)}, "robustness.learned: must be hgrl or wang"),
+    ],
+)
+def test_robustness_mistakes_name_the_key(changes, message):
+    cfg = config.load(ROOT / "params.yaml")
+    if "levels" in changes:  # one fault's levels changed, the others kept
+        changes = {**changes, "levels": {**cfg.robustness.levels, **changes["levels"]}}
+    with pytest.raises(ConfigError, match=message):
+        cfg.replace("robustness", **changes)
+
+
+def test_a_robustness_level_is_a_faults_setting():
+    r = config.load(ROOT / "params.yaml").robustness
+    assert r.fault("delay_steps", 3.0) == {"delay_steps": 3}
+    assert r.fault("loss_prob", 0.5) == {"loss_prob": 0.5}
+    assert r.fault("hdv_variability", 1.0) == {"hdv_variability": True}

@@ -143,8 +143,8 @@ def test_every_stage_lists_exactly_the_code_it_imports():
 LAYERS = [
     ("hgrl", "hgrl.methods", "hgrl.atomic", "hgrl.config"),
     ("hgrl.metrics", "hgrl.stats", "hgrl.study"),
-    ("hgrl.scenario", "hgrl.conflicts", "hgrl.sim"),
-    ("hgrl.env", "hgrl.env.state", "hgrl.env.resolver", "hgrl.env.reward", "hgrl.env.features"),
+    ("hgrl.scenario", "hgrl.conflicts", "hgrl.sim", "hgrl.ray_pool"),
+    ("hgrl.env", "hgrl.env.state", "hgrl.env.resolver", "hgrl.env.reward", "hgrl.env.features", "hgrl.env.faults"),
     ("hgrl.env.core",),
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
     ("hgrl.episode",),

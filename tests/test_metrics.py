@@ -106,3 +106,60 @@ def test_statistics(tmp_path):
         "teleports": 2,
         "sim_end_s": 646.0,
     }
+
+
+# Two encounters, each reported once per ego as SUMO does; X.0 is not measured (departs before
+# the warm-up), Y.0 never met anybody closer than the logging thresholds.
+SSM = """\
+<SSMLog>
+  <conflict begin="30.0" end="40.0" ego="N-S.1" foe="E-L.0">
+    <minTTC time="31.0" type="10" value="1.20" speed="10.0"/>
+    <PET time="35.0" type="17" value="0.80" speed="9.0"/>
+  </conflict>
+  <conflict begin="30.0" end="41.0" ego="E-L.0" foe="N-S.1">
+    <minTTC time="31.0" type="11" value="1.20" speed="8.0"/>
+    <PET time="35.0" type="17" value="0.80" speed="8.0"/>
+  </conflict>
+  <conflict begin="50.0" end="60.0" ego="W-S.0" foe="X.0">
+    <minTTC time="52.0" type="2" value="2.50" speed="3.0"/>
+  </conflict>
+  <conflict begin="50.0" end="60.0" ego="X.0" foe="W-S.0">
+    <minTTC time="52.0" type="3" value="1.40" speed="3.0"/>
+  </conflict>
+</SSMLog>
+"""
+
+
+def test_safety_metrics_by_hand(vehicles, tmp_path):
+    (tmp_path / "ssm.xml").write_text(SSM)
+    enc = metrics.read_ssm(tmp_path / "ssm.xml")
+    assert len(enc) == 4 and math.isnan(enc.loc[2, "pet_s"])
+    m = metrics.safety_metrics(enc, vehicles, warmup_s=10.0, horizon_s=100.0, caps_s=(3.0, 2.0), conflict_s=(1.5, 1.0))
+    # measured: N-S.1, E-L.0, W-S.0, S-L.0. TTC per vehicle 1.2, 1.2, 1.4 (as foe of X.0), cap 3.0
+    assert m["min_ttc_s"] == 1.2
+    assert m["ttc_p5_s"] == pytest.approx(1.2)
+    assert m["min_pet_s"] == 0.8  # N-S.1 / E-L.0; W-S.0 and S-L.0 count as the 2.0 cap
+    assert m["pet_p5_s"] == pytest.approx(0.8)
+    # pairs below 1.5 s TTC: {N-S.1, E-L.0} (reported twice) and {W-S.0, X.0} (W-S.0 is measured)
+    assert m["ttc_conflicts"] == 2
+    assert m["pet_conflicts"] == 1
+
+
+def test_safety_metrics_without_encounters_are_the_caps(vehicles, tmp_path):
+    (tmp_path / "ssm.xml").write_text("<SSMLog>\n</SSMLog>\n")
+    m = metrics.safety_metrics(
+        metrics.read_ssm(tmp_path / "ssm.xml"),
+        vehicles,
+        warmup_s=10.0,
+        horizon_s=100.0,
+        caps_s=(3.0, 2.0),
+        conflict_s=(1.5, 1.0),
+    )
+    assert m == {
+        "min_ttc_s": 3.0,
+        "ttc_p5_s": 3.0,
+        "min_pet_s": 2.0,
+        "pet_p5_s": 2.0,
+        "ttc_conflicts": 0,
+        "pet_conflicts": 0,
+    }

@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from hgrl import checkpoint
 from hgrl.recording import trace_reader
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -69,6 +70,9 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_ablation@{m}" for m in methods}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
+    rob = params["robustness"]
+    out |= {"robustness_baseline", "robustness_table"} | {f"robustness_evaluate@{f}" for f in rob["faults"]}
+    out |= {f"robustness_{k}@{p}" for k in ("train", "trained") for p in rob["penetrations"]}
     return out
 
 
@@ -77,8 +81,8 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5) + 6 + 12
-    assert listed[0] == "scenarios" and set(listed[-3:]) >= {"tables", "record"}
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5) + 6 + 12 + (2 + 5 + 2 * 2)
+    assert listed[0] == "scenarios" and listed[-1] == "robustness_table"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
 
@@ -93,6 +97,14 @@ REDUCED = {
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
     "train": {"seeds": [0, 1]},
+    "robustness": {
+        "intersection": "II",
+        "penetrations": [1.0],
+        "faults": ["loss_prob"],
+        "levels": {"loss_prob": [0.5]},
+        "train_fault": "loss_prob",
+        "train_level": 0.5,
+    },
 }
 
 
@@ -126,6 +138,16 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
     table6 = pd.read_csv(res / "tables" / "table6.csv")
     assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
+    # robustness: the fault-free rows and the fault's levels, the rules only where a fault reaches them
+    rob = pd.read_csv(res / "robustness" / "table.csv")
+    at = {(f, c) for f, c in zip(rob["fault"], rob["controller"], strict=True)}
+    assert at == {(f, c) for f in ("none", "loss_prob") for c in ("hgrl", "wang", "hgrl_robust")} | {
+        ("none", c) for c in ("resolver", "tl", "notl")
+    }
+    assert rob["min_ttc_s"].gt(0).all() and (res / "robustness" / "figures" / "loss_prob.png").stat().st_size > 1000
+    faulted = checkpoint.load_policy(project / "data/robustness/policies/II-p1.0-hgrl_robust/s0.pt")
+    assert faulted["meta"]["config"]["faults"]["loss_prob"] == 0.5
+    assert "faults" not in checkpoint.load_policy(project / "data/policies/II-p1.0-hgrl/s0.pt")["meta"]["config"]
     metrics = json.loads((res / "metrics.json").read_text())
     rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
     assert list(rows["seed"]) == [100, 101] * 2 and list(rows["train_seed"]) == [0, 0, 1, 1]

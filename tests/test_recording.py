@@ -22,7 +22,7 @@ from mcap.reader import make_reader
 from hgrl import config
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.cli import run as cli_run
-from hgrl.cli.shots import free_port
+from hgrl.cli.common import free_port
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.learn.train import train

@@ -3,8 +3,14 @@
 from __future__ import annotations
 
 import json
+import os
+import re
+import shutil
+import signal
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 import pytest
@@ -12,6 +18,7 @@ import pytest
 from hgrl.baselines.rules import FixedTimeSignal, ResolverOnly, Unsignalized
 from hgrl.cli import run as run_cli
 from hgrl.episode import run_episode
+from hgrl.metrics import SAFETY_METRICS
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRED = {
@@ -32,6 +39,7 @@ REQUIRED = {
     "penetration",
     "horizon_s",
     "controller",
+    *SAFETY_METRICS,
 }
 
 
@@ -60,6 +68,28 @@ def test_episode_row_is_complete_and_consistent(cfg, scenario_dir):
     assert row["n_unfinished"] == int((~measured.arrived).sum())
     assert row["decisions"] > 0 and 0 <= row["override_rate"] <= 1
     assert row["teleports"] == 0
+
+
+def _trips(path: Path) -> list[str]:
+    """tripinfo.xml without its header (which names the run's own files) and the device list."""
+    lines = path.read_text().splitlines()
+    return [re.sub(r' devices="[^"]*"', "", x) for x in lines if "<tripinfo " in x or "<emissions" in x]
+
+
+def test_the_ssm_device_measures_without_changing_the_episode(cfg, scenario_dir, tmp_path):
+    """Surrogate safety measures come from SUMO's ssm device, which must not touch the traffic:
+    the same trips with and without it, and values within the logging caps."""
+    on, off = tmp_path / "on", tmp_path / "off"
+    a, _ = run_episode(cfg, Unsignalized(), "I", 1200, 1.0, seed=3, scenario_dir=scenario_dir, sumo_dir=on)
+    b, _ = run_episode(cfg, Unsignalized(), "I", 1200, 1.0, seed=3, scenario_dir=scenario_dir, sumo_dir=off, ssm=False)
+    assert _trips(on / "tripinfo.xml") == _trips(off / "tripinfo.xml") and len(_trips(on / "tripinfo.xml")) > 50
+    assert {k: v for k, v in a.items() if k not in SAFETY_METRICS} == b
+    assert not (off / "ssm.xml").exists() and (on / "ssm.xml").stat().st_size > 0
+    s = cfg.safety
+    assert 0 < a["min_ttc_s"] <= a["ttc_p5_s"] <= s.ttc_log_s
+    assert 0 <= a["min_pet_s"] <= a["pet_p5_s"] <= s.pet_log_s
+    # SUMO's own right of way lets crossing vehicles come close at 1200 veh/h
+    assert a["ttc_conflicts"] + a["pet_conflicts"] > 0
 
 
 def _run_cli(args, cwd=ROOT):
@@ -224,3 +254,78 @@ def test_notl_runs_both_junction_types(cfg, scenario_dir):
     assert allway["travel_time_s"] != priority["travel_time_s"]  # another junction, another episode
     assert (scenario_dir / "nets" / "I.allway_stop.net.xml").is_file()
     assert (scenario_dir / "nets" / "I.priority.net.xml").is_file()
+
+
+@pytest.fixture(scope="module")
+def display():
+    """A virtual X display (Xvfb) for the watching options; the environment variables that use it."""
+    if shutil.which("Xvfb") is None:
+        pytest.skip("no Xvfb on this machine (Debian: apt-get install xvfb)")
+    read, write = os.pipe()
+    server = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"], pass_fds=(write,)
+    )
+    os.close(write)
+    with os.fdopen(read) as f:
+        number = f.readline().strip()
+    env = {**os.environ, "DISPLAY": f":{number}", "WGPU_BACKEND": "vulkan", "XDG_RUNTIME_DIR": tempfile.mkdtemp()}
+    yield env
+    server.terminate()
+    server.wait(timeout=10)
+
+
+class _SeesTheSimulation:
+    """An observer that notes which API the episode's simulation runs on."""
+
+    def begin(self, env, controller, scn):
+        self.api = env.sim.api.__name__
+
+    def step(self, env, result, controller):
+        pass
+
+    def end(self, row):
+        pass
+
+    def abort(self):
+        pass
+
+
+def test_gui_runs_the_episode_in_sumo_gui_with_the_same_metrics(cfg, scenario_dir, display, monkeypatch):
+    monkeypatch.setenv("DISPLAY", display["DISPLAY"])
+    seen = _SeesTheSimulation()
+    gui, _ = run_episode(cfg, ResolverOnly(), "I", 900, 1.0, seed=1, scenario_dir=scenario_dir, observer=seen, gui=True)
+    assert seen.api == "traci"
+    plain, _ = run_episode(cfg, ResolverOnly(), "I", 900, 1.0, seed=1, scenario_dir=scenario_dir, observer=seen)
+    assert seen.api == "libsumo"
+    assert gui == plain and gui["n_vehicles"] > 20
+
+
+def test_gui_and_spawn_without_a_display_are_refused(tmp_path, capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    for flag in ("--gui", "--spawn"):
+        err = _refused(capsys, [*BASE, "--out", str(tmp_path / "m.json"), flag])
+        assert f"{flag}: needs a display and DISPLAY is unset" in err
+    assert not (tmp_path / "m.json").exists()
+
+
+def test_spawn_starts_a_viewer_and_streams_the_episode_to_it(tmp_path, display):
+    if not list(Path("/usr/share/vulkan/icd.d").glob("lvp_icd*.json")):
+        pytest.skip("no software Vulkan for the viewer under Xvfb (Debian: apt-get install mesa-vulkan-drivers)")
+    out = tmp_path / "m.json"
+    res = subprocess.run(
+        [sys.executable, "-m", "hgrl.cli.run", *BASE, "--out", str(out), "--scenario-dir", str(tmp_path), "--spawn"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=display,
+        timeout=120,
+    )
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert json.loads(out.read_text())["controller"] == "tl"
+    pid = int(re.search(r"rerun viewer \(pid (\d+)\) listening", res.stdout).group(1))
+    try:
+        time.sleep(2.0)
+        os.kill(pid, 0)  # the viewer took the whole stream and stays open for the person watching
+    finally:
+        os.kill(pid, signal.SIGTERM)

@@ -8,6 +8,7 @@ import pytest
 
 from hgrl import tables
 from hgrl.methods import LEARNED
+from hgrl.metrics import SAFETY_METRICS
 from hgrl.stats import iqm_interval
 
 PENETRATIONS = (0.5, 1.0)
@@ -59,6 +60,12 @@ def rows() -> pd.DataFrame:
                                     "resolver_diff_share": 0.0
                                     if controller == "resolver"
                                     else 0.1 + 0.01 * (seed - 100),
+                                    "min_ttc_s": round(3.0 - p - 0.001 * d + 0.1 * (seed - 100), 3),
+                                    "ttc_p5_s": round(3.1 - p + 0.1 * (seed - 100), 3),
+                                    "min_pet_s": round(2.0 - 0.5 * p + 0.05 * (run or 0), 3),
+                                    "pet_p5_s": round(2.0 - 0.2 * p, 3),
+                                    "ttc_conflicts": int(d // 300) * int(controller == "notl"),
+                                    "pet_conflicts": (seed - 100) * int(controller == "notl"),
                                 }
                             )
     return pd.DataFrame(out)
@@ -94,7 +101,7 @@ def test_table4(rows, dataframe_regression):
     t4 = tables.main_table(rows, "II", (900.0,), PENETRATIONS)
     metrics = ("travel_time_s", "waiting_time_s", "fuel_ml", "depart_delay_s", "n_unfinished", "deadlock_s")
     assert [c for c in t4.columns if c.startswith("d")] == [
-        f"d900_{m}{b}" for m in (*metrics, "drain_limit_hit") for b in ("", "_lo", "_hi")
+        f"d900_{m}{b}" for m in (*metrics, "drain_limit_hit", *SAFETY_METRICS) for b in ("", "_lo", "_hi")
     ]
     yan = t4[t4.model == "Yan"].iloc[0]
     # per run, seeds 100-102 leave 0, 1, 2 trips unfinished: IQM of (0, 0, 1, 1, 2, 2) = 1
@@ -187,3 +194,15 @@ def test_the_tables_stage_refuses_rows_and_logs_of_an_earlier_layout(rows, tmp_p
     rows[rows.controller == "hgrl"].drop(columns="train_seed").to_csv(stale / "I-p1.0-hgrl.csv", index=False)
     with pytest.raises(ConfigError, match="I-p1.0-hgrl.csv has learned-controller rows without `train_seed`"):
         read_rows(stale)
+
+
+def test_the_markdown_puts_the_safety_measures_in_a_block_of_their_own(rows):
+    from pipeline.tables import _split_safety
+
+    frame = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    general, safety = _split_safety(frame)
+    assert "d900_min_ttc_s" in frame and "d900_min_ttc_s" not in general and "d900_travel_time_s" in general
+    assert list(safety.columns[:2]) == ["model", "penetration"]
+    assert {f"d{d}_{m}" for d in (600, 900, 1200) for m in SAFETY_METRICS} <= set(safety.columns)
+    assert "d900_travel_time_s" not in safety
+    assert len(general.columns) + len(safety.columns) == len(frame.columns) + 2

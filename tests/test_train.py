@@ -29,7 +29,7 @@ def tiny(tmp_path_factory) -> tuple[config.Config, Path]:
     cfg = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
     cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
     cfg = cfg.replace(
-        "ppo", iterations=2, workers=2, episodes_per_worker=1, horizon_s=40.0, update_epochs=2, minibatches=2
+        "ppo", iterations=2, workers=2, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
     )
     path = tmp_path_factory.mktemp("params") / "params.yaml"
     path.write_text(yaml.safe_dump(cfg.to_dict()))
@@ -227,6 +227,17 @@ def test_a_retrained_checkpoint_is_byte_identical(trained, tiny, tmp_path):
     policy = checkpoint.load_policy(trained)
     assert set(policy) == {"format", "meta", "iteration", "complete", "weights"}  # no optimizer
     assert policy["weights"].keys() == checkpoint.load(trained)["learner"]["model"].keys()
+
+
+def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
+    """Workers only say how many of an update's `ppo.episodes_per_update` episodes run at once:
+    one worker running both gives the same log and weights as two."""
+    cfg, _ = tiny
+    one = tmp_path / "one"
+    train(cfg.replace("ppo", workers=1), "I", 1.0, "hgrl", 0, one, scenario_dir=tmp_path / "scn", log=lambda s: None)
+    assert pd.read_csv(one / checkpoint.LOG_FILE).equals(pd.read_csv(trained / checkpoint.LOG_FILE))
+    a, b = checkpoint.load_policy(one)["weights"], checkpoint.load_policy(trained)["weights"]
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
 def test_plateau_needs_a_flat_return_and_a_flat_entropy():

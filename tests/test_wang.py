@@ -170,7 +170,7 @@ def test_stop_halts_at_the_stop_line(cfg, build, tmp_path):
 def test_wang_training_is_seeded(cfg, tmp_path):
     from hgrl.learn.train import train
 
-    tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace(
+    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace(
         "wang", iterations=2, learning_starts=50, hidden=(32, 32)
     )
     a = train(tiny, "II", 1.0, "wang", 3, tmp_path / "a", scenario_dir=tmp_path / "scn", log=lambda s: None)
@@ -242,7 +242,7 @@ def test_wang_training_resumes_exactly(cfg, train_resumed, assert_same_state):
     """1 update, then a resume to 2, gives the run of 2 updates straight through. The replay
     buffer (300) wraps within the first update and the target network syncs within it too (every
     10 gradient steps), so both are checkpointed mid-cycle."""
-    tiny = cfg.replace("ppo", workers=0, episodes_per_worker=1, horizon_s=40.0).replace(
+    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace(
         "wang",
         iterations=2,
         hidden=(32, 32),

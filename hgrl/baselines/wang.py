@@ -231,9 +231,9 @@ class WangCollector(BaseController):
         self.rewards: list[float] = []
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
-        snap = env.snapshot
+        snap = env.snapshot  # the truth, for the reward
         agents = list(env.agents)
-        obs = observations(env, snap, agents)
+        obs = observations(env, env.policy_snapshot(agents), agents)  # what the policy sees (faults)
         with torch.no_grad():
             greedy = self.net(torch.from_numpy(obs)).argmax(-1).numpy()
         explore = self.rng.random(len(agents)) < self.epsilon
@@ -246,12 +246,13 @@ class WangCollector(BaseController):
     def observe(self, env: IntersectionEnv, result) -> None:
         _, _, terminated, truncated, infos = result
         snap = env.snapshot
-        before, after = movement_view(env, self._before), movement_view(env, snap)
+        seen = env.policy_snapshot(list(self._pending))
+        before, after = movement_view(env, self._before), movement_view(env, seen)
         for a, (obs, action) in self._pending.items():
             r = reward(env, self._before, a, infos[a]["executed"], infos[a]["override"] is not None, before)
             self.rewards.append(r)
             if a in snap.vehicles:
-                next_obs = observation(env, snap, a, after)
+                next_obs = observation(env, seen, a, after)
             else:  # the agent has left the junction's neighbourhood: terminal anyway
                 next_obs = np.zeros_like(obs)
             self.transitions.append((obs, action, r, next_obs, 1.0 if terminated[a] else 0.0))
@@ -268,7 +269,7 @@ class WangController(BaseController):
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         agents = list(env.agents)
-        obs = observations(env, env.snapshot, agents)
+        obs = observations(env, env.policy_snapshot(agents), agents)
         with torch.no_grad():
             actions = self.net(torch.from_numpy(obs)).argmax(-1).tolist()
         return dict(zip(agents, actions, strict=True))

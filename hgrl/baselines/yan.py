@@ -33,7 +33,7 @@ Changed, and why:
   original keeps one per worker), so results do not depend on which worker ran an episode;
 - there is no conflict resolver: the policy alone avoids collisions, and SUMO's safe speed (car
   following) still acts; collisions are counted, never removed;
-- the budget (`yan.iterations` updates of ppo.workers x episodes_per_worker episodes) is sized
+- the budget (`yan.iterations` updates of ppo.episodes_per_update episodes) is sized
   for two cores; the original ran about 200 iterations of 256 rollouts.
 """
 
@@ -58,8 +58,8 @@ class YanEnv(IntersectionEnv):
 
     has_resolver = False
 
-    def __init__(self, cfg, scn, output_dir, control: bool = True):
-        super().__init__(cfg, scn, output_dir, control)
+    def __init__(self, cfg, scn, output_dir, control: bool = True, ssm: bool = False, gui: bool = False):
+        super().__init__(cfg, scn, output_dir, control, ssm, gui)
         self.accelerations = tuple(cfg.yan.accelerations)
         self._act_space = spaces.Discrete(len(self.accelerations))
         self.max_foes = max(len(v) for v in self.conflicts.values())

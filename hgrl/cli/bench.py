@@ -75,9 +75,10 @@ def _all_go_episode(args) -> tuple[int, float]:
 def bench_train(
     cfg: config.Config, intersection: str, penetration: float, method: str, seed: int, updates: int = 2
 ) -> dict:
-    """Training as `hgrl.learn.train` runs it (rollouts in the worker subprocesses, the learner's
-    update, compiled if configured), timed over `updates` updates after a warm-up update; and
-    the same episodes with every agent Go and no policy, in as many processes, for comparison."""
+    """Training as `hgrl.learn.train` runs it (rollouts in the worker subprocesses or Ray actors of
+    `cfg.runtime.backend`, the learner's update, compiled if configured), timed over `updates`
+    updates after a warm-up update; and the same episodes with every agent Go and no policy, in as
+    many processes, for comparison."""
     # Lazy for start-up cost: torch only for the learning benchmarks.
     import multiprocessing as mp  # noqa: PLC0415
 
@@ -232,6 +233,9 @@ def main(argv: list[str] | None = None) -> int:
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--updates", type=int, default=2, help="timed updates after the warm-up one")
     t.add_argument("--params", default="params.yaml")
+    t.add_argument(
+        "--backend", choices=config.BACKENDS, default="local", help="rollout workers: subprocesses or Ray actors"
+    )
     a = sub.add_parser("attention", help="Top-K sparse vs dense attention forward time")
     a.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
     a.add_argument("--degree", type=int, default=8)
@@ -269,10 +273,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  sizes: rrd {r['rrd_mb']:.2f} MB, mcap {r['mcap_mb']:.2f} MB")
         return 0
     if args.what == "train":
+        cfg = cfg.replace("runtime", backend=args.backend)
         r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed, args.updates)
         print(
             f"{args.method} on {args.intersection} p={args.penetration:g}: {r['updates']} updates after a "
-            f"warm-up update ({r['warmup_s']:.1f} s), {r['episodes']} episodes on {r['workers']} workers, "
+            f"warm-up update ({r['warmup_s']:.1f} s), {r['episodes']} episodes on {r['workers']} workers "
+            f"({args.backend}), "
             f"{r['decisions']} decisions"
         )
         print(f"  rollout     {r['rollout_per_s']:8.0f} decisions/s  ({r['rollout_s']:.1f} s)")

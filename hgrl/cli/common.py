@@ -1,9 +1,10 @@
-"""What the command-line mains share: output checks and the JSON writer."""
+"""What the command-line mains share: output checks, the JSON writer, a free port."""
 
 from __future__ import annotations
 
 import json
 import os
+import socket
 import sys
 from pathlib import Path
 
@@ -39,3 +40,10 @@ def act_on_one_thread() -> None:
     controller is made; a controller without torch leaves torch unimported."""
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(1)
+
+
+def free_port() -> int:
+    """A TCP port of 127.0.0.1 that nothing listens on now."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]

@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import os
+import socket
+import subprocess
 import sys
 import time
 from pathlib import Path
 
 from hgrl import config
-from hgrl.cli.common import act_on_one_thread, check_output_path, write_json_atomic
+from hgrl.cli.common import act_on_one_thread, check_output_path, free_port, write_json_atomic
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
@@ -42,8 +45,46 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         help="stream the recording live, step by step, to a rerun viewer or server "
         "(`rerun` or `rerun --serve-web` listen on rerun+http://127.0.0.1:9876/proxy)",
     )
+    p.add_argument(
+        "--spawn",
+        action="store_true",
+        help="start a rerun viewer and stream the recording to it live (needs a display)",
+    )
+    p.add_argument(
+        "--gui",
+        action="store_true",
+        help="run the episode in sumo-gui through TraCI to watch it (needs a display; the metrics are the same)",
+    )
     p.add_argument("--overwrite", action="store_true", help="replace existing --record / --trace files")
     return p.parse_args(argv)
+
+
+def spawn_viewer(timeout_s: float = 30.0) -> str:
+    """Start a rerun viewer (its own session: it stays open after the episode) on a free port of
+    this machine, wait until it listens; the URL that streams to it."""
+    port = free_port()
+    viewer = subprocess.Popen(
+        [sys.executable, "-m", "rerun", "--port", str(port), "--memory-limit", "75%"],
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=1.0).close()
+            url = f"rerun+http://127.0.0.1:{port}/proxy"
+            print(f"rerun viewer (pid {viewer.pid}) listening at {url}", flush=True)
+            return url
+        except OSError:
+            if viewer.poll() is not None:
+                raise ConfigError(f"--spawn: the rerun viewer exited with code {viewer.returncode}") from None
+            if time.monotonic() > deadline:
+                viewer.kill()
+                raise ConfigError(
+                    f"--spawn: the rerun viewer did not listen on port {port} in {timeout_s:g} s"
+                ) from None
+            time.sleep(0.2)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -61,8 +102,18 @@ def main(argv: list[str] | None = None) -> int:
         if args.horizon_s is not None and args.horizon_s <= cfg.episode.warmup_s:
             raise ConfigError(f"--horizon-s: must be > episode.warmup_s ({cfg.episode.warmup_s}), got {args.horizon_s}")
         check_output_path(args.out)
+        if (args.gui or args.spawn) and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            flag = "--gui" if args.gui else "--spawn"
+            raise ConfigError(
+                f"{flag}: needs a display and DISPLAY is unset (on a headless machine: xvfb-run -a python -m "
+                "hgrl.cli.run ...; for the recording, `--connect` to `rerun --serve-web` and a browser)"
+            )
+        if args.spawn and args.connect is not None:
+            raise ConfigError("--spawn / --connect: give one (--spawn starts a viewer and connects to it)")
         controller = make_controller(cfg, args.controller, args.checkpoint, args.intersection, args.scenario_dir)
         act_on_one_thread()
+        if args.spawn:
+            args.connect = spawn_viewer()
         observer = None
         if args.record is not None or args.trace is not None or args.connect is not None:
             # Lazy for start-up cost: rerun and mcap load only when recording.
@@ -90,6 +141,7 @@ def main(argv: list[str] | None = None) -> int:
         args.horizon_s,
         args.scenario_dir,
         observer=observer,
+        gui=args.gui,
     )
     if args.checkpoint is not None:
         row["checkpoint"] = str(args.checkpoint)

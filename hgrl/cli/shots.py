@@ -18,13 +18,14 @@ import json
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
 import urllib.parse
 from pathlib import Path
+
+from hgrl.cli.common import free_port
 
 CHROMIUM_FLAGS = (
     "--headless",
@@ -39,13 +40,6 @@ CHROMIUM_FLAGS = (
     "--enable-unsafe-swiftshader",
     "--remote-debugging-pipe",
 )
-
-
-def free_port() -> int:
-    """A TCP port of 127.0.0.1 that nothing listens on now."""
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class DevTools:

@@ -17,7 +17,7 @@ from pettingzoo import ParallelEnv
 
 from hgrl import conflicts, scenario
 from hgrl.config import Config
-from hgrl.env import features
+from hgrl.env import faults, features
 from hgrl.env.features import GraphInput
 from hgrl.env.resolver import is_committed, is_entering, resolve
 from hgrl.env.reward import reward_terms, total_reward
@@ -36,6 +36,7 @@ from hgrl.sim import (
     SPEED_MODE_GO,
     SPEED_MODE_STOP,
     Simulation,
+    SsmDevice,
     SumoOutputs,
     sumo_args,
     tc,
@@ -63,11 +64,15 @@ class IntersectionEnv(ParallelEnv):
         scn: scenario.Scenario,
         output_dir: str | Path,
         control: bool = True,
+        ssm: bool = False,
+        gui: bool = False,
     ):
         self.cfg = cfg
         self.scn = scn
         self.output_dir = Path(output_dir)
         self.control = control
+        self.ssm = ssm  # SUMO's ssm device on every vehicle (evaluation: surrogate safety measures)
+        self.gui = gui  # run in sumo-gui through TraCI (watching an episode)
         self.moves = scenario.movements(scn.net_file)
         self.move_by_name = {m.name: m for m in self.moves}
         self.movement_lane = {m.name: m.lane_id for m in self.moves}
@@ -81,6 +86,9 @@ class IntersectionEnv(ParallelEnv):
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(self.obs_dim,), dtype=np.float32)
         self._act_space = spaces.Discrete(2)
         self.sim: Simulation | None = None
+        self._faults: faults.ObservationFaults | None = None  # None: the policy sees the true snapshot
+        self._view: tuple[float, Snapshot, dict[str, VehicleState]] | None = None  # (time, view, egos) cached
+        self._hdv_params: dict[str, faults.HDVParams] = {}  # HDV -> parameters set at its departure
         self.possible_agents = self._read_possible_agents()
         self._clear_episode_state()
 
@@ -126,10 +134,16 @@ class IntersectionEnv(ParallelEnv):
             tripinfo=self.output_dir / "tripinfo.xml",
             collisions=self.output_dir / "collisions.xml",
             statistics=self.output_dir / "statistics.xml",
+            ssm=self.output_dir / "ssm.xml" if self.ssm else None,
         )
-        args = sumo_args(self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs)
-        self.sim = Simulation(args)
+        safety = self.cfg.safety
+        device = SsmDevice(safety.range_m, safety.ttc_log_s, safety.pet_log_s) if self.ssm else None
+        args = sumo_args(
+            self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs, device
+        )
+        self.sim = Simulation(args, gui=self.gui)
         self._clear_episode_state()
+        self._start_faults()
         self.end_s = self.scn.horizon_s + self.cfg.episode.drain_max_s
         self.sim.subscribe_junction(SUBSCRIPTION_RADIUS_M)
         self._sim_step()
@@ -297,7 +311,40 @@ class IntersectionEnv(ParallelEnv):
         set after it, once per step: by `_release_entered` in a decision step, else here below."""
         self.sim.step()
         self.snapshot = self._observe()
+        if self._faults is not None:
+            self._faults.record(self.snapshot)
+        if self._hdv_params:
+            self._vary_departed_hdvs()
         self._watch()
+
+    def _start_faults(self) -> None:
+        """The fault layer of this episode (`faults` in params.yaml), seeded from the scenario
+        seed; with every fault off there is none and the env runs as the paper's."""
+        f = self.cfg.faults
+        self._view = None
+        self._faults = None
+        if f.observation_faults:
+            n_sub = max(1, round(self.cfg.env.decision_interval_s / self.cfg.sumo.step_length_s))
+            self._faults = faults.ObservationFaults(f, self.scn.seed, f.delay_steps * n_sub)
+        self._hdv_params = {}
+        if f.hdv_variability:
+            root = ET.parse(self.scn.route_file).getroot()
+            listed = [(v.get("id"), v.get("type")) for v in root.iter("vehicle")]
+            drawn = faults.hdv_parameters(f, self.cfg.vehicles, self.scn.seed, [vid for vid, _ in listed])
+            self._hdv_params = {vid: drawn[vid] for vid, vtype in listed if vtype == "hdv"}
+
+    def _vary_departed_hdvs(self) -> None:
+        """Give the HDVs that departed in the last step their own parameters (a per-vehicle copy
+        of the `hdv` vType: SUMO's setAccel & co.). Their insertion step used the vType's."""
+        veh = self.sim.vehicle
+        for vid in self.sim.simulation.getDepartedIDList():
+            p = self._hdv_params.get(vid)
+            if p is not None:
+                veh.setAccel(vid, p.accel_mps2)
+                veh.setDecel(vid, p.decel_mps2)
+                veh.setTau(vid, p.tau_s)
+                veh.setSpeedFactor(vid, p.speed_factor)
+                veh.setImperfection(vid, p.sigma)
 
     def _watch(self) -> None:
         """Watchdog: time during which vehicles were in the box and none of them moved
@@ -463,13 +510,23 @@ class IntersectionEnv(ParallelEnv):
     # -- observation and reward ----------------------------------------------------------
 
     def observations(self, agents: list[str]) -> dict[str, np.ndarray]:
-        """The observations of `agents` at the current snapshot."""
-        return features.observations(self.cfg, self.snapshot, self.inbound_lanes, agents)
+        """The observations of `agents` at the current snapshot, as the policy sees it."""
+        return features.observations(self.cfg, self.policy_snapshot(agents), self.inbound_lanes, agents)
 
     def graph_input(self, agents: list[str] | None = None) -> GraphInput:
         """The graph input of the current snapshot, `agents` (default: the current ones) first."""
         agents = list(self.agents if agents is None else agents)
-        return features.graph_input(self.cfg, self.snapshot, self.inbound_lanes, agents)
+        return features.graph_input(self.cfg, self.policy_snapshot(agents), self.inbound_lanes, agents)
+
+    def policy_snapshot(self, agents: list[str]) -> Snapshot:
+        """What the policy sees of the current snapshot, `agents` as the egos: the snapshot itself
+        unless a fault of `faults` is on (`hgrl.env.faults`). The faulted view is drawn once per
+        snapshot, however often it is read."""
+        if self._faults is None:
+            return self.snapshot
+        if self._view is None or self._view[0] != self.snapshot.time_s:
+            self._view = (self.snapshot.time_s, *self._faults.observe(self.snapshot))
+        return faults.policy_snapshot(self._view[1], self._view[2], agents)
 
     def _agent_info(self, agent: str) -> dict:
         st = self.snapshot.vehicles.get(agent)

@@ -26,7 +26,7 @@ def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int, epsi
     """The episodes of one update: a pure function of (seed, iteration), so a resumed run
     replays exactly what an uninterrupted one would. The demand level of each episode is drawn
     from the intersection's demand set (SPEC section 6)."""
-    n = max(cfg.ppo.workers, 1) * cfg.ppo.episodes_per_worker
+    n = cfg.ppo.episodes_per_update  # not the worker count: adding workers changes no result
     levels = cfg.scenario.demand_vph[intersection]
     jobs = []
     for k in range(n):
@@ -55,5 +55,6 @@ def play(
         job.seed,
         horizon_s=cfg.ppo.horizon_s,
         scenario_dir=scenario_dir,
+        ssm=False,  # the safety measures are for evaluation; training needs its speed
     )
     return row

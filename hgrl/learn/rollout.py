@@ -1,7 +1,9 @@
-"""Training episodes in worker subprocesses, one libsumo each, for every learned method."""
+"""Training episodes in worker subprocesses or Ray actors (`runtime.backend`), one libsumo
+each, for every learned method."""
 
 from __future__ import annotations
 
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -13,6 +15,7 @@ from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.registry import METHODS
 from hgrl.model import ModelDims
+from hgrl.ray_pool import ActorPool
 from hgrl.sim import worker_context
 
 
@@ -37,9 +40,28 @@ def _worker(conn, cfg_dict: dict, method: str, dims: ModelDims, intersection: st
             conn.send([episode(cfg, net, intersection, penetration, j, Path(tmp)) for j in jobs])
 
 
+# The Ray actor's side of `_worker`: its state is (cfg, network, episode, ...) built once, and each
+# call loads the weights and runs its share of the jobs.
+def _actor_setup(cfg_dict: dict, method: str, dims: ModelDims, intersection: str, penetration: float) -> tuple:
+    torch.set_num_threads(1)
+    cfg = config_mod.from_dict(cfg_dict)
+    return cfg, _network(cfg, method, dims), METHODS[method].episode, intersection, penetration, tempfile.mkdtemp()
+
+
+def _actor_run(state: tuple, weights: dict, jobs: list[EpisodeJob]) -> list[dict]:
+    cfg, net, episode, intersection, penetration, tmp = state
+    net.load_state_dict(weights)
+    return [episode(cfg, net, intersection, penetration, j, Path(tmp)) for j in jobs]
+
+
+def _actor_teardown(state: tuple) -> None:
+    shutil.rmtree(state[-1], ignore_errors=True)
+
+
 class RolloutWorkers:
-    """Episodes in worker subprocesses (libsumo holds one simulation per process), or in this
-    process with `workers=0`. Results come back in job order, whatever finishes first."""
+    """Episodes in worker subprocesses or Ray actors (libsumo holds one simulation per process),
+    or in this process with `workers=0`. Worker w runs `jobs[w::workers]` on either backend;
+    results come back in job order, whatever finishes first."""
 
     def __init__(self, cfg: Config, method: str, dims: ModelDims, intersection: str, penetration: float):
         self.cfg, self.method, self.dims = cfg, method, dims
@@ -47,6 +69,11 @@ class RolloutWorkers:
         self.n = cfg.ppo.workers
         self.conns, self.procs = [], []
         self._tmp = tempfile.TemporaryDirectory()
+        self.pool = None
+        if cfg.runtime.backend == "ray" and self.n > 0:
+            args = (cfg.to_dict(), method, dims, intersection, penetration)
+            self.pool = ActorPool(cfg.runtime, self.n, _actor_setup, args)
+            return
         ctx = worker_context()
         for _ in range(self.n):
             parent, child = ctx.Pipe()
@@ -68,6 +95,10 @@ class RolloutWorkers:
             return [episode(self.cfg, local, self.intersection, self.penetration, j, tmp) for j in jobs]
         state = {k: v.detach().clone() for k, v in model.state_dict().items()}
         shares = [jobs[w :: self.n] for w in range(self.n)]
+        if self.pool is not None:
+            weights = self.pool.put(state)
+            results = self.pool.get([self.pool.submit(w, _actor_run, weights, s) for w, s in enumerate(shares)])
+            return self._in_job_order(results, len(jobs))
         for conn, share in zip(self.conns, shares, strict=True):
             conn.send((state, share))
         results = []
@@ -78,13 +109,19 @@ class RolloutWorkers:
                 raise RuntimeError(
                     f"rollout worker {w} died (exit code {self.procs[w].exitcode}); see its error above"
                 ) from None
-        ordered: list[dict | None] = [None] * len(jobs)
+        return self._in_job_order(results, len(jobs))
+
+    def _in_job_order(self, results: list[list[dict]], n_jobs: int) -> list[dict]:
+        ordered: list[dict | None] = [None] * n_jobs
         for w, res in enumerate(results):
             for k, r in enumerate(res):
                 ordered[w + k * self.n] = r
         return ordered
 
     def close(self) -> None:
+        if self.pool is not None:
+            self.pool.close(_actor_teardown)
+            self.pool = None
         for conn in self.conns:
             try:
                 conn.send(None)

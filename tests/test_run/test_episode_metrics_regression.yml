@@ -9,12 +9,19 @@ notl:
   drain_limit_hit: 0
   drain_max_s: 120.0
   emergency_brakes: 0
+  fault_delay_steps: 0
+  fault_hdv_variability: 0
+  fault_loss_prob: 0.0
+  fault_position_noise_m: 0.0
+  fault_speed_noise_mps: 0.0
   fuel_ml: 33.676466
   hold_releases: 0
   horizon_s: 120.0
   intersection: I
   junction_type: priority
   locked_up: 0
+  min_pet_s: 0.89
+  min_ttc_s: 1.56
   n_arrived: 116
   n_cav: 68
   n_not_inserted: 0
@@ -23,6 +30,8 @@ notl:
   override_rate: 0.0
   overrides: 0
   penetration: 0.6
+  pet_conflicts: 2
+  pet_p5_s: 1.1175
   resolver_diff_share: 0.0
   seed: 5
   sim_end_s: 199.0
@@ -31,6 +40,8 @@ notl:
   time_loss_s: 25.154224
   travel_time_incl_delay_s: 41.758793
   travel_time_s: 41.413793
+  ttc_conflicts: 0
+  ttc_p5_s: 1.6
   waiting_time_s: 17.224138
   warmup_s: 10.0
 resolver:
@@ -44,12 +55,19 @@ resolver:
   drain_limit_hit: 0
   drain_max_s: 120.0
   emergency_brakes: 2
+  fault_delay_steps: 0
+  fault_hdv_variability: 0
+  fault_loss_prob: 0.0
+  fault_position_noise_m: 0.0
+  fault_speed_noise_mps: 0.0
   fuel_ml: 38.546121
   hold_releases: 0
   horizon_s: 120.0
   intersection: I
   junction_type: priority
   locked_up: 0
+  min_pet_s: 1.17
+  min_ttc_s: 1.44
   n_arrived: 116
   n_cav: 68
   n_not_inserted: 0
@@ -58,6 +76,8 @@ resolver:
   override_rate: 0.842723
   overrides: 1436
   penetration: 0.6
+  pet_conflicts: 0
+  pet_p5_s: 2.0
   resolver_diff_share: 0.0
   seed: 5
   sim_end_s: 205.0
@@ -66,6 +86,8 @@ resolver:
   time_loss_s: 31.667155
   travel_time_incl_delay_s: 48.306207
   travel_time_s: 47.961207
+  ttc_conflicts: 1
+  ttc_p5_s: 1.6
   waiting_time_s: 23.232759
   warmup_s: 10.0
 tl:
@@ -79,12 +101,19 @@ tl:
   drain_limit_hit: 1
   drain_max_s: 120.0
   emergency_brakes: 1
+  fault_delay_steps: 0
+  fault_hdv_variability: 0
+  fault_loss_prob: 0.0
+  fault_position_noise_m: 0.0
+  fault_speed_noise_mps: 0.0
   fuel_ml: 56.472672
   hold_releases: 0
   horizon_s: 120.0
   intersection: I
   junction_type: traffic_light
   locked_up: 0
+  min_pet_s: 2.0
+  min_ttc_s: 1.49
   n_arrived: 113
   n_cav: 68
   n_not_inserted: 0
@@ -93,6 +122,8 @@ tl:
   override_rate: 0.0
   overrides: 0
   penetration: 0.6
+  pet_conflicts: 0
+  pet_p5_s: 2.0
   resolver_diff_share: 0.0
   seed: 5
   sim_end_s: 240.0
@@ -101,5 +132,7 @@ tl:
   time_loss_s: 57.96069
   travel_time_incl_delay_s: 75.34069
   travel_time_s: 74.021552
+  ttc_conflicts: 1
+  ttc_p5_s: 1.6
   waiting_time_s: 46.49569
   warmup_s: 10.0
