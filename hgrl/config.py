@@ -190,18 +190,14 @@ class SafetyConfig:
 
     def validate(self, key: str) -> None:
         _require(self.range_m > 0, f"{key}.range_m", "must be > 0")
-        _require(self.ttc_log_s > 0, f"{key}.ttc_log_s", "must be > 0")
-        _require(self.pet_log_s > 0, f"{key}.pet_log_s", "must be > 0")
-        _require(
-            0 < self.ttc_conflict_s <= self.ttc_log_s,
-            f"{key}.ttc_conflict_s",
-            f"must be in (0, ttc_log_s = {self.ttc_log_s}]: SUMO logs no encounter above ttc_log_s",
-        )
-        _require(
-            0 < self.pet_conflict_s <= self.pet_log_s,
-            f"{key}.pet_conflict_s",
-            f"must be in (0, pet_log_s = {self.pet_log_s}]: SUMO logs no encounter above pet_log_s",
-        )
+        for m in ("ttc", "pet"):
+            log, conflict = getattr(self, f"{m}_log_s"), getattr(self, f"{m}_conflict_s")
+            _require(log > 0, f"{key}.{m}_log_s", "must be > 0")
+            _require(
+                0 < conflict <= log,
+                f"{key}.{m}_conflict_s",
+                f"must be in (0, {m}_log_s = {log}]: SUMO logs no encounter above {m}_log_s",
+            )
 
 
 @dataclass(frozen=True)

@@ -117,3 +117,17 @@ def test_a_robustness_level_is_a_faults_setting():
     assert r.fault("delay_steps", 3.0) == {"delay_steps": 3}
     assert r.fault("loss_prob", 0.5) == {"loss_prob": 0.5}
     assert r.fault("hdv_variability", 1.0) == {"hdv_variability": True}
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"ttc_conflict_s": 4.0}, r"safety.ttc_conflict_s: must be in \(0, ttc_log_s = 3.0\]"),
+        ({"pet_conflict_s": 0.0}, r"safety.pet_conflict_s: must be in \(0, pet_log_s = 2.0\]"),
+        ({"pet_log_s": 0.0}, r"safety.pet_log_s: must be > 0"),
+        ({"range_m": -1.0}, r"safety.range_m: must be > 0"),
+    ],
+)
+def test_safety_mistakes_name_the_key(changes, message):
+    with pytest.raises(ConfigError, match=message):
+        config.load(ROOT / "params.yaml").replace("safety", **changes)
