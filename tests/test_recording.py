@@ -340,7 +340,11 @@ def _download(url: str, out: Path, timeout_s: float = 120.0) -> Path:
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGINT)
-        proc.wait(timeout=30)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:  # a loaded machine: the client may not act on SIGINT in time
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=30)
     (rrd,) = out.glob("*.rrd")
     return rrd
 
