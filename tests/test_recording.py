@@ -6,7 +6,6 @@ import json
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -22,7 +21,7 @@ from mcap.reader import make_reader
 from hgrl import config
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.cli import run as cli_run
-from hgrl.cli.common import free_port
+from hgrl.cli.common import free_port, start_rerun
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.learn.train import train
@@ -354,19 +353,8 @@ def test_connect_streams_the_episode_step_by_step_to_a_rerun_server(setup, tmp_p
     the server holds afterwards (`rerun download`) is the whole episode."""
     port = free_port()
     url = f"rerun+http://127.0.0.1:{port}/proxy"
-    server = subprocess.Popen(
-        [sys.executable, "-m", "rerun", "--serve-grpc", "--port", str(port)],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )
+    server = start_rerun(["--serve-grpc", "--port", str(port)], port)
     try:
-        for _ in range(100):
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=1.0).close()
-                break
-            except OSError:
-                time.sleep(0.2)
         # its own process, as a person runs it: the SDK closes the stream when the process ends
         _, params, model, scn = setup
         command = [sys.executable, "-m", "hgrl.cli.run", "--controller", "hgrl", "--checkpoint", str(model)]

@@ -1,11 +1,13 @@
-"""What the command-line mains share: output checks, the JSON writer, a free port."""
+"""What the command-line mains share: output checks, the JSON writer, a free port, a rerun process."""
 
 from __future__ import annotations
 
 import json
 import os
 import socket
+import subprocess
 import sys
+import time
 from pathlib import Path
 
 from hgrl.atomic import atomic_write
@@ -47,3 +49,29 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def start_rerun(args: list[str], port: int, timeout_s: float = 30.0) -> subprocess.Popen:
+    """`python -m rerun <args>` in a session of its own (it outlives this process unless stopped;
+    the wrapper starts the viewer binary as a child, so stop its process group), once it listens
+    on `port` of 127.0.0.1; a ConfigError if it exits or does not listen within `timeout_s`."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "rerun", *args],
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=1.0).close()
+            return proc
+        except OSError:
+            if proc.poll() is not None:
+                raise ConfigError(f"rerun {args[0]}: exited with code {proc.returncode}") from None
+            if time.monotonic() > deadline:
+                proc.kill()
+                raise ConfigError(
+                    f"rerun {' '.join(args)}: not listening on port {port} after {timeout_s:g} s"
+                ) from None
+            time.sleep(0.2)

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import argparse
 import os
-import socket
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 from hgrl import config
-from hgrl.cli.common import act_on_one_thread, check_output_path, free_port, write_json_atomic
+from hgrl.cli.common import act_on_one_thread, check_output_path, free_port, start_rerun, write_json_atomic
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
@@ -59,32 +57,14 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     return p.parse_args(argv)
 
 
-def spawn_viewer(timeout_s: float = 30.0) -> str:
-    """Start a rerun viewer (its own session: it stays open after the episode) on a free port of
-    this machine, wait until it listens; the URL that streams to it."""
+def spawn_viewer() -> str:
+    """Start a rerun viewer on a free port of this machine (it stays open after the episode);
+    the URL that streams to it."""
     port = free_port()
-    viewer = subprocess.Popen(
-        [sys.executable, "-m", "rerun", "--port", str(port), "--memory-limit", "75%"],
-        start_new_session=True,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    deadline = time.monotonic() + timeout_s
-    while True:
-        try:
-            socket.create_connection(("127.0.0.1", port), timeout=1.0).close()
-            url = f"rerun+http://127.0.0.1:{port}/proxy"
-            print(f"rerun viewer (pid {viewer.pid}) listening at {url}", flush=True)
-            return url
-        except OSError:
-            if viewer.poll() is not None:
-                raise ConfigError(f"--spawn: the rerun viewer exited with code {viewer.returncode}") from None
-            if time.monotonic() > deadline:
-                viewer.kill()
-                raise ConfigError(
-                    f"--spawn: the rerun viewer did not listen on port {port} in {timeout_s:g} s"
-                ) from None
-            time.sleep(0.2)
+    viewer = start_rerun(["--port", str(port), "--memory-limit", "75%"], port)
+    url = f"rerun+http://127.0.0.1:{port}/proxy"
+    print(f"rerun viewer (pid {viewer.pid}) listening at {url}", flush=True)
+    return url
 
 
 def main(argv: list[str] | None = None) -> int:

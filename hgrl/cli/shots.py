@@ -25,7 +25,8 @@ import time
 import urllib.parse
 from pathlib import Path
 
-from hgrl.cli.common import free_port
+from hgrl.cli.common import free_port, start_rerun
+from hgrl.config import ConfigError
 
 CHROMIUM_FLAGS = (
     "--headless",
@@ -157,24 +158,11 @@ def shoot(rrd: Path, times: list[float | None], out: Path, wait_s: float, size: 
     if browser is None:
         raise SystemExit("error: no Chromium on PATH (Debian: apt-get install chromium)")
     web, grpc = free_port(), free_port()
-    server = subprocess.Popen(  # its own process group: the wrapper starts the viewer binary as a child
-        [
-            sys.executable,
-            "-m",
-            "rerun",
-            "--serve-web",
-            "--bind",
-            "127.0.0.1",
-            "--web-viewer-port",
-            str(web),
-            "--port",
-            str(grpc),
-            str(rrd),
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )
+    args = ["--serve-web", "--bind", "127.0.0.1", "--web-viewer-port", str(web), "--port", str(grpc), str(rrd)]
+    try:
+        server = start_rerun(args, web)
+    except ConfigError as err:
+        raise SystemExit(f"error: {err}") from None
     out.mkdir(parents=True, exist_ok=True)
     lines: list[str] = []
     try:
