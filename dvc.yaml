@@ -911,7 +911,9 @@ stages:
       - hgrl/recording/__init__.py
       - hgrl/recording/recorder.py
       - hgrl/recording/rerun_log.py
+      - hgrl/recording/steps.py
       - hgrl/recording/trace_writer.py
+      - hgrl/recording/writer.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/study.py

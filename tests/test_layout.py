@@ -157,7 +157,9 @@ LAYERS = [
         "hgrl.recording",
         "hgrl.recording.recorder",
         "hgrl.recording.rerun_log",
+        "hgrl.recording.steps",
         "hgrl.recording.trace_writer",
+        "hgrl.recording.writer",
         "hgrl.recording.trace_reader",
     ),
     (

@@ -25,7 +25,7 @@ from hgrl.cli.common import free_port, start_rerun
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.learn.train import train
-from hgrl.recording import recorder, trace_reader, trace_writer
+from hgrl.recording import recorder, trace_reader, trace_writer, writer
 
 ROOT = Path(__file__).resolve().parent.parent
 CELL = ("I", 900.0, 1.0, 100)
@@ -302,6 +302,36 @@ def test_a_failed_recorded_episode_leaves_nothing_behind(setup, tmp_path):
     with pytest.raises(RuntimeError, match="controller failed"):
         run_episode(cfg, _FailsMidway(), *CELL, scenario_dir=scn, observer=observer)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_writer_that_dies_is_an_error_and_leaves_nothing_behind(setup, tmp_path):
+    """The writer process killed mid-episode: the episode ends with an error naming it, and no
+    output (complete or partial) is left."""
+    cfg, _, _, scn = setup
+    observer = recorder.EpisodeRecorder(cfg, rrd=tmp_path / "x.rrd", mcap=tmp_path / "x.mcap")
+
+    class KillsTheWriter(ResolverOnly):
+        killed = False
+
+        def act(self, env):
+            if env.snapshot.time_s > 20.0 and not self.killed:
+                os.kill(observer.writer.pid, signal.SIGKILL)
+                self.killed = True
+            return super().act(env)
+
+    with pytest.raises(writer.WriterError, match=r"exit code -9"):
+        run_episode(cfg, KillsTheWriter(), *CELL, scenario_dir=scn, observer=observer)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_writer_process_imports_neither_torch_nor_libsumo():
+    """What keeps the writer's start-up within the episode's first steps."""
+    code = (
+        "import sys, hgrl.recording.writer as w; w.serve; import hgrl.recording.rerun_log, "
+        "hgrl.recording.trace_writer; print(sorted(m for m in ('torch', 'libsumo', 'traci') if m in sys.modules))"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
+    assert done.stdout.strip() == "[]"
 
 
 @pytest.mark.skipif(shutil.which("chromium") is None, reason="needs Debian's chromium (apt-get install chromium)")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import resource
 import sys
 import tempfile
 import time
@@ -180,7 +181,9 @@ def bench_record(
     out: Path,
     repeats: int = 2,
 ) -> dict:
-    """One evaluation episode without and with recording (both files): best wall times, sizes."""
+    """One evaluation episode without and with recording (both files): best wall times, the CPU
+    time of each (this process and its children: SUMO tools, the recording's writer process)
+    for the best-wall run, and the files' sizes."""
     # Lazy for start-up cost: torch, rerun and mcap only for the recording benchmark.
     from hgrl.controllers import make_controller  # noqa: PLC0415
     from hgrl.episode import run_episode  # noqa: PLC0415
@@ -200,15 +203,30 @@ def bench_record(
             )
             run_episode(cfg, controller, intersection, demand, penetration, seed, scenario_dir=scn, observer=observer)
 
-        plain_s = min(_wall(plain) for _ in range(repeats))
-        recorded_s = min(_wall(recorded) for _ in range(repeats))
+        plain_s, plain_cpu_s = min(_wall_and_cpu(plain) for _ in range(repeats))
+        recorded_s, recorded_cpu_s = min(_wall_and_cpu(recorded) for _ in range(repeats))
     return {
         "plain_s": plain_s,
         "recorded_s": recorded_s,
         "overhead": recorded_s / plain_s - 1.0,
+        "plain_cpu_s": plain_cpu_s,
+        "recorded_cpu_s": recorded_cpu_s,
+        "cpu_overhead": recorded_cpu_s / plain_cpu_s - 1.0,
         "rrd_mb": (out / "bench.rrd").stat().st_size / 1e6,
         "mcap_mb": (out / "bench.mcap").stat().st_size / 1e6,
     }
+
+
+def _wall_and_cpu(fn) -> tuple[float, float]:
+    """Wall and CPU seconds of `fn()`; CPU counts this process and the children it waited for."""
+
+    def cpu() -> float:
+        own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+    c0 = cpu()
+    wall = _wall(fn)
+    return wall, cpu() - c0
 
 
 def _wall(fn) -> float:
@@ -270,6 +288,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"episode {args.intersection} d={args.demand:g} p={args.penetration:g} seed={args.seed} (best of 2)")
         print(f"  without recording {r['plain_s']:6.2f} s wall")
         print(f"  with .rrd + .mcap {r['recorded_s']:6.2f} s wall  (overhead {100 * r['overhead']:.0f} %)")
+        cpu = f"{r['plain_cpu_s']:.2f} s without, {r['recorded_cpu_s']:.2f} s with"
+        print(f"  CPU (all processes) {cpu}  (overhead {100 * r['cpu_overhead']:.0f} %)")
         print(f"  sizes: rrd {r['rrd_mb']:.2f} MB, mcap {r['mcap_mb']:.2f} MB")
         return 0
     if args.what == "train":

@@ -7,8 +7,9 @@ layer per edge type) and as a graph view at the vehicles' map positions, the Top
 of the kept conflict edges, a table of the step's agents (P(Go), chosen, executed, why), the
 decisions and the resolver's reasons as a log, the reward terms, per-lane queues and waits and
 running metrics grouped by scale, all on the `sim_time` timeline (simulated seconds). Map y
-points up (SUMO's y is negated for the viewer). Per-step data is buffered and sent as columns
-at the end: one call per entity instead of one per step.
+points up (SUMO's y is negated for the viewer). Per-step data is buffered and sent as columns,
+one call per entity for many steps instead of one per step. It runs in the recording's writer
+process (`writer`), so it takes plain data: no environment, no snapshot.
 """
 
 from __future__ import annotations
@@ -21,8 +22,6 @@ import rerun.blueprint as rrb
 import sumolib
 
 from hgrl.config import Config
-from hgrl.env.core import IntersectionEnv
-from hgrl.env.state import Snapshot
 from hgrl.scenario import JUNCTION_ID, Scenario
 
 TIMELINE = "sim_time"
@@ -53,6 +52,9 @@ MAP_MARGIN_M = 5.0
 # blueprint's visual bounds: graph nodes sit at (map position - junction centre) x GRAPH_SCALE,
 # so the approaches' last node_range_m metres fill the view (checked with hgrl.cli.shots).
 GRAPH_SCALE = 4.0
+# To a file, the buffered steps are sent every FILE_BATCH_STEPS steps (and at the end): the
+# columns are encoded while the episode runs, and the last batch is short.
+FILE_BATCH_STEPS = 150
 
 
 Bounds = tuple[tuple[float, float], tuple[float, float]]  # ((x0, y0), (x1, y1)), viewer coordinates
@@ -116,18 +118,20 @@ class RerunLog:
     """Writes one episode's recording to `path` (the caller renames it into place when complete)
     and/or streams it live to the rerun viewer or gRPC server at `connect` (a
     `rerun+http://host:port/proxy` URL): live, every step is sent as it is decided; to a file
-    alone, steps are buffered and sent as columns at the end (fewer, larger chunks)."""
+    alone, steps are buffered and sent as columns every FILE_BATCH_STEPS steps (fewer, larger
+    chunks). `lanes`: the approach lanes; `conflicts`: each movement's conflicting movements."""
 
     def __init__(
         self,
         path: Path | None,
         cfg: Config,
-        env: IntersectionEnv,
         scn: Scenario,
         meta: dict[str, str],
+        lanes: list[str],
+        conflicts: dict[str, list[str]],
         connect: str | None = None,
     ):
-        self.lanes = sorted({m.lane_id for m in env.moves})
+        self.lanes = list(lanes)
         self._series: dict[str, tuple[list[float], list[float]]] = {}
         self._texts: list[tuple[float, str, str]] = []
         self._map: dict[str, dict] = {}
@@ -154,7 +158,7 @@ class RerunLog:
         rec.log("/map/lanes", rr.LineStrips2D(strips, colors=LANE_RGB, radii=0.15, draw_order=0.0), static=True)
         box = list(net.getNode(JUNCTION_ID).getShape())
         rec.log("/map/box", rr.LineStrips2D([_flip(box + box[:1])], colors=BOX_RGB, radii=0.3), static=True)
-        pairs = sorted({tuple(sorted((a, b))) for a, foes in env.conflicts.items() for b in foes})
+        pairs = sorted({tuple(sorted((a, b))) for a, foes in conflicts.items() for b in foes})
         table = "\n".join(f"| {a} | {b} |" for a, b in pairs)
         rec.log(
             "/conflicts",
@@ -183,6 +187,7 @@ class RerunLog:
             rec.log(f"/lanes/{lane}/wait_s", rr.SeriesLines(names=f"{lane} wait [s]"), static=True)
         self._agents_times: list[float] = []
         self._agents_texts: list[str] = []
+        self._steps = 0
 
     def finish(self, final: dict) -> None:
         """The episode document with its result (one document), then every buffered column;
@@ -211,26 +216,26 @@ class RerunLog:
     def _rows(self, entity: str, t: float, **fields) -> None:
         """One step's instances of a map entity (points or strips), buffered for `_send_columns`."""
         batch = self._map.setdefault(entity, {"times": [], "lengths": [], "fields": {k: [] for k in fields}})
-        n = len(next(iter(fields.values())))
         batch["times"].append(t)
-        batch["lengths"].append(n)
+        batch["lengths"].append(len(next(iter(fields.values()))))
         for k, v in fields.items():
-            batch["fields"][k].extend(list(v))
+            batch["fields"][k].append(v)
 
     def _send_columns(self) -> None:
         """Time series, the decision log and the map entities, buffered per step, sent as
         columns: one call per entity instead of one per step."""
         for entity, batch in self._map.items():
-            fields = batch["fields"]
-            if "positions" in fields:
-                fields = {**fields, "positions": np.asarray(fields["positions"], dtype=np.float32).reshape(-1, 2)}
-                columns = rr.Points2D.columns(**fields)
+            fields = {k: [x for step in v for x in step] for k, v in batch["fields"].items() if k not in _ARRAYS}
+            arrays = {k: np.concatenate(v).astype(np.float32) for k, v in batch["fields"].items() if k in _ARRAYS}
+            if "colors" in fields:
+                fields["colors"] = np.asarray(fields["colors"], dtype=np.uint8).reshape(-1, 3)
+            if "positions" in arrays:
+                columns = rr.Points2D.columns(positions=arrays["positions"].reshape(-1, 2), **fields)
             else:
-                fields = {**fields, "strips": np.asarray(fields["strips"], dtype=np.float32).reshape(-1, 2, 2)}
-                columns = rr.LineStrips2D.columns(**fields)
+                columns = rr.LineStrips2D.columns(strips=arrays["strips"].reshape(-1, 2, 2), **fields)
             self.rec.send_columns(
                 entity,
-                indexes=[rr.TimeColumn(TIMELINE, duration=batch["times"])],
+                indexes=[_time_column(batch["times"])],
                 columns=columns.partition(batch["lengths"]),
             )
 
@@ -244,18 +249,16 @@ class RerunLog:
             edges = rr.GraphEdges.columns(edges=np.asarray(g["edges"], dtype=str).reshape(-1, 2))
             self.rec.send_columns(
                 f"/graph/{kind}",
-                indexes=[rr.TimeColumn(TIMELINE, duration=g["times"])],
+                indexes=[_time_column(g["times"])],
                 columns=[*nodes.partition(g["n_nodes"]), *edges.partition(g["n_edges"])],
             )
 
         for entity, (times, values) in self._series.items():
-            self.rec.send_columns(
-                entity, indexes=[rr.TimeColumn(TIMELINE, duration=times)], columns=rr.Scalars.columns(scalars=values)
-            )
+            self.rec.send_columns(entity, indexes=[_time_column(times)], columns=rr.Scalars.columns(scalars=values))
         if self._agents_times:
             self.rec.send_columns(
                 "/agents",
-                indexes=[rr.TimeColumn(TIMELINE, duration=self._agents_times)],
+                indexes=[_time_column(self._agents_times)],
                 columns=rr.TextDocument.columns(
                     text=self._agents_texts, media_type=["text/markdown"] * len(self._agents_texts)
                 ),
@@ -264,32 +267,30 @@ class RerunLog:
             times, texts, levels = zip(*self._texts, strict=True)
             self.rec.send_columns(
                 "/decisions",
-                indexes=[rr.TimeColumn(TIMELINE, duration=list(times))],
+                indexes=[_time_column(times)],
                 columns=rr.TextLog.columns(text=list(texts), level=list(levels)),
             )
 
     def log_step(
         self,
         t: float,
-        snap: Snapshot,
+        vehicles: tuple[list[str], np.ndarray, list[bool], np.ndarray],
         decisions: list[dict],
         graph: dict,
         metrics: dict,
         edge_rows: dict[str, np.ndarray],
     ) -> None:
         """One decision step: map, graph, attention, decisions, reward terms, lanes, running
-        metrics. `graph` is the step's trace message; `edge_rows` its edges per relation as
-        (2, E) rows of its node columns."""
-        rec = self.rec
-        rec.set_time(TIMELINE, duration=t)
+        metrics. `vehicles`: every vehicle's id, SUMO position (n, 2), CAV flag, speed; `graph` is
+        the step's trace message; `edge_rows` its edges per relation as (2, E) rows of its node
+        columns."""
         decided = {d["vehicle"]: d for d in decisions}
-        ids = sorted(snap.vehicles)
-        states = [snap.vehicles[v] for v in ids]
+        ids, xy_m, is_cav, _ = vehicles
         self._rows(
             "/map/vehicles",
             t,
-            positions=_flip([(s.x_m, s.y_m) for s in states]),
-            colors=[_vehicle_rgb(s.is_cav, decided.get(v)) for v, s in zip(ids, states, strict=True)],
+            positions=_flip(xy_m),
+            colors=[_vehicle_rgb(cav, decided.get(v)) for v, cav in zip(ids, is_cav, strict=True)],
             labels=[_vehicle_label(v, decided[v]) if v in decided else "" for v in ids],  # agents only: fewer overlaps
         )
         nodes, by_type = graph["nodes"], graph["edges"]  # columns (hgrl/schemas/graph.json)
@@ -360,7 +361,8 @@ class RerunLog:
         self._scalar("/metrics/speed/mean_speed_mps", t, float(metrics["mean_speed_mps"]))
         for k in ("decisions", "overrides"):
             self._scalar(f"/metrics/cumulative/{k}", t, float(metrics[k]))
-        if self._live:  # send the step now and start the buffers afresh
+        self._steps += 1
+        if self._live or self._steps % FILE_BATCH_STEPS == 0:  # live: every step as it is decided
             self._send_columns()
             self._clear()
 
@@ -369,6 +371,15 @@ class RerunLog:
             buffer.clear()
         for rows in (self._texts, self._agents_times, self._agents_texts):
             rows.clear()
+
+
+_ARRAYS = ("positions", "strips")  # per-step numpy arrays of the map entities, concatenated when sent
+
+
+def _time_column(times_s) -> rr.TimeColumn:
+    """Simulated times [s] as a `sim_time` column of whole nanoseconds (rounded, as `set_time`)."""
+    ns = np.round(np.asarray(times_s, dtype=np.float64) * 1e9).astype(np.int64)
+    return rr.TimeColumn(TIMELINE, duration=ns.astype("timedelta64[ns]"))
 
 
 def _vehicle_rgb(is_cav: bool, decision: dict | None) -> tuple[int, int, int]:
