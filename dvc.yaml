@@ -29,6 +29,7 @@ stages:
       - episode.horizon_s
       - eval.seeds
       - ablation
+      - hdv
     outs:
       - data/scenarios:  # in git (about 5 MB): a fresh clone evaluates without regenerating them
           cache: false
@@ -362,6 +363,71 @@ stages:
       - data/logs/${item.intersection}-p1.0-hgrl_team:
           cache: false
 
+  train_hdv:  # beyond the paper: HGRL with the HDVs near the junction as graph nodes (graph.hdv_nodes)
+    matrix:
+      penetration: ${hdv.penetrations}
+    cmd: python -m pipeline.train --method hgrl_hdv --intersection ${hdv.intersection} --penetration ${item.penetration} --out data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv --logs data/logs/${hdv.intersection}-p${item.penetration}-hgrl_hdv --state data/runs/train/${hdv.intersection}-p${item.penetration}-hgrl_hdv
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+    params:
+      - scale
+      - train
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+      - hdv
+    outs:
+      - data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv:
+          cache: false
+      - data/logs/${hdv.intersection}-p${item.penetration}-hgrl_hdv:
+          cache: false
+
   evaluate_hgrl:
     matrix:
       intersection: ${scenario.intersections}
@@ -682,6 +748,70 @@ stages:
       - safety
     outs:
       - data/eval/${item.intersection}-p1.0-hgrl_team.csv:
+          cache: false
+
+  evaluate_hdv:
+    matrix:
+      penetration: ${hdv.penetrations}
+    cmd: python -m pipeline.evaluate --controller hgrl_hdv --intersection ${hdv.intersection} --penetration ${item.penetration} --checkpoint data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv --out data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv
+    deps:
+      - data/scenarios
+      - data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - train.seeds
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+    outs:
+      - data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv:
           cache: false
 
   evaluate_baseline:

@@ -46,6 +46,7 @@ reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
 graph:
   rho_c_m: 50.0                 # cooperative edge range
   node_range_m: 30.0            # graph nodes: CAVs in the box and in the last this-many metres of the approaches
+  hdv_nodes: false              # beyond the paper: HDVs of the same range as a second node type (on for hgrl_hdv only)
 episode:
   horizon_s: 600.0              # demand is inserted during [0, horizon_s)
   warmup_s: 60.0                # vehicles scheduled before this are not measured
@@ -123,6 +124,9 @@ yan:                            # the Yan baseline: the original's policy gradie
   collision_weight: 5.0         # reward per step = arrivals - this x collisions, centred and normalised
 team:                           # beyond the paper: the hgrl_team variant, HGRL trained with reward.w_team = w_team,
   w_team: 1.0                   # at penetration 1.0 on every intersection (stages train_team, evaluate_team)
+hdv:                            # beyond the paper: the hgrl_hdv variant, HGRL trained with graph.hdv_nodes on,
+  intersection: I               # on every demand of this intersection at these penetrations (stages train_hdv,
+  penetrations: [0.5, 0.7]      # evaluate_hdv)
 train:                          # the training runs of every learned cell
   seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
   plateau_window: 5             # a run has plateaued when, between its last two windows of this many updates,

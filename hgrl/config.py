@@ -12,7 +12,7 @@ from typing import Any
 
 import yaml
 
-from hgrl.methods import FULL_PENETRATION_ONLY, LEARNED, VARIANTS
+from hgrl.methods import FULL_PENETRATION_ONLY, LEARNED, RULE_BASED, VARIANTS
 
 INTERSECTIONS = ("I", "II")
 # One vehicle per second per entrance: more than SUMO can insert on an approach, and a bound on
@@ -158,6 +158,8 @@ class RewardConfig:
 class GraphConfig:
     rho_c_m: float = 50.0
     node_range_m: float = 30.0
+    # Beyond the paper: the HDVs of the same range as a second node type (the `hgrl_hdv` variant)
+    hdv_nodes: bool = False
 
     def validate(self, key: str) -> None:
         _require(self.rho_c_m > 0, f"{key}.rho_c_m", "must be > 0")
@@ -341,6 +343,22 @@ class TeamConfig:
 
 
 @dataclass(frozen=True)
+class HdvConfig:
+    """The `hgrl_hdv` variant (beyond the paper): HGRL trained with graph.hdv_nodes on, at these
+    penetrations of `intersection` (where there are HDVs to see), on its every demand."""
+
+    intersection: str = "I"
+    penetrations: tuple[float, ...] = (0.5, 0.7)
+
+    def validate(self, key: str) -> None:
+        check_intersection(self.intersection, f"{key}.intersection")
+        _require(len(self.penetrations) >= 1, f"{key}.penetrations", "needs at least one rate")
+        for pen in self.penetrations:
+            check_penetration(pen, f"{key}.penetrations")
+            _require(pen < 1.0, f"{key}.penetrations", f"{pen:g}: at 1.0 there is no HDV to be a node")
+
+
+@dataclass(frozen=True)
 class TrainConfig:
     """The training runs of every learned cell, and when a run has converged (its plateau).
 
@@ -438,7 +456,7 @@ class RobustnessConfig:
         for m in self.learned:
             _require(m in ("hgrl", "wang"), f"{key}.learned", f"must be hgrl or wang, got {m!r}")
         for m in self.rules:
-            _require(m in ("resolver", "tl", "notl", "notl_allway"), f"{key}.rules", f"not a rule: {m!r}")
+            _require(m in RULE_BASED, f"{key}.rules", f"not a rule: {m!r}")
         for name in self.faults:
             _require(
                 name == HDV_VARIABILITY or name in self.levels,
@@ -595,6 +613,7 @@ class Config:
     wang: WangConfig = field(default_factory=WangConfig)
     yan: YanConfig = field(default_factory=YanConfig)
     team: TeamConfig = field(default_factory=TeamConfig)
+    hdv: HdvConfig = field(default_factory=HdvConfig)
     train: TrainConfig = field(default_factory=TrainConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
     ablation: AblationConfig = field(default_factory=AblationConfig)
@@ -624,11 +643,17 @@ class Config:
     def to_dict(self) -> dict[str, Any]:
         """The params of a run as plain data (a checkpoint's `meta.config`), less `runtime`: where
         the episodes ran changes nothing they compute, so a run trained on Ray resumes locally and
-        its checkpoint is the same bytes; less `faults` too while they are all off."""
+        its checkpoint is the same bytes; less what was added beyond the paper while it is at
+        its default (`faults` all off, `graph.hdv_nodes` off and the `hdv` cells): the checkpoints
+        of the paper's setting keep their bytes."""
         d = _plain(dataclasses.asdict(self))
         d.pop("runtime")
         if self.faults == FaultsConfig():
-            d.pop("faults")  # the paper's setting: the checkpoints trained without faults keep their bytes
+            d.pop("faults")
+        if not self.graph.hdv_nodes:
+            d["graph"].pop("hdv_nodes")
+        if self.hdv == HdvConfig():
+            d.pop("hdv")
         return d
 
 

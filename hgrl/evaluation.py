@@ -5,11 +5,11 @@ hgrl.stats)."""
 from __future__ import annotations
 
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
-from hgrl import config
 from hgrl.config import Config, ConfigError
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
@@ -26,38 +26,57 @@ def summarize(rows: pd.DataFrame) -> pd.DataFrame:
     return cell_stats(rows, ["controller", "intersection", "demand_vph", "penetration"], SUMMARY_METRICS, sort=False)
 
 
+@dataclass(frozen=True)
+class Job:
+    """One evaluation episode: a controller (a learned one from its policy file) on a cell,
+    under its own params (the robustness study evaluates one model under many fault levels)."""
+
+    cfg: Config
+    controller: str
+    checkpoint: Path | None
+    cell: Cell
+
+
 _WORKER: dict = {}
 
 
-def _init_worker(cfg_dict: dict, name: str, checkpoint_dir: Path | None, intersection: str, scenario_dir: str) -> None:
-    if name in LEARNED:
+def _init_worker(scenario_dir: str, learned: bool) -> None:
+    if learned:
         import torch  # noqa: PLC0415  (start-up cost: only a learned controller needs torch)
 
         torch.set_num_threads(1)
-    cfg = config.from_dict(cfg_dict)
-    _WORKER.update(
-        cfg=cfg,
-        controller=make_controller(cfg, name, checkpoint_dir, intersection, scenario_dir),
-        scenario_dir=scenario_dir,
-    )
+    _WORKER.clear()
+    _WORKER.update(scenario_dir=scenario_dir, controllers={})
 
 
-def _run_cell(cell: Cell) -> dict:
+def _controller(job: Job):
+    """The job's controller, loaded once per process (a policy file per training run)."""
+    key = (job.controller, job.checkpoint)
+    loaded = _WORKER["controllers"]
+    if key not in loaded:
+        loaded[key] = make_controller(
+            job.cfg, job.controller, job.checkpoint, job.cell.intersection, _WORKER["scenario_dir"]
+        )
+    return loaded[key]
+
+
+def _run_job(job: Job) -> dict:
+    c = job.cell
     row, _ = run_episode(
-        _WORKER["cfg"],
-        _WORKER["controller"],
-        cell.intersection,
-        cell.demand_vph,
-        cell.penetration,
-        cell.seed,
+        job.cfg,
+        _controller(job),
+        c.intersection,
+        c.demand_vph,
+        c.penetration,
+        c.seed,
         scenario_dir=_WORKER["scenario_dir"],
     )
     return row
 
 
 # A Ray actor's state is this module's `_WORKER` in its process.
-def _actor_run(_state: None, cell: Cell) -> dict:
-    return _run_cell(cell)
+def _actor_run(_state: None, job: Job) -> dict:
+    return _run_job(job)
 
 
 def evaluate_cells(
@@ -69,52 +88,63 @@ def evaluate_cells(
     workers: int,
     log=print,
 ) -> pd.DataFrame:
-    """Per-episode rows of one controller on `cells`, in cell order, over `workers` processes or
-    Ray actors (`cfg.runtime.backend`; each holds one libsumo). Episodes are independent and
-    seeded, so the rows do not depend on how many workers ran them, nor where."""
-    intersections = {c.intersection for c in cells}
+    """Per-episode rows of one controller on `cells`, in cell order (`evaluate_jobs`)."""
+    return evaluate_jobs([Job(cfg, name, checkpoint_dir, c) for c in cells], scenario_dir, workers, log)
+
+
+def evaluate_jobs(jobs: list[Job], scenario_dir: str | Path, workers: int, log=print) -> pd.DataFrame:
+    """Per-episode rows of `jobs`, in job order, over `workers` processes or Ray actors
+    (`runtime.backend` of the first job's params; each holds one libsumo and loads each policy
+    once). Episodes are independent and seeded, so the rows do not depend on how many workers
+    ran them, nor where; one pool serves every job, so its start-up is paid once."""
+    if not jobs:
+        raise ConfigError("evaluate: no episodes to run")
+    intersections = {j.cell.intersection for j in jobs}
     if len(intersections) != 1:
         raise ConfigError(f"cells: one intersection per evaluation, got {sorted(intersections)}")
-    (intersection,) = intersections
-    initargs = (cfg.to_dict(), name, checkpoint_dir, intersection, str(scenario_dir))
+    runtime = jobs[0].cfg.runtime
+    learned = any(j.controller in LEARNED for j in jobs)
+    initargs = (str(scenario_dir), learned)
     # This process runs every `workers`-th episode itself; a pool of `workers - 1` processes
     # runs the rest at the same time (its start-up overlaps this process's first episodes).
-    workers = max(1, min(workers, len(cells)))
-    rows: list[dict | None] = [None] * len(cells)
+    workers = max(1, min(workers, len(jobs)))
+    rows: list[dict | None] = [None] * len(jobs)
     done = 0
 
     def record(k: int, row: dict) -> None:
         nonlocal done
         rows[k] = row
         done += 1
-        _log_row(log, done, len(cells), name, intersection, row)
+        _log_row(log, done, len(jobs), jobs[k].controller, jobs[k].cell.intersection, row)
 
-    _init_worker(*initargs)  # a bad checkpoint fails here, before any worker starts
-    if cfg.runtime.backend == "ray":
-        _evaluate_on_ray(cfg, cells, initargs, workers, record)
-        return _finish(rows, checkpoint_dir)
+    _init_worker(*initargs)
+    for job in {(j.controller, j.checkpoint): j for j in jobs}.values():
+        _controller(job)  # a bad checkpoint fails here, before any worker starts
+    if runtime.backend == "ray":
+        _evaluate_on_ray(runtime, jobs, initargs, workers, record)
+        return _finish(rows, jobs)
     if workers == 1:
-        for k, cell in enumerate(cells):
-            record(k, _run_cell(cell))
-        return _finish(rows, checkpoint_dir)
+        for k, job in enumerate(jobs):
+            record(k, _run_job(job))
+        return _finish(rows, jobs)
     ctx = worker_context()
     with ProcessPoolExecutor(workers - 1, mp_context=ctx, initializer=_init_worker, initargs=initargs) as pool:
-        futures = {k: pool.submit(_run_cell, c) for k, c in enumerate(cells) if k % workers != 0}
-        for k in range(0, len(cells), workers):
-            record(k, _run_cell(cells[k]))
+        futures = {k: pool.submit(_run_job, j) for k, j in enumerate(jobs) if k % workers != 0}
+        for k in range(0, len(jobs), workers):
+            record(k, _run_job(jobs[k]))
             for j, f in list(futures.items()):
                 if f.done():
                     record(j, futures.pop(j).result())
         for j, f in futures.items():
             record(j, f.result())
-    return _finish(rows, checkpoint_dir)
+    return _finish(rows, jobs)
 
 
-def _evaluate_on_ray(cfg: Config, cells: list[Cell], initargs: tuple, workers: int, record) -> None:
-    """Cell k on actor k % workers; each actor runs its cells in order, `record` as they finish."""
-    pool = ActorPool(cfg.runtime, workers, _init_worker, initargs)
+def _evaluate_on_ray(runtime, jobs: list[Job], initargs: tuple, workers: int, record) -> None:
+    """Job k on actor k % workers; each actor runs its jobs in order, `record` as they finish."""
+    pool = ActorPool(runtime, workers, _init_worker, initargs)
     try:
-        refs = [pool.submit(k % workers, _actor_run, c) for k, c in enumerate(cells)]
+        refs = [pool.submit(k % workers, _actor_run, j) for k, j in enumerate(jobs)]
         for k, row in pool.as_completed(refs):
             record(k, row)
     finally:
@@ -129,11 +159,14 @@ def _log_row(log, k: int, n: int, name: str, intersection: str, row: dict) -> No
     )
 
 
-def _finish(rows: list[dict], checkpoint_dir: Path | None) -> pd.DataFrame:
+def _finish(rows: list[dict], jobs: list[Job]) -> pd.DataFrame:
+    """The rows as a table; a learned controller's rows name their policy file and training run."""
     table = pd.DataFrame(rows)
-    if checkpoint_dir is not None:
+    files = [j.checkpoint for j in jobs]
+    if any(f is not None for f in files):
         from hgrl import checkpoint  # noqa: PLC0415  (start-up cost: torch only for a learned controller)
 
-        table["checkpoint"] = str(checkpoint_dir)
-        table[RUN] = int(checkpoint.load_policy(checkpoint_dir)["meta"]["seed"])  # the training run (hgrl.stats)
+        seeds = {f: int(checkpoint.load_policy(f)["meta"]["seed"]) for f in set(files) if f is not None}
+        table["checkpoint"] = [None if f is None else str(f) for f in files]
+        table[RUN] = [seeds.get(f) for f in files]  # the training run (hgrl.stats)
     return table

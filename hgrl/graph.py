@@ -102,10 +102,20 @@ def build_graph(
     )
 
 
-def graph_of(env: IntersectionEnv, heterogeneous: bool, agents: list[str] | None = None) -> StepGraph:
+def graph_of(
+    env: IntersectionEnv, heterogeneous: bool, agents: list[str] | None = None, hdv_nodes: bool = False
+) -> StepGraph:
     """The interaction graph of the environment's current step, `agents` (default: the current
-    ones) as the first nodes."""
-    return build_graph(env.graph_input(agents), env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=heterogeneous)
+    ones) as the first nodes; with `hdv_nodes`, the HDVs near the junction too."""
+    return input_and_graph_of(env, heterogeneous, agents, hdv_nodes)[1]
+
+
+def input_and_graph_of(
+    env: IntersectionEnv, heterogeneous: bool, agents: list[str] | None = None, hdv_nodes: bool = False
+) -> tuple[GraphInput, StepGraph]:
+    """`graph_of` with the graph input it was built from (its nodes' ids, movements, positions)."""
+    inp = env.graph_input(agents, hdv_nodes)
+    return inp, build_graph(inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=heterogeneous)
 
 
 @dataclass(frozen=True, eq=False)

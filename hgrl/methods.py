@@ -33,8 +33,9 @@ VARIANTS: dict[str, Variant] = {
     "grl_sat": Variant("heterogeneous", "gcn", True),
     "hgrl": Variant("heterogeneous", "gat", True),
 }
-# Beyond the paper (SPEC section 9): HGRL's network trained with the cooperative reward term.
-EXTENSIONS = ("hgrl_team",)
+# Beyond the paper (SPEC section 9): HGRL's network trained with the cooperative reward term, and
+# with the HDVs near the junction as a second node type of its graph.
+EXTENSIONS = ("hgrl_team", "hgrl_hdv")
 # Learned baselines (SPEC section 7), trained by the same command with their own learners.
 LEARNED_BASELINES = ("wang", "yan")
 LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
@@ -54,6 +55,7 @@ LABELS = {
     "wang": "Wang",
     "hgrl": "HGRL",
     "hgrl_team": "HGRL + team reward",
+    "hgrl_hdv": "HGRL + HDV nodes",
     "drl": "DRL",
     "gnn": "GNN",
     "grl": "GRL",

@@ -26,6 +26,7 @@ class Metric:
     table: bool = False  # a column of Tables 3, 4 and 6
     tracked: bool = False  # in the flat metrics.json that `dvc metrics diff` compares
     plotted: bool = False  # plotted against penetration (paper Figs. 5-7)
+    safety: bool = False  # a surrogate safety measure (its own block of the tables)
 
 
 # The one list of result metrics: the episode runner prints them, a replayed (recorded) episode
@@ -61,14 +62,14 @@ METRICS: dict[str, Metric] = {
     "drain_limit_hit": Metric("ended at the drain limit", summary=True, table=True, tracked=True),
     "sim_end_s": Metric("simulation end [s]"),
     # Surrogate safety measures (SUMO's ssm device, evaluation episodes only; `read_ssm`).
-    "min_ttc_s": Metric("minimum time-to-collision [s]", summary=True, table=True, tracked=True),
-    "ttc_p5_s": Metric("5th-percentile time-to-collision [s]", summary=True, table=True),
-    "min_pet_s": Metric("minimum post-encroachment time [s]", summary=True, table=True, tracked=True),
-    "pet_p5_s": Metric("5th-percentile post-encroachment time [s]", summary=True, table=True),
-    "ttc_conflicts": Metric("TTC conflicts", summary=True, table=True, tracked=True),
-    "pet_conflicts": Metric("PET conflicts", summary=True, table=True, tracked=True),
+    "min_ttc_s": Metric("minimum time-to-collision [s]", summary=True, table=True, tracked=True, safety=True),
+    "ttc_p5_s": Metric("5th-percentile time-to-collision [s]", summary=True, table=True, safety=True),
+    "min_pet_s": Metric("minimum post-encroachment time [s]", summary=True, table=True, tracked=True, safety=True),
+    "pet_p5_s": Metric("5th-percentile post-encroachment time [s]", summary=True, table=True, safety=True),
+    "ttc_conflicts": Metric("TTC conflicts", summary=True, table=True, tracked=True, safety=True),
+    "pet_conflicts": Metric("PET conflicts", summary=True, table=True, tracked=True, safety=True),
 }
-SAFETY_METRICS = ("min_ttc_s", "ttc_p5_s", "min_pet_s", "pet_p5_s", "ttc_conflicts", "pet_conflicts")
+SAFETY_METRICS = tuple(k for k, m in METRICS.items() if m.safety)
 SUMMARY_METRICS = tuple(k for k, m in METRICS.items() if m.summary)
 TABLE_METRICS = tuple(k for k, m in METRICS.items() if m.table)
 TRACKED_METRICS = tuple(k for k, m in METRICS.items() if m.tracked)

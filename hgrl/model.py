@@ -95,11 +95,12 @@ class ModelDims:
     fc_dim: int = 64
     top_k: int = 4
     gat_heads: int = 1
+    hdv_nodes: bool = False  # the graph holds the HDVs near the junction as nodes (graph.hdv_nodes)
 
     @classmethod
     def from_config(cls, cfg: Config, obs_dim: int) -> ModelDims:
         m = cfg.model
-        return cls(obs_dim, m.hidden_dim, m.attention_dim, m.fc_dim, m.top_k, m.gat_heads)
+        return cls(obs_dim, m.hidden_dim, m.attention_dim, m.fc_dim, m.top_k, m.gat_heads, cfg.graph.hdv_nodes)
 
 
 class ActorCritic(nn.Module):

@@ -64,4 +64,6 @@ def all_study_cells(cfg: Config) -> list[Cell]:
     a = cfg.ablation
     if a.methods:
         cells += study_cells(cfg, a.methods[0], a.intersection, a.penetration)
+    for p in cfg.hdv.penetrations:  # the hgrl_hdv cells (at the study's rates by default)
+        cells += study_cells(cfg, "hgrl_hdv", cfg.hdv.intersection, p)
     return sorted(set(cells), key=lambda c: (c.intersection, c.demand_vph, c.penetration, c.seed))

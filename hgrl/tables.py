@@ -16,8 +16,11 @@ from hgrl.study import RUN_NAME
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
 AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "hgrl_team")
+# Rows at the rates they were trained for (params.yaml `hdv`), beside the rows of every rate.
+AT_SOME_RATES = ("hgrl_hdv",)
+AT_A_RATE = (*AT_EVERY_RATE, *AT_SOME_RATES)
 # The learned rows, compared with the resolver alone in "What learning changed".
-LEARNED_ROWS = tuple(c for c in (*AT_EVERY_RATE, *AT_FULL_PENETRATION) if c in LEARNED)
+LEARNED_ROWS = tuple(c for c in (*AT_A_RATE, *AT_FULL_PENETRATION) if c in LEARNED)
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 
 
@@ -36,7 +39,10 @@ def _wide(cells: pd.DataFrame, row_keys: list[str], demands) -> pd.DataFrame:
 
 
 def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
-    order = [(c, p) for p in penetrations for c in AT_EVERY_RATE] + [(c, 1.0) for c in AT_FULL_PENETRATION]
+    """Rows by penetration (the study's rates, and any other a row of AT_SOME_RATES was trained
+    at), the rows of a rate in AT_A_RATE order, then the rows at full penetration."""
+    rates = sorted(set(penetrations) | {p for c, p in frame.index if c in AT_SOME_RATES})
+    order = [(c, p) for p in rates for c in AT_A_RATE] + [(c, 1.0) for c in AT_FULL_PENETRATION]
     present = [k for k in order if k in frame.index]
     out = frame.loc[present].reset_index()
     out.insert(0, "model", [LABELS[c] for c in out["controller"]])
@@ -46,7 +52,7 @@ def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
 def main_table(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
     """Table 3 (Intersection I, every demand) or Table 4 (Intersection II at 900 veh/h)."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
-    sel = sel[sel["controller"].isin(AT_EVERY_RATE) | (sel["penetration"] == 1.0)]
+    sel = sel[sel["controller"].isin(AT_A_RATE) | (sel["penetration"] == 1.0)]
     cells = _cells(sel, ["controller", "penetration", "demand_vph"])
     return _order(_wide(cells, ["controller", "penetration"], demands), penetrations)
 
@@ -76,7 +82,11 @@ def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) ->
     base = sel[sel["controller"] == "resolver"].groupby(["penetration", "demand_vph", "seed"])["travel_time_s"].mean()
     out = []
     for c in LEARNED_ROWS:
-        for p in penetrations if c in AT_EVERY_RATE else (1.0,):
+        if c in AT_SOME_RATES:  # the rates it was trained at
+            rates = sorted(sel.loc[sel["controller"] == c, "penetration"].unique())
+        else:
+            rates = penetrations if c in AT_EVERY_RATE else (1.0,)
+        for p in rates:
             rec = {"model": LABELS[c], "penetration": p}
             for d in demands:
                 mine = sel[(sel["controller"] == c) & (sel["penetration"] == p) & (sel["demand_vph"] == d)]

@@ -9,12 +9,10 @@ import argparse
 import sys
 from pathlib import Path
 
-import pandas as pd
-
 from hgrl import config
 from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
-from hgrl.evaluation import evaluate_cells
+from hgrl.evaluation import Job, evaluate_jobs
 from hgrl.methods import CONTROLLERS, LEARNED
 from hgrl.study import study_cells
 from pipeline.common import run_stage
@@ -44,21 +42,8 @@ def main(argv: list[str] | None = None) -> int:
         cfg = config.load(args.params)
         cells = study_cells(cfg, args.controller, args.intersection, args.penetration)
         runs = [None] if args.checkpoint is None else [args.checkpoint / f"s{s}.pt" for s in cfg.train.seeds]
-        rows = pd.concat(
-            [
-                evaluate_cells(
-                    cfg,
-                    args.controller,
-                    run,
-                    cells,
-                    args.scenario_dir,
-                    cfg.eval.workers,
-                    log=lambda s: print(s, flush=True),
-                )
-                for run in runs
-            ],
-            ignore_index=True,
-        )
+        jobs = [Job(cfg, args.controller, run, cell) for run in runs for cell in cells]
+        rows = evaluate_jobs(jobs, args.scenario_dir, cfg.eval.workers, log=lambda s: print(s, flush=True))
         rows["scale"] = cfg.scale
         atomic_write(args.out, lambda tmp: rows.to_csv(tmp, index=False))
         print(f"wrote {args.out} ({len(rows)} episodes)")

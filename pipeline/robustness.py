@@ -22,7 +22,7 @@ import yaml
 from hgrl import config
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
-from hgrl.evaluation import evaluate_cells
+from hgrl.evaluation import Job, evaluate_jobs
 from hgrl.methods import LABELS
 from hgrl.stats import cell_stats
 from hgrl.study import Cell, cell_name
@@ -54,25 +54,20 @@ def _cells(cfg: Config, penetration: float) -> list[Cell]:
     return [Cell(r.intersection, r.demand_vph, penetration, s) for s in cfg.eval.seeds]
 
 
-def _evaluate(
-    cfg: Config, fault: str, level: float, controller: str, folder: Path | None, penetration: float, scn: str
-) -> pd.DataFrame:
+def _jobs(cfg: Config, fault: str, level: float, controller: str, folder: Path | None, penetration: float) -> list[Job]:
+    """The episodes of one controller (each training run of a learned one) under one fault level."""
     faulted = cfg if fault == NONE else cfg.replace("faults", **cfg.robustness.fault(fault, level))
     runs = [None] if folder is None else [folder / f"s{s}.pt" for s in cfg.train.seeds]
-    frames = []
-    for run in runs:
-        rows = evaluate_cells(
-            faulted,
-            controller,
-            run,
-            _cells(cfg, penetration),
-            scn,
-            cfg.eval.workers,
-            log=lambda s: print(s, flush=True),
-        )
-        rows["fault"], rows["level"] = fault, level
-        frames.append(rows)
-    return pd.concat(frames, ignore_index=True)
+    return [Job(faulted, controller, run, cell) for run in runs for cell in _cells(cfg, penetration)]
+
+
+def _evaluate(groups: list[tuple[str, float, list[Job]]], scn: str) -> pd.DataFrame:
+    """Rows of every (fault, level, jobs) group, in one pool of evaluation workers."""
+    jobs = [j for _, _, group in groups for j in group]
+    rows = evaluate_jobs(jobs, scn, jobs[0].cfg.eval.workers, log=lambda s: print(s, flush=True))
+    rows["fault"] = [f for f, _, group in groups for _ in group]
+    rows["level"] = [v for _, v, group in groups for _ in group]
+    return rows
 
 
 def evaluate(cfg: Config, fault: str, policies: Path, scn: str) -> pd.DataFrame:
@@ -83,21 +78,23 @@ def evaluate(cfg: Config, fault: str, policies: Path, scn: str) -> pd.DataFrame:
         raise ConfigError(f"--fault: {fault!r} is not a fault of the study (one of {', '.join(faults_of(cfg))})")
     r = cfg.robustness
     controllers = [*r.learned, *(r.rules if fault in (NONE, HDV) else ())]
-    frames = []
+    groups = []
     for p in r.penetrations:
         for level in _levels(cfg, fault):
             for c in controllers:
                 folder = policies / cell_name(r.intersection, p, c) if c in r.learned else None
-                frames.append(_evaluate(cfg, fault, level, c, folder, p, scn))
-    return pd.concat(frames, ignore_index=True)
+                groups.append((fault, level, _jobs(cfg, fault, level, c, folder, p)))
+    return _evaluate(groups, scn)
 
 
 def trained(cfg: Config, folder: Path, penetration: float, scn: str) -> pd.DataFrame:
     """HGRL trained under the study's fault, fault-free and at every level of that fault."""
     r = cfg.robustness
-    frames = [_evaluate(cfg, NONE, 0.0, "hgrl", folder, penetration, scn)]
-    frames += [_evaluate(cfg, r.train_fault, v, "hgrl", folder, penetration, scn) for v in r.levels[r.train_fault]]
-    rows = pd.concat(frames, ignore_index=True)
+    groups = [(NONE, 0.0, _jobs(cfg, NONE, 0.0, "hgrl", folder, penetration))]
+    groups += [
+        (r.train_fault, v, _jobs(cfg, r.train_fault, v, "hgrl", folder, penetration)) for v in r.levels[r.train_fault]
+    ]
+    rows = _evaluate(groups, scn)
     rows["controller"] = TRAINED
     return rows
 

@@ -68,6 +68,7 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
         out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
+        out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
     rob = params["robustness"]
@@ -81,7 +82,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5) + 6 + 12 + (2 + 5 + 2 * 2)
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2) + 6 + 12 + (2 + 5 + 2 * 2)
     assert listed[0] == "scenarios" and listed[-1] == "robustness_table"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -97,6 +98,7 @@ REDUCED = {
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
     "train": {"seeds": [0, 1]},
+    "hdv": {"intersection": "II", "penetrations": [0.5]},
     "robustness": {
         "intersection": "II",
         "penetrations": [1.0],
@@ -123,9 +125,11 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
+        "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
         *("Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
         "HGRL + team reward",
     ]
+    assert list(table4["penetration"])[:2] == [0.5, 1.0]
     assert table4["d900_depart_delay_s"].ge(0).all() and table4["d900_n_unfinished"].ge(0).all()
     assert table4["d900_travel_time_s"].gt(0).all()
     assert (table4["d900_travel_time_s_lo"] <= table4["d900_travel_time_s"]).all()
@@ -133,7 +137,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     md = (res / "tables" / "table4.md").read_text()
     assert "Scale: default" in md and "interquartile mean" in md and "## What learning changed" in md
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
-    assert list(effect["model"]) == ["Wang", "HGRL", "Yan", "HGRL + team reward"]
+    assert list(effect["model"]) == ["Wang", "HGRL", "HGRL + HDV nodes", "Yan", "HGRL + team reward"]
     share = effect.set_index("model")["d900_resolver_diff_share"]
     assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
     table6 = pd.read_csv(res / "tables" / "table6.csv")
@@ -192,7 +196,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert "data/results/curves/plots/metrics/II-p1.0-hgrl-s0/reward.tsv" in plots
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
-    assert runs == {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
+    hdv = {f"II-p0.5-hgrl_hdv-s{s}" for s in (0, 1)}
+    assert runs == {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)} | hdv
     assert "up to date" in dvc(project, "status").stdout
 
     # A fresh clone (no DVC cache, no training state) re-runs only the recording, the one output

@@ -513,10 +513,11 @@ class IntersectionEnv(ParallelEnv):
         """The observations of `agents` at the current snapshot, as the policy sees it."""
         return features.observations(self.cfg, self.policy_snapshot(agents), self.inbound_lanes, agents)
 
-    def graph_input(self, agents: list[str] | None = None) -> GraphInput:
-        """The graph input of the current snapshot, `agents` (default: the current ones) first."""
+    def graph_input(self, agents: list[str] | None = None, hdv_nodes: bool = False) -> GraphInput:
+        """The graph input of the current snapshot, `agents` (default: the current ones) first;
+        with `hdv_nodes`, the HDVs near the junction as nodes too (features.graph_input)."""
         agents = list(self.agents if agents is None else agents)
-        return features.graph_input(self.cfg, self.policy_snapshot(agents), self.inbound_lanes, agents)
+        return features.graph_input(self.cfg, self.policy_snapshot(agents), self.inbound_lanes, agents, hdv_nodes)
 
     def policy_snapshot(self, agents: list[str]) -> Snapshot:
         """What the policy sees of the current snapshot, `agents` as the egos: the snapshot itself

@@ -14,12 +14,13 @@ EGO_DIM = 4  # {x, y, speed, acc}
 
 @dataclass(frozen=True)
 class GraphInput:
-    """The CAVs in the driving loop at one decision step, agents first."""
+    """The CAVs in the driving loop at one decision step, agents first (then, with HDV nodes,
+    the HDVs of the driving loop)."""
 
     ids: tuple[str, ...]
     movements: tuple[str, ...]
     xy_m: np.ndarray  # (N, 2) positions relative to the junction centre
-    features: np.ndarray  # (N, F) node features = the agent observation of each CAV
+    features: np.ndarray  # (N, F) node features = the agent observation of each CAV (+ the HDV flag)
     agent: np.ndarray  # (N,) bool, True for the agents of this step
 
     @property
@@ -68,9 +69,13 @@ def observations(cfg: Config, snap: Snapshot, inbound_lanes: list[str], agents: 
     return obs
 
 
-def graph_input(cfg: Config, snap: Snapshot, inbound_lanes: list[str], agents: list[str]) -> GraphInput:
+def graph_input(
+    cfg: Config, snap: Snapshot, inbound_lanes: list[str], agents: list[str], hdv_nodes: bool = False
+) -> GraphInput:
     """The CAVs in the driving loop, the given agents first, then the other CAVs by id; node
-    features = observations.
+    features = observations. With `hdv_nodes` (beyond the paper), the HDVs of the driving loop
+    follow by id as a second node type: the same features of the HDV (its ego, the lanes) and
+    one more column for every node, 1 for an HDV and 0 for a CAV.
 
     Decision: the driving loop is the box plus the last `graph.node_range_m` metres of the
     inbound lanes. Vehicles queued further back are summarised by the lane features; with
@@ -78,17 +83,20 @@ def graph_input(cfg: Config, snap: Snapshot, inbound_lanes: list[str], agents: l
     relation alone then gives thousands of edges per step."""
     chosen = set(agents)
     near = cfg.graph.node_range_m
-    others = sorted(
-        vid
-        for vid, st in snap.vehicles.items()
-        if st.is_cav and (st.in_box or (st.inbound and st.dist_m <= near)) and vid not in chosen
-    )
+    loop = [vid for vid, st in snap.vehicles.items() if st.in_box or (st.inbound and st.dist_m <= near)]
+    others = sorted(vid for vid in loop if snap.vehicles[vid].is_cav and vid not in chosen)
     ids = [a for a in agents if a in snap.vehicles] + others
+    hdvs = sorted(vid for vid in loop if not snap.vehicles[vid].is_cav) if hdv_nodes else []
+    n_cav = len(ids)
+    ids += hdvs
     lanes = lane_features(cfg, snap, inbound_lanes)
-    features = np.empty((len(ids), obs_dim(len(inbound_lanes))), dtype=np.float32)
+    width = obs_dim(len(inbound_lanes))
+    features = np.zeros((len(ids), width + (1 if hdv_nodes else 0)), dtype=np.float32)
     for i, vid in enumerate(ids):
         features[i, :EGO_DIM] = ego_features(cfg, snap.vehicles[vid])
-        features[i, EGO_DIM:] = lanes
+        features[i, EGO_DIM:width] = lanes
+    if hdv_nodes:
+        features[n_cav:, width] = 1.0
     return GraphInput(
         ids=tuple(ids),
         movements=tuple(snap.vehicles[v].movement for v in ids),

@@ -12,7 +12,7 @@ from hgrl.config import Config, PPOConfig
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.reward import REWARD_TERMS
 from hgrl.episode import BaseController, StepResult
-from hgrl.graph import collate, graph_of
+from hgrl.graph import collate, graph_of, input_and_graph_of
 from hgrl.learn.jobs import EpisodeJob, play
 from hgrl.model import ActorCritic, ModelDims
 
@@ -70,7 +70,7 @@ class RolloutCollector(BaseController):
         self._pending: StepRecord | None = None
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
-        data = graph_of(env, self.model.variant.heterogeneous)
+        data = graph_of(env, self.model.variant.heterogeneous, hdv_nodes=self.model.dims.hdv_nodes)
         with torch.no_grad():
             action, logp, _, value, _, _ = self.model.get_action_and_value(data, generator=self.generator)
         agents = list(env.agents)  # node order: the agents come first, in env.agents order
@@ -86,7 +86,7 @@ class RolloutCollector(BaseController):
         self.steps.append(rec)
         cut = [a for a in rec.agents if truncated[a]]
         if cut:
-            data = graph_of(env, self.model.variant.heterogeneous, agents=cut)
+            data = graph_of(env, self.model.variant.heterogeneous, agents=cut, hdv_nodes=self.model.dims.hdv_nodes)
             with torch.no_grad():
                 _, values, _ = self.model(data)
             self.bootstrap.update(zip(cut, values.tolist(), strict=True))
@@ -119,7 +119,7 @@ def add_advantages(
 
 class GraphPolicyController(BaseController):
     """A trained actor-critic acting greedily (or sampling) over each step's graph; `last` keeps
-    the step's graph, Go probabilities, values and attention for recordings."""
+    the step's graph input and graph, Go probabilities, values and attention for recordings."""
 
     def __init__(self, model: ActorCritic, greedy: bool = True, seed: int = 0, name: str | None = None):
         self.name = name or model.method
@@ -129,12 +129,12 @@ class GraphPolicyController(BaseController):
         self.last: dict = {}
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
-        data = graph_of(env, self.model.variant.heterogeneous)
+        inp, data = input_and_graph_of(env, self.model.variant.heterogeneous, hdv_nodes=self.model.dims.hdv_nodes)
         with torch.no_grad():
             action, _, _, value, probs, extras = self.model.get_action_and_value(
                 data, generator=self.generator, greedy=self.greedy
             )
-        self.last = {"graph": data.arrays(), "go_prob": probs[:, 1], "value": value, **extras}
+        self.last = {"input": inp, "graph": data.arrays(), "go_prob": probs[:, 1], "value": value, **extras}
         return dict(zip(env.agents, action.tolist(), strict=True))
 
 

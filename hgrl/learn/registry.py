@@ -64,7 +64,8 @@ class Method:
 
 
 def _graph_obs_dim(cfg: Config, net_file: Path) -> int:
-    return obs_dim(len(scenario.movements(net_file)))
+    """The node features: an agent's observation, and the node-type column with HDV nodes."""
+    return obs_dim(len(scenario.movements(net_file))) + (1 if cfg.graph.hdv_nodes else 0)
 
 
 def _wang_obs_dim(cfg: Config, net_file: Path) -> int:
@@ -90,18 +91,25 @@ def _variant(name: str) -> Method:
     )
 
 
-METHODS: dict[str, Method] = {
-    **{name: _variant(name) for name in VARIANTS},
-    "hgrl_team": Method(
-        name="hgrl_team",
+def _extension(name: str, configure: Callable[[Config], Config]) -> Method:
+    """HGRL trained with the params `configure` gives; its rows and files under `name`."""
+    return Method(
+        name=name,
         network=lambda cfg, dims: ActorCritic("hgrl", dims),
         learner=lambda cfg, dims, seed: PPOLearner(cfg, "hgrl", dims, seed),
         episode=run_ppo_episode,
-        controller=lambda net, greedy: GraphPolicyController(net, greedy, name="hgrl_team"),
+        controller=lambda net, greedy: GraphPolicyController(net, greedy, name=name),
         obs_dim=_graph_obs_dim,
         env_class=IntersectionEnv,
-        configure=lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team),
-    ),
+        configure=configure,
+    )
+
+
+METHODS: dict[str, Method] = {
+    **{name: _variant(name) for name in VARIANTS},
+    # Beyond the paper: HGRL's network and learner under other params (SPEC section 9).
+    "hgrl_team": _extension("hgrl_team", lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team)),
+    "hgrl_hdv": _extension("hgrl_hdv", lambda cfg: cfg.replace("graph", hdv_nodes=True)),
     "wang": Method(
         name="wang",
         network=lambda cfg, dims: q_network(cfg, dims.obs_dim),
@@ -127,4 +135,5 @@ assert tuple(METHODS) == LEARNED, "hgrl.methods.LEARNED and the registry must li
 def obs_dim_of(cfg: Config, method: str, intersection: str, scenario_dir: str | Path) -> int:
     """Observation features of a method on an intersection (builds the network if needed)."""
     net = scenario.build_network(cfg, intersection, signalized=False, out_dir=Path(scenario_dir))
-    return METHODS[method].obs_dim(cfg, net)
+    entry = METHODS[method]
+    return entry.obs_dim(entry.configure(cfg), net)

@@ -141,6 +141,8 @@ class EpisodeRecorder:
         _, rewards, _, _, infos = result
         acting = [a for a in self._agents if a in infos and "chosen" in infos[a]]
         last = controller.last
+        if "input" in last and self._inp is not None:  # the policy's own nodes (with HDV nodes, more)
+            self._inp = last["input"]
         arrays = last.get("graph")
         if arrays is None and self._inp is not None:
             arrays = build_graph(self._inp, env.conflicts, env.cfg.graph.rho_c_m, heterogeneous=True).arrays()
