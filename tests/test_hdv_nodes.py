@@ -4,8 +4,13 @@ and the variant trains, loads under the default params and drives with them."""
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
+import jsonschema
 import numpy as np
 import pytest
+from mcap.reader import make_reader
 
 from hgrl import checkpoint, config
 from hgrl.config import ConfigError
@@ -16,6 +21,9 @@ from hgrl.env.state import GO
 from hgrl.episode import run_episode
 from hgrl.graph import CONF, COOP, build_graph
 from hgrl.learn.train import train
+from hgrl.recording.recorder import EpisodeRecorder
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def _steps(cfg, build, out_dir, steps=40):
@@ -112,3 +120,19 @@ def test_hgrl_hdv_trains_and_drives_with_hdv_nodes_under_the_default_params(cfg,
     row, _ = run_episode(cfg, controller, "I", 900.0, 0.5, 100, scenario_dir=tmp_path / "scn", observer=Watch())
     assert row["controller"] == "hgrl_hdv" and row["travel_time_s"] > 0
     assert sum(h for _, h in sizes) > 0  # some steps' graphs hold HDV nodes
+    # its trace marks the HDV nodes, and their edges reach the CAVs
+    trace = tmp_path / "hdv.mcap"
+    observer = EpisodeRecorder(cfg, mcap=trace)
+    run_episode(cfg, controller, "I", 900.0, 0.5, 100, scenario_dir=tmp_path / "scn", observer=observer)
+    schema = json.loads((ROOT / "hgrl/schemas/graph.json").read_text())
+    hdv_edges = 0
+    with open(trace, "rb") as f:
+        for _, _, message in make_reader(f).iter_messages(topics=["/graph"]):
+            graph = json.loads(message.data)
+            jsonschema.validate(graph, schema)
+            nodes = graph["nodes"]
+            hdvs = {v for v, h in zip(nodes["id"], nodes["hdv"], strict=True) if h}
+            assert not hdvs & {v for v, a in zip(nodes["id"], nodes["agent"], strict=True) if a}
+            conflict = graph["edges"].get("conflict", {"source": []})
+            hdv_edges += sum(s in hdvs for s in conflict["source"])
+    assert hdv_edges > 0

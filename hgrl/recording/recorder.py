@@ -205,9 +205,11 @@ class EpisodeRecorder:
         self._obs = obs
         self._inp = env.graph_input() if self._agents else None
 
-    @staticmethod
-    def _nodes(inp) -> Nodes:
-        return Nodes(inp.ids, inp.movements, inp.xy_m, inp.agent)
+    def _nodes(self, inp) -> Nodes:
+        """The graph input's nodes, the HDVs among them marked (with graph.hdv_nodes)."""
+        vehicles = self._snap.vehicles
+        hdv = np.array([v in vehicles and not vehicles[v].is_cav for v in inp.ids], dtype=bool)
+        return Nodes(inp.ids, inp.movements, inp.xy_m, inp.agent, hdv)
 
     @staticmethod
     def _state(snap) -> dict:

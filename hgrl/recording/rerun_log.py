@@ -300,8 +300,8 @@ class RerunLog:
         scene = _flip((xy - (cx, cy)) * k)
         n_nodes = len(nodes["id"])
         colors = [
-            _vehicle_rgb(True, decided.get(v)) if agent else LANE_RGB
-            for v, agent in zip(nodes["id"], nodes["agent"], strict=True)
+            _vehicle_rgb(True, decided.get(v)) if agent else HDV_RGB if hdv else LANE_RGB
+            for v, agent, hdv in zip(nodes["id"], nodes["agent"], nodes["hdv"], strict=True)
         ]
         for kind in GRAPH_KINDS:
             if kind == "interacts" and kind not in by_type:

@@ -21,6 +21,7 @@ class Nodes:
     movements: tuple[str, ...]
     xy_m: np.ndarray  # (N, 2)
     agent: np.ndarray  # (N,) bool
+    hdv: np.ndarray  # (N,) bool: an HDV node (graph.hdv_nodes), else a CAV
 
 
 @dataclass(frozen=True)
@@ -104,7 +105,7 @@ class StepAssembler:
         edges' sources, targets and values (conflict edges: also their Top-K attention)."""
         nodes = raw.nodes
         if nodes is None:
-            empty = {"id": [], "movement": [], "x_m": [], "y_m": [], "agent": []}
+            empty = {"id": [], "movement": [], "x_m": [], "y_m": [], "agent": [], "hdv": []}
             return {"time_s": raw.time_s, "nodes": empty, "edges": {}}, {}
         ids = np.asarray(nodes.ids, dtype=object)
         xy = np.asarray(nodes.xy_m, dtype=np.float64).reshape(-1, 2)
@@ -114,6 +115,7 @@ class StepAssembler:
             "x_m": xy[:, 0].tolist(),
             "y_m": xy[:, 1].tolist(),
             "agent": np.asarray(nodes.agent, dtype=bool).tolist(),
+            "hdv": np.asarray(nodes.hdv, dtype=bool).tolist(),
         }
         attention = {}
         if raw.attention is not None:
