@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from hgrl import config
+from hgrl.baselines import wang
 from hgrl.config import ConfigError, FaultsConfig, Spread
 from hgrl.env import faults, features
 from hgrl.env.core import IntersectionEnv
@@ -37,6 +38,7 @@ def _run(cfg, build, out_dir, penetration=1.0, seed=0, steps=STEPS):
                     "xy": inp.xy_m.copy(),
                     "agent": inp.agent.copy(),
                     "truth": env.snapshot,
+                    "view": env.policy_snapshot(list(env.agents)),
                     "true_graph": features.graph_input(cfg, env.snapshot, env.inbound_lanes, list(env.agents)),
                     "history0": env._faults.history[0] if env._faults is not None else None,
                 }
@@ -123,6 +125,44 @@ def test_noise_perturbs_positions_and_speeds(cfg, faulted_runs):
     dx = np.array(dx)
     assert 0.5 < dx.std() < 1.5 and abs(dx.mean()) < 0.5  # N(0, 1 m)
     assert np.count_nonzero(dv) > 0.9 * len(dv)
+
+
+def test_position_noise_moves_the_along_lane_readings_with_the_position(cfg, build, tmp_path, faulted_runs):
+    """The error's component along the direction of travel shortens the distance to the line and
+    advances the box progress: what Wang's observation is built from (presence in the control
+    zone, occupancy of the box's cells) sees the position noise too."""
+    run = faulted_runs["noise"][0]
+    d_dist, in_box = [], 0
+    for step in run:
+        truth, view = step["truth"].vehicles, step["view"].vehicles
+        assert view.keys() == truth.keys()
+        for vid, seen in view.items():
+            st = truth[vid]
+            h = np.radians(st.heading_deg)
+            along = (seen.x_m - st.x_m) * np.sin(h) + (seen.y_m - st.y_m) * np.cos(h)
+            assert (seen.lane, seen.inbound, seen.in_box) == (st.lane, st.inbound, st.in_box)
+            if st.inbound:
+                assert seen.dist_m == pytest.approx(max(0.0, st.dist_m - along), abs=1e-9)
+                if st.dist_m > 5.0:
+                    d_dist.append(seen.dist_m - st.dist_m)
+            elif st.in_box:
+                assert 0.0 <= seen.box_progress <= 1.0
+                in_box += seen.box_progress != st.box_progress
+    d_dist = np.array(d_dist)
+    assert 0.7 < d_dist.std() < 1.3 and abs(d_dist.mean()) < 0.3  # the projection of N(0, I) m: N(0, 1 m)
+    assert in_box > 0
+    env = IntersectionEnv(cfg, build(intersection="I", demand=900, penetration=1.0, seed=0), tmp_path)
+    try:
+        env.reset()
+        changed = 0
+        for step in run:
+            agents = sorted(step["obs"])
+            changed += not np.array_equal(
+                wang.observations(env, step["view"], agents), wang.observations(env, step["truth"], agents)
+            )
+    finally:
+        env.close()
+    assert changed > 0
 
 
 def test_delay_shows_the_lanes_and_other_vehicles_as_they_were(cfg, faulted_runs):

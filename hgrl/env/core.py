@@ -325,7 +325,7 @@ class IntersectionEnv(ParallelEnv):
         self._faults = None
         if f.observation_faults:
             n_sub = max(1, round(self.cfg.env.decision_interval_s / self.cfg.sumo.step_length_s))
-            self._faults = faults.ObservationFaults(f, self.scn.seed, f.delay_steps * n_sub)
+            self._faults = faults.ObservationFaults(f, self.scn.seed, f.delay_steps * n_sub, self._lane_length)
         self._hdv_params = {}
         if f.hdv_variability:
             root = ET.parse(self.scn.route_file).getroot()
@@ -407,6 +407,7 @@ class IntersectionEnv(ParallelEnv):
                 inbound=inbound,
                 accumulated_waiting_s=d[tc.VAR_ACCUMULATED_WAITING_TIME],
                 box_progress=min(d[tc.VAR_LANEPOSITION] / self._lane_length(lane), 1.0) if in_box else 0.0,
+                heading_deg=d[tc.VAR_ANGLE],
             )
             vehicles[vid] = st
             if inbound and speed < HALTING_SPEED_MPS:

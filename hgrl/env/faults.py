@@ -7,7 +7,8 @@ number, so switching one on changes neither the scenario's draws, SUMO's, nor an
 
 What the policy sees of the traffic at a decision step, with every fault on:
 - its own vehicle (the ego): the current state, measured with noise (local sensing, never
-  delayed or lost);
+  delayed or lost); a position error moves the along-lane readings (distance to the line, box
+  progress) with it;
 - every other vehicle: its V2X message, the state measured with noise `delay_steps` decision
   intervals ago, or, if this step's message is lost, the last one received (a vehicle from which
   nothing was received yet is not observed);
@@ -19,7 +20,9 @@ graph shared by all agents, whose node features cannot differ per observer.
 
 from __future__ import annotations
 
+import math
 from collections import deque
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -38,21 +41,35 @@ def fault_rng(seed: int, stream: int, *key: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, FAULTS_TAG, stream, *key]))
 
 
-def noisy_snapshot(snap: Snapshot, position_std_m: float, speed_std_mps: float, seed: int) -> Snapshot:
+def noisy_snapshot(
+    snap: Snapshot, position_std_m: float, speed_std_mps: float, seed: int, lane_length_m: Callable[[str], float]
+) -> Snapshot:
     """The snapshot as measured: x, y + N(0, position_std_m) each, speed + N(0, speed_std_mps)
     clipped at 0. The draw is a function of (seed, time, vehicle set) alone, so the state a vehicle
     measured at time t is the same whether it is read as the ego at t or as a V2X message later.
-    Queues, waits and the along-lane distance `dist_m` are not changed."""
+
+    The along-lane readings move with the position: the error's component along the direction of
+    travel shortens the distance to the stop line `dist_m` (clipped at 0) and advances the box
+    progress (by that component over the internal lane's length, `lane_length_m(lane)`; clipped
+    to [0, 1]). Decision: the lane a vehicle reports is exact (map matching), so `inbound` and
+    `in_box` are not changed, nor are the lanes' queues and waits (V2I counts)."""
     ids = sorted(snap.vehicles)
     rng = fault_rng(seed, NOISE_STREAM, round(snap.time_s * 1000))
     noise = rng.standard_normal((len(ids), 3))
     vehicles = {}
     for vid, (nx, ny, nv) in zip(ids, noise, strict=True):
         st = snap.vehicles[vid]
+        dx, dy = position_std_m * float(nx), position_std_m * float(ny)
+        heading = math.radians(st.heading_deg)
+        along = dx * math.sin(heading) + dy * math.cos(heading)  # metres further along the lane
         vehicles[vid] = st._replace(
-            x_m=st.x_m + position_std_m * float(nx),
-            y_m=st.y_m + position_std_m * float(ny),
+            x_m=st.x_m + dx,
+            y_m=st.y_m + dy,
             speed_mps=max(0.0, st.speed_mps + speed_std_mps * float(nv)),
+            dist_m=max(0.0, st.dist_m - along) if st.inbound else st.dist_m,
+            box_progress=min(max(st.box_progress + along / lane_length_m(st.lane), 0.0), 1.0)
+            if st.in_box
+            else st.box_progress,
         )
     return Snapshot(snap.time_s, vehicles, snap.queue_veh, snap.queue_wait_s)
 
@@ -63,9 +80,10 @@ class ObservationFaults:
     `record` takes every simulation step's true snapshot (the delay buffer); `observe` is called
     once per decision step and returns the policy's view of it, with the ego states to overlay."""
 
-    def __init__(self, cfg: FaultsConfig, seed: int, delay_sim_steps: int):
+    def __init__(self, cfg: FaultsConfig, seed: int, delay_sim_steps: int, lane_length_m: Callable[[str], float]):
         self.cfg = cfg
         self.seed = seed
+        self.lane_length_m = lane_length_m
         self.history: deque[Snapshot] = deque(maxlen=delay_sim_steps + 1)
         self.loss_rng = fault_rng(seed, LOSS_STREAM)
         self.received: dict[str, VehicleState] = {}  # vehicle -> its last message received
@@ -77,7 +95,7 @@ class ObservationFaults:
         c = self.cfg
         if not (c.position_noise_m or c.speed_noise_mps):
             return snap
-        return noisy_snapshot(snap, c.position_noise_m, c.speed_noise_mps, self.seed)
+        return noisy_snapshot(snap, c.position_noise_m, c.speed_noise_mps, self.seed, self.lane_length_m)
 
     def observe(self, snap: Snapshot) -> tuple[Snapshot, dict[str, VehicleState]]:
         """(the V2X view of the other vehicles and the lanes, the measured current states for the

@@ -27,6 +27,7 @@ class VehicleState(NamedTuple):
     inbound: bool  # on an inbound lane of the junction
     accumulated_waiting_s: float = 0.0  # SUMO's waiting time summed over the last 100 s
     box_progress: float = 0.0  # in the box: position / length of its internal lane, in [0, 1]
+    heading_deg: float = 0.0  # direction of travel, SUMO's angle: degrees clockwise from north (+y)
 
 
 @dataclass
