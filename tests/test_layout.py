@@ -125,7 +125,9 @@ def test_the_tables_stage_runs_without_libsumo_or_torch():
 
 def test_every_stage_lists_exactly_the_code_it_imports():
     graph = import_graph()
-    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    files = (ROOT / "dvc.yaml", ROOT / "pipeline/robustness-study/dvc.yaml")  # the study, its robustness group
+    stages = {name: st for f in files for name, st in yaml.safe_load(f.read_text())["stages"].items()}
+    assert any(name.startswith("robustness_") for name in stages) and "record" in stages
     for name, st in stages.items():
         module = st["cmd"].split()[2]
         deps = {d if isinstance(d, str) else next(iter(d)) for d in st["deps"]}

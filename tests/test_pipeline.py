@@ -48,7 +48,7 @@ def project(tmp_path) -> Path:
     """A fresh git + DVC repository holding the project's pipeline, code and params."""
     repo = tmp_path / "repo"
     repo.mkdir()
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "dvc.lock")
     for name in ("hgrl", "pipeline", "scenarios"):
         shutil.copytree(ROOT / name, repo / name, ignore=ignore)
     for name in ("dvc.yaml", "params.yaml", ".gitignore"):
@@ -71,10 +71,17 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
-    rob = params["robustness"]
-    out |= {"robustness_baseline", "robustness_table"} | {f"robustness_evaluate@{f}" for f in rob["faults"]}
-    out |= {f"robustness_{k}@{p}" for k in ("train", "trained") for p in rob["penetrations"]}
     return out
+
+
+ROBUSTNESS = "pipeline/robustness-study/dvc.yaml"  # the robustness study's stage group
+
+
+def robustness_stages(params: dict) -> set[str]:
+    rob = params["robustness"]
+    out = {"robustness_baseline", "robustness_table"} | {f"robustness_evaluate@{f}" for f in rob["faults"]}
+    out |= {f"robustness_{k}@{p}" for k in ("train", "trained") for p in rob["penetrations"]}
+    return {f"{ROBUSTNESS}:{name}" for name in out}
 
 
 def test_dry_run_lists_every_stage_of_the_study(project):
@@ -82,10 +89,16 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2) + 6 + 12 + (2 + 5 + 2 * 2)
-    assert listed[0] == "scenarios" and listed[-1] == "robustness_table"
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2) + 6 + 12
+    assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
+    # the robustness study is its own target: it needs the scenarios and the fault-free models
+    listed = stages_run(dvc(project, "repro", "--dry", "--force", ROBUSTNESS).stdout)
+    rob = robustness_stages(params)
+    assert len(rob) == 2 + 5 + 2 * 2 and listed[-1] == f"{ROBUSTNESS}:robustness_table"
+    trainings = {name for name in expected_stages(params) if name.startswith("train_")}
+    assert set(listed) - rob == {"scenarios"} | trainings  # it reads data/policies, every training's output
 
 
 REDUCED = {
@@ -120,8 +133,11 @@ def write_params(repo: Path, changes: dict) -> None:
 def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     write_params(project, REDUCED)
     done = dvc(project, "repro")
-    ran = stages_run(done.stdout)
-    assert set(ran) == expected_stages(yaml.safe_load((project / "params.yaml").read_text()))
+    params = yaml.safe_load((project / "params.yaml").read_text())
+    assert set(stages_run(done.stdout)) == expected_stages(params)
+    # the robustness study is not in the default run; its own target runs it on the same models
+    assert f"{ROBUSTNESS}:robustness_table" in dvc(project, "status").stdout
+    assert set(stages_run(dvc(project, "repro", ROBUSTNESS).stdout)) == robustness_stages(params)
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
@@ -207,6 +223,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     fresh = project.parent / "fresh"
     run(project.parent, "git", "clone", "-q", str(project), str(fresh))
     assert stages_run(dvc(fresh, "repro", "--dry").stdout) == ["record"]
+    assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS).stdout) == []
     assert stages_run(dvc(fresh, "repro").stdout) == ["record"]
     assert (fresh / "data/recordings/II-p1.0-hgrl-s0-d900-s101.rrd").stat().st_size > 10_000
     assert "up to date" in dvc(fresh, "status").stdout
