@@ -24,3 +24,13 @@ def make_controller(
     from hgrl.learn.policy import load_controller  # noqa: PLC0415
 
     return load_controller(cfg, checkpoint_dir, name, intersection, scenario_dir)
+
+
+def seed_episode(controller: Controller, seed: int) -> None:
+    """Start a sampling controller's draws of an episode from the episode's seed (a controller
+    with a torch `generator`: a learned policy with `eval.greedy: false`). A controller is loaded
+    once per worker and plays many episodes, so without this an episode's actions would depend
+    on which episodes the same worker played before it; a greedy controller draws nothing."""
+    generator = getattr(controller, "generator", None)
+    if generator is not None:
+        generator.manual_seed(seed)

@@ -11,7 +11,7 @@ from pathlib import Path
 import pandas as pd
 
 from hgrl.config import Config, ConfigError
-from hgrl.controllers import make_controller
+from hgrl.controllers import make_controller, seed_episode
 from hgrl.episode import run_episode
 from hgrl.methods import LEARNED
 from hgrl.metrics import SUMMARY_METRICS
@@ -62,9 +62,11 @@ def _controller(job: Job):
 
 def _run_job(job: Job) -> dict:
     c = job.cell
+    controller = _controller(job)
+    seed_episode(controller, c.seed)
     row, _ = run_episode(
         job.cfg,
-        _controller(job),
+        controller,
         c.intersection,
         c.demand_vph,
         c.penetration,

@@ -14,7 +14,7 @@ import pandas as pd
 from hgrl import config
 from hgrl.cli.common import act_on_one_thread
 from hgrl.config import ConfigError
-from hgrl.controllers import make_controller
+from hgrl.controllers import make_controller, seed_episode
 from hgrl.episode import run_episode
 from hgrl.metrics import METRICS
 from hgrl.recording.recorder import EpisodeRecorder
@@ -56,6 +56,7 @@ def main(argv: list[str] | None = None) -> int:
                 raise ConfigError(f"record.seeds: seed {seed} at {r.demand_vph:g} veh/h is not in {rows_file}")
             rrd, mcap = (args.out / f"{key}-d{r.demand_vph:g}-s{seed}.{ext}" for ext in ("rrd", "mcap"))
             recorder = EpisodeRecorder(cfg, rrd=rrd, mcap=mcap, overwrite=True, checkpoint=checkpoint)
+            seed_episode(controller, seed)  # the draws of its evaluation episode, if it samples
             row, _ = run_episode(
                 cfg,
                 controller,
