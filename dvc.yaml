@@ -945,10 +945,11 @@ stages:
           cache: false
 
   tables:
-    cmd: python -m pipeline.tables --eval data/eval --logs data/logs --out data/results
+    cmd: python -m pipeline.tables --eval data/eval --logs data/logs --paper data/paper --out data/results
     deps:
       - data/eval
       - data/logs
+      - data/paper  # the paper's published figures (input, in git), for the scorecard
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/tables.py
@@ -957,6 +958,7 @@ stages:
       - hgrl/config.py
       - hgrl/methods.py
       - hgrl/metrics.py
+      - hgrl/scorecard.py
       - hgrl/stats.py
       - hgrl/study.py
       - hgrl/tables.py
@@ -975,6 +977,10 @@ stages:
       - data/results/figures:
           cache: false
       - data/results/plots:
+          cache: false
+      - data/results/scorecard.md:  # the paper's claims, one verdict each
+          cache: false
+      - data/results/scorecard.csv:
           cache: false
     metrics:
       - data/results/metrics.json:

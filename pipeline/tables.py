@@ -1,5 +1,6 @@
-"""Stage `tables`: Tables 3, 4 and 6 (CSV + Markdown, mean ± 95 % CI per cell), the flat
-metrics JSON, the plot data (DVC plots) and the same plots as PNG figures."""
+"""Stage `tables`: Tables 3, 4 and 6 (CSV + Markdown, IQM and 95 % interval per cell), the
+reproduction scorecard against the paper's figures (data/paper), the flat metrics JSON, the plot
+data (DVC plots) and the same plots as PNG figures."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from hgrl import config, tables
+from hgrl import config, scorecard, tables
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.methods import LEARNED
@@ -112,7 +113,6 @@ def _figure(path: Path, curves: pd.DataFrame, ylabel: str, title: str, xlabel: s
     _save_png(fig, path)
 
 
-LINE_STYLES = ("-", "--", ":", "-.")
 REFERENCE_MARKERS = ("s", "D", "^", "v")
 
 
@@ -122,42 +122,53 @@ def _colours(models: list[str]) -> dict[str, tuple]:
 
 
 def _penetration_figure(path: Path, curves: pd.DataFrame, metric: str, title: str) -> None:
-    """Metric vs penetration: one colour per model, one line style per demand (veh/h per
-    entrance, ascending), the 95 % CI as a band; TL / NoTL as marks with CI bars at p = 1.0."""
-    fig, ax = plt.subplots(figsize=(7.5, 4.5), dpi=100)
+    """Metric vs penetration, one panel per demand (veh/h per entrance, ascending; shared y
+    axis): one colour per model, its IQM over training runs x evaluation seeds as a line and the
+    95 % bootstrap interval as a band; the references (TL, NoTL) as marks with interval bars at
+    p = 1.0, side by side."""
+    demands = sorted(curves["demand_vph"].unique()) or [None]
+    fig, axes = plt.subplots(1, len(demands), figsize=(2.2 + 3.6 * len(demands), 4.2), dpi=100, sharey=True)
+    axes = [axes] if len(demands) == 1 else list(axes)
     models = list(dict.fromkeys(curves["model"]))
     colours = _colours(models)
-    demands = sorted(curves["demand_vph"].unique())
-    references = {tables.LABELS[c] for c in tables.REFERENCES}
-    for k, model in enumerate(models):
-        part = curves[curves["model"] == model]
-        for d in demands:
-            line = part[part["demand_vph"] == d]
+    references = [m for m in models if m in {tables.LABELS[c] for c in tables.REFERENCES}]
+    for ax, d in zip(axes, demands, strict=True):
+        panel = curves[curves["demand_vph"] == d]
+        for model in models:
+            line = panel[panel["model"] == model]
             if line.empty:
                 continue
-            style = LINE_STYLES[demands.index(d) % len(LINE_STYLES)]
-            label = f"{model}, {d:g} veh/h"
             if model in references:
-                j = demands.index(d)  # side by side: model, then demand
+                k = references.index(model)
                 ax.errorbar(
-                    line["penetration"] + 0.012 * (k - len(models) + 1) + 0.004 * j,
+                    line["penetration"] + 0.015 * (k - (len(references) - 1) / 2),
                     line[metric],
                     yerr=[(line[metric] - line["lo"]).fillna(0.0), (line["hi"] - line[metric]).fillna(0.0)],
                     fmt=REFERENCE_MARKERS[k % len(REFERENCE_MARKERS)],
                     color=colours[model],
-                    mfc=colours[model] if j == 0 else "none",
-                    ms=4 + 2 * j,
+                    ms=5,
                     capsize=2,
-                    label=label,
+                    label=model,
                 )
                 continue
-            ax.plot(line["penetration"], line[metric], style, marker="o", ms=3, color=colours[model], label=label)
-            ax.fill_between(line["penetration"], line["lo"], line["hi"], color=colours[model], alpha=0.12, lw=0)
-    ax.set_xlabel("CAV penetration rate")
-    ax.set_ylabel(METRICS[metric].label)
-    ax.set_title(f"{title} (mean and 95 % CI over seeds; demand per entrance)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+            ax.plot(line["penetration"], line[metric], "-", marker="o", ms=3, color=colours[model], label=model)
+            ax.fill_between(line["penetration"], line["lo"], line["hi"], color=colours[model], alpha=0.15, lw=0)
+        ax.set_title(f"{d:g} veh/h per entrance" if d is not None else "", fontsize=9)
+        ax.set_xlabel("CAV penetration rate")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel(f"{METRICS[metric].label}, IQM")
+    handles, labels = axes[0].get_legend_handles_labels()
+    for ax in axes[1:]:  # a model absent from the first panel still gets its entry
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    axes[-1].legend(handles, labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
+    fig.suptitle(
+        f"{title}: {METRICS[metric].label.split(' [')[0]} vs CAV penetration (IQM over training runs x evaluation "
+        "seeds, 95 % bootstrap interval)",
+        fontsize=10,
+    )
     _save_png(fig, path)
 
 
@@ -215,7 +226,20 @@ def _training_figure(path: Path, curves: pd.DataFrame) -> None:
     _save_png(fig, path)
 
 
-def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path) -> None:
+def _scorecard(cfg: Config, rows: pd.DataFrame, paper_dir: Path, out: Path) -> None:
+    card, missing = scorecard.scorecard(scorecard.read_paper(paper_dir), rows)
+    _write_csv(out / "scorecard.csv", card)
+    scale = "**Scale: smoke** (tiny budgets: not results). " if cfg.scale == "smoke" else ""
+    caption = (
+        f"{scale}Training runs: seeds {', '.join(str(s) for s in cfg.train.seeds)}; evaluation seeds "
+        f"{', '.join(str(s) for s in cfg.eval.seeds)}; {len(rows)} episodes in all. Every line is also in "
+        "`data/results/scorecard.csv`.\n\n"
+    )
+    _write_text(out / "scorecard.md", scorecard.to_markdown(card, missing, caption))
+    print(f"scorecard: {scorecard.counts(card)} ({len(card)} lines)", flush=True)
+
+
+def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir: Path) -> None:
     a = cfg.ablation
     specs = []
     for name, x in (("table3", "I"), ("table4", "II")):
@@ -246,6 +270,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path) -> None:
             )
         _write_text(out / "tables" / f"{name}.md", text)
         print(f"{name}: {len(frame)} rows", flush=True)
+    _scorecard(cfg, rows, paper_dir, out)
     metrics = {"scale": cfg.scale, **tables.flat_metrics(rows)}
     _write_text(out / "metrics.json", json.dumps(metrics, indent=1) + "\n")
     for x in cfg.scenario.intersections:
@@ -277,13 +302,14 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m pipeline.tables", description=__doc__)
     p.add_argument("--eval", type=Path, default=Path("data/eval"), help="folder of per-episode CSV files")
     p.add_argument("--logs", type=Path, default=Path("data/logs"), help="folder of the cells' training logs")
+    p.add_argument("--paper", type=Path, default=Path("data/paper"), help="folder of the paper's published tables")
     p.add_argument("--out", type=Path, default=Path("data/results"))
     p.add_argument("--params", default="params.yaml")
     args = p.parse_args(argv)
 
     def body() -> None:
         cfg = config.load(args.params)
-        build(cfg, read_rows(args.eval), args.logs, args.out)
+        build(cfg, read_rows(args.eval), args.logs, args.out, args.paper)
 
     return run_stage("tables", body)
 

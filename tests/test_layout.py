@@ -154,7 +154,7 @@ LAYERS = [
     ("hgrl.learn", "hgrl.learn.jobs", "hgrl.learn.ppo", "hgrl.learn.dqn", "hgrl.learn.reinforce"),
     ("hgrl.learn.registry",),
     ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),
-    ("hgrl.controllers", "hgrl.evaluation", "hgrl.tables"),
+    ("hgrl.controllers", "hgrl.evaluation", "hgrl.tables", "hgrl.scorecard"),
     (
         "hgrl.recording",
         "hgrl.recording.recorder",

@@ -53,6 +53,7 @@ def project(tmp_path) -> Path:
         shutil.copytree(ROOT / name, repo / name, ignore=ignore)
     for name in ("dvc.yaml", "params.yaml", ".gitignore"):
         shutil.copy(ROOT / name, repo / name)
+    shutil.copytree(ROOT / "data" / "paper", repo / "data" / "paper")  # the paper's figures: an input
     run(repo, "git", "init", "-q")
     dvc(repo, "init", "-q")
     run(repo, "git", "add", "-A")
@@ -156,6 +157,13 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert list(effect["model"]) == ["Wang", "HGRL", "HGRL + HDV nodes", "Yan", "HGRL + team reward"]
     share = effect.set_index("model")["d900_resolver_diff_share"]
     assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
+    # the scorecard: Table 4 at p 1.0 (the one rate here) and the lines beyond the paper; Tables 3 and 6 are
+    # of Intersection I, not in this study
+    card = pd.read_csv(res / "scorecard.csv")
+    assert set(card["source"]) == {"table4", "beyond"} and set(card["intersection"]) == {"II"}
+    assert set(card["penetration"]) == {1.0} and len(card[card["source"] == "table4"]) == 12
+    assert card["verdict"].isin(["holds", "does not hold", "undecided"]).all()
+    assert "not scored: their cells are not in this study" in (res / "scorecard.md").read_text()
     table6 = pd.read_csv(res / "tables" / "table6.csv")
     assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
     # robustness: the fault-free rows and the fault's levels, the rules only where a fault reaches them
@@ -200,7 +208,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     series = {r["series"] for r in plot["content"]["data"]["values"]}
     models = ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)"]
     assert series == {f"{m}, 900 veh/h" for m in models}
-    assert plot["content"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
+    assert plot["content"]["spec"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
+    assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
     names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}

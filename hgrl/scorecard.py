@@ -1,0 +1,365 @@
+"""The paper's published figures (data/paper) against ours: one verdict per claim of its Tables 3,
+4 and 6, on orderings and relative gains only (the absolute values differ, see data/paper/README.md).
+
+A claim is the ordering the paper prints in one cell for one metric: "HGRL < TL" where its HGRL
+figure is below its TL figure ("HGRL > Wang" where it is above). Table 3 and 4: HGRL against
+every model the paper prints in that cell. Table 6: the paper's ranking of the ablation variants
+per metric, as its adjacent pairs (best < second, second < third, ...), so the ranking holds
+exactly when every pair does. Ours per side: the cell's IQM and 95 % interval (as the tables);
+the relative gain (reference - model) / reference with the 95 % interval of the two cells'
+paired bootstrap (`stats.paired_iqm_replicates`: seed by seed, over the training runs).
+Verdict on the gain's interval: *holds* if it lies on the paper's side of 0, *does not hold* if
+on the other side (or is the single point 0: the two rows equal on every run and seed),
+*undecided* if it contains 0. Lines beyond the paper (no paper figure): HGRL below the resolver
+alone and below NoTL on the other junction type, in every cell the paper prints HGRL in.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hgrl.config import ConfigError
+from hgrl.methods import LABELS
+from hgrl.stats import iqm, iqm_interval, paired_iqm_replicates, score_frame
+
+# The paper's model names -> ours. Its NoTL is SUMO's unsignalized junction of
+# `scenario.junction_type` (priority), our `notl`; `notl_allway` (all-way stop) is beyond it.
+PAPER_MODELS = {
+    "Ours": "hgrl",
+    "TL": "tl",
+    "NoTL": "notl",
+    "Yan": "yan",
+    "Wang": "wang",
+    "DRL": "drl",
+    "GNN": "gnn",
+    "GRL": "grl",
+    "GRL_A": "grl_a",
+    "GRL_SAT": "grl_sat",
+}
+# The paper's metric names (column prefixes of Tables 3 and 4, row names of Table 6) -> ours.
+PAPER_METRICS = {
+    "tt": "travel_time_s",
+    "wt": "waiting_time_s",
+    "fuel": "fuel_ml",
+    "travel_time": "travel_time_s",
+    "waiting_time": "waiting_time_s",
+}
+METRIC_NAMES = {"travel_time_s": "travel time", "waiting_time_s": "waiting time", "fuel_ml": "fuel"}
+# The cells of each table (data/paper/README.md): Table 3 every demand of Intersection I (in its
+# column names), Table 4 Intersection II at 900 veh/h, Table 6 Intersection I, 900 veh/h, p 1.0.
+TABLE3 = ("table3", "I")
+TABLE4 = ("table4", "II", 900.0)
+TABLE6 = ("table6", "I", 900.0, 1.0)
+# Beyond the paper: HGRL against the resolver alone in every cell, and against NoTL on the
+# all-way stop junction at penetration 1.0 (where it is evaluated).
+BEYOND = (("resolver", None), ("notl_allway", 1.0))
+VERDICTS = ("holds", "does not hold", "undecided")
+UNFINISHED = "n_unfinished"  # measured vehicles that never left (IQM per episode)
+LONG = ["source", "intersection", "penetration", "demand_vph", "metric", "controller", "value"]
+
+
+def _model(name: str, where: str) -> str:
+    if name not in PAPER_MODELS:
+        raise ConfigError(f"{where}: model {name!r} is not one of the paper's {sorted(PAPER_MODELS)}")
+    return PAPER_MODELS[name]
+
+
+def _metric(name: str, where: str) -> str:
+    if name not in PAPER_METRICS:
+        raise ConfigError(f"{where}: metric {name!r} is not one of {sorted(PAPER_METRICS)}")
+    return PAPER_METRICS[name]
+
+
+def _read(path: Path, index: list[str]) -> pd.DataFrame:
+    if not path.is_file():
+        raise ConfigError(f"--paper: {path} is missing")
+    frame = pd.read_csv(path)
+    missing = [c for c in index if c not in frame]
+    if missing:
+        raise ConfigError(f"{path}: no column {missing[0]!r}")
+    values = frame.drop(columns=index)
+    bad = values.apply(pd.to_numeric, errors="coerce").isna().any()
+    if bad.any():
+        raise ConfigError(f"{path}: column {bad[bad].index[0]!r} has a value that is missing or not a number")
+    return frame
+
+
+def read_paper(paper_dir: Path) -> pd.DataFrame:
+    """The paper's Tables 3, 4 and 6 (data/paper) in long format, in our names: one row per
+    (source, intersection, penetration, demand_vph, metric, controller) with the paper's value.
+    A model, metric or column the mapping does not know is refused, naming it and the file."""
+    paper_dir = Path(paper_dir)
+    out = []
+    name, x = TABLE3
+    path = paper_dir / f"{name}.csv"
+    frame = _read(path, ["cav_rate", "model"])
+    for col in frame.columns[2:]:
+        prefix, _, demand = col.rpartition("_")
+        if not prefix or not demand.isdigit():
+            raise ConfigError(f"{path}: column {col!r} is not <metric>_<demand>")
+        metric = _metric(prefix, f"{path} column {col!r}")
+        for _, r in frame.iterrows():
+            c = _model(r["model"], str(path))
+            out.append((name, x, float(r["cav_rate"]), float(demand), metric, c, float(r[col])))
+    name, x, demand = TABLE4
+    path = paper_dir / f"{name}.csv"
+    frame = _read(path, ["cav_rate", "model"])
+    for col in frame.columns[2:]:
+        metric = _metric(col, f"{path} column {col!r}")
+        for _, r in frame.iterrows():
+            out.append((name, x, float(r["cav_rate"]), demand, metric, _model(r["model"], str(path)), float(r[col])))
+    name, x, demand, p = TABLE6
+    path = paper_dir / f"{name}.csv"
+    frame = _read(path, ["metric"])
+    models = {col: _model(col, f"{path} column") for col in frame.columns[1:]}
+    for _, r in frame.iterrows():
+        metric = _metric(r["metric"], str(path))
+        for col, c in models.items():
+            out.append((name, x, p, demand, metric, c, float(r[col])))
+    paper = pd.DataFrame(out, columns=LONG)
+    dup = paper.duplicated(LONG[:-1])
+    if dup.any():
+        raise ConfigError(f"--paper: {paper_dir}: a cell is given twice ({paper[dup].iloc[0].to_dict()})")
+    return paper
+
+
+@dataclass(frozen=True)
+class Claim:
+    """`model` below `reference` (direction +1) or above it (-1) in one cell and metric."""
+
+    source: str  # table3 | table4 | table6 | beyond
+    intersection: str
+    penetration: float
+    demand_vph: float
+    metric: str
+    model: str
+    reference: str
+    direction: int
+    paper_model: float = math.nan
+    paper_reference: float = math.nan
+
+
+def _direction(model: float, reference: float, where: str) -> int:
+    if model == reference:
+        raise ConfigError(f"--paper: {where}: the paper's two figures are equal ({model:g}), no ordering to check")
+    return 1 if model < reference else -1
+
+
+def claims(paper: pd.DataFrame) -> list[Claim]:
+    """Every claim of the paper's tables (`read_paper`) and the lines beyond them, in table order."""
+    out = []
+    keys = ["source", "intersection", "penetration", "demand_vph", "metric"]
+    for cell, group in paper.groupby(keys, sort=False):
+        values = dict(zip(group["controller"], group["value"], strict=True))
+        where = " ".join(f"{k}={v}" for k, v in zip(keys, cell, strict=True))
+        if cell[0] == TABLE6[0]:  # the ranking, as adjacent pairs
+            ranked = sorted(values, key=values.get)
+            pairs = list(zip(ranked, ranked[1:], strict=False))
+        else:
+            if "hgrl" not in values:
+                raise ConfigError(f"--paper: {where}: no HGRL ('Ours') figure")
+            pairs = [("hgrl", c) for c in values if c != "hgrl"]
+        for a, b in pairs:
+            d = _direction(values[a], values[b], f"{where} {a} vs {b}")
+            out.append(Claim(*cell, a, b, d, values[a], values[b]))
+    main = paper[(paper["source"] != TABLE6[0]) & (paper["controller"] == "hgrl")]
+    for reference, rate in BEYOND:
+        for _, r in main.iterrows():
+            if rate is None or r["penetration"] == rate:
+                out.append(Claim("beyond", *r[keys[1:]], "hgrl", reference, 1))
+    return out
+
+
+def verdict(lo: float, hi: float, direction: int) -> str:
+    """On the interval [lo, hi] of the gain (reference - model) / reference: `direction` +1
+    claims it positive, -1 negative."""
+    if math.isnan(lo) or math.isnan(hi):
+        return "undecided"
+    if lo == hi == 0.0:  # equal on every run and seed: no ordering
+        return "does not hold"
+    lo, hi = sorted((direction * lo, direction * hi))
+    return "holds" if lo > 0 else "does not hold" if hi < 0 else "undecided"
+
+
+def _gain_pct(model, reference) -> np.ndarray:
+    """(reference - model) / reference in %; NaN where the reference is 0."""
+    model, reference = np.asarray(model, dtype=float), np.asarray(reference, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(reference != 0, 100.0 * (reference - model) / np.where(reference != 0, reference, 1), np.nan)
+
+
+class Cells:
+    """Our per-episode rows split once by (intersection, penetration, demand_vph, controller),
+    each cell's runs x evaluation seeds table of a metric (`stats.score_frame`) computed once."""
+
+    KEYS = ["intersection", "penetration", "demand_vph", "controller"]
+
+    def __init__(self, rows: pd.DataFrame):
+        self._groups = {k: g for k, g in rows.groupby(self.KEYS, sort=False)}
+        self._frames: dict[tuple, pd.DataFrame] = {}
+
+    def frame(self, intersection: str, penetration: float, demand_vph: float, controller: str, metric: str):
+        """The cell's score frame, or None if our rows do not have the cell."""
+        key = (intersection, penetration, demand_vph, controller)
+        if key not in self._groups:
+            return None
+        if (key, metric) not in self._frames:
+            self._frames[key, metric] = score_frame(self._groups[key], metric)
+        return self._frames[key, metric]
+
+
+def score(claim: Claim, cells: Cells) -> dict | None:
+    """One scorecard line: the paper's figures and gain, ours with 95 % intervals, the verdict;
+    None if our rows lack either cell (a smaller study, e.g. `scale=smoke`)."""
+    where = (claim.intersection, claim.penetration, claim.demand_vph)
+    frames = [cells.frame(*where, c, claim.metric) for c in (claim.model, claim.reference)]
+    if any(f is None or f.empty for f in frames):
+        return None
+    (m, m_lo, m_hi), (r, r_lo, r_hi) = (iqm_interval(f.to_numpy()) for f in frames)
+    seeds = sorted(set(frames[0].columns) & set(frames[1].columns))
+    a, b = (f[seeds].dropna(axis=1) for f in frames)  # seed by seed: the seeds both have in every run
+    seeds = sorted(set(a.columns) & set(b.columns))
+    gain, lo, hi, d_lo, d_hi = float(_gain_pct(m, r)), math.nan, math.nan, math.nan, math.nan
+    if seeds:
+        boot = paired_iqm_replicates(a[seeds].to_numpy(), b[seeds].to_numpy())
+        # the verdict on the difference (reference - model), which is defined when the reference is 0
+        d_lo, d_hi = (float(v) for v in np.percentile(boot[:, 1] - boot[:, 0], [2.5, 97.5]))
+        gains = _gain_pct(boot[:, 0], boot[:, 1])
+        if not np.isnan(gains).any():
+            lo, hi = (float(v) for v in np.percentile(gains, [2.5, 97.5]))
+    sign = "<" if claim.direction > 0 else ">"
+    # a row that keeps vehicles out has a low travel time for the few that cross: say so
+    unfinished = [(c, iqm(cells.frame(*where, c, UNFINISHED).to_numpy())) for c in (claim.model, claim.reference)]
+    note = "; ".join(f"{LABELS[c]}: {n:g} trips unfinished" for c, n in unfinished if n > 0)
+    return {
+        "source": claim.source,
+        "intersection": claim.intersection,
+        "penetration": claim.penetration,
+        "demand_vph": claim.demand_vph,
+        "metric": claim.metric,
+        "claim": f"{LABELS[claim.model]} {sign} {LABELS[claim.reference]}",
+        "model": claim.model,
+        "reference": claim.reference,
+        "paper_model": claim.paper_model,
+        "paper_reference": claim.paper_reference,
+        "paper_gain_pct": float(_gain_pct(claim.paper_model, claim.paper_reference)),
+        "ours_model": m,
+        "ours_model_lo": m_lo,
+        "ours_model_hi": m_hi,
+        "ours_reference": r,
+        "ours_reference_lo": r_lo,
+        "ours_reference_hi": r_hi,
+        "gain_pct": gain,
+        "gain_pct_lo": lo,
+        "gain_pct_hi": hi,
+        "difference_lo": d_lo,
+        "difference_hi": d_hi,
+        "verdict": verdict(d_lo, d_hi, claim.direction),
+        "note": note,
+    }
+
+
+def scorecard(paper: pd.DataFrame, rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
+    """Every claim scored on our per-episode rows, and how many claims of the paper could not be
+    scored (a cell not in our rows)."""
+    lines, missing, cells = [], 0, Cells(rows)
+    for claim in claims(paper):
+        line = score(claim, cells)
+        if line is None:
+            missing += claim.source != "beyond"
+        else:
+            lines.append(line)
+    return pd.DataFrame(lines), missing
+
+
+def counts(card: pd.DataFrame) -> dict[str, int]:
+    return {v: int((card["verdict"] == v).sum()) if len(card) else 0 for v in VERDICTS}
+
+
+SECTIONS = {
+    "table3": "Table 3: HGRL against each model the paper prints, Intersection I",
+    "table4": "Table 4: HGRL against each model the paper prints, Intersection II, 900 veh/h",
+    "table6": "Table 6: the ablation ranking per metric as adjacent pairs, Intersection I, 900 veh/h, p 1.0",
+    "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction",
+}
+
+
+def _num(v: float, digits: int) -> str:
+    return "–" if pd.isna(v) else f"{v:.{digits}f}"
+
+
+def _ci(v: float, lo: float, hi: float, digits: int) -> str:
+    if pd.isna(lo) or round(lo, digits) == round(hi, digits) == round(v, digits):
+        return _num(v, digits)
+    return f"{v:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
+
+
+def _count_text(c: dict[str, int]) -> str:
+    return " / ".join(f"{c[v]} {v}" for v in VERDICTS)
+
+
+METHOD = (
+    "The paper's figures are `data/paper/` (its Tables 3, 4 and 6 as printed); ours are this study's tables "
+    "(`data/results/tables/`). The absolute values differ (the paper's are about twice ours), so only orderings "
+    "and relative gains are compared. A claim is the ordering the paper prints in one cell for one metric "
+    '("HGRL < TL": its HGRL figure below its TL figure; "HGRL > Wang" where it prints HGRL above): Tables 3 '
+    "and 4, HGRL against every model the paper prints in that cell; Table 6, the paper's ranking of the ablation "
+    "variants per metric as its adjacent pairs (best < second < ...), which all hold exactly when the ranking "
+    "does. The paper's NoTL is our NoTL on the `priority` junction (`scenario.junction_type`). Ours: each row's "
+    "IQM [95 % interval] as in the tables, and the relative gain (reference - model) / reference in % with the "
+    "95 % interval of a paired bootstrap (the two rows compared seed by seed, each learned row resampled over "
+    "its training runs). Verdict on the interval of the difference: **holds** if it lies on the paper's side of "
+    "0, **does not hold** if on the other side (or is the single point 0: the two rows equal on every run and "
+    "seed), **undecided** if it contains 0. Beyond the paper (no paper figure; the claim is HGRL below): HGRL "
+    "against the resolver alone (every CAV Go, the same conflict resolver) and against NoTL on the `allway_stop` "
+    "junction, in every cell the paper prints HGRL in. Note: unfinished trips of a row (the IQM per episode), "
+    "whose travel time is then that of the few vehicles that crossed.\n"
+)
+
+
+def to_markdown(card: pd.DataFrame, missing: int, caption: str) -> str:
+    """The scorecard as Markdown: the counts first (the paper's claims, then the lines beyond it),
+    how it is scored, then one block per table; cells 'IQM [95 % interval]', gains in %."""
+    paper = card[card["source"] != "beyond"] if len(card) else card
+    beyond = card[card["source"] == "beyond"] if len(card) else card
+    text = [
+        "# Reproduction scorecard\n",
+        f"**The paper's claims: {_count_text(counts(paper))}** ({len(paper)} claims"
+        + (f"; {missing} not scored: their cells are not in this study" if missing else "")
+        + f"). Beyond the paper: {_count_text(counts(beyond))} ({len(beyond)} lines).\n",
+        caption,
+        METHOD,
+    ]
+    for source, title in SECTIONS.items():
+        part = card[card["source"] == source] if len(card) else card
+        if part.empty:
+            continue
+        text.append(f"\n## {title}\n\n{_count_text(counts(part))}.\n")
+        head = (
+            "| intersection | p | demand | metric | claim | paper | paper gain % | ours: model | ours: reference "
+            "| our gain % | verdict | note |"
+        )
+        text += [head, "|" + "---|" * (head.count("|") - 1)]
+        for _, r in part.iterrows():
+            paper_fig = "–" if pd.isna(r["paper_model"]) else f"{r['paper_model']:g} vs {r['paper_reference']:g}"
+            cells = [
+                r["intersection"],
+                f"{r['penetration']:g}",
+                f"{r['demand_vph']:g}",
+                METRIC_NAMES.get(r["metric"], r["metric"]),
+                r["claim"],
+                paper_fig,
+                _num(r["paper_gain_pct"], 1),
+                _ci(r["ours_model"], r["ours_model_lo"], r["ours_model_hi"], 1),
+                _ci(r["ours_reference"], r["ours_reference_lo"], r["ours_reference_hi"], 1),
+                _ci(r["gain_pct"], r["gain_pct_lo"], r["gain_pct_hi"], 1),
+                f"**{r['verdict']}**" if r["verdict"] == "does not hold" else r["verdict"],
+                r["note"],
+            ]
+            text.append("| " + " | ".join(cells) + " |")
+    return "\n".join(text) + "\n"

@@ -1,0 +1,155 @@
+"""The reproduction scorecard: the paper's tables as data, and verdicts that follow the rows."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hgrl import scorecard
+from hgrl.config import ConfigError
+from hgrl.methods import CONTROLLERS, LEARNED
+from hgrl.metrics import TABLE_METRICS
+from hgrl.stats import iqm_interval, paired_iqm_replicates
+
+PAPER = Path(__file__).resolve().parent.parent / "data" / "paper"
+
+
+def test_the_papers_tables_load_and_name_only_our_models_and_metrics():
+    paper = scorecard.read_paper(PAPER)
+    assert set(paper["controller"]) <= set(CONTROLLERS) and set(paper["metric"]) <= set(TABLE_METRICS)
+    assert paper.groupby("source").size().to_dict() == {"table3": 135, "table4": 45, "table6": 18}
+    hgrl = paper[(paper.source == "table3") & (paper.controller == "hgrl") & (paper.penetration == 1.0)]
+    assert hgrl.set_index(["metric", "demand_vph"])["value"][("travel_time_s", 900.0)] == 61.82
+    claims = scorecard.claims(paper)
+    by_source = pd.Series([c.source for c in claims]).value_counts().to_dict()
+    # Table 3: 9 (metric, demand) cells x (5 rates with Wang + 4 models at 1.0); Table 4: 3 x 9;
+    # Table 6: 3 metrics x 5 adjacent pairs; beyond: the resolver at every HGRL cell, all-way NoTL at 1.0
+    assert by_source == {"table3": 81, "table4": 27, "table6": 15, "beyond": 72 + 12}
+    travel = [c for c in claims if c.source == "table6" and c.metric == "travel_time_s"]
+    assert [(c.model, c.reference) for c in travel] == [
+        ("hgrl", "grl_sat"),
+        ("grl_sat", "gnn"),
+        ("gnn", "grl"),
+        ("grl", "grl_a"),
+        ("grl_a", "drl"),
+    ]  # the paper's ranking 61.82 < 62.38 < 65.19 < 67.57 < 67.92 < 69.26
+    wang = next(c for c in claims if c.source == "table3" and c.metric == "waiting_time_s" and c.penetration == 0.5)
+    assert (wang.reference, wang.direction) == ("wang", -1)  # the paper prints HGRL above Wang there (5.24 vs 3.92)
+
+
+def _copy(tmp_path: Path) -> Path:
+    out = tmp_path / "paper"
+    shutil.copytree(PAPER, out)
+    return out
+
+
+@pytest.mark.parametrize(
+    ("file", "old", "new", "message"),
+    [
+        ("table4.csv", "1.0,Yan,", "1.0,Yang,", r"table4.csv: model 'Yang' is not one of the paper's"),
+        ("table3.csv", "fuel_600", "speed_600", r"table3.csv column 'speed_600': metric 'speed' is not one of"),
+        ("table6.csv", "GRL_SAT", "GRL_X", r"table6.csv column: model 'GRL_X'"),
+        ("table4.csv", "44.42", "n/a", r"table4.csv: column 'tt' has a value that is missing or not a number"),
+    ],
+)
+def test_a_name_the_mapping_does_not_know_fails_naming_it_and_its_file(tmp_path, file, old, new, message):
+    paper = _copy(tmp_path)
+    path = paper / file
+    assert old in path.read_text()
+    path.write_text(path.read_text().replace(old, new, 1))
+    with pytest.raises(ConfigError, match=message):
+        scorecard.read_paper(paper)
+
+
+def test_a_missing_table_is_named(tmp_path):
+    paper = _copy(tmp_path)
+    (paper / "table6.csv").unlink()
+    with pytest.raises(ConfigError, match="table6.csv is missing"):
+        scorecard.read_paper(paper)
+
+
+BASE = {"hgrl": 30.0, "tl": 60.0, "notl": 50.0, "notl_allway": 45.0, "yan": 40.0, "wang": 35.0, "resolver": 32.0}
+
+
+def _rows(base: dict[str, float]) -> pd.DataFrame:
+    """Intersection II, 900 veh/h, p 1.0: two training runs per learned row, three evaluation seeds;
+    each value its base plus a per-seed and a per-run offset (travel, waiting, fuel alike)."""
+    out = []
+    for controller, b in base.items():
+        for run in (0, 1) if controller in LEARNED else (None,):
+            for seed in (100, 101, 102):
+                t = b + 2.0 * (seed - 100) + 1.0 * (run or 0)
+                rec = {"controller": controller, "intersection": "II", "demand_vph": 900.0, "penetration": 1.0}
+                rec |= {"train_seed": run, "seed": seed, "n_unfinished": 3 * int(controller == "yan")}
+                out.append(rec | {"travel_time_s": t, "waiting_time_s": t / 3, "fuel_ml": t / 2})
+    return pd.DataFrame(out)
+
+
+def _line(card: pd.DataFrame, reference: str, metric: str = "travel_time_s") -> pd.Series:
+    sel = card[(card.source == "table4") & (card.reference == reference) & (card.metric == metric)]
+    assert len(sel) == 1
+    return sel.iloc[0]
+
+
+def test_the_verdict_follows_the_papers_figure_and_our_rows(tmp_path):
+    paper = scorecard.read_paper(PAPER)
+    card, missing = scorecard.scorecard(paper, _rows(BASE))
+    assert missing == 123 - 12  # only Table 4 at p 1.0 has cells here (4 models x 3 metrics)
+    tl = _line(card, "tl")
+    assert (tl["claim"], tl["verdict"]) == ("HGRL < TL", "holds")
+    assert tl["paper_gain_pct"] == pytest.approx(100 * (107.27 - 44.42) / 107.27)
+    # ours: TL 60 + 2 per seed (IQM of 60, 62, 64 = 62); HGRL the IQM over 2 runs x 3 seeds
+    assert tl["ours_reference"] == pytest.approx(62.0) and tl["ours_model"] == pytest.approx(32.5)
+    assert tl["gain_pct"] == pytest.approx(100 * (62.0 - 32.5) / 62.0)
+    assert tl["gain_pct_lo"] <= tl["gain_pct"] <= tl["gain_pct_hi"] and tl["gain_pct_lo"] > 0
+    assert _line(card, "yan")["note"] == "Yan: 3 trips unfinished"
+    # one row of the paper's Table 4 changed: its TL now below its HGRL, so our ordering contradicts it
+    flipped = _copy(tmp_path)
+    text = (flipped / "table4.csv").read_text()
+    (flipped / "table4.csv").write_text(text.replace("1.0,TL,107.27", "1.0,TL,40.00"))
+    card2, _ = scorecard.scorecard(scorecard.read_paper(flipped), _rows(BASE))
+    tl2 = _line(card2, "tl")
+    assert (tl2["claim"], tl2["verdict"]) == ("HGRL > TL", "does not hold")
+    assert _line(card2, "tl", "fuel_ml")["verdict"] == "holds"  # the other columns of the row unchanged
+    # our TL row moved onto HGRL's: the intervals overlap, the claim is undecided
+    card3, _ = scorecard.scorecard(paper, _rows(BASE | {"tl": 30.5}))
+    tl3 = _line(card3, "tl")
+    assert tl3["verdict"] == "undecided" and tl3["difference_lo"] < 0 < tl3["difference_hi"]
+    assert tl3["ours_model_lo"] < tl3["ours_reference"] < tl3["ours_model_hi"]
+    # and below it on every run and seed: the claim does not hold
+    assert _line(scorecard.scorecard(paper, _rows(BASE | {"tl": 20.0}))[0], "tl")["verdict"] == "does not hold"
+
+
+def test_lines_beyond_the_paper_claim_hgrl_below_the_resolver_and_the_all_way_stop():
+    card, _ = scorecard.scorecard(scorecard.read_paper(PAPER), _rows(BASE))
+    beyond = card[card.source == "beyond"]
+    assert sorted(set(beyond["claim"])) == ["HGRL < NoTL (all-way stop)", "HGRL < Resolver"]
+    assert len(beyond) == 6 and beyond["paper_model"].isna().all()
+    # HGRL 30 (+1 for run 1) against the resolver's 32, seed by seed: holds
+    assert (beyond["verdict"] == "holds").all()
+
+
+def test_verdict_on_the_interval_of_the_difference():
+    assert scorecard.verdict(1.0, 3.0, 1) == "holds" and scorecard.verdict(1.0, 3.0, -1) == "does not hold"
+    assert scorecard.verdict(-3.0, -1.0, -1) == "holds" and scorecard.verdict(-1.0, 2.0, 1) == "undecided"
+    assert scorecard.verdict(0.0, 0.0, 1) == "does not hold"  # equal on every run and seed: no ordering
+    assert scorecard.verdict(float("nan"), float("nan"), 1) == "undecided"
+
+
+def test_two_rules_are_compared_seed_by_seed():
+    rng = np.random.default_rng(1)
+    b = rng.normal(50.0, 10.0, size=(1, 5))  # a wide spread over the seeds
+    boot = paired_iqm_replicates(b + 5.0, b)
+    assert np.ptp(boot[:, 0]) > 5.0  # each side alone spreads over the resampled seeds
+    assert boot[:, 0] - boot[:, 1] == pytest.approx(np.full(len(boot), 5.0))  # the same draw for both
+    learned = np.vstack([b[0], b[0] + 2.0])  # two runs against the rule: the rule stays as it is
+    boot = paired_iqm_replicates(learned, b)
+    assert np.ptp(boot[:, 1]) == 0.0
+    # the learned side is resampled over its runs as the tables' interval is (the same draw)
+    assert tuple(np.percentile(boot[:, 0], [2.5, 97.5])) == pytest.approx(iqm_interval(learned)[1:])
+    with pytest.raises(ValueError, match="same tasks"):
+        paired_iqm_replicates(b, b[:, :3])
