@@ -22,10 +22,11 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 from hgrl.config import ConfigError
 from hgrl.methods import LABELS
-from hgrl.stats import iqm, iqm_interval, paired_iqm_replicates, score_frame
+from hgrl.stats import BOOTSTRAP_SAMPLES, BOOTSTRAP_SEED, iqm, iqm_interval, score_frame
 
 # The paper's model names -> ours. Its NoTL is SUMO's unsignalized junction of
 # `scenario.junction_type` (priority), our `notl`; `notl_allway` (all-way stop) is beyond it.
@@ -126,6 +127,42 @@ def read_paper(paper_dir: Path) -> pd.DataFrame:
     if dup.any():
         raise ConfigError(f"--paper: {paper_dir}: a cell is given twice ({paper[dup].iloc[0].to_dict()})")
     return paper
+
+
+def paired_iqm_replicates(a: np.ndarray, b: np.ndarray, samples: int = BOOTSTRAP_SAMPLES) -> np.ndarray:
+    """Bootstrap replicates of the IQMs of two (runs, tasks) score matrices over the same tasks
+    (the evaluation seeds: the same scenarios for both), drawn together so that a statistic of
+    the pair (a difference, a relative gain) gets its percentile interval. Returns (samples, 2).
+
+    As `stats.iqm_interval` (the same seed: the first side's replicates are the tables' draw): a side
+    with two or more runs is resampled over its runs task by task (the two sides independently,
+    the tasks fixed: the pair is compared seed by seed); a one-run side (a rule, which has one
+    outcome per seed) stays as it is, since on fixed tasks it has no spread. If neither side has
+    two runs, the tasks are resampled, the same draw for both. The matrices must be complete (no
+    NaN) and have the same number of tasks.
+    """
+    a, b = (np.asarray(m, dtype=float) for m in (a, b))
+    if a.ndim != 2 or b.ndim != 2 or a.shape[1] != b.shape[1] or a.shape[1] == 0:
+        raise ValueError(f"paired score matrices need the same tasks: shapes {a.shape} and {b.shape}")
+    if np.isnan(a).any() or np.isnan(b).any():
+        raise ValueError("paired score matrices must be complete (a NaN entry: a run lacks a seed)")
+
+    def iqms(x: np.ndarray) -> np.ndarray:  # along the last axis, as stats.iqm (rliable's 25 % cut)
+        return stats.trim_mean(x, 0.25, axis=-1)
+
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    tasks = a.shape[1]
+    if max(len(a), len(b)) < 2:
+        idx = rng.integers(tasks, size=(samples, tasks))
+        return np.stack([iqms(a[0][idx]), iqms(b[0][idx])], axis=1)
+    out = []
+    for m in (a, b):
+        if len(m) < 2:
+            out.append(np.full(samples, iqm(m)))
+        else:
+            boot = m[rng.integers(len(m), size=(samples, len(m), tasks)), np.arange(tasks)]
+            out.append(iqms(boot.reshape(samples, -1)))
+    return np.stack(out, axis=1)
 
 
 @dataclass(frozen=True)

@@ -95,34 +95,3 @@ def cell_stats(rows: pd.DataFrame, keys: list[str], metrics: Iterable[str], sort
             rec[m], rec[f"{m}_lo"], rec[f"{m}_hi"] = iqm_interval(score_matrix(group, m))
         out.append(rec)
     return pd.DataFrame(out)
-
-
-def paired_iqm_replicates(a: np.ndarray, b: np.ndarray, samples: int = BOOTSTRAP_SAMPLES) -> np.ndarray:
-    """Bootstrap replicates of the IQMs of two (runs, tasks) score matrices over the same tasks
-    (the evaluation seeds: the same scenarios for both), drawn together so that a statistic of
-    the pair (a difference, a relative gain) gets its percentile interval. Returns (samples, 2).
-
-    As `iqm_interval`: a side with two or more runs is resampled over its runs task by task (the
-    two sides independently, the tasks fixed: the pair is compared seed by seed); a one-run side
-    (a rule, which has one outcome per seed) stays as it is, since on fixed tasks it has no
-    spread. If neither side has two runs, the tasks are resampled, the same draw for both.
-    The matrices must be complete (no NaN) and have the same number of tasks.
-    """
-    a, b = (np.asarray(m, dtype=float) for m in (a, b))
-    if a.ndim != 2 or b.ndim != 2 or a.shape[1] != b.shape[1] or a.shape[1] == 0:
-        raise ValueError(f"paired score matrices need the same tasks: shapes {a.shape} and {b.shape}")
-    if np.isnan(a).any() or np.isnan(b).any():
-        raise ValueError("paired score matrices must be complete (a NaN entry: a run lacks a seed)")
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
-    tasks = a.shape[1]
-    if max(len(a), len(b)) < 2:
-        idx = rng.integers(tasks, size=(samples, tasks))
-        return np.stack([_iqm(a[0][idx]), _iqm(b[0][idx])], axis=1)
-    out = []
-    for m in (a, b):
-        if len(m) < 2:
-            out.append(np.full(samples, iqm(m)))
-        else:
-            boot = m[rng.integers(len(m), size=(samples, len(m), tasks)), np.arange(tasks)]
-            out.append(_iqm(boot.reshape(samples, -1)))
-    return np.stack(out, axis=1)

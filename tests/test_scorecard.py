@@ -13,7 +13,8 @@ from hgrl import scorecard
 from hgrl.config import ConfigError
 from hgrl.methods import CONTROLLERS, LEARNED
 from hgrl.metrics import TABLE_METRICS
-from hgrl.stats import iqm_interval, paired_iqm_replicates
+from hgrl.scorecard import paired_iqm_replicates
+from hgrl.stats import iqm_interval
 
 PAPER = Path(__file__).resolve().parent.parent / "data" / "paper"
 
