@@ -1074,7 +1074,7 @@ stages:
       - data/recordings
 
 plots:
-  # one long-format file per figure; the templates draw every model (colour) and demand (dash)
+  # one long-format file per figure; the templates draw one panel per demand, every model a colour
   - data/results/plots/I_travel_time_s.csv:
       template: pipeline/plots/penetration.json
       x: penetration

@@ -233,7 +233,7 @@ def _scorecard(cfg: Config, rows: pd.DataFrame, paper_dir: Path, out: Path) -> N
     caption = (
         f"{scale}Training runs: seeds {', '.join(str(s) for s in cfg.train.seeds)}; evaluation seeds "
         f"{', '.join(str(s) for s in cfg.eval.seeds)}; {len(rows)} episodes in all. Every line is also in "
-        "`data/results/scorecard.csv`.\n\n"
+        "`data/results/scorecard.csv`.\n"
     )
     _write_text(out / "scorecard.md", scorecard.to_markdown(card, missing, caption))
     print(f"scorecard: {scorecard.counts(card)} ({len(card)} lines)", flush=True)
