@@ -165,7 +165,7 @@ def _penetration_figure(path: Path, curves: pd.DataFrame, metric: str, title: st
                 labels.append(lab)
     axes[-1].legend(handles, labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
     fig.suptitle(
-        f"{title}: {METRICS[metric].label.split(' [')[0]} vs CAV penetration (IQM over training runs x evaluation "
+        f"{title}: {METRICS[metric].label.split(' [')[0]} vs CAV penetration\n(IQM over training runs x evaluation "
         "seeds, 95 % bootstrap interval)",
         fontsize=10,
     )
