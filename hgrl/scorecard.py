@@ -7,10 +7,11 @@ every model the paper prints in that cell. Table 6: the paper's ranking of the a
 per metric, as its adjacent pairs (best < second, second < third, ...), so the ranking holds
 exactly when every pair does. Ours per side: the cell's IQM and 95 % interval (as the tables);
 the relative gain (reference - model) / reference with the 95 % interval of the two cells'
-paired bootstrap (`stats.paired_iqm_replicates`: seed by seed, over the training runs).
-Verdict on the gain's interval: *holds* if it lies on the paper's side of 0, *does not hold* if
-on the other side (or is the single point 0: the two rows equal on every run and seed),
-*undecided* if it contains 0. Lines beyond the paper (no paper figure): HGRL below the resolver
+paired bootstrap (`paired_iqm_replicates`: seed by seed, over the training runs). Verdict on
+the interval of the difference reference - model (the gain's sign, defined also where a
+reference is 0): *holds* if it lies on the paper's side of 0, *does not hold* if on the other
+side (or is the single point 0: the two rows equal on every run and seed), *undecided* if it
+contains 0. Lines beyond the paper (no paper figure): HGRL below the resolver
 alone and below NoTL on the other junction type, in every cell the paper prints HGRL in.
 """
 
@@ -213,8 +214,8 @@ def claims(paper: pd.DataFrame) -> list[Claim]:
 
 
 def verdict(lo: float, hi: float, direction: int) -> str:
-    """On the interval [lo, hi] of the gain (reference - model) / reference: `direction` +1
-    claims it positive, -1 negative."""
+    """On the interval [lo, hi] of the difference reference - model: `direction` +1 claims it
+    positive (the model below), -1 negative."""
     if math.isnan(lo) or math.isnan(hi):
         return "undecided"
     if lo == hi == 0.0:  # equal on every run and seed: no ordering
