@@ -37,11 +37,16 @@ def log_curves(runs: dict[str, pd.DataFrame], out: Path) -> None:
             live.next_step()
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.curves` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.curves", description=__doc__)
     p.add_argument("--logs", type=Path, default=Path("data/logs"), help="folder of the cells' training logs")
     p.add_argument("--out", type=Path, default=Path("data/results/curves"))
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
 
     def body() -> None:
         runs = read_logs(args.logs)

@@ -18,7 +18,8 @@ from hgrl.study import study_cells
 from pipeline.common import run_stage
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.evaluate` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.evaluate", description=__doc__)
     p.add_argument("--controller", required=True, help=f"one of {', '.join(CONTROLLERS)}")
     p.add_argument("--intersection", required=True)
@@ -32,7 +33,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
 
     def body() -> None:
         if args.controller not in CONTROLLERS:

@@ -181,7 +181,8 @@ def build(cfg: Config, robustness_dir: Path, out: Path) -> pd.DataFrame:
     return cells
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.robustness` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.robustness", description=__doc__)
     sub = p.add_subparsers(dest="what", required=True)
     e = sub.add_parser("evaluate")
@@ -200,7 +201,11 @@ def main(argv: list[str] | None = None) -> int:
         q.add_argument("--out", type=Path, required=True)
         q.add_argument("--params", default="params.yaml")
         q.add_argument("--scenario-dir", default="data/scenarios")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
 
     def write(rows: pd.DataFrame) -> None:
         rows["scale"] = cfg.scale

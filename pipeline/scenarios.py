@@ -14,11 +14,16 @@ from hgrl.study import all_study_cells
 from pipeline.common import run_stage
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.scenarios` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.scenarios", description=__doc__)
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--out", type=Path, default=Path("data/scenarios"))
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
 
     def body() -> None:
         cfg = config.load(args.params)

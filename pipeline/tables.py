@@ -273,13 +273,18 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path) -> None:
     print(f"wrote {out} ({len(metrics) - 1} metrics)")
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.tables` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.tables", description=__doc__)
     p.add_argument("--eval", type=Path, default=Path("data/eval"), help="folder of per-episode CSV files")
     p.add_argument("--logs", type=Path, default=Path("data/logs"), help="folder of the cells' training logs")
     p.add_argument("--out", type=Path, default=Path("data/results"))
     p.add_argument("--params", default="params.yaml")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
 
     def body() -> None:
         cfg = config.load(args.params)

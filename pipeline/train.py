@@ -34,7 +34,8 @@ def _copy(src: Path, dst: Path) -> None:
     atomic_write(dst, lambda tmp: shutil.copyfile(src, tmp))
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.train` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.train", description=__doc__)
     p.add_argument("--method", required=True)
     p.add_argument("--intersection", required=True)
@@ -43,7 +44,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--logs", type=Path, required=True, help="the cell's folder of training logs")
     p.add_argument("--state", type=Path, required=True, help="the cell's folder of resumable training states")
     p.add_argument("--params", default="params.yaml")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         seeds = config.load(args.params).train.seeds
     except config.ConfigError as err:

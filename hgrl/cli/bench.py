@@ -235,7 +235,8 @@ def _wall(fn) -> float:
     return time.perf_counter() - t0
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m hgrl.cli.bench` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m hgrl.cli.bench", description=__doc__)
     sub = p.add_subparsers(dest="what", required=True)
     e = sub.add_parser("env", help="libsumo vs environment steps per second")
@@ -266,7 +267,11 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--seed", type=int, default=100)
     r.add_argument("--out", type=Path, default=Path("data/runs/bench"))
     r.add_argument("--params", default="params.yaml")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     if args.what == "attention":
         print(f"conflict attention forward, {args.degree} conflict neighbours per node, K = {args.k}")
         print(f"{'N':>7} {'|E_conf|':>9} {'sparse ms':>10} {'dense ms':>10} {'dense/sparse':>13}")

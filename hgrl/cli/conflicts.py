@@ -11,7 +11,8 @@ from hgrl.conflicts import derived_relation, differences, format_relation, pair_
 from hgrl.scenario import movements
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m hgrl.cli.conflicts` (tests/test_docs.py checks the documented commands with it)."""
     parser = argparse.ArgumentParser(
         prog="python -m hgrl.cli.conflicts",
         description="Print the movement conflict relations of an intersection and their differences.",
@@ -19,7 +20,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--intersection", required=True)
     parser.add_argument("--params", default="params.yaml")
     parser.add_argument("--out-dir", default="data/scenarios", help="where the network is built")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         check_intersection(args.intersection, "--intersection")
         cfg = config.load(args.params)

@@ -19,7 +19,8 @@ from hgrl.methods import CONTROLLERS, LEARNED
 from hgrl.metrics import SUMMARY_METRICS, TABLE_METRICS
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m hgrl.cli.evaluate` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m hgrl.cli.evaluate", description=__doc__)
     p.add_argument("--controllers", nargs="+", required=True, help=f"of {', '.join(CONTROLLERS)}")
     p.add_argument(
@@ -36,7 +37,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         cfg = config.load(args.params)
         config.check_intersection(args.intersection, "--intersection")

@@ -17,7 +17,8 @@ from hgrl.methods import CONTROLLERS
 from hgrl.metrics import METRICS
 
 
-def parse_args(argv: list[str] | None) -> argparse.Namespace:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m hgrl.cli.run` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m hgrl.cli.run", description=__doc__)
     p.add_argument("--controller", required=True, help=f"one of {', '.join(CONTROLLERS)}")
     p.add_argument(
@@ -54,7 +55,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         help="run the episode in sumo-gui through TraCI to watch it (needs a display; the metrics are the same)",
     )
     p.add_argument("--overwrite", action="store_true", help="replace existing --record / --trace files")
-    return p.parse_args(argv)
+    return p
 
 
 def spawn_viewer() -> str:
@@ -68,7 +69,7 @@ def spawn_viewer() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = parse_args(argv)
+    args = build_parser().parse_args(argv)
     try:
         if args.controller not in CONTROLLERS:
             raise ConfigError(f"--controller: unknown controller {args.controller!r} (one of {', '.join(CONTROLLERS)})")

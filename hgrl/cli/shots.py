@@ -208,7 +208,8 @@ def shoot(rrd: Path, times: list[float | None], out: Path, wait_s: float, size: 
     return lines
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m hgrl.cli.shots` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(
         prog="python -m hgrl.cli.shots", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
@@ -218,7 +219,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("data/runs/shots"))
     p.add_argument("--wait-s", type=float, default=60.0)
     p.add_argument("--size", type=int, nargs=2, default=[1600, 1000], metavar=("W", "H"))
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     if not args.rrd.is_file():
         print(f"error: {args.rrd} does not exist", file=sys.stderr)
         return 2

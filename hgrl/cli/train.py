@@ -13,7 +13,8 @@ from hgrl.learn.train import train
 from hgrl.methods import LEARNED
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m hgrl.cli.train` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m hgrl.cli.train", description=__doc__)
     p.add_argument("--intersection", required=True)
     p.add_argument("--penetration", type=float, required=True)
@@ -22,7 +23,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoint.pt, policy.pt, train_log.csv)")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         config.check_intersection(args.intersection, "--intersection")
         config.check_penetration(args.penetration, "--penetration")
