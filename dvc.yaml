@@ -1065,7 +1065,12 @@ stages:
       - record
       - safety
     outs:
-      - data/recordings
+      # The traces (.mcap) only: .dvcignore leaves the recordings (.rrd) out, their bytes differ
+      # from run to run. persist: DVC neither deletes the folder before the stage (the stage
+      # clears it itself) nor restores it from its run cache, which would bring back the traces
+      # without their recordings.
+      - data/recordings:
+          persist: true
 
 plots:
   # one long-format file per figure; the templates draw every model (colour) and demand (dash)

@@ -1,6 +1,10 @@
 """Stage `record`: the evaluation episodes params.yaml's `record` section selects, replayed with
 a rerun recording (.rrd) and an MCAP decision trace (.mcap) each. Every replayed episode's
-metrics must equal its row from the evaluate stage: recording never changes an episode."""
+metrics must equal its row from the evaluate stage: recording never changes an episode.
+
+DVC keeps the output folder while the stage runs (`persist` in dvc.yaml), so the stage first
+removes the recordings and traces already in it: the folder then holds the selected episodes'
+files only."""
 
 from __future__ import annotations
 
@@ -24,6 +28,14 @@ from pipeline.common import run_stage
 
 def _same(a: float, b: float) -> bool:
     return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-6)
+
+
+def clear_recordings(out: Path) -> None:
+    """Remove the recordings, traces and unfinished files of an earlier run from `out`."""
+    if out.is_dir():
+        for f in out.iterdir():
+            if f.is_file() and (f.suffix in (".rrd", ".mcap") or f.name.endswith(".partial")):
+                f.unlink()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -50,6 +62,7 @@ def main(argv: list[str] | None = None) -> int:
         checkpoint = args.policies / cell / f"s{r.train_seed}.pt"
         controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
         act_on_one_thread()
+        clear_recordings(args.out)
         for seed in r.seeds:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]
             if len(ref) != 1:

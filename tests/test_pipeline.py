@@ -51,7 +51,7 @@ def project(tmp_path) -> Path:
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "dvc.lock")
     for name in ("hgrl", "pipeline", "scenarios"):
         shutil.copytree(ROOT / name, repo / name, ignore=ignore)
-    for name in ("dvc.yaml", "params.yaml", ".gitignore"):
+    for name in ("dvc.yaml", "params.yaml", ".gitignore", ".dvcignore"):
         shutil.copy(ROOT / name, repo / name)
     run(repo, "git", "init", "-q")
     dvc(repo, "init", "-q")
@@ -227,6 +227,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert stages_run(dvc(fresh, "repro").stdout) == ["record"]
     assert (fresh / "data/recordings/II-p1.0-hgrl-s0-d900-s101.rrd").stat().st_size > 10_000
     assert "up to date" in dvc(fresh, "status").stdout
+    assert run(fresh, "git", "status", "--porcelain").stdout == ""  # the lock entry it wrote is the committed one
     trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-s0-d900-s101.mcap")
     recorded = rows[(rows["seed"] == 101) & (rows["train_seed"] == 0)]
     assert len(trace) == int(recorded["decisions"].iloc[0])
@@ -239,6 +240,19 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl", "train_team@II"} <= dry
     diff = dvc(project, "params", "diff").stdout
     assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
+
+
+def test_record_stage_clears_only_the_recordings_of_an_earlier_run(tmp_path):
+    """DVC keeps `data/recordings` while the stage runs (persist): the stage removes an earlier
+    selection's recordings, traces and unfinished files itself, and nothing else."""
+    from pipeline.record import clear_recordings
+
+    for name in ("old.rrd", "old.mcap", ".new.rrd.partial", "notes.txt"):
+        (tmp_path / name).write_text("x")
+    (tmp_path / "sub.rrd").mkdir()
+    clear_recordings(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt", "sub.rrd"]
+    clear_recordings(tmp_path / "missing")  # a first run: no folder yet
 
 
 def test_bad_parameter_fails_the_first_stage_clearly(project):

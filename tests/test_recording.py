@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shlex
 import shutil
 import signal
 import subprocess
@@ -74,6 +75,40 @@ def test_trace_is_byte_identical_for_the_same_seed(setup, recorded, tmp_path):
     episode(setup, mcap=tmp_path / "b.mcap")
     assert (tmp_path / "b.mcap").read_bytes() == mcap.read_bytes()
     assert not list(tmp_path.glob(".*.partial"))  # temporary files renamed into place
+
+
+def test_two_replays_of_an_episode_write_the_same_record_lock_entry(setup, tmp_path):
+    """The `record` stage's output as the project declares it (dvc.yaml's `outs` and .dvcignore):
+    the same episode recorded by two processes, each `dvc repro` of a scratch DVC project, gives
+    the same lock entry, the traces' listing; each run's rerun recording is beside its trace and
+    loads. The recordings' bytes differ (the SDK stamps ids from the clock), which is what the
+    .dvcignore entry keeps out of the lock."""
+    _, params, model, scn = setup
+    outs = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]["record"]["outs"]
+    name = "data/recordings/I-p1.0-hgrl-s0-d900-s100"
+    cmd = [sys.executable, "-m", "hgrl.cli.run", "--controller", "hgrl", "--checkpoint", str(model)]
+    cmd += ["--intersection", "I", "--demand", "900", "--penetration", "1.0", "--seed", "100", "--out", "row.json"]
+    cmd += ["--params", str(params), "--scenario-dir", str(scn), "--record", f"{name}.rrd", "--trace", f"{name}.mcap"]
+    env = {**os.environ, "DVC_NO_ANALYTICS": "1"}
+    locks = []
+    for run in ("a", "b"):
+        repo = tmp_path / run
+        repo.mkdir()
+        shutil.copy(ROOT / ".dvcignore", repo / ".dvcignore")
+        (repo / "dvc.yaml").write_text(yaml.safe_dump({"stages": {"record": {"cmd": shlex.join(cmd), "outs": outs}}}))
+        for args in (["init", "-q", "--no-scm"], ["repro", "-q"]):
+            done = subprocess.run(
+                [sys.executable, "-m", "dvc", *args], cwd=repo, env=env, capture_output=True, text=True
+            )
+            assert done.returncode == 0, done.stdout + done.stderr
+        locks.append(yaml.safe_load((repo / "dvc.lock").read_text())["stages"]["record"]["outs"])
+    assert locks[0] == locks[1]
+    assert [(o["path"], o["nfiles"]) for o in locks[0]] == [("data/recordings", 1)]  # the trace
+    a, b = (tmp_path / run / f"{name}.rrd" for run in ("a", "b"))
+    assert a.read_bytes() != b.read_bytes(), "rerun now writes reproducible recordings: track them in the lock"
+    done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(b)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "a" / f"{name}.mcap").read_bytes() == (tmp_path / "b" / f"{name}.mcap").read_bytes()
 
 
 def test_trace_messages_follow_their_schemas_and_metadata(setup, recorded):
