@@ -1,6 +1,10 @@
 """Stage `record`: the evaluation episodes params.yaml's `record` section selects, replayed with
 a rerun recording (.rrd) and an MCAP decision trace (.mcap) each. Every replayed episode's
-metrics must equal its row from the evaluate stage: recording never changes an episode."""
+metrics must equal its row from the evaluate stage: recording never changes an episode.
+
+DVC keeps the output folder while the stage runs (`persist` in dvc.yaml), so the stage first
+removes the recordings and traces already in it: the folder then holds the selected episodes'
+files only."""
 
 from __future__ import annotations
 
@@ -26,14 +30,27 @@ def _same(a: float, b: float) -> bool:
     return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-6)
 
 
-def main(argv: list[str] | None = None) -> int:
+def clear_recordings(out: Path) -> None:
+    """Remove the recordings, traces and unfinished files of an earlier run from `out`."""
+    if out.is_dir():
+        for f in out.iterdir():
+            if f.is_file() and (f.suffix in (".rrd", ".mcap") or f.name.endswith(".partial")):
+                f.unlink()
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.record` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.record", description=__doc__)
     p.add_argument("--policies", type=Path, default=Path("data/policies"))
     p.add_argument("--eval", type=Path, default=Path("data/eval"))
     p.add_argument("--out", type=Path, default=Path("data/recordings"))
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
 
     def body() -> None:
         cfg = config.load(args.params)
@@ -50,6 +67,7 @@ def main(argv: list[str] | None = None) -> int:
         checkpoint = args.policies / cell / f"s{r.train_seed}.pt"
         controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
         act_on_one_thread()
+        clear_recordings(args.out)
         for seed in r.seeds:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]
             if len(ref) != 1:
