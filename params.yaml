@@ -188,6 +188,13 @@ faults:                         # beyond the paper: what the policy observes is 
     speed_factor: {mean: 1.0, std: 0.1, low: 0.8, high: 1.2}   # desired speed / lane limit (IDM's v0)
     sigma: {mean: 0.5, std: 0.1, low: 0.0, high: 1.0}   # SUMO's driver imperfection; set, but SUMO's IDM
                                                         # has no dawdling and ignores it (Krauss uses it)
+planner:                        # beyond the paper: the lookahead planner over the resolver (controller `planner`),
+                                # a clairvoyant reference: its lookahead knows the route file's future arrivals
+  horizon_s: 20.0               # each candidate is simulated this far ahead [s], the resolver alone after its first step
+  candidates: [resolver, hold_each]   # resolver: its own action (always one); hold_each: each granted movement held
+                                # back in turn (a Stop for its agents) while a conflicting movement has CAVs waiting
+  waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
+  movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}

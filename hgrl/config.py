@@ -398,6 +398,37 @@ class EvalConfig:
         _require(self.workers >= 1, f"{key}.workers", f"must be >= 1, got {self.workers}")
 
 
+# The planner's candidate joint actions (hgrl.env.planning): the resolver's own, and each
+# granted movement held back in turn while a conflicting movement has CAVs at its line.
+PLANNER_CANDIDATES = ("resolver", "hold_each")
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """The lookahead planner over the resolver (`planner`; a clairvoyant reference, not a
+    controller one could deploy: its lookahead knows the route file's future arrivals)."""
+
+    horizon_s: float = 20.0  # simulated ahead per candidate [s]
+    candidates: tuple[str, ...] = PLANNER_CANDIDATES
+    waiting_m: float = 30.0  # branch when a conflicting movement has a CAV this close to its line [m]
+    # Movements the planner may hold back, per intersection; null: every agent movement.
+    movements: dict[str, tuple[str, ...]] | None = None
+
+    def validate(self, key: str) -> None:
+        _require(math.isfinite(self.horizon_s) and self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
+        _require(len(self.candidates) > 0, f"{key}.candidates", "empty candidate set")
+        for c in self.candidates:
+            _require(
+                c in PLANNER_CANDIDATES, f"{key}.candidates", f"unknown {c!r} (of {', '.join(PLANNER_CANDIDATES)})"
+            )
+        _require("resolver" in self.candidates, f"{key}.candidates", "must include 'resolver' (always a candidate)")
+        _require(len(set(self.candidates)) == len(self.candidates), f"{key}.candidates", "must not repeat")
+        _require(0 < self.waiting_m <= 100.0, f"{key}.waiting_m", "must be in (0, 100] (the approach length)")
+        for name, moves in (self.movements or {}).items():
+            check_intersection(name, f"{key}.movements")
+            _require(len(moves) > 0, f"{key}.movements.{name}", "must list at least one movement")
+
+
 @dataclass(frozen=True)
 class AblationConfig:
     """The cell of the ablation study (paper Table 6) and the variants trained for it."""
@@ -621,6 +652,7 @@ class Config:
     robustness: RobustnessConfig = field(default_factory=RobustnessConfig)
     runtime: RuntimeConfig = field(default_factory=RuntimeConfig)
     faults: FaultsConfig = field(default_factory=FaultsConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
     scale: str = "default"  # default | smoke (params.yaml's `smoke` overrides applied by `load`)
 
     def validate(self, key: str = "") -> None:
@@ -633,6 +665,13 @@ class Config:
             "record.train_seed",
             f"must be one of train.seeds {list(self.train.seeds)}, got {self.record.train_seed}",
         )
+        episode_s = self.episode.horizon_s + self.episode.drain_max_s
+        _require(
+            self.planner.horizon_s <= episode_s,
+            "planner.horizon_s",
+            f"must not exceed the episode (episode.horizon_s + episode.drain_max_s = {episode_s:g} s), "
+            f"got {self.planner.horizon_s:g}",
+        )
 
     def replace(self, section: str, **changes: Any) -> Config:
         """A copy with some keys of one section changed (validated)."""
@@ -644,7 +683,7 @@ class Config:
         """The params of a run as plain data (a checkpoint's `meta.config`), less `runtime`: where
         the episodes ran changes nothing they compute, so a run trained on Ray resumes locally and
         its checkpoint is the same bytes; less what was added beyond the paper while it is at
-        its default (`faults` all off, `graph.hdv_nodes` off and the `hdv` cells): the checkpoints
+        its default (`faults` all off, `graph.hdv_nodes` off, the `hdv` cells and `planner`): the checkpoints
         of the paper's setting keep their bytes."""
         d = _plain(dataclasses.asdict(self))
         d.pop("runtime")
@@ -654,6 +693,8 @@ class Config:
             d["graph"].pop("hdv_nodes")
         if self.hdv == HdvConfig():
             d.pop("hdv")
+        if self.planner == PlannerConfig():
+            d.pop("planner")
         return d
 
 

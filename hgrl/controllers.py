@@ -1,21 +1,30 @@
-"""Any controller by name: a rule from `hgrl.baselines.rules`, or a learned one from its checkpoint."""
+"""Any controller by name: a rule from `hgrl.baselines.rules`, the lookahead planner, or a learned one from its
+checkpoint."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+from hgrl.baselines.planner import Planner
 from hgrl.baselines.rules import RULES
 from hgrl.config import Config, ConfigError
 from hgrl.episode import Controller
 from hgrl.methods import CONTROLLERS, LEARNED
 
+# The references built from the scenario (methods.CLAIRVOYANT), by name: made from the params and
+# checked against the intersection they run on.
+CLAIRVOYANT_CONTROLLERS = {c.name: c for c in (Planner,)}
+
 
 def make_controller(
     cfg: Config, name: str, checkpoint_dir: Path | None, intersection: str, scenario_dir: str | Path
 ) -> Controller:
-    """A rule by name, or a learned controller from its checkpoint, checked against the scenario."""
+    """A rule by name, the planner from the params, or a learned controller from its checkpoint,
+    checked against the scenario."""
     if name not in CONTROLLERS:
         raise ConfigError(f"--controller: unknown controller {name!r} (one of {', '.join(CONTROLLERS)})")
+    if name in CLAIRVOYANT_CONTROLLERS:
+        return CLAIRVOYANT_CONTROLLERS[name](cfg, intersection, scenario_dir)
     if name not in LEARNED:
         return RULES[name]()
     if checkpoint_dir is None:

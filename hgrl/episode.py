@@ -154,6 +154,7 @@ def episode_row(
         locked_up=int(counters.locked_up),
         drain_limit_hit=int(counters.drain_limit_hit),
         sim_end_s=stats["sim_end_s"],
+        **env.extra_row(),
     )
     if env.outputs.ssm is not None:
         s = cfg.safety

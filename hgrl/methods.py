@@ -42,7 +42,10 @@ LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
 # Controllers without a model: fixed-time signal, SUMO's unsignalized junction (priority, and
 # all-way stop), and the conflict resolver alone (every agent always Go).
 RULE_BASED = ("tl", "notl", "notl_allway", "resolver")
-CONTROLLERS = (*RULE_BASED, *LEARNED)
+# Beyond the paper: references built from the scenario itself, not controllers one could deploy
+# (the lookahead planner over the resolver knows the route file's future arrivals).
+CLAIRVOYANT = ("planner",)
+CONTROLLERS = (*RULE_BASED, *CLAIRVOYANT, *LEARNED)
 # Methods that control every vehicle and so only run at full CAV penetration.
 FULL_PENETRATION_ONLY = frozenset({"yan"})
 
@@ -51,6 +54,7 @@ LABELS = {
     "notl": "NoTL (priority)",
     "notl_allway": "NoTL (all-way stop)",
     "resolver": "Resolver",
+    "planner": "Planner",
     "yan": "Yan",
     "wang": "Wang",
     "hgrl": "HGRL",

@@ -69,6 +69,13 @@ METRICS: dict[str, Metric] = {
     "ttc_conflicts": Metric("TTC conflicts", summary=True, table=True, tracked=True, safety=True),
     "pet_conflicts": Metric("PET conflicts", summary=True, table=True, tracked=True, safety=True),
 }
+# The columns only the planner's rows have (`hgrl.env.lookahead.PlannerEnv.extra_row`): they are
+# not in METRICS, so the rows of every other controller keep their columns.
+PLANNER_METRICS: dict[str, Metric] = {
+    "planner_branches": Metric("decision steps simulated ahead"),
+    "planner_changed": Metric("decision steps executing a candidate other than the resolver's"),
+    "lookahead_sim_s": Metric("lookahead simulated time, all candidates [s]"),
+}
 SAFETY_METRICS = tuple(k for k, m in METRICS.items() if m.safety)
 SUMMARY_METRICS = tuple(k for k, m in METRICS.items() if m.summary)
 TABLE_METRICS = tuple(k for k, m in METRICS.items() if m.table)

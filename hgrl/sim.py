@@ -33,6 +33,16 @@ VEHICLE_VARS = (
     tc.VAR_ROUTE_ID,
 )
 
+# What a saved state holds beyond SUMO's defaults: the random number generators, and positions
+# and speeds to 10 decimals (the default 2 rounds them to cm), so that a simulation loading it
+# continues as close to the saving one as SUMO's state files allow.
+STATE_ARGS = ("--save-state.rng", "true", "--save-state.precision", "10")
+# What a simulation that loads such a state needs: the whole route file read at the start. With
+# SUMO's incremental reading the loaded run inserts route-file vehicles the saving run does not
+# (measured: 27 vehicles against 21, 5 s after loading at t = 25 s, I 900 veh/h); with it, the
+# counts are the saving run's.
+LOAD_ARGS = ("--route-steps", "0")
+
 _active: Simulation | None = None
 
 
@@ -205,6 +215,26 @@ class Simulation:
     def min_expected(self) -> int:
         """Vehicles in the network plus those still waiting to be inserted."""
         return self.simulation.getMinExpectedNumber()
+
+    def save_state(self, path: str | Path) -> None:
+        """Write the simulation state to `path` (SUMO's `saveState`; start with STATE_ARGS)."""
+        self.simulation.saveState(str(path))
+
+    def load_state(self, path: str | Path) -> None:
+        """Replace the simulation by the state saved at `path`. SUMO drops the subscriptions and
+        every vehicle's speed mode and commanded speed: the caller sets them again."""
+        try:
+            self.simulation.loadState(str(path))
+        except self.api.TraCIException as err:
+            raise SimulationFailed(f"cannot load the saved state {path}: {err}") from None
+
+    def vehicle_count(self) -> int:
+        """Vehicles in the network."""
+        return self.vehicle.getIDCount()
+
+    def pending_count(self) -> int:
+        """Vehicles due to be inserted that SUMO could not insert yet."""
+        return len(self.simulation.getPendingVehicles())
 
     def close(self) -> None:
         global _active

@@ -1,20 +1,26 @@
-"""Benchmarks that print figures: `python -m hgrl.cli.bench env|train|attention|record`."""
+"""Benchmarks that print figures: `python -m hgrl.cli.bench env|train|attention|record|planner`."""
 
 from __future__ import annotations
 
 import argparse
+import math
 import resource
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+
 from hgrl import config, scenario
+from hgrl.baselines.planner import Planner
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.cli.common import act_on_one_thread
 from hgrl.config import ConfigError
 from hgrl.env.core import IntersectionEnv
+from hgrl.env.lookahead import PlannerEnv
 from hgrl.env.state import GO
+from hgrl.episode import run_episode
 from hgrl.learn.jobs import episode_jobs, play
 from hgrl.sim import Simulation, SumoOutputs, sumo_args
 
@@ -136,6 +142,114 @@ def bench_train(
         "end_to_end_per_s": decisions / (rollout_s + update_s),
         "env_per_s": sum(d for d, _ in go) / env_s,
         "update_ms_per_sample_epoch": 1000 * update_s / (decisions * cfg.ppo.update_epochs),
+    }
+
+
+class _ProbeEnv(PlannerEnv):
+    """The planner's environment recording, every SUMO step of the real episode, the vehicles in
+    the network or waiting for insertion and the arrivals (what a lookahead predicts); with
+    `state_args` () the state is saved with SUMO's default options (2 decimals, no RNG)."""
+
+    state_args = PlannerEnv.extra_sumo_args
+
+    def reset(self, seed=None, options=None):
+        self.extra_sumo_args = self.state_args
+        self.real: list[tuple[float, int, int]] = []  # (time, in network + pending, arrived)
+        self.timings: list[tuple[int, float]] = []  # (candidates, wall s) per lookahead
+        self.probes: list[tuple[float, list]] = []  # (time, branches) per lookahead
+        return super().reset(seed, options)
+
+    def _sim_step(self) -> None:
+        super()._sim_step()
+        self.real.append(
+            (self.sim.time_s(), self.sim.vehicle_count() + self.sim.pending_count(), self.sim.arrived_number())
+        )
+
+    def lookahead(self, candidates):
+        start = time.perf_counter()
+        branches = super().lookahead(candidates)
+        self.timings.append((len(candidates), time.perf_counter() - start))
+        self.probes.append((self.snapshot.time_s, branches))
+        return branches
+
+
+class _Probe(Planner):
+    """Branches where the planner would and simulates every candidate ahead, but executes the
+    resolver's own action: the real episode is the resolver's, the truth of its lookahead."""
+
+    name = "resolver"
+    env_class = _ProbeEnv
+
+    def act(self, env):
+        self.env = env
+        candidates = env.candidates(self.holdable)
+        if len(candidates) > 1:
+            env.lookahead(candidates)
+        return candidates[0]
+
+
+def bench_planner(
+    cfg: config.Config,
+    intersection: str,
+    demand: float,
+    penetration: float,
+    seed: int,
+    horizon_s: float | None,
+    state_args: tuple[str, ...] | None = None,
+) -> dict:
+    """The lookahead of the resolver's own action against the real continuation of the same
+    (resolver) episode, over the same window: total vehicle-seconds and arrivals; the spread of
+    the candidates' scores it has to tell apart; and what a lookahead costs."""
+    with tempfile.TemporaryDirectory() as tmp:
+        probe = _Probe(cfg, intersection, Path(tmp) / "scn")
+        if state_args is not None:
+            probe.env_class = type("ProbeEnv", (_ProbeEnv,), {"state_args": state_args})
+        start = time.perf_counter()
+        row, _ = run_episode(
+            cfg, probe, intersection, demand, penetration, seed, horizon_s, Path(tmp) / "scn", ssm=False
+        )
+        wall = time.perf_counter() - start
+        plain = time.perf_counter()
+        ref, _ = run_episode(
+            cfg, ResolverOnly(), intersection, demand, penetration, seed, horizon_s, Path(tmp) / "scn", ssm=False
+        )
+        resolver_wall = time.perf_counter() - plain
+    env = probe.env
+    dt = cfg.sumo.step_length_s
+    t = np.array([r[0] for r in env.real])
+    total = np.array([r[1] for r in env.real]) * dt
+    arrived = np.array([r[2] for r in env.real])
+    err_total, err_arr, rel, spread = [], [], [], []
+    for t0, branches in env.probes:
+        b = branches[0]
+        window = (t > t0 + 1e-9) & (t <= t0 + b.sim_s + 1e-9)
+        real_total, real_arrived = float(total[window].sum()), int(arrived[window].sum())
+        err_total.append(b.total_s - real_total)
+        err_arr.append(b.arrived - real_arrived)
+        rel.append(abs(b.total_s - real_total) / max(real_total, 1e-9))
+        spread.extend(abs(o.total_s - b.total_s) for o in branches[1:])
+    cands = sum(n for n, _ in env.timings)
+    look_wall = sum(w for _, w in env.timings)
+    same = {k: row[k] for k in ("travel_time_s", "waiting_time_s", "n_arrived", "decisions")}
+    return {
+        "scenario": f"{intersection} {demand:g} veh/h p={penetration:g} seed={seed}",
+        "lookaheads": len(env.probes),
+        "candidates": cands,
+        "mean_abs_total_err_s": float(np.mean(np.abs(err_total))) if err_total else math.nan,
+        "mean_total_err_s": float(np.mean(err_total)) if err_total else math.nan,
+        "mean_rel_total_err": float(np.mean(rel)) if rel else math.nan,
+        "mean_abs_arrived_err": float(np.mean(np.abs(err_arr))) if err_arr else math.nan,
+        "exact_share": float(np.mean([e == 0 for e in err_total])) if err_total else math.nan,
+        "mean_candidate_spread_s": float(np.mean(spread)) if spread else math.nan,
+        "real_unchanged": same == {k: ref[k] for k in same},
+        "decisions": row["decisions"],
+        "episode_wall_s": wall,
+        "resolver_wall_s": resolver_wall,
+        "decisions_per_s": row["decisions"] / wall,
+        "resolver_decisions_per_s": ref["decisions"] / resolver_wall,
+        "ms_per_candidate": 1e3 * look_wall / cands if cands else math.nan,
+        "ms_per_lookahead_s": 1e3 * look_wall / row["lookahead_sim_s"] if cands else math.nan,
+        "horizon_s": cfg.planner.horizon_s,
     }
 
 
@@ -266,6 +380,14 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--seed", type=int, default=100)
     r.add_argument("--out", type=Path, default=Path("data/runs/bench"))
     r.add_argument("--params", default="params.yaml")
+    q = sub.add_parser("planner", help="the planner's lookahead: its error against the real run, its cost")
+    q.add_argument("--intersection", default="I")
+    q.add_argument("--demand", type=float, default=900.0)
+    q.add_argument("--penetration", type=float, default=1.0)
+    q.add_argument("--seed", type=int, default=100)
+    q.add_argument("--horizon-s", type=float, default=None, help="demand horizon (default episode.horizon_s)")
+    q.add_argument("--state", choices=("precise", "default"), default="precise", help="SUMO's state-saving options")
+    q.add_argument("--params", default="params.yaml")
     args = p.parse_args(argv)
     if args.what == "attention":
         print(f"conflict attention forward, {args.degree} conflict neighbours per node, K = {args.k}")
@@ -278,7 +400,7 @@ def main(argv: list[str] | None = None) -> int:
         cfg = config.load(args.params)
         config.check_intersection(args.intersection, "--intersection")
         config.check_penetration(args.penetration, "--penetration")
-        if args.what == "env":
+        if args.what in ("env", "planner"):
             config.check_demand(args.demand, "--demand")
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
@@ -291,6 +413,39 @@ def main(argv: list[str] | None = None) -> int:
         cpu = f"{r['plain_cpu_s']:.2f} s without, {r['recorded_cpu_s']:.2f} s with"
         print(f"  CPU (all processes) {cpu}  (overhead {100 * r['cpu_overhead']:.0f} %)")
         print(f"  sizes: rrd {r['rrd_mb']:.2f} MB, mcap {r['mcap_mb']:.2f} MB")
+        return 0
+    if args.what == "planner":
+        try:
+            r = bench_planner(
+                cfg,
+                args.intersection,
+                args.demand,
+                args.penetration,
+                args.seed,
+                args.horizon_s,
+                None if args.state == "precise" else (),
+            )
+        except ConfigError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+        print(f"planner lookahead on {r['scenario']}, horizon {r['horizon_s']:g} s, state {args.state}")
+        print(
+            f"  {r['lookaheads']} lookaheads, {r['candidates']} candidates simulated; "
+            f"real run unchanged: {r['real_unchanged']}"
+        )
+        print(
+            f"  resolver's own action vs the real continuation: total time error {r['mean_total_err_s']:+.1f} s "
+            f"(mean |error| {r['mean_abs_total_err_s']:.1f} s, {100 * r['mean_rel_total_err']:.2f} %, exact in "
+            f"{100 * r['exact_share']:.0f} %), arrivals |error| {r['mean_abs_arrived_err']:.2f}"
+        )
+        print(
+            f"  candidates' score spread to tell apart: mean |score - resolver's| {r['mean_candidate_spread_s']:.1f} s"
+        )
+        print(
+            f"  cost: {r['ms_per_candidate']:.0f} ms per candidate ({r['ms_per_lookahead_s']:.2f} ms per simulated s); "
+            f"episode {r['episode_wall_s']:.1f} s wall, {r['decisions_per_s']:.0f} decisions/s "
+            f"(resolver alone {r['resolver_wall_s']:.1f} s, {r['resolver_decisions_per_s']:.0f} decisions/s)"
+        )
         return 0
     if args.what == "train":
         cfg = cfg.replace("runtime", backend=args.backend)

@@ -14,7 +14,7 @@ from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
 from hgrl.episode import run_episode
 from hgrl.methods import CONTROLLERS
-from hgrl.metrics import METRICS
+from hgrl.metrics import METRICS, PLANNER_METRICS
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -127,7 +127,7 @@ def main(argv: list[str] | None = None) -> int:
         row["checkpoint"] = str(args.checkpoint)
     write_json_atomic(args.out, row)
     wall = time.perf_counter() - start
-    for k in METRICS:
+    for k in (*METRICS, *(m for m in PLANNER_METRICS if m in row)):
         v = row[k]
         print(f"{k:>24}: {v:.2f}" if isinstance(v, float) else f"{k:>24}: {v}")
     print(f"wrote {args.out} ({wall:.1f} s wall)")

@@ -57,6 +57,7 @@ class IntersectionEnv(ParallelEnv):
 
     metadata = {"name": "hgrl_intersection_v0", "render_modes": []}
     has_resolver = True  # Go/Stop executed through the conflict resolver
+    extra_sumo_args: tuple[str, ...] = ()  # appended to SUMO's command line (a subclass's needs)
 
     def __init__(
         self,
@@ -140,7 +141,7 @@ class IntersectionEnv(ParallelEnv):
         device = SsmDevice(safety.range_m, safety.ttc_log_s, safety.pet_log_s) if self.ssm else None
         args = sumo_args(
             self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs, device
-        )
+        ) + list(self.extra_sumo_args)
         self.sim = Simulation(args, gui=self.gui)
         self._clear_episode_state()
         self._start_faults()
@@ -232,6 +233,10 @@ class IntersectionEnv(ParallelEnv):
                 terms[a] = False
                 infos[a] = self._agent_info(a)
         return obs, rewards, terms, truncs, infos
+
+    def extra_row(self) -> dict[str, float | int]:
+        """Columns a subclass adds to the episode's result row (none here)."""
+        return {}
 
     def close(self) -> None:
         if self.sim is not None:

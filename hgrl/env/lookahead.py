@@ -1,0 +1,283 @@
+"""The planner's lookahead: the real episode's environment saves its SUMO state where the planner
+branches, and a second libsumo process loads it and simulates each candidate ahead, so the real
+simulation is never reloaded.
+
+The lookahead is a model of the future, not a replay: SUMO's state files do not hold everything
+(measured by `python -m hgrl.cli.bench planner`, which reports how far the lookahead of the
+resolver's own action is from the real continuation of the same episode). What the environment
+keeps in Python (the agents, their last executed actions, who was released into the box) is
+handed to the second process with the state file; what SUMO drops on loading (subscriptions,
+speed modes) is set again there.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from hgrl import scenario
+from hgrl.config import Config, ConfigError
+from hgrl.env import planning
+from hgrl.env.core import SUBSCRIPTION_RADIUS_M, IntersectionEnv
+from hgrl.env.state import GO, Snapshot, StepCounters
+from hgrl.sim import LOAD_ARGS, SPEED_MODE_STOP, STATE_ARGS
+
+
+class LookaheadFailed(RuntimeError):
+    """The lookahead could not simulate a candidate (e.g. the saved state did not load): the
+    episode ends with this error and no result row."""
+
+
+@dataclass(frozen=True)
+class Branch:
+    """One candidate simulated ahead from the saved state."""
+
+    total_s: float  # vehicle-seconds in the network or waiting for insertion over the lookahead
+    arrived: int  # vehicles that left the network in it
+    sim_s: float  # simulated seconds
+    locked_up: bool  # the watchdog ended it: the candidate scores +inf
+
+
+@dataclass
+class PlannerCounters:
+    """What the planner counts over an episode (its columns of the result row)."""
+
+    branches: int = 0  # decision steps simulated ahead (more than one candidate)
+    changed: int = 0  # of them, those where a candidate other than the resolver's was executed
+    lookahead_sim_s: float = 0.0  # simulated seconds of every lookahead (all candidates)
+
+
+@dataclass(frozen=True)
+class EnvState:
+    """What `IntersectionEnv` keeps in Python at a decision step, beside SUMO's state."""
+
+    snapshot: Snapshot
+    agents: list[str]
+    finished: set[str]
+    executed: dict[str, int]
+    last_acc: dict[str, float]
+    released: set[str]
+    hold_released: set[str]
+    box_mode: dict[str, int]
+    standstill_s: float
+    end_s: float
+
+
+def branch_score(branch: Branch) -> float:
+    """The planner's score of a candidate: total time in the network or waiting for insertion
+    over the lookahead, +inf if the watchdog ended it."""
+    return float("inf") if branch.locked_up else branch.total_s
+
+
+class PlannerEnv(IntersectionEnv):
+    """The real episode of the planner: `IntersectionEnv` with its state saved at a branch and
+    simulated ahead by a second libsumo process (started at the first branch of an episode)."""
+
+    extra_sumo_args = STATE_ARGS
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._worker: _Worker | None = None
+        self.planner_counters = PlannerCounters()
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        self._stop_worker()
+        self.planner_counters = PlannerCounters()
+        out = super().reset(seed, options)
+        episode_s = self.scn.horizon_s + self.cfg.episode.drain_max_s
+        if self.cfg.planner.horizon_s > episode_s:
+            self.close()
+            raise ConfigError(
+                f"planner.horizon_s: {self.cfg.planner.horizon_s:g} s is longer than the episode "
+                f"({self.scn.horizon_s:g} s of demand + {self.cfg.episode.drain_max_s:g} s drain)"
+            )
+        return out
+
+    def candidates(self, holdable: frozenset[str] | None) -> list[dict[str, int]]:
+        """The planner's candidate joint actions at the current step (`planning.candidates`)."""
+        acting = list(self.agents)
+        committed, entering = self._occupying(acting, self.snapshot)
+        p = self.cfg.planner
+        return planning.candidates(
+            acting,
+            self.snapshot,
+            self.conflicts,
+            self.movement_lane,
+            committed,
+            entering,
+            p.candidates,
+            p.waiting_m,
+            holdable,
+            self._hold_released,
+        )
+
+    def lookahead(self, candidates: list[dict[str, int]]) -> list[Branch]:
+        """Each candidate simulated `planner.horizon_s` ahead from the current state, the resolver
+        alone after its first decision step."""
+        if self.sim is None or self.done:
+            raise RuntimeError("lookahead: no running episode")
+        if self._worker is None:
+            self._worker = _Worker(self.cfg, self.scn, self.ssm)
+        path = self._worker.dir / "state.xml"
+        self.sim.save_state(path)
+        branches = self._worker.run(path, self._export(), candidates, self.cfg.planner.horizon_s, self.snapshot.time_s)
+        self.planner_counters.branches += 1
+        self.planner_counters.lookahead_sim_s += sum(b.sim_s for b in branches)
+        return branches
+
+    def record_choice(self, k: int) -> None:
+        """The planner executes candidate `k` of the last lookahead (0: the resolver's)."""
+        self.planner_counters.changed += int(k != 0)
+
+    def extra_row(self) -> dict[str, float | int]:
+        c = self.planner_counters
+        return {"planner_branches": c.branches, "planner_changed": c.changed, "lookahead_sim_s": c.lookahead_sim_s}
+
+    def close(self) -> None:
+        self._stop_worker()
+        super().close()
+
+    def _stop_worker(self) -> None:
+        if self._worker is not None:
+            self._worker.close()
+            self._worker = None
+
+    def _export(self) -> EnvState:
+        return EnvState(
+            snapshot=self.snapshot,
+            agents=list(self.agents),
+            finished=set(self._finished),
+            executed=dict(self._executed),
+            last_acc=dict(self._last_acc),
+            released=set(self._released),
+            hold_released=set(self._hold_released),
+            box_mode=dict(self._box_mode),
+            standstill_s=self._standstill_s,
+            end_s=self.end_s,
+        )
+
+
+class BranchEnv(IntersectionEnv):
+    """The lookahead's environment, in the second process: loads a saved state with the real
+    environment's Python state, then runs one candidate and the resolver alone after it."""
+
+    extra_sumo_args = LOAD_ARGS
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._total_s = 0.0
+        self._arrived = 0
+        self._starting = False
+
+    def _advance_until_agents(self) -> None:
+        if not self._starting:  # starting: the saved state replaces whatever would be simulated
+            super()._advance_until_agents()
+
+    def branch(self, state_file: Path, state: EnvState, actions: dict[str, int], horizon_s: float) -> Branch:
+        # A fresh SUMO per branch: loading a state into a simulation that has run past its time
+        # inserts route-file vehicles twice (measured: 55 vehicles against the real 50 after 20 s);
+        # a start costs about as much as a load.
+        self._starting = True
+        self.reset()
+        self._starting = False
+        self.sim.load_state(state_file)
+        self.sim.subscribe_junction(SUBSCRIPTION_RADIUS_M)  # SUMO drops subscriptions on loading
+        self._restore(state)
+        t0 = self.sim.time_s()
+        self.end_s = min(state.end_s, t0 + horizon_s)
+        self._total_s, self._arrived = 0.0, 0
+        self.step(actions)
+        while not self.done:
+            self.step(dict.fromkeys(self.agents, GO))
+        return Branch(self._total_s, self._arrived, self.sim.time_s() - t0, self.counters.locked_up)
+
+    def _restore(self, s: EnvState) -> None:
+        self.counters = StepCounters()
+        self.done = False
+        self.snapshot = s.snapshot
+        self.agents = list(s.agents)
+        self._finished = set(s.finished)
+        self._executed = dict(s.executed)
+        self._last_acc = dict(s.last_acc)
+        self._released = set(s.released)
+        self._hold_released = set(s.hold_released)
+        self._box_mode = dict(s.box_mode)
+        self._standstill_s = s.standstill_s
+        veh = self.sim.vehicle
+        for a in self.agents:  # SUMO drops speed modes on loading; commanded speeds follow in step()
+            if a not in self._released:
+                veh.setSpeedMode(a, SPEED_MODE_STOP)
+        for a, mode in self._box_mode.items():
+            veh.setSpeedMode(a, mode)
+
+    def _sim_step(self) -> None:
+        super()._sim_step()
+        self._total_s += self.cfg.sumo.step_length_s * (self.sim.vehicle_count() + self.sim.pending_count())
+        self._arrived += self.sim.arrived_number()
+
+
+def _serve(conn, cfg: Config, scn: scenario.Scenario, ssm: bool, out_dir: str) -> None:
+    """The second process: one `BranchEnv`, one request (state, candidates) at a time."""
+    try:
+        env = BranchEnv(cfg, scn, Path(out_dir) / "sumo", control=True, ssm=ssm)
+    except Exception as err:  # reported to the real episode, which ends with it)
+        conn.send(("error", f"the lookahead simulation did not start: {type(err).__name__}: {err}"))
+        return
+    conn.send(("ready", None))
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            break
+        state_file, state, candidates, horizon_s = msg
+        try:
+            conn.send(("ok", [env.branch(Path(state_file), state, c, horizon_s) for c in candidates]))
+        except Exception as err:
+            conn.send(("error", f"{type(err).__name__}: {err}"))
+    env.close()
+
+
+class _Worker:
+    """The second libsumo process of one episode and the folder of its state file and outputs.
+    Spawned, not forked: this process holds the real simulation (hgrl.sim.worker_context)."""
+
+    def __init__(self, cfg: Config, scn: scenario.Scenario, ssm: bool):
+        ctx = mp.get_context("spawn")
+        self.dir = Path(tempfile.mkdtemp(prefix="hgrl-lookahead-"))
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_serve, args=(child, cfg, scn, ssm, str(self.dir)), daemon=True)
+        self.proc.start()
+        child.close()
+        self._receive("start")
+
+    def run(
+        self, state_file: Path, state: EnvState, candidates: list[dict[str, int]], horizon_s: float, time_s: float
+    ) -> list[Branch]:
+        self.conn.send((str(state_file), state, candidates, horizon_s))
+        return self._receive(f"t = {time_s:g} s")
+
+    def _receive(self, where: str):
+        try:
+            kind, payload = self.conn.recv()
+        except EOFError:
+            self.proc.join(5)
+            raise LookaheadFailed(
+                f"lookahead at {where}: the lookahead process ended (exit code {self.proc.exitcode})"
+            ) from None
+        if kind == "error":
+            raise LookaheadFailed(f"lookahead at {where}: {payload}")
+        return payload
+
+    def close(self) -> None:
+        try:
+            self.conn.send(None)
+        except (BrokenPipeError, OSError):
+            pass
+        self.proc.join(10)
+        if self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join()
+        self.conn.close()
+        shutil.rmtree(self.dir, ignore_errors=True)

@@ -1,0 +1,178 @@
+"""The lookahead planner: its candidates' invariant on random snapshots, its bad input, and on a
+short real scenario: the resolver's row with the resolver's action alone, determinism, never
+worse than the resolver's own action in its own lookahead, and a failed lookahead."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from hgrl import config
+from hgrl.baselines.planner import Planner
+from hgrl.baselines.rules import ResolverOnly
+from hgrl.config import ConfigError
+from hgrl.controllers import CLAIRVOYANT_CONTROLLERS, make_controller
+from hgrl.env import planning
+from hgrl.env.lookahead import LookaheadFailed, PlannerEnv, branch_score
+from hgrl.env.resolver import resolve
+from hgrl.env.state import GO, STOP, Snapshot
+from hgrl.episode import run_episode
+from hgrl.methods import CLAIRVOYANT, LABELS
+from hgrl.metrics import METRICS, PLANNER_METRICS
+from tests.test_resolver import CMAP, LANE, MOVES, _vehicle
+
+HORIZON_S = 40.0  # demand of the short episodes [s]
+
+
+def test_candidates_invariant_on_random_snapshots():
+    rng = np.random.default_rng(1)
+    branched = 0
+    for _ in range(2000):
+        n = int(rng.integers(1, 14))
+        vehicles = {
+            f"v{k}": _vehicle(rng, str(rng.choice(MOVES)), bool(rng.random() < 0.2), bool(rng.random() < 0.8))
+            for k in range(n)
+        }
+        acting = [v for v, st in vehicles.items() if st.inbound and st.is_cav]
+        committed = {a for a in acting if rng.random() < 0.2}
+        entering = {v for v, st in vehicles.items() if st.inbound and v not in acting and rng.random() < 0.3}
+        released = {a for a in acting if rng.random() < 0.1}
+        waits = {LANE[m]: float(rng.uniform(0, 100)) for m in MOVES}
+        snap = Snapshot(0.0, vehicles, dict.fromkeys(waits, 1), waits)
+        args = (acting, snap, CMAP, LANE, committed, entering)
+        cands = planning.candidates(*args, ("resolver", "hold_each"), 30.0, None, released)
+        assert cands[0] == dict.fromkeys(acting, GO)
+        assert planning.candidates(*args, ("resolver",), 30.0, None, released) == cands[:1]
+        executed = [resolve(c, *args)[0] for c in cands]
+        for a, b in itertools.combinations(executed, 2):
+            assert a != b  # no two candidates execute the same action
+        for c in cands[1:]:
+            held = {a for a in acting if c[a] == STOP}
+            assert held and len({vehicles[a].movement for a in held}) == 1  # one movement held back
+            assert not held & (committed | released)
+        branched += len(cands) > 1
+    assert branched > 100  # the hold candidates were exercised
+
+
+def test_best_prefers_the_resolver_on_ties():
+    assert planning.best([3.0, 3.0, 5.0]) == 0
+    assert planning.best([3.0, 2.0, 2.0]) == 1
+    with pytest.raises(ValueError):
+        planning.best([])
+
+
+def test_planner_is_one_registry_entry():
+    assert tuple(CLAIRVOYANT_CONTROLLERS) == CLAIRVOYANT
+    assert all(c in LABELS for c in CLAIRVOYANT)
+    assert not set(PLANNER_METRICS) & set(METRICS)
+
+
+@pytest.mark.parametrize(
+    "changes, key",
+    [
+        ({"horizon_s": 0.0}, "planner.horizon_s"),
+        ({"horizon_s": 5000.0}, "planner.horizon_s"),
+        ({"candidates": []}, "planner.candidates"),
+        ({"candidates": ["hold_each"]}, "planner.candidates"),
+        ({"candidates": ["resolver", "everything"]}, "planner.candidates"),
+        ({"waiting_m": 0.0}, "planner.waiting_m"),
+    ],
+)
+def test_bad_planner_params_name_the_key(cfg, changes, key):
+    with pytest.raises(ConfigError, match=f"^{key}:") as err:
+        cfg.replace("planner", **changes)
+    assert "\n" not in str(err.value)
+
+
+def test_movements_of_another_intersection(cfg, scenario_dir):
+    on_ii = cfg.replace("planner", movements={"II": ("E-L", "S-L")})
+    with pytest.raises(ConfigError, match=r"^planner.movements: no movements for intersection I \(given for II\)$"):
+        make_controller(on_ii, "planner", None, "I", scenario_dir)
+    of_i = cfg.replace("planner", movements={"II": ("N-L",)})
+    with pytest.raises(ConfigError, match=r"^planner.movements.II: 'N-L' is not a movement of intersection II"):
+        make_controller(of_i, "planner", None, "II", scenario_dir)
+    right = cfg.replace("planner", movements={"I": ("N-R",)})
+    with pytest.raises(ConfigError, match=r"^planner.movements.I: 'N-R' is a right turn"):
+        make_controller(right, "planner", None, "I", scenario_dir)
+    assert make_controller(cfg.replace("planner", movements={"I": ("N-L",)}), "planner", None, "I", scenario_dir)
+
+
+def test_horizon_longer_than_a_short_episode(cfg, scenario_dir):
+    long = cfg.replace("planner", horizon_s=200.0)  # the episode of demand 40 s + drain 120 s is shorter
+    with pytest.raises(ConfigError, match=r"^planner.horizon_s: 200 s is longer than the episode"):
+        run_episode(long, Planner(long, "I", scenario_dir), "I", 900, 1.0, 0, HORIZON_S, scenario_dir, ssm=False)
+
+
+def _episode(cfg, controller, scenario_dir, ssm=False):
+    return run_episode(cfg, controller, "I", 1200, 1.0, 0, HORIZON_S, scenario_dir, ssm=ssm)[0]
+
+
+def test_resolver_action_alone_reproduces_the_resolver_row(cfg, scenario_dir):
+    alone = cfg.replace("planner", candidates=("resolver",))
+    row = _episode(alone, Planner(alone, "I", scenario_dir), scenario_dir, ssm=True)
+    ref = _episode(cfg, ResolverOnly(), scenario_dir, ssm=True)
+    assert {k: v for k, v in row.items() if k not in (*PLANNER_METRICS, "controller")} == {
+        k: v for k, v in ref.items() if k != "controller"
+    }
+    assert set(METRICS) <= set(row)
+    assert (row["planner_branches"], row["lookahead_sim_s"]) == (0, 0.0)
+    assert row["controller"] == "planner" and "planner_branches" not in ref
+
+
+class _Scored(Planner):
+    """The planner, keeping every lookahead's scores and its choice."""
+
+    def act(self, env):
+        self.choices = getattr(self, "choices", [])
+        candidates = env.candidates(self.holdable)
+        if len(candidates) == 1:
+            return candidates[0]
+        scores = [branch_score(b) for b in env.lookahead(candidates)]
+        k = planning.best(scores)
+        env.record_choice(k)
+        self.choices.append((scores, k))
+        return candidates[k]
+
+
+def test_planner_never_worse_than_the_resolver_in_its_lookahead_and_deterministic(cfg, scenario_dir):
+    short = cfg.replace("planner", horizon_s=10.0)
+    planner = _Scored(short, "I", scenario_dir)
+    row = _episode(short, planner, scenario_dir)
+    assert planner.choices and row["planner_branches"] == len(planner.choices)
+    for scores, k in planner.choices:
+        assert scores[k] <= scores[0]
+    assert row["planner_changed"] == sum(k != 0 for _, k in planner.choices)
+    assert row["lookahead_sim_s"] >= 10.0 * 2 * row["planner_branches"]
+    assert row["collisions"] == 0 and row["locked_up"] == 0
+    assert set(PLANNER_METRICS) <= set(row)
+    again = _episode(short, Planner(short, "I", scenario_dir), scenario_dir)
+    assert again == row
+
+
+class _CorruptEnv(PlannerEnv):
+    """Saves a state SUMO cannot read back (the file cut short)."""
+
+    def lookahead(self, candidates):
+        save = self.sim.save_state
+
+        def cut(path):
+            save(path)
+            text = path.read_text()
+            path.write_text(text[: len(text) // 2])
+
+        self.sim.save_state = cut
+        return super().lookahead(candidates)
+
+
+def test_failed_lookahead_ends_the_episode_with_a_clear_error(cfg, scenario_dir):
+    planner = Planner(cfg, "I", scenario_dir)
+    planner.env_class = _CorruptEnv
+    with pytest.raises(LookaheadFailed, match="cannot load the saved state"):
+        _episode(cfg, planner, scenario_dir)
+
+
+def test_params_yaml_has_the_planner_section():
+    cfg = config.load(config.Path(__file__).resolve().parent.parent / "params.yaml")
+    assert cfg.planner.candidates[0] == "resolver" and cfg.planner.horizon_s > 0
