@@ -13,6 +13,7 @@ from hgrl import config
 from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
+from hgrl.env.lookahead import LookaheadFailed
 from hgrl.episode import run_episode
 from hgrl.evaluation import summarize
 from hgrl.methods import CONTROLLERS, LEARNED
@@ -58,9 +59,19 @@ def main(argv: list[str] | None = None) -> int:
     for controller in controllers:
         for demand in args.demands:
             for seed in args.seeds:
-                row, _ = run_episode(
-                    cfg, controller, args.intersection, demand, args.penetration, seed, scenario_dir=args.scenario_dir
-                )
+                try:
+                    row, _ = run_episode(
+                        cfg,
+                        controller,
+                        args.intersection,
+                        demand,
+                        args.penetration,
+                        seed,
+                        scenario_dir=args.scenario_dir,
+                    )
+                except (ConfigError, LookaheadFailed) as err:  # no CSV: no partial rows
+                    print(f"error: {err}", file=sys.stderr)
+                    return 2 if isinstance(err, ConfigError) else 1
                 rows.append(row)
                 print(
                     f"{controller.name:>9} d={demand:g} seed={seed}: travel {row['travel_time_s']:.1f} s, "
