@@ -444,6 +444,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -455,6 +456,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -509,6 +512,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -520,6 +524,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -573,6 +579,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -584,6 +591,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -637,6 +646,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -648,6 +658,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -701,6 +713,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -712,6 +725,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -765,6 +780,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -776,6 +792,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -829,6 +847,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -840,6 +859,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -893,6 +914,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -904,6 +926,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -961,6 +985,9 @@ stages:
         - hgrl/baselines/__init__.py
         - hgrl/baselines/planner.py
         - hgrl/baselines/rules.py
+        - hgrl/baselines/wang.py
+        - hgrl/baselines/yan.py
+        - hgrl/checkpoint.py
         - hgrl/config.py
         - hgrl/conflicts.py
         - hgrl/controllers.py
@@ -975,8 +1002,17 @@ stages:
         - hgrl/env/state.py
         - hgrl/episode.py
         - hgrl/evaluation.py
+        - hgrl/graph.py
+        - hgrl/learn/__init__.py
+        - hgrl/learn/dqn.py
+        - hgrl/learn/jobs.py
+        - hgrl/learn/policy.py
+        - hgrl/learn/ppo.py
+        - hgrl/learn/registry.py
+        - hgrl/learn/reinforce.py
         - hgrl/methods.py
         - hgrl/metrics.py
+        - hgrl/model.py
         - hgrl/ray_pool.py
         - hgrl/scenario.py
         - hgrl/sim.py
@@ -1069,6 +1105,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/cli/__init__.py
       - hgrl/cli/common.py
@@ -1082,6 +1119,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py

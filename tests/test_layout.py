@@ -129,6 +129,7 @@ def test_every_stage_lists_exactly_the_code_it_imports():
     stages = {name: st for f in files for name, st in yaml.safe_load(f.read_text())["stages"].items()}
     assert any(name.startswith("robustness_") for name in stages) and "record" in stages
     for name, st in stages.items():
+        st = st.get("do", st)  # a foreach stage: its template
         module = st["cmd"].split()[2]
         deps = {d if isinstance(d, str) else next(iter(d)) for d in st["deps"]}
         listed = {d for d in deps if d.split("/")[0] in PACKAGES and d.endswith(".py")}
@@ -146,11 +147,19 @@ LAYERS = [
     ("hgrl", "hgrl.methods", "hgrl.atomic", "hgrl.config"),
     ("hgrl.metrics", "hgrl.stats", "hgrl.study"),
     ("hgrl.scenario", "hgrl.conflicts", "hgrl.sim", "hgrl.ray_pool"),
-    ("hgrl.env", "hgrl.env.state", "hgrl.env.resolver", "hgrl.env.reward", "hgrl.env.features", "hgrl.env.faults"),
-    ("hgrl.env.core",),
+    (
+        "hgrl.env",
+        "hgrl.env.state",
+        "hgrl.env.resolver",
+        "hgrl.env.reward",
+        "hgrl.env.features",
+        "hgrl.env.faults",
+        "hgrl.env.planning",
+    ),
+    ("hgrl.env.core", "hgrl.env.lookahead"),
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
     ("hgrl.episode",),
-    ("hgrl.baselines", "hgrl.baselines.rules", "hgrl.baselines.wang", "hgrl.baselines.yan"),
+    ("hgrl.baselines", "hgrl.baselines.rules", "hgrl.baselines.wang", "hgrl.baselines.yan", "hgrl.baselines.planner"),
     ("hgrl.learn", "hgrl.learn.jobs", "hgrl.learn.ppo", "hgrl.learn.dqn", "hgrl.learn.reinforce"),
     ("hgrl.learn.registry",),
     ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),

@@ -20,6 +20,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -33,6 +34,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -91,6 +94,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -104,6 +108,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -161,6 +167,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -174,6 +181,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -236,6 +245,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -249,6 +259,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -303,6 +315,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -316,6 +329,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
