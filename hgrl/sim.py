@@ -39,7 +39,7 @@ VEHICLE_VARS = (
 STATE_ARGS = ("--save-state.rng", "true", "--save-state.precision", "10")
 # What a simulation that loads such a state needs: the whole route file read at the start. With
 # SUMO's incremental reading the loaded run inserts route-file vehicles the saving run does not
-# (measured: 27 vehicles against 21, 5 s after loading at t = 25 s, I 900 veh/h); with it, the
+# (measured: 27 vehicles against 21 one step after loading at t = 25 s, I 900 veh/h, 60 s of demand); with it, the
 # counts are the saving run's.
 LOAD_ARGS = ("--route-steps", "0")
 
