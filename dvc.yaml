@@ -444,6 +444,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -455,6 +456,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -509,6 +512,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -520,6 +524,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -573,6 +579,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -584,6 +591,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -637,6 +646,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -648,6 +658,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -701,6 +713,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -712,6 +725,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -765,6 +780,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -776,6 +792,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -829,6 +847,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -840,6 +859,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -893,6 +914,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
@@ -904,6 +926,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
@@ -943,6 +967,75 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-resolver.csv:
           cache: false
+
+  evaluate_planner:  # beyond the paper: the lookahead planner over the resolver, a clairvoyant reference row
+    foreach:
+      I-1.0: {intersection: I, penetration: 1.0}
+      I-0.7: {intersection: I, penetration: 0.7}
+      II-1.0: {intersection: II, penetration: 1.0}
+    do:
+      cmd: python -m pipeline.evaluate --controller planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-planner.csv
+      deps:
+        - data/scenarios
+        - pipeline/__init__.py
+        - pipeline/common.py
+        - pipeline/evaluate.py
+        - hgrl/__init__.py
+        - hgrl/atomic.py
+        - hgrl/baselines/__init__.py
+        - hgrl/baselines/planner.py
+        - hgrl/baselines/rules.py
+        - hgrl/baselines/wang.py
+        - hgrl/baselines/yan.py
+        - hgrl/checkpoint.py
+        - hgrl/config.py
+        - hgrl/conflicts.py
+        - hgrl/controllers.py
+        - hgrl/env/__init__.py
+        - hgrl/env/core.py
+        - hgrl/env/faults.py
+        - hgrl/env/features.py
+        - hgrl/env/lookahead.py
+        - hgrl/env/planning.py
+        - hgrl/env/resolver.py
+        - hgrl/env/reward.py
+        - hgrl/env/state.py
+        - hgrl/episode.py
+        - hgrl/evaluation.py
+        - hgrl/graph.py
+        - hgrl/learn/__init__.py
+        - hgrl/learn/dqn.py
+        - hgrl/learn/jobs.py
+        - hgrl/learn/policy.py
+        - hgrl/learn/ppo.py
+        - hgrl/learn/registry.py
+        - hgrl/learn/reinforce.py
+        - hgrl/methods.py
+        - hgrl/metrics.py
+        - hgrl/model.py
+        - hgrl/ray_pool.py
+        - hgrl/scenario.py
+        - hgrl/sim.py
+        - hgrl/stats.py
+        - hgrl/study.py
+      params:
+        - scale
+        - smoke
+        - sumo
+        - scenario
+        - vehicles
+        - env
+        - faults
+        - reward
+        - graph
+        - episode
+        - eval
+        - ablation
+        - safety
+        - planner
+      outs:
+        - data/eval/${item.intersection}-p${item.penetration}-planner.csv:
+            cache: false
 
   tables:
     cmd: python -m pipeline.tables --eval data/eval --logs data/logs --paper data/paper --out data/results
@@ -1018,6 +1111,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/cli/__init__.py
       - hgrl/cli/common.py
@@ -1031,6 +1125,8 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
