@@ -16,6 +16,29 @@ from hgrl.graph import build_graph
 
 ROOT = Path(__file__).resolve().parent.parent
 
+# The longest tests and test groups first (`uv run pytest --durations=30`): the xdist workers take
+# them in this order (pyproject's addopts), the short tests fill in behind them, and both workers
+# end together. A module of one group (`pytestmark = pytest.mark.xdist_group(...)`) runs on one
+# worker, its module-scoped fixtures once.
+LONGEST_FIRST = (
+    "test_pipeline.py::test_reduced_pipeline_runs_end_to_end_and_tracks_its_params",
+    "test_pipeline.py::test_queued_experiments_run_in_parallel_without_clobbering_each_other",
+    "test_ray.py",
+    "test_train.py",
+    "test_recording.py",
+    "test_ppo.py::test_the_compiled_update_is_reproducible_and_matches_the_eager_one",
+    "test_faults.py",
+    "test_hdv_nodes.py",
+)
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    def rank(item: pytest.Item) -> int:
+        name = item.nodeid.rpartition("tests/")[2]
+        return next((i for i, first in enumerate(LONGEST_FIRST) if name.startswith(first)), len(LONGEST_FIRST))
+
+    items.sort(key=rank)  # stable: within a rank, the collection order
+
 
 @pytest.fixture(scope="session")
 def cfg() -> config.Config:

@@ -15,6 +15,8 @@ from hgrl.env import faults, features
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO
 
+pytestmark = pytest.mark.xdist_group("faults")  # one worker: the module's fault-free and faulted episodes, once
+
 STEPS = 40  # decision steps per episode: enough for queues, other CAVs and lost messages
 
 

@@ -23,6 +23,8 @@ from hgrl.graph import CONF, COOP, build_graph
 from hgrl.learn.train import train
 from hgrl.recording.recorder import EpisodeRecorder
 
+pytestmark = pytest.mark.xdist_group("hdv_nodes")  # one worker: the module's traced episode, once
+
 ROOT = Path(__file__).resolve().parent.parent
 
 

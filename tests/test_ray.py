@@ -17,6 +17,8 @@ from hgrl.learn.train import train
 from hgrl.ray_pool import ActorPool
 from hgrl.study import Cell
 
+pytestmark = pytest.mark.xdist_group("ray")  # one worker: the module's local runs and Ray instance, once
+
 CELLS = [
     Cell("I", 600.0, 0.5, 100),
     Cell("I", 900.0, 0.5, 101),

@@ -27,6 +27,8 @@ from hgrl.episode import run_episode
 from hgrl.learn.train import train
 from hgrl.recording import recorder, trace_reader, trace_writer, writer
 
+pytestmark = pytest.mark.xdist_group("recording")  # one worker: the module's trained model and recording, once
+
 ROOT = Path(__file__).resolve().parent.parent
 CELL = ("I", 900.0, 1.0, 100)
 

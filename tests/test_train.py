@@ -19,6 +19,8 @@ from hgrl import checkpoint, config
 from hgrl.cli import run as run_cli
 from hgrl.learn.train import train
 
+pytestmark = pytest.mark.xdist_group("train")  # one worker: the module's training run, once
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
