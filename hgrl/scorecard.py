@@ -12,7 +12,9 @@ the interval of the difference reference - model (the gain's sign, defined also 
 reference is 0): *holds* if it lies on the paper's side of 0, *does not hold* if on the other
 side (or is the single point 0: the two rows equal on every run and seed), *undecided* if it
 contains 0. Lines beyond the paper (no paper figure): HGRL below the resolver
-alone and below NoTL on the other junction type, in every cell the paper prints HGRL in.
+alone and below NoTL on the other junction type, in every cell the paper prints HGRL in; and in
+every cell our rows have the planner in (a clairvoyant reference), the planner below the resolver
+alone and HGRL below the planner.
 """
 
 from __future__ import annotations
@@ -60,6 +62,8 @@ TABLE6 = ("table6", "I", 900.0, 1.0)
 # Beyond the paper: HGRL against the resolver alone in every cell, and against NoTL on the
 # all-way stop junction at penetration 1.0 (where it is evaluated).
 BEYOND = (("resolver", None), ("notl_allway", 1.0))
+# Beyond the paper, in every cell of Tables 3 and 4 our rows have the planner in: (model, reference).
+PLANNER_LINES = (("planner", "resolver"), ("hgrl", "planner"))
 VERDICTS = ("holds", "does not hold", "undecided")
 UNFINISHED = "n_unfinished"  # measured vehicles that never left (IQM per episode)
 LONG = ["source", "intersection", "penetration", "demand_vph", "metric", "controller", "value"]
@@ -213,6 +217,24 @@ def claims(paper: pd.DataFrame) -> list[Claim]:
     return out
 
 
+def planner_claims(rows: pd.DataFrame) -> list[Claim]:
+    """The lines beyond the paper on the planner (PLANNER_LINES), per metric of the paper's Tables
+    3 and 4 (METRIC_NAMES), in every cell of those tables (Intersection I, every demand; II at
+    900 veh/h) our rows have the planner in; a line whose other row lacks the cell is not scored."""
+    planner = rows[rows["controller"] == "planner"]
+    in_tables = (planner["intersection"] == TABLE3[1]) | (
+        (planner["intersection"] == TABLE4[1]) & (planner["demand_vph"] == TABLE4[2])
+    )
+    keys = ["intersection", "penetration", "demand_vph"]
+    cells = planner.loc[in_tables, keys].drop_duplicates().sort_values(keys).itertuples(index=False)
+    return [
+        Claim("beyond", x, float(p), float(d), metric, model, reference, 1)
+        for x, p, d in cells
+        for model, reference in PLANNER_LINES
+        for metric in METRIC_NAMES
+    ]
+
+
 def verdict(lo: float, hi: float, direction: int) -> str:
     """On the interval [lo, hi] of the difference reference - model: `direction` +1 claims it
     positive (the model below), -1 negative."""
@@ -303,10 +325,11 @@ def score(claim: Claim, cells: Cells) -> dict | None:
 
 
 def scorecard(paper: pd.DataFrame, rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
-    """Every claim scored on our per-episode rows, and how many claims of the paper could not be
-    scored (a cell not in our rows)."""
+    """Every claim (the paper's and the lines beyond it, `claims`, then the planner's lines,
+    `planner_claims`) scored on our per-episode rows, and how many claims of the paper could not
+    be scored (a cell not in our rows)."""
     lines, missing, cells = [], 0, Cells(rows)
-    for claim in claims(paper):
+    for claim in (*claims(paper), *planner_claims(rows)):
         line = score(claim, cells)
         if line is None:
             missing += claim.source != "beyond"
@@ -323,7 +346,8 @@ SECTIONS = {
     "table3": "Table 3: HGRL against each model the paper prints, Intersection I",
     "table4": "Table 4: HGRL against each model the paper prints, Intersection II, 900 veh/h",
     "table6": "Table 6: the ablation ranking per metric as adjacent pairs, Intersection I, 900 veh/h, p 1.0",
-    "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction",
+    "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction; the "
+    "planner (a clairvoyant reference) against the resolver alone, and HGRL against the planner",
 }
 
 
@@ -353,9 +377,13 @@ METHOD = (
     "95 % interval of a paired bootstrap (the two rows compared seed by seed, each learned row resampled over "
     "its training runs). Verdict on the interval of the difference: **holds** if it lies on the paper's side of "
     "0, **does not hold** if on the other side (or is the single point 0: the two rows equal on every run and "
-    "seed), **undecided** if it contains 0. Beyond the paper (no paper figure; the claim is HGRL below): HGRL "
-    "against the resolver alone (every CAV Go, the same conflict resolver) and against NoTL on the `allway_stop` "
-    "junction, in every cell the paper prints HGRL in. Note: unfinished trips of a row (the IQM per episode), "
+    "seed), **undecided** if it contains 0. Beyond the paper (no paper figure; the claim is the first row below the "
+    "second): HGRL against the resolver alone (every CAV Go, the same conflict resolver) and against NoTL on the "
+    "`allway_stop` junction, in every cell the paper prints HGRL in; and in every cell of Tables 3 and 4 the planner "
+    "was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that knows the future "
+    "arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone (Planner < "
+    "Resolver), and HGRL against the planner (HGRL < Planner) where both rows exist. Note: unfinished trips of a "
+    "row (the IQM per episode), "
     "whose travel time is then that of the few vehicles that crossed.\n"
 )
 

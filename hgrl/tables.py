@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from hgrl.config import ConfigError
-from hgrl.methods import LABELS, LEARNED, VARIANTS
+from hgrl.methods import CLAIRVOYANT, LABELS, LEARNED, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
 from hgrl.stats import cell_stats, iqm, iqm_interval, score_frame, score_matrix
 from hgrl.study import RUN_NAME
@@ -16,12 +16,20 @@ from hgrl.study import RUN_NAME
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
 AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "hgrl_team")
-# Rows at the rates they were trained for (params.yaml `hdv`), beside the rows of every rate.
-AT_SOME_RATES = ("hgrl_hdv",)
+# Rows at the rates their rows have, beside the rows of every rate: HGRL with HDV nodes at the
+# rates it was trained for (params.yaml `hdv`), the planner at the cells of its `evaluate_planner`
+# stages (a clairvoyant reference, methods.CLAIRVOYANT).
+AT_SOME_RATES = ("hgrl_hdv", "planner")
 AT_A_RATE = (*AT_EVERY_RATE, *AT_SOME_RATES)
-# The learned rows, compared with the resolver alone in "What learning changed".
-LEARNED_ROWS = tuple(c for c in (*AT_A_RATE, *AT_FULL_PENETRATION) if c in LEARNED)
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
+# Rows of Tables 3 and 4, and the rows that belong to Table 6 only; any other controller with
+# rows at the tables' cells is an error (a new method needs its place in the order above).
+MAIN_ROWS = (*AT_A_RATE, *AT_FULL_PENETRATION)
+ABLATION_ONLY = tuple(c for c in ABLATION if c not in MAIN_ROWS)
+# The rows compared with the resolver alone in "What learning changed": the learned rows, and the
+# planner (the resolver with a lookahead: what a Stop/Go policy over the resolver could gain).
+LEARNED_ROWS = tuple(c for c in MAIN_ROWS if c in LEARNED)
+VS_RESOLVER_ROWS = (*LEARNED_ROWS, *CLAIRVOYANT)
 
 
 def _cells(rows: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
@@ -39,10 +47,18 @@ def _wide(cells: pd.DataFrame, row_keys: list[str], demands) -> pd.DataFrame:
 
 
 def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
-    """Rows by penetration (the study's rates, and any other a row of AT_SOME_RATES was trained
-    at), the rows of a rate in AT_A_RATE order, then the rows at full penetration."""
+    """Rows by penetration (the study's rates, and any other a row of AT_SOME_RATES has), the rows
+    of a rate in AT_A_RATE order, then the rows at full penetration. A row with no place in that
+    order is refused, not dropped."""
     rates = sorted(set(penetrations) | {p for c, p in frame.index if c in AT_SOME_RATES})
     order = [(c, p) for p in rates for c in AT_A_RATE] + [(c, 1.0) for c in AT_FULL_PENETRATION]
+    unplaced = [k for k in frame.index if k not in set(order)]
+    if unplaced:
+        c, p = unplaced[0]
+        raise ConfigError(
+            f"tables: controller {c!r} at penetration {p:g} has rows but no place in Tables 3/4 "
+            "(hgrl.tables.AT_EVERY_RATE / AT_SOME_RATES / AT_FULL_PENETRATION)"
+        )
     present = [k for k in order if k in frame.index]
     out = frame.loc[present].reset_index()
     out.insert(0, "model", [LABELS[c] for c in out["controller"]])
@@ -52,7 +68,7 @@ def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
 def main_table(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
     """Table 3 (Intersection I, every demand) or Table 4 (Intersection II at 900 veh/h)."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
-    sel = sel[sel["controller"].isin(AT_A_RATE) | (sel["penetration"] == 1.0)]
+    sel = sel[~sel["controller"].isin(ABLATION_ONLY)]
     cells = _cells(sel, ["controller", "penetration", "demand_vph"])
     return _order(_wide(cells, ["controller", "penetration"], demands), penetrations)
 
@@ -73,16 +89,17 @@ def ablation_table(rows: pd.DataFrame, intersection: str = "I", demand: float = 
 
 
 def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
-    """What learning changed, per learned row of a main table: the share of its decisions executed
-    otherwise than the resolver alone would have (`resolver_diff_share`), and its travel time
-    minus the resolver row's, paired by evaluation seed (same scenario); IQM over training runs x
-    evaluation seeds with the stratified bootstrap interval. Columns
-    d<demand>_resolver_diff_share[_lo|_hi], d<demand>_travel_vs_resolver_s[_lo|_hi]."""
+    """What learning changed, per learned row of a main table and the planner's: the share of its
+    decisions executed otherwise than the resolver alone would have (`resolver_diff_share`), and
+    its travel time minus the resolver row's, paired by evaluation seed (same scenario); IQM over
+    training runs x evaluation seeds with the stratified bootstrap interval (over the seeds for
+    the planner, which has one run). Columns d<demand>_resolver_diff_share[_lo|_hi],
+    d<demand>_travel_vs_resolver_s[_lo|_hi]."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
     base = sel[sel["controller"] == "resolver"].groupby(["penetration", "demand_vph", "seed"])["travel_time_s"].mean()
     out = []
-    for c in LEARNED_ROWS:
-        if c in AT_SOME_RATES:  # the rates it was trained at
+    for c in VS_RESOLVER_ROWS:
+        if c in AT_SOME_RATES:  # the rates its rows have
             rates = sorted(sel.loc[sel["controller"] == c, "penetration"].unique())
         else:
             rates = penetrations if c in AT_EVERY_RATE else (1.0,)

@@ -59,8 +59,8 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
     return (
         f"# {title}\n\n{scale}. Each cell: the interquartile mean (IQM) over training runs (seeds "
         f"{', '.join(str(s) for s in cfg.train.seeds)}) x evaluation seeds {seeds}, and in brackets its 95 % "
-        "stratified bootstrap interval over the training runs (rliable's method; for a rule, which has no "
-        "training run, over the evaluation seeds). Travel and waiting time in s, fuel in mL, over every "
+        "stratified bootstrap interval over the training runs (rliable's method; for a rule or the planner, which "
+        "have no training run, over the evaluation seeds). Travel and waiting time in s, fuel in mL, over every "
         "vehicle of the measured window; "
         "depart delay (s, the insertion backlog) and unfinished trips (vehicles of the window that never "
         "left) show where a low travel time comes from keeping vehicles out. "
@@ -262,11 +262,14 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
         if effect is not None and not effect.empty:
             _write_csv(out / "tables" / f"{name}_vs_resolver.csv", effect)
             text += (
-                "\n## What learning changed\n\nPer learned row: the share of its decisions executed otherwise than "
-                "the resolver alone (every CAV Go) would have executed them in the same state, and its travel "
-                "time minus the resolver row's (s), paired by evaluation seed; IQM [95 % interval] as above. A "
-                "negative travel difference whose interval excludes 0 is a gain learning made over the rule.\n\n"
-                + tables.to_markdown(effect, digits=2)
+                "\n## What learning changed\n\nPer learned row, and the planner's: the share of its decisions "
+                "executed otherwise than the resolver alone (every CAV Go) would have executed them in the same "
+                "state, and its travel time minus the resolver row's (s), paired by evaluation seed; IQM [95 % "
+                "interval] as above. A negative travel difference whose interval excludes 0 is a gain learning "
+                "made over the rule. The planner (the resolver with a lookahead that knows the future arrivals: "
+                "a clairvoyant reference, not a deployable controller; docs/planner.md) is shown at the cells it "
+                "was evaluated at: its difference is what a Stop/Go policy over the resolver could gain with "
+                "that foresight.\n\n" + tables.to_markdown(effect, digits=2)
             )
         _write_text(out / "tables" / f"{name}.md", text)
         print(f"{name}: {len(frame)} rows", flush=True)

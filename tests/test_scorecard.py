@@ -154,3 +154,35 @@ def test_two_rules_are_compared_seed_by_seed():
     assert tuple(np.percentile(boot[:, 0], [2.5, 97.5])) == pytest.approx(iqm_interval(learned)[1:])
     with pytest.raises(ValueError, match="same tasks"):
         paired_iqm_replicates(b, b[:, :3])
+
+
+def test_lines_beyond_the_paper_on_the_planner_at_the_cells_it_has():
+    rows = _rows(BASE | {"planner": 33.0})
+    # the planner and the resolver also at II, p 0.7 (no HGRL rows there), and the planner at
+    # 600 veh/h on II (not a cell of Table 4)
+    other = rows[rows.controller.isin(["planner", "resolver"])].assign(penetration=0.7)
+    off_table = rows[rows.controller == "planner"].assign(demand_vph=600.0)
+    card, missing = scorecard.scorecard(scorecard.read_paper(PAPER), pd.concat([rows, other, off_table]))
+    assert missing == 123 - 12  # the planner's lines are beyond the paper: never counted as missing
+    planner = card[(card.source == "beyond") & ((card.model == "planner") | (card.reference == "planner"))]
+    cells = list(zip(planner["penetration"], planner["claim"], planner["metric"], strict=True))
+    assert cells == [
+        (0.7, "Planner < Resolver", "travel_time_s"),
+        (0.7, "Planner < Resolver", "waiting_time_s"),
+        (0.7, "Planner < Resolver", "fuel_ml"),
+        (1.0, "Planner < Resolver", "travel_time_s"),
+        (1.0, "Planner < Resolver", "waiting_time_s"),
+        (1.0, "Planner < Resolver", "fuel_ml"),
+        (1.0, "HGRL < Planner", "travel_time_s"),  # only where both rows exist
+        (1.0, "HGRL < Planner", "waiting_time_s"),
+        (1.0, "HGRL < Planner", "fuel_ml"),
+    ]
+    assert (planner["demand_vph"] == 900.0).all() and planner["paper_model"].isna().all()
+    # the planner 33 + 2 per seed against the resolver's 32 + 2: above it on every seed
+    assert set(planner.loc[planner.claim == "Planner < Resolver", "verdict"]) == {"does not hold"}
+    # HGRL 30 (+1 for run 1) against the planner's 33, seed by seed
+    assert set(planner.loc[planner.claim == "HGRL < Planner", "verdict"]) == {"holds"}
+    travel = planner[(planner.claim == "HGRL < Planner") & (planner.metric == "travel_time_s")].iloc[0]
+    assert travel["ours_reference"] == pytest.approx(35.0)  # IQM of 33, 35, 37
+    md = scorecard.to_markdown(card, missing, "")
+    assert "| II | 0.7 | 900 | travel time | Planner < Resolver | – |" in md

@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from hgrl import tables
+from hgrl.config import ConfigError
 from hgrl.methods import LEARNED
 from hgrl.metrics import SAFETY_METRICS
 from hgrl.stats import iqm_interval
@@ -206,3 +207,69 @@ def test_the_markdown_puts_the_safety_measures_in_a_block_of_their_own(rows):
     assert {f"d{d}_{m}" for d in (600, 900, 1200) for m in SAFETY_METRICS} <= set(safety.columns)
     assert "d900_travel_time_s" not in safety
     assert len(general.columns) + len(safety.columns) == len(frame.columns) + 2
+
+
+def _planner_rows(rows: pd.DataFrame, base: float = 33.0) -> pd.DataFrame:
+    """The fixture's resolver rows at Intersection I, p 1.0 (every demand) as planner rows: one
+    run, the same seeds, travel time shifted to `base` plus the resolver's per-seed offsets."""
+    planner = rows[(rows.controller == "resolver") & (rows.intersection == "I") & (rows.penetration == 1.0)].copy()
+    planner["controller"] = "planner"
+    planner["travel_time_s"] += base - 35.0
+    planner["planner_changed"] = planner["seed"] - 99
+    return pd.concat([rows, planner], ignore_index=True)
+
+
+def test_the_planner_row_is_shown_at_the_cells_it_was_evaluated_at_only(rows):
+    with_planner = _planner_rows(rows)
+    t3 = tables.main_table(with_planner, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    at = list(zip(t3["model"], t3["penetration"], strict=True))
+    assert ("Planner", 1.0) in at and ("Planner", 0.5) not in at
+    assert at[at.index(("HGRL", 1.0)) + 1] == ("Planner", 1.0)  # after the rows of every rate, before TL
+    assert len(t3) == len(tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)) + 1
+    row = t3[t3.model == "Planner"].iloc[0]
+    assert row["d900_travel_time_s"] == pytest.approx(iqm_interval(_cell(with_planner, "planner", 1.0, 900.0))[0])
+    assert "Planner" not in set(tables.main_table(with_planner, "II", (900.0,), PENETRATIONS)["model"])
+    effect = tables.vs_resolver(with_planner, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    assert list(effect.loc[effect.model == "Planner", "penetration"]) == [1.0]  # the last row: after the learned
+    assert effect["model"].iloc[-1] == "Planner"
+    assert "Planner" not in set(tables.vs_resolver(with_planner, "II", (900.0,), PENETRATIONS)["model"])
+
+
+def test_the_planners_difference_to_the_resolver_is_paired_by_seed():
+    """A tiny table: the resolver and the planner at one cell, four seeds (one run each)."""
+    resolver = [30.0, 28.0, 32.0, 29.0]
+    planner = [30.5, 27.0, 34.0, 30.0]  # minus the resolver, seed by seed: +0.5, -1.0, +2.0, +1.0
+    out = []
+    for controller, travel, share in (("resolver", resolver, 0.0), ("planner", planner, 0.01)):
+        for i, t in enumerate(travel):
+            rec = {"controller": controller, "intersection": "I", "demand_vph": 900.0, "penetration": 1.0}
+            out.append(rec | {"seed": 100 + i, "travel_time_s": t, "resolver_diff_share": share * (i + 1)})
+    effect = tables.vs_resolver(pd.DataFrame(out), "I", (900.0,), (1.0,))
+    assert list(effect["model"]) == ["Planner"]
+    row = effect.iloc[0]
+    # IQM of (-1.0, 0.5, 1.0, 2.0): the middle two, (0.5 + 1.0) / 2
+    assert row["d900_travel_vs_resolver_s"] == pytest.approx(0.75)
+    assert -1.0 <= row["d900_travel_vs_resolver_s_lo"] < 0.75 < row["d900_travel_vs_resolver_s_hi"] <= 2.0
+    # the interval over the seeds of the paired differences (one run: the seeds resampled)
+    assert (row["d900_travel_vs_resolver_s_lo"], row["d900_travel_vs_resolver_s_hi"]) == pytest.approx(
+        iqm_interval(np.array([[0.5, -1.0, 2.0, 1.0]]))[1:]
+    )
+    assert row["d900_resolver_diff_share"] == pytest.approx(0.025)  # IQM of 0.01 ... 0.04
+
+
+@pytest.mark.parametrize(
+    ("controller", "penetration", "message"),
+    [
+        ("hgrl_team", 0.5, "'hgrl_team' at penetration 0.5 has rows but no place in Tables 3/4"),
+        ("new_method", 1.0, "'new_method' at penetration 1 has rows but no place in Tables 3/4"),
+    ],
+)
+def test_a_method_with_rows_and_no_place_in_the_order_fails(rows, controller, penetration, message):
+    extra = rows[(rows.controller == "resolver") & (rows.intersection == "I") & (rows.penetration == 0.5)].copy()
+    extra["controller"], extra["penetration"] = controller, penetration
+    with pytest.raises(ConfigError, match=message):
+        tables.main_table(pd.concat([rows, extra]), "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    # the ablation variants at the tables' cells belong to Table 6: not an error, not a row
+    assert not set(tables.ABLATION_ONLY) & set(
+        tables.main_table(rows, "I", (900.0,), PENETRATIONS)["model"].str.lower()
+    )
