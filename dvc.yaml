@@ -969,73 +969,74 @@ stages:
           cache: false
 
   evaluate_planner:  # beyond the paper: the lookahead planner over the resolver, a clairvoyant reference row
-    foreach:
-      I-1.0: {intersection: I, penetration: 1.0}
-      I-0.7: {intersection: I, penetration: 0.7}
-      II-1.0: {intersection: II, penetration: 1.0}
-    do:
-      cmd: python -m pipeline.evaluate --controller planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-planner.csv
-      deps:
-        - data/scenarios
-        - pipeline/__init__.py
-        - pipeline/common.py
-        - pipeline/evaluate.py
-        - hgrl/__init__.py
-        - hgrl/atomic.py
-        - hgrl/baselines/__init__.py
-        - hgrl/baselines/planner.py
-        - hgrl/baselines/rules.py
-        - hgrl/baselines/wang.py
-        - hgrl/baselines/yan.py
-        - hgrl/checkpoint.py
-        - hgrl/config.py
-        - hgrl/conflicts.py
-        - hgrl/controllers.py
-        - hgrl/env/__init__.py
-        - hgrl/env/core.py
-        - hgrl/env/faults.py
-        - hgrl/env/features.py
-        - hgrl/env/lookahead.py
-        - hgrl/env/planning.py
-        - hgrl/env/resolver.py
-        - hgrl/env/reward.py
-        - hgrl/env/state.py
-        - hgrl/episode.py
-        - hgrl/evaluation.py
-        - hgrl/graph.py
-        - hgrl/learn/__init__.py
-        - hgrl/learn/dqn.py
-        - hgrl/learn/jobs.py
-        - hgrl/learn/policy.py
-        - hgrl/learn/ppo.py
-        - hgrl/learn/registry.py
-        - hgrl/learn/reinforce.py
-        - hgrl/methods.py
-        - hgrl/metrics.py
-        - hgrl/model.py
-        - hgrl/ray_pool.py
-        - hgrl/scenario.py
-        - hgrl/sim.py
-        - hgrl/stats.py
-        - hgrl/study.py
-      params:
-        - scale
-        - smoke
-        - sumo
-        - scenario
-        - vehicles
-        - env
-        - faults
-        - reward
-        - graph
-        - episode
-        - eval
-        - ablation
-        - safety
-        - planner
-      outs:
-        - data/eval/${item.intersection}-p${item.penetration}-planner.csv:
-            cache: false
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${planner.penetrations}
+    cmd: python -m pipeline.evaluate --controller planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-planner.csv
+    deps:
+      - data/scenarios
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+      - planner.horizon_s
+      - planner.candidates
+      - planner.waiting_m
+      - planner.movements
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-planner.csv:
+          cache: false
 
   tables:
     cmd: python -m pipeline.tables --eval data/eval --logs data/logs --paper data/paper --out data/results

@@ -195,6 +195,7 @@ planner:                        # beyond the paper: the lookahead planner over t
                                 # back in turn (a Stop for its agents) while a conflicting movement has CAVs waiting
   waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
   movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
+  penetrations: [1.0]           # its evaluate_planner stages: these rates on every intersection of `scenario`
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}

@@ -413,9 +413,14 @@ class PlannerConfig:
     waiting_m: float = 30.0  # branch when a conflicting movement has a CAV this close to its line [m]
     # Movements the planner may hold back, per intersection; null: every agent movement.
     movements: dict[str, tuple[str, ...]] | None = None
+    # The rates its evaluate_planner stages run at, on every intersection of `scenario` (its row in Tables 3 and 4).
+    penetrations: tuple[float, ...] = (1.0,)
 
     def validate(self, key: str) -> None:
         _require(math.isfinite(self.horizon_s) and self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
+        _require(len(self.penetrations) >= 1, f"{key}.penetrations", "needs at least one rate")
+        for pen in self.penetrations:
+            check_penetration(pen, f"{key}.penetrations")
         _require(len(self.candidates) > 0, f"{key}.candidates", "empty candidate set")
         for c in self.candidates:
             _require(

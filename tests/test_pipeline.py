@@ -72,6 +72,7 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
+    out |= {f"evaluate_planner@{x}-{p}" for x in xs for p in params["planner"]["penetrations"]}
     return out
 
 
@@ -90,7 +91,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2) + 6 + 12
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2) + 6 + 12 + 2
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -113,6 +114,7 @@ REDUCED = {
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
     "train": {"seeds": [0, 1]},
     "hdv": {"intersection": "II", "penetrations": [0.5]},
+    "planner": {"horizon_s": 10.0},
     "robustness": {
         "intersection": "II",
         "penetrations": [1.0],

@@ -78,6 +78,8 @@ def test_planner_is_one_registry_entry():
         ({"candidates": ["hold_each"]}, "planner.candidates"),
         ({"candidates": ["resolver", "everything"]}, "planner.candidates"),
         ({"waiting_m": 0.0}, "planner.waiting_m"),
+        ({"penetrations": ()}, "planner.penetrations"),
+        ({"penetrations": (1.5,)}, "planner.penetrations"),
     ],
 )
 def test_bad_planner_params_name_the_key(cfg, changes, key):
