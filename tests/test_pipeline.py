@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -14,8 +13,10 @@ import pandas as pd
 import pytest
 import yaml
 
-from hgrl import checkpoint
+from hgrl import checkpoint, config
 from hgrl.recording import trace_reader
+from pipeline import first_look
+from pipeline.first_look import build_project, stages_run, write_params
 
 ROOT = Path(__file__).resolve().parent.parent
 ENV = {
@@ -39,26 +40,10 @@ def dvc(cwd: Path, *args: str, check: bool = True) -> subprocess.CompletedProces
     return run(cwd, sys.executable, "-m", "dvc", *args, check=check)
 
 
-def stages_run(out: str) -> list[str]:
-    return [line.split("'")[1] for line in out.splitlines() if line.startswith("Running stage '")]
-
-
 @pytest.fixture
 def project(tmp_path) -> Path:
     """A fresh git + DVC repository holding the project's pipeline, code and params."""
-    repo = tmp_path / "repo"
-    repo.mkdir()
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "dvc.lock")
-    for name in ("hgrl", "pipeline", "scenarios"):
-        shutil.copytree(ROOT / name, repo / name, ignore=ignore)
-    for name in ("dvc.yaml", "params.yaml", ".gitignore", ".dvcignore"):
-        shutil.copy(ROOT / name, repo / name)
-    shutil.copytree(ROOT / "data" / "paper", repo / "data" / "paper")  # the paper's figures: an input
-    run(repo, "git", "init", "-q")
-    dvc(repo, "init", "-q")
-    run(repo, "git", "add", "-A")
-    run(repo, "git", "commit", "-qm", "pipeline")
-    return repo
+    return build_project(tmp_path / "repo", ROOT, env=ENV)
 
 
 def expected_stages(params: dict) -> set[str]:
@@ -103,6 +88,32 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     assert set(listed) - rob == {"scenarios"} | trainings  # it reads data/policies, every training's output
 
 
+def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_path):
+    repo = first_look.prepare(tmp_path / "look")
+    assert not (repo / "dvc.lock").exists() and not (repo / "data" / "results").exists()
+    assert run(repo, "git", "log", "--format=%s").stdout.split() == ["pipeline"]
+    listed = stages_run(dvc(repo, "repro", "--dry").stdout)
+    kinds = [first_look.stage_kind(name) for name in listed]
+    every = first_look.dvc_stage_kinds(ROOT)
+    assert set(kinds) == every and len(every) == 19
+    # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
+    assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
+    assert len(listed) == len(every) + 2 == 21
+    cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
+    assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.iterations == 1
+    assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
+    # a used folder is refused, before anything is written into it
+    done = subprocess.run(
+        [sys.executable, "-m", "pipeline.first_look", "--out", str(repo)], cwd=ROOT, env=ENV, capture_output=True
+    )
+    err = done.stderr.decode()
+    assert done.returncode == 2 and err.count("\n") == 1 and f"--out {repo}: exists and is not an empty folder" in err
+    assert not (repo / "dvc.lock").exists()
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(first_look.ProjectError, match="not an empty folder"):
+        build_project(tmp_path / "file")
+
+
 REDUCED = {
     "scenario": {"intersections": ["II"], "penetrations": [1.0], "demand_vph": {"I": [600], "II": [900]}},
     "episode": {"horizon_s": 80.0, "warmup_s": 10.0, "drain_max_s": 80.0},
@@ -124,13 +135,6 @@ REDUCED = {
         "train_level": 0.5,
     },
 }
-
-
-def write_params(repo: Path, changes: dict) -> None:
-    params = yaml.safe_load((repo / "params.yaml").read_text())
-    for section, values in changes.items():
-        params[section] = {**params[section], **values} if isinstance(values, dict) else values
-    (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
 
 
 def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
