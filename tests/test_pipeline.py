@@ -92,7 +92,7 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     repo = first_look.prepare(tmp_path / "look")
     assert not (repo / "dvc.lock").exists() and not (repo / "data" / "results").exists()
     assert run(repo, "git", "log", "--format=%s").stdout.split() == ["pipeline"]
-    listed = stages_run(dvc(repo, "repro", "--dry").stdout)
+    listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
     assert set(kinds) == every and len(every) == 19
