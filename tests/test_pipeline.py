@@ -149,7 +149,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
         "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
-        *("Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
+        *("Resolver", "Wang", "HGRL", "Planner", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
         "HGRL + team reward",
     ]
     assert list(table4["penetration"])[:2] == [0.5, 1.0]
@@ -160,7 +160,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     md = (res / "tables" / "table4.md").read_text()
     assert "Scale: default" in md and "interquartile mean" in md and "## What learning changed" in md
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
-    assert list(effect["model"]) == ["Wang", "HGRL", "HGRL + HDV nodes", "Yan", "HGRL + team reward"]
+    assert list(effect["model"]) == ["Wang", "HGRL", "HGRL + HDV nodes", "Yan", "HGRL + team reward", "Planner"]
     share = effect.set_index("model")["d900_resolver_diff_share"]
     assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
     # the scorecard: Table 4 at p 1.0 (the one rate here) and the lines beyond the paper; Tables 3 and 6 are
@@ -212,7 +212,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     ]
     (plot,) = plots["data/results/plots/II_travel_time_s.csv"]
     series = {r["series"] for r in plot["content"]["data"]["values"]}
-    models = ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)"]
+    models = ["Resolver", "Wang", "HGRL", "Planner", "TL", "NoTL (priority)", "NoTL (all-way stop)"]
     assert series == {f"{m}, 900 veh/h" for m in models}
     assert plot["content"]["spec"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
     assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
