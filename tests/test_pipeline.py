@@ -212,7 +212,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     ]
     (plot,) = plots["data/results/plots/II_travel_time_s.csv"]
     series = {r["series"] for r in plot["content"]["data"]["values"]}
-    models = ["Resolver", "Wang", "HGRL", "Planner", "TL", "NoTL (priority)", "NoTL (all-way stop)"]
+    models = ["Resolver", "Wang", "HGRL", "TL", "NoTL (priority)", "NoTL (all-way stop)"]  # the planner is not drawn
     assert series == {f"{m}, 900 veh/h" for m in models}
     assert plot["content"]["spec"]["layer"][0]["mark"]["type"] == "area"  # the 95 % CI band
     assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
