@@ -148,7 +148,7 @@ ablation:                       # paper Table 6: the variants trained and evalua
   demand_vph: 900
   methods: [drl, gnn, grl, grl_a, grl_sat]   # HGRL's row comes from its main run
 record:                         # evaluation episodes written as rerun recording + MCAP trace (stage `record`)
-  controller: hgrl              # its checkpoint: data/models/<intersection>-p<penetration>-<controller>
+  controller: hgrl              # its policy: data/policies/<intersection>-p<penetration>-<controller>/s<train_seed>.pt
   intersection: I
   penetration: 1.0
   demand_vph: 900
@@ -161,7 +161,7 @@ robustness:                     # beyond the paper: the models trained without f
   learned: [hgrl, wang]         # they observe: evaluated under every fault level
   rules: [resolver, tl, notl]   # the truth drives them: evaluated under HDV variability only
   faults: [position_noise_m, speed_noise_mps, delay_steps, loss_prob, hdv_variability]   # a stage each
-  levels:                       # per fault; level 0 (stage robustness_evaluate@none) is fault-free;
+  levels:                       # per fault; level 0 (stage robustness_baseline) is fault-free;
                                 # hdv_variability (faults.hdv) is on or off
     position_noise_m: [1.0, 3.0]
     speed_noise_mps: [1.0, 3.0]

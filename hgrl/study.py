@@ -24,8 +24,8 @@ RUN_NAME = re.compile(r"[A-Za-z]+-p[0-9.]+-[a-z_]+-s[0-9]+")  # what run_name gi
 
 
 def cell_name(intersection: str, penetration: float, method: str) -> str:
-    """The name of one method's cell: its folder of training runs under data/models (one
-    s<seed> folder each) and data/logs (one s<seed>.csv each), its rows under data/eval."""
+    """The name of one method's cell: its folder of policy files under data/policies (one
+    s<seed>.pt each) and data/logs (one s<seed>.csv each), its rows under data/eval."""
     return f"{intersection}-p{penetration}-{method}"
 
 

@@ -1,5 +1,5 @@
 """Evaluate controllers on one intersection and penetration over demands and seeds: a per-episode
-CSV and the summary (mean +- 95 % CI per cell) printed."""
+CSV and the summary (IQM and 95 % bootstrap interval per cell) printed."""
 
 from __future__ import annotations
 
