@@ -67,6 +67,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
@@ -82,6 +83,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios
@@ -132,6 +134,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
@@ -147,6 +150,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios
@@ -161,6 +165,7 @@ stages:
       - ppo.workers
       - ppo.episodes_per_update
       - ppo.horizon_s
+      - ppo.drain_s
       - ppo.torch_threads
       - wang
     outs:
@@ -199,6 +204,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
@@ -214,6 +220,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios
@@ -228,6 +235,7 @@ stages:
       - ppo.workers
       - ppo.episodes_per_update
       - ppo.horizon_s
+      - ppo.drain_s
       - ppo.torch_threads
       - yan
     outs:
@@ -266,6 +274,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
@@ -281,6 +290,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios
@@ -330,6 +340,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
@@ -345,6 +356,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios
@@ -395,6 +407,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
@@ -410,6 +423,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios

@@ -70,7 +70,7 @@ model:                          # SPEC section 5; the variant (hgrl, drl, gnn, g
   top_k: 4                      # conflict neighbours kept per node by the sparse attention
   gat_heads: 1
 ppo:                            # SPEC section 6
-  iterations: 10                # training budget: PPO updates (what fits the default `dvc repro` in 2 h here, see README)
+  max_iterations: 80            # the cap: a run ends at its plateau (train) or after this many PPO updates
   workers: 2                    # rollout subprocesses or Ray actors (one libsumo each; on Ray, more than the cores)
   episodes_per_update: 2        # episodes per update (the algorithm's batch); the workers share them, so more workers
                                 # run them sooner and change no result (a worker beyond this many idles)
@@ -78,7 +78,8 @@ ppo:                            # SPEC section 6
   drain_s: 120.0                # a training episode ends at most this long after its horizon (episode.drain_max_s
                                 # is for evaluation); agents still acting are truncated, their return bootstrapped
   learning_rate: 3.0e-4
-  anneal_lr: true
+  anneal_lr: true               # linearly over max_iterations, from learning_rate to learning_rate x lr_final_frac
+  lr_final_frac: 0.1            # > 0: the step cannot vanish before the cap (so a run learns until its plateau)
   gamma: 0.99
   gae_lambda: 0.95
   clip_coef: 0.2
@@ -93,7 +94,7 @@ ppo:                            # SPEC section 6
   compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
 wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
                                 # (rollouts as ppo.workers / episodes / horizon)
-  iterations: 10                # updates, each after ppo.episodes_per_update episodes (the 2 h budget, as ppo)
+  max_iterations: 80            # the cap, as ppo.max_iterations (an update after ppo.episodes_per_update episodes)
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
   gamma: 0.99
@@ -104,7 +105,8 @@ wang:                           # the Wang baseline: distributional dueling doub
   target_update: 500            # gradient steps between target syncs
   epsilon_start: 1.0
   epsilon_end: 0.02
-  epsilon_fraction: 0.5         # epsilon decays linearly over this share of the iterations
+  epsilon_updates: 10           # epsilon decays linearly to epsilon_end over this many updates, whatever the cap
+                                # (<= train.min_updates: the plateau test wants epsilon at its floor)
   max_grad_norm: 10.0
   num_atoms: 51                 # distributional DQN (C51) over this many return atoms, as their RLlib run (1: expected value)
   v_min: -10.0                  # the atoms' support (RLlib's defaults)
@@ -114,7 +116,7 @@ wang:                           # the Wang baseline: distributional dueling doub
   prioritized_replay_eps: 1.0e-6
   torch_threads: 2              # update threads (the rollout workers idle meanwhile; the same sums every run)
 yan:                            # the Yan baseline: the original's policy gradient, full penetration only (rollouts as ppo.*)
-  iterations: 10                # as ppo.iterations
+  max_iterations: 60            # the cap, as ppo.max_iterations (the original: 200 updates of 256 episodes)
   hidden: [64, 64]              # MLP, tanh (the original's FFN)
   accelerations: [-3.5, 0.0, 1.5]  # the three levels [m/s^2]
   learning_rate: 1.0e-3         # RMSprop, as the original
@@ -129,12 +131,15 @@ hdv:                            # beyond the paper: the hgrl_hdv variant, HGRL t
   penetrations: [0.5, 0.7]      # evaluate_hdv)
 train:                          # the training runs of every learned cell
   seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
-  plateau_window: 5             # a run has plateaued when, between its last two windows of this many updates,
-  plateau_return_tol: 0.05      # the mean reward per decision changed by at most this (relative) or within
-                                # the windows' noise (2 standard errors), and
-  plateau_entropy_tol: 0.02     # the mean policy entropy by at most this [nats]
-  stop_at_plateau: false        # end a run there; off: a flat curve can also be a policy that has not started
-                                # to learn (I, p 0.5: entropy flat at 0.65, "plateau" at update 10)
+  min_updates: 20               # the plateau test (hgrl/learn/plateau.py) holds after this many updates at the
+                                # earliest (a flat start is a policy that has not begun to learn)
+  plateau_window: 10            # over the last this many updates: the return's OLS slope not significantly > 0
+                                # (95 % t-interval reaching 0), and the policy settled, by the learner's rule:
+  plateau_entropy_tol: 0.02     # PPO, PG: entropy slope not significantly < 0, or its fitted change within this [nats]
+  plateau_loss_tol: 0.1         # DQN: epsilon at its floor, TD-loss slope not significant or its fitted change
+                                # within this share of its mean, and
+  plateau_action_tol: 0.02      # the greedy actions an update changes (losses/greedy_change) at most this share
+  stop_at_plateau: true         # end a run at its plateau; off: train every run to its cap (the flag still logged)
   hold_bound: false             # training episodes with the hold bound (env.max_hold_s) too; off: it is a
                                 # shield of evaluation only. Trained with it, HGRL learns to Stop and be released
                                 # (I p1.0, 15 updates: 40.1 / 59.6 / 87.5 s for all three seeds, the resolver 22.9 / 31.0 / 47.1)
@@ -196,10 +201,17 @@ planner:                        # beyond the paper: the lookahead planner over t
   waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
   movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
   penetrations: [1.0]           # its evaluate_planner stages: these rates on every intersection of `scenario`
-scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
+scale: default                  # default (every run to its plateau) | quick | smoke: `dvc exp run -S scale=quick`
+                                # applies the section of that name below over the rest
+quick:                          # the short budget for a small machine: 10 updates per run, not converged (tables say so)
+  ppo: {max_iterations: 10}
+  wang: {max_iterations: 10, epsilon_updates: 5}
+  yan: {max_iterations: 10}
+  train: {min_updates: 10, stop_at_plateau: false}
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}
-  ppo: {iterations: 1, horizon_s: 60.0, workers: 0, episodes_per_update: 1}   # episodes in the trainer: no worker start-up
-  wang: {iterations: 1, learning_starts: 100}
-  yan: {iterations: 1}
+  ppo: {max_iterations: 1, horizon_s: 60.0, workers: 0, episodes_per_update: 1}   # episodes in the trainer: no worker start-up
+  wang: {max_iterations: 1, learning_starts: 100, epsilon_updates: 1}
+  yan: {max_iterations: 1}
+  train: {min_updates: 1}
   eval: {seeds: [100, 101], workers: 1}

@@ -23,9 +23,11 @@ TURNS = ("R", "S", "L")
 # SUMO junction types offered for the unsignalized junction (right_before_left deadlocks at
 # high demand with --time-to-teleport -1).
 JUNCTION_TYPES = ("priority", "allway_stop")
-# `scale: smoke` applies the `smoke` section of params.yaml on top of the rest: tiny budgets for
-# a first look at the whole pipeline.
-SCALES = ("default", "smoke")
+# `scale: quick` or `scale: smoke` applies the section of that name of params.yaml on top of the
+# rest: quick, a short budget for a small machine (models not converged); smoke, tiny budgets for a
+# first look at the whole pipeline. `default` is the study's protocol (every run to its plateau).
+SCALES = ("default", "quick", "smoke")
+SCALED = ("quick", "smoke")  # the scales with a section of overrides
 # Where the episodes of training and evaluation run (params.yaml `runtime`).
 BACKENDS = ("local", "ray")
 
@@ -228,13 +230,14 @@ class ModelConfig:
 
 @dataclass(frozen=True)
 class PPOConfig:
-    iterations: int = 40  # training budget: updates of episodes_per_update episodes each
+    max_iterations: int = 80  # the cap: a run ends at its plateau (train) or after this many updates
     workers: int = 2  # rollout subprocesses or Ray actors, one libsumo each (0: in the training process)
     episodes_per_update: int = 2  # the algorithm's batch; workers only say how many run at once
     horizon_s: float = 600.0  # demand horizon of a training episode
     drain_s: float = 120.0  # a training episode ends at most this long after its horizon (agents left: truncated)
     learning_rate: float = 3.0e-4
-    anneal_lr: bool = True
+    anneal_lr: bool = True  # linearly over max_iterations, to learning_rate x lr_final_frac
+    lr_final_frac: float = 0.1  # > 0: the step never vanishes before the cap
     gamma: float = 0.99
     gae_lambda: float = 0.95
     clip_coef: float = 0.2
@@ -249,9 +252,14 @@ class PPOConfig:
     compile: bool = True  # the update's forward and backward compiled by torch.compile (inductor)
 
     def validate(self, key: str) -> None:
-        for name in ("iterations", "episodes_per_update", "update_epochs", "minibatches", "torch_threads"):
+        for name in ("max_iterations", "episodes_per_update", "update_epochs", "minibatches", "torch_threads"):
             _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
         _require(self.workers >= 0, f"{key}.workers", "must be >= 0")
+        _require(
+            0 < self.lr_final_frac <= 1,
+            f"{key}.lr_final_frac",
+            f"must be in (0, 1] (0 would stop learning before the cap), got {self.lr_final_frac}",
+        )
         _require(self.horizon_s > 0, f"{key}.horizon_s", "must be > 0")
         _require(self.drain_s >= 0, f"{key}.drain_s", "must be >= 0")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
@@ -272,7 +280,7 @@ class WangConfig:
     """The Wang baseline's dueling double DQN, distributional (C51) with prioritized replay as the
     original's RLlib run; rollouts use ppo.workers, episodes_per_update, horizon_s."""
 
-    iterations: int = 40
+    max_iterations: int = 80  # the cap (as ppo.max_iterations)
     hidden: tuple[int, ...] = (512, 512, 512)
     learning_rate: float = 5.0e-4
     gamma: float = 0.99
@@ -283,7 +291,7 @@ class WangConfig:
     target_update: int = 500  # gradient steps between target-network syncs
     epsilon_start: float = 1.0
     epsilon_end: float = 0.02
-    epsilon_fraction: float = 0.5  # share of the iterations over which epsilon decays
+    epsilon_updates: int = 10  # epsilon decays linearly to epsilon_end over this many updates (<= train.min_updates)
     max_grad_norm: float = 10.0
     num_atoms: int = 51  # distributional (C51) return atoms; 1 = expected-value DQN
     v_min: float = -10.0  # the atoms' support [v_min, v_max] (RLlib's defaults)
@@ -299,11 +307,19 @@ class WangConfig:
         _require(self.prioritized_replay_alpha >= 0, f"{key}.prioritized_replay_alpha", "must be >= 0")
         _require(0 <= self.prioritized_replay_beta <= 1, f"{key}.prioritized_replay_beta", "must be in [0, 1]")
         _require(self.prioritized_replay_eps > 0, f"{key}.prioritized_replay_eps", "must be > 0")
-        for name in ("iterations", "buffer_size", "batch_size", "train_every", "target_update", "torch_threads"):
+        for name in (
+            "max_iterations",
+            "epsilon_updates",
+            "buffer_size",
+            "batch_size",
+            "train_every",
+            "target_update",
+            "torch_threads",
+        ):
             _require(getattr(self, name) >= 1, f"{key}.{name}", "must be >= 1")
         _require(len(self.hidden) >= 1 and min(self.hidden) >= 1, f"{key}.hidden", "needs positive layer sizes")
         _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
-        for name in ("gamma", "epsilon_start", "epsilon_end", "epsilon_fraction"):
+        for name in ("gamma", "epsilon_start", "epsilon_end"):
             _require(0 <= getattr(self, name) <= 1, f"{key}.{name}", "must be in [0, 1]")
         _require(self.learning_starts >= 0, f"{key}.learning_starts", "must be >= 0")
 
@@ -312,7 +328,7 @@ class WangConfig:
 class YanConfig:
     """The Yan baseline's policy gradient; rollouts use ppo.workers, episodes_per_update, horizon_s."""
 
-    iterations: int = 40
+    max_iterations: int = 60  # the cap (as ppo.max_iterations)
     hidden: tuple[int, ...] = (64, 64)
     accelerations: tuple[float, ...] = (-3.5, 0.0, 1.5)  # [m/s^2]
     learning_rate: float = 1.0e-3
@@ -322,7 +338,7 @@ class YanConfig:
     collision_weight: float = 5.0
 
     def validate(self, key: str) -> None:
-        _require(self.iterations >= 1, f"{key}.iterations", "must be >= 1")
+        _require(self.max_iterations >= 1, f"{key}.max_iterations", "must be >= 1")
         _require(self.minibatches >= 1, f"{key}.minibatches", "must be >= 1")
         _require(len(self.hidden) >= 1 and min(self.hidden) >= 1, f"{key}.hidden", "needs positive layer sizes")
         _require(len(self.accelerations) >= 2, f"{key}.accelerations", "needs at least two levels")
@@ -360,29 +376,38 @@ class HdvConfig:
 
 @dataclass(frozen=True)
 class TrainConfig:
-    """The training runs of every learned cell, and when a run has converged (its plateau).
-
-    A run has plateaued when, between the last two windows of `plateau_window` updates, its
-    mean reward per decision changed by at most `plateau_return_tol` (relative to the earlier
-    window's magnitude) or by no more than the windows' noise (twice the standard error of the
-    difference), and its mean policy entropy by at most `plateau_entropy_tol` nats (the
-    value-based learner has no entropy: its return alone, once its exploration has decayed).
+    """The training runs of every learned cell, and when a run has converged (its plateau,
+    hgrl.learn.plateau): after `min_updates` updates, over the last `plateau_window` updates, the
+    return's least-squares slope is not significantly positive (its 95 % interval reaches 0),
+    and the policy has settled by its learner's rule: PPO and policy gradient, the entropy's slope
+    not significantly negative or its fitted change within `plateau_entropy_tol` nats; DQN,
+    epsilon at its floor, the TD loss's slope not significant or its fitted change within
+    `plateau_loss_tol` of its mean, and the share of greedy actions an update changed at most
+    `plateau_action_tol` on average. A run ends there (`stop_at_plateau`) or at its learner's cap.
     """
 
     seeds: tuple[int, ...] = (0, 1, 2)  # training seeds of every learned cell (one model each)
-    plateau_window: int = 5
-    plateau_return_tol: float = 0.05
-    plateau_entropy_tol: float = 0.02
-    stop_at_plateau: bool = False  # end a run at its plateau (else train the full budget)
+    min_updates: int = 20  # no plateau before this many updates
+    plateau_window: int = 10  # updates whose trends the test reads
+    plateau_entropy_tol: float = 0.02  # [nats] an entropy change over the window this small is settled
+    plateau_loss_tol: float = 0.1  # a TD-loss change over the window this small (relative to its mean) is flat
+    plateau_action_tol: float = 0.02  # mean share of greedy actions an update changed, at most
+    stop_at_plateau: bool = True  # end a run at its plateau (else train to the cap)
     hold_bound: bool = False  # training episodes with env.max_hold_s too (else it applies to evaluation only)
 
     def validate(self, key: str) -> None:
         _require(len(self.seeds) > 0, f"{key}.seeds", "must list at least one seed")
         _require(all(s >= 0 for s in self.seeds), f"{key}.seeds", f"must be >= 0, got {list(self.seeds)}")
         _require(len(set(self.seeds)) == len(self.seeds), f"{key}.seeds", "must not repeat a seed")
-        _require(self.plateau_window >= 1, f"{key}.plateau_window", "must be >= 1")
-        _require(self.plateau_return_tol >= 0, f"{key}.plateau_return_tol", "must be >= 0")
-        _require(self.plateau_entropy_tol >= 0, f"{key}.plateau_entropy_tol", "must be >= 0")
+        _require(self.min_updates >= 1, f"{key}.min_updates", f"must be >= 1, got {self.min_updates}")
+        _require(
+            self.plateau_window >= 3,
+            f"{key}.plateau_window",
+            f"must be >= 3 (a slope's interval needs n - 2 >= 1 degrees of freedom), got {self.plateau_window}",
+        )
+        for name in ("plateau_entropy_tol", "plateau_loss_tol", "plateau_action_tol"):
+            value = getattr(self, name)
+            _require(math.isfinite(value) and value >= 0, f"{key}.{name}", f"must be >= 0, got {value}")
 
 
 @dataclass(frozen=True)
@@ -658,7 +683,7 @@ class Config:
     runtime: RuntimeConfig = field(default_factory=RuntimeConfig)
     faults: FaultsConfig = field(default_factory=FaultsConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
-    scale: str = "default"  # default | smoke (params.yaml's `smoke` overrides applied by `load`)
+    scale: str = "default"  # default | quick | smoke (params.yaml's section of that name applied by `load`)
 
     def validate(self, key: str = "") -> None:
         for f in dataclasses.fields(self):
@@ -676,6 +701,24 @@ class Config:
             "planner.horizon_s",
             f"must not exceed the episode (episode.horizon_s + episode.drain_max_s = {episode_s:g} s), "
             f"got {self.planner.horizon_s:g}",
+        )
+
+    def caps(self) -> dict[str, int]:
+        """Every learner's cap on its updates, by its params key."""
+        return {f"{s}.max_iterations": getattr(self, s).max_iterations for s in ("ppo", "wang", "yan")}
+
+    def check_budgets(self) -> None:
+        """The learners' caps and Wang's exploration schedule against the plateau test: a cap
+        below `train.min_updates` could never reach a plateau, an epsilon still decaying at
+        `train.min_updates` would hold it back. Checked where params.yaml is read (`load`); a
+        run of a shorter cap (a test's, a checkpoint's) simply ends at its cap."""
+        m = self.train.min_updates
+        for key, cap in self.caps().items():
+            _require(cap >= m, key, f"must be >= train.min_updates ({m}), got {cap}: no run could reach its plateau")
+        _require(
+            self.wang.epsilon_updates <= m,
+            "wang.epsilon_updates",
+            f"must be <= train.min_updates ({m}), got {self.wang.epsilon_updates}: epsilon would still decay",
         )
 
     def replace(self, section: str, **changes: Any) -> Config:
@@ -784,9 +827,34 @@ def _build(cls: type, data: Any, key: str) -> Any:
     return cls(**kwargs)
 
 
+# Keys of an earlier params layout a checkpoint may hold: renamed (read under their new name) and
+# retired (their meaning is gone; dropped on reading). A policy file trained before the budget
+# became a cap still loads for evaluation; its run cannot be resumed (hgrl.learn.train).
+RENAMED = {
+    "ppo.iterations": "ppo.max_iterations",
+    "wang.iterations": "wang.max_iterations",
+    "yan.iterations": "yan.max_iterations",
+}
+RETIRED = ("wang.epsilon_fraction", "train.plateau_return_tol")
+
+
+def _current_layout(data: dict[str, Any]) -> dict[str, Any]:
+    data = {k: dict(v) if isinstance(v, dict) else v for k, v in data.items()}
+    for old, new in RENAMED.items():
+        (section, key), (_, new_key) = old.split("."), new.split(".")
+        if isinstance(data.get(section), dict) and key in data[section] and new_key not in data[section]:
+            data[section][new_key] = data[section].pop(key)
+    for old in RETIRED:
+        section, key = old.split(".")
+        if isinstance(data.get(section), dict):
+            data[section].pop(key, None)
+    return data
+
+
 def from_dict(data: dict[str, Any]) -> Config:
-    """A validated Config from the plain dict of `Config.to_dict` (e.g. read from a checkpoint)."""
-    config = _build(Config, data, "")
+    """A validated Config from the plain dict of `Config.to_dict` (e.g. read from a checkpoint;
+    one of an earlier layout is read with its renamed keys, without its retired ones)."""
+    config = _build(Config, _current_layout(data), "")
     config.validate()
     return config
 
@@ -803,29 +871,35 @@ def load(path: str | Path = "params.yaml") -> Config:
     try:
         config = _build(Config, apply_scale(data), "")
         config.validate()
+        config.check_budgets()
     except ConfigError as err:
         raise ConfigError(f"{path}: {err}") from None
-    if isinstance(data, dict) and data.get("scale", "default") != "smoke" and data.get("smoke"):
-        try:  # the smoke budgets are checked whatever the scale, so a bad one never waits for its day
-            _build(Config, apply_scale({**data, "scale": "smoke"}), "").validate()
-        except ConfigError as err:
-            raise ConfigError(f"{path}: with scale smoke: {err}") from None
+    for scale in SCALED:  # every scale's budgets are checked whatever the scale, so a bad one never waits for its day
+        if isinstance(data, dict) and data.get("scale", "default") != scale and data.get(scale):
+            try:
+                other = _build(Config, apply_scale({**data, "scale": scale}), "")
+                other.validate()
+                other.check_budgets()
+            except ConfigError as err:
+                raise ConfigError(f"{path}: with scale {scale}: {err}") from None
     return config
 
 
 def apply_scale(data: dict[str, Any]) -> dict[str, Any]:
-    """params.yaml's data with the `smoke` overrides merged in when `scale` is smoke."""
+    """params.yaml's data with the overrides of its `scale` (the `quick` or `smoke` section)
+    merged in, and without the sections of the scales (each checked to be a mapping)."""
     _require(isinstance(data, dict), "params", f"must be a mapping, got {data!r}")
     data = dict(data)
-    overrides = data.pop("smoke", None)
-    overrides = {} if overrides is None else overrides
-    _require(isinstance(overrides, dict), "smoke", f"must be a mapping of sections, got {overrides!r}")
+    sections = {}
+    for name in SCALED:
+        overrides = data.pop(name, None)
+        overrides = {} if overrides is None else overrides
+        _require(isinstance(overrides, dict), name, f"must be a mapping of sections, got {overrides!r}")
+        sections[name] = overrides
     scale = data.get("scale", "default")
     _require(scale in SCALES, "scale", f"must be one of {', '.join(SCALES)}, got {scale!r}")
-    if scale != "smoke":
-        return data
-    for section, changes in overrides.items():
-        _require(isinstance(changes, dict), f"smoke.{section}", f"must be a mapping, got {changes!r}")
+    for section, changes in sections.get(scale, {}).items():
+        _require(isinstance(changes, dict), f"{scale}.{section}", f"must be a mapping, got {changes!r}")
         base = data.get(section) or {}
         _require(isinstance(base, dict), str(section), f"must be a mapping, got {base!r}")
         data[section] = {**base, **changes}

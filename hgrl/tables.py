@@ -10,8 +10,8 @@ import pandas as pd
 from hgrl.config import ConfigError
 from hgrl.methods import CLAIRVOYANT, LABELS, LEARNED, VARIANTS
 from hgrl.metrics import TABLE_METRICS, TRACKED_METRICS
-from hgrl.stats import cell_stats, iqm, iqm_interval, score_frame, score_matrix
-from hgrl.study import RUN_NAME
+from hgrl.stats import RUN, cell_stats, iqm, iqm_interval, score_frame, score_matrix
+from hgrl.study import RUN_NAME, run_name
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
@@ -65,16 +65,26 @@ def _order(frame: pd.DataFrame, penetrations) -> pd.DataFrame:
     return out.drop(columns="controller")
 
 
-def main_table(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:
-    """Table 3 (Intersection I, every demand) or Table 4 (Intersection II at 900 veh/h)."""
+def main_table(
+    rows: pd.DataFrame, intersection: str, demands, penetrations, logs: dict[str, pd.DataFrame] | None = None
+) -> pd.DataFrame:
+    """Table 3 (Intersection I, every demand) or Table 4 (Intersection II at 900 veh/h); with
+    the training `logs` (read_logs), a column `trained` saying how each learned row's runs ended
+    (`trained`)."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
     sel = sel[~sel["controller"].isin(ABLATION_ONLY)]
     cells = _cells(sel, ["controller", "penetration", "demand_vph"])
-    return _order(_wide(cells, ["controller", "penetration"], demands), penetrations)
+    wide = _wide(cells, ["controller", "penetration"], demands)
+    if logs is not None:
+        wide.insert(0, TRAINED, [_trained_of(sel, logs, intersection, c, p) for c, p in wide.index])
+    return _order(wide, penetrations)
 
 
-def ablation_table(rows: pd.DataFrame, intersection: str = "I", demand: float = 900.0) -> pd.DataFrame:
-    """Table 6: the ablation variants at one cell, penetration 1.0."""
+def ablation_table(
+    rows: pd.DataFrame, intersection: str = "I", demand: float = 900.0, logs: dict[str, pd.DataFrame] | None = None
+) -> pd.DataFrame:
+    """Table 6: the ablation variants at one cell, penetration 1.0 (with `logs`, the column
+    `trained` as in main_table)."""
     sel = rows[
         (rows["intersection"] == intersection)
         & (rows["demand_vph"] == demand)
@@ -84,8 +94,53 @@ def ablation_table(rows: pd.DataFrame, intersection: str = "I", demand: float = 
     cells = _cells(sel, ["controller"]).set_index("controller")
     present = [c for c in ABLATION if c in cells.index]
     out = cells.loc[present].reset_index()
+    if logs is not None:
+        out.insert(1, TRAINED, [_trained_of(sel, logs, intersection, c, 1.0) for c in out["controller"]])
     out.insert(0, "model", [LABELS[c] for c in out["controller"]])
     return out.drop(columns="controller")
+
+
+TRAINED = "trained"  # the tables' column of how a learned row's training runs ended
+
+
+def trained(logs: list[pd.DataFrame]) -> str:
+    """How a row's training runs ended, in seed order, from their logs: the update at which the
+    plateau test first held (`plateau` column, hgrl.learn.plateau), or "cap N" for a run it
+    never held in (N updates, the cap that ended it); then each run's final policy entropy
+    (`losses/entropy`), or for a value-based learner, which has none, the share of greedy actions
+    its last update changed (`losses/greedy_change`). E.g. "plateau 38/41/45, entropy
+    0.04/0.05/0.04", "plateau 38/41/cap 80, entropy 0.04/0.05/0.20", "cap 10, entropy
+    0.62/0.60/0.63"."""
+    plateaus, caps = [], []
+    for log in logs:
+        reached = log.loc[log["plateau"] == 1, "iteration"] if "plateau" in log else pd.Series(dtype=int)
+        plateaus.append(int(reached.iloc[0]) if len(reached) else None)
+        caps.append(int(log["iteration"].iloc[-1]))
+    if all(k is None for k in plateaus):
+        text = "cap " + "/".join(dict.fromkeys(str(n) for n in caps))
+    else:
+        text = "plateau " + "/".join(
+            str(k) if k is not None else f"cap {n}" for k, n in zip(plateaus, caps, strict=True)
+        )
+    for column, name in (("losses/entropy", "entropy"), ("losses/greedy_change", "greedy change")):
+        if all(column in log for log in logs):
+            return f"{text}, {name} " + "/".join(f"{float(log[column].iloc[-1]):.2f}" for log in logs)
+    return text
+
+
+def _trained_of(sel: pd.DataFrame, logs: dict[str, pd.DataFrame], intersection: str, controller: str, p: float) -> str:
+    """`trained` of one learned row (its training runs: the rows' RUN values); "" for a row
+    without training. A learned row whose log is missing is refused."""
+    if controller not in LEARNED:
+        return ""
+    mine = sel[(sel["controller"] == controller) & (sel["penetration"] == p)]
+    names = [run_name(intersection, p, controller, int(s)) for s in sorted(mine[RUN].dropna().unique())]
+    missing = [n for n in names if n not in logs]
+    if missing:
+        raise ConfigError(
+            f"--logs: no training log of {', '.join(missing)} (<cell>/s<seed>.csv), whose rows are tabled"
+        )
+    return trained([logs[n] for n in names])
 
 
 def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) -> pd.DataFrame:

@@ -38,9 +38,10 @@ FIRST_LOOK = {
     "ppo": {"compile": False},  # one update: compiling it would cost more than it saves
     "smoke": {  # the smoke budgets with shorter episodes (as the test suite's reduced study)
         "episode": {"horizon_s": 80.0, "warmup_s": 10.0, "drain_max_s": 80.0},
-        "ppo": {"iterations": 1, "horizon_s": 40.0, "workers": 0, "episodes_per_update": 1},
-        "wang": {"iterations": 1, "learning_starts": 50},
-        "yan": {"iterations": 1},
+        "ppo": {"max_iterations": 1, "horizon_s": 40.0, "workers": 0, "episodes_per_update": 1},
+        "wang": {"max_iterations": 1, "learning_starts": 50, "epsilon_updates": 1},
+        "yan": {"max_iterations": 1},
+        "train": {"min_updates": 1},
         "eval": {"seeds": [100, 101], "workers": 1},
     },
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},

@@ -49,13 +49,27 @@ def _write_csv(path: Path, frame: pd.DataFrame) -> None:
     atomic_write(path, lambda tmp: frame.to_csv(tmp, index=False, float_format="%.4f"))
 
 
-def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
+def _scale_note(cfg: Config, logs: dict[str, pd.DataFrame]) -> str:
+    """What a table's title says of a scale whose models are not the study's converged ones
+    (empty at the default scale): quick, with the most updates any run had (from its log)."""
+    if cfg.scale == "smoke":
+        return "smoke scale: tiny budgets, not results"
+    if cfg.scale == "quick":
+        most = max((int(log["iteration"].iloc[-1]) for log in logs.values() if len(log)), default=0)
+        return f"quick scale: at most {most} updates per run, not converged"
+    return ""
+
+
+def _caption(cfg: Config, title: str, rows: pd.DataFrame, logs: dict[str, pd.DataFrame]) -> str:
     seeds = ", ".join(str(s) for s in cfg.eval.seeds)
-    scale = (
-        "**Scale: smoke** (tiny budgets: these numbers only show that the pipeline runs; they are not results)"
-        if cfg.scale == "smoke"
-        else "Scale: default"
-    )
+    note = _scale_note(cfg, logs)
+    scale = {
+        "smoke": "**Scale: smoke** (tiny budgets: these numbers only show that the pipeline runs; they are not "
+        "results)",
+        "quick": "**Scale: quick** (a short training budget for a small machine: the learned rows come from "
+        "models that have not converged, see their `trained` column)",
+    }.get(cfg.scale, "Scale: default (every learned run trained to its plateau or its cap, see the `trained` column)")
+    title = f"{title} ({note})" if note else title
     return (
         f"# {title}\n\n{scale}. Each cell: the interquartile mean (IQM) over training runs (seeds "
         f"{', '.join(str(s) for s in cfg.train.seeds)}) x evaluation seeds {seeds}, and in brackets its 95 % "
@@ -64,7 +78,9 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame) -> str:
         "vehicle of the measured window; "
         "depart delay (s, the insertion backlog) and unfinished trips (vehicles of the window that never "
         "left) show where a low travel time comes from keeping vehicles out. "
-        f"{len(rows)} episodes in all.\n\n"
+        f"{len(rows)} episodes in all. `trained`, per learned row and training run in seed order: the update at "
+        "which its plateau test first held, or `cap N` where the cap ended it after N updates; then each run's "
+        "final policy entropy (nats; Wang: the share of greedy actions its last update changed).\n\n"
     )
 
 
@@ -226,10 +242,11 @@ def _training_figure(path: Path, curves: pd.DataFrame) -> None:
     _save_png(fig, path)
 
 
-def _scorecard(cfg: Config, rows: pd.DataFrame, paper_dir: Path, out: Path) -> None:
+def _scorecard(cfg: Config, rows: pd.DataFrame, paper_dir: Path, out: Path, logs: dict[str, pd.DataFrame]) -> None:
     card, missing = scorecard.scorecard(scorecard.read_paper(paper_dir), rows)
     _write_csv(out / "scorecard.csv", card)
-    scale = "**Scale: smoke** (tiny budgets: not results). " if cfg.scale == "smoke" else ""
+    note = _scale_note(cfg, logs)
+    scale = f"**{note[0].upper()}{note[1:]}.** " if note else ""
     caption = (
         f"{scale}Training runs: seeds {', '.join(str(s) for s in cfg.train.seeds)}; evaluation seeds "
         f"{', '.join(str(s) for s in cfg.eval.seeds)}; {len(rows)} episodes in all. Every line is also in "
@@ -241,22 +258,23 @@ def _scorecard(cfg: Config, rows: pd.DataFrame, paper_dir: Path, out: Path) -> N
 
 def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir: Path) -> None:
     a = cfg.ablation
+    runs = tables.read_logs(logs_dir)
     specs = []
     for name, x in (("table3", "I"), ("table4", "II")):
         if x in cfg.scenario.intersections:
             demands = cfg.scenario.demand_vph[x]
-            frame = tables.main_table(rows, x, demands, cfg.scenario.penetrations)
+            frame = tables.main_table(rows, x, demands, cfg.scenario.penetrations, runs)
             effect = tables.vs_resolver(rows, x, demands, cfg.scenario.penetrations)
             specs.append((name, f"Table {name[-1]}: Intersection {x}", frame, effect))
     if a.methods:
-        frame = tables.ablation_table(rows, a.intersection, a.demand_vph)
+        frame = tables.ablation_table(rows, a.intersection, a.demand_vph, runs)
         specs.append(
             ("table6", f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration})", frame, None)
         )
     for name, title, frame, effect in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
         general, safety = _split_safety(frame)
-        text = _caption(cfg, title, rows) + tables.to_markdown(general)
+        text = _caption(cfg, title, rows, runs) + tables.to_markdown(general)
         if safety is not None:
             text += _safety_caption(cfg) + tables.to_markdown(safety, digits=2)
         if effect is not None and not effect.empty:
@@ -273,7 +291,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
             )
         _write_text(out / "tables" / f"{name}.md", text)
         print(f"{name}: {len(frame)} rows", flush=True)
-    _scorecard(cfg, rows, paper_dir, out)
+    _scorecard(cfg, rows, paper_dir, out, runs)
     metrics = {"scale": cfg.scale, **tables.flat_metrics(rows)}
     _write_text(out / "metrics.json", json.dumps(metrics, indent=1) + "\n")
     for x in cfg.scenario.intersections:
@@ -281,7 +299,6 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
             curves = tables.penetration_curves(rows, x, m)
             _write_csv(out / "plots" / f"{x}_{m}.csv", curves)
             _penetration_figure(out / "figures" / f"{x}_{m}.png", curves, m, f"Intersection {x}")
-    runs = tables.read_logs(logs_dir)
     if runs:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)

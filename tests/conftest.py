@@ -108,7 +108,7 @@ def make_snapshot():
 
 @pytest.fixture
 def assert_same_state():
-    """Asserts two nested state dicts (tensors, arrays, numbers, lists, dicts) are identical."""
+    """Asserts two nested state dicts (tensors, arrays, numbers, lists, dicts; logs too) are identical."""
     import torch  # only the training tests need torch
 
     def _same(a, b, where="state"):
@@ -125,26 +125,40 @@ def assert_same_state():
             assert a.dtype == b.dtype and torch.equal(a, b), f"{where}: tensors differ"
         elif isinstance(a, np.ndarray):
             assert a.dtype == b.dtype and np.array_equal(a, b), f"{where}: arrays differ"
+        elif isinstance(a, float) and a != a:  # nan (a log's figure before its window is full) is nan
+            assert b != b, f"{where}: nan != {b!r}"
         else:
             assert a == b, f"{where}: {a!r} != {b!r}"
 
     return _same
 
 
+class Interrupted(Exception):
+    """Raised by a training's log callback: the run stops as a killed one does, its checkpoint on disk."""
+
+
 @pytest.fixture
 def train_resumed(tmp_path):
-    """Trains `tiny` (a budget of 2 updates in `section`) twice: straight through, and as a run of
-    1 update that a second call of `train` with the full budget resumes in the same folder.
-    Returns (straight payload, resumed payload, log lines of the resuming call)."""
+    """Trains `tiny` (a cap of 2 updates in `section`) twice: straight through, and interrupted
+    after its first update (its checkpoint written, as a killed run leaves it), then resumed by a
+    second call of `train` in the same folder. Returns (straight payload, resumed payload, log
+    lines of the resuming call)."""
+    from hgrl import checkpoint
     from hgrl.learn.train import train
 
     def _run(tiny: config.Config, section: str, method: str, seed: int, intersection: str = "I"):
-        assert getattr(tiny, section).iterations == 2
+        assert getattr(tiny, section).max_iterations == 2
         scn = tmp_path / "scn"
         straight = train(tiny, intersection, 1.0, method, seed, tmp_path / "straight", scn, log=lambda s: None)
-        first = tiny.replace(section, iterations=1)
-        half = train(first, intersection, 1.0, method, seed, tmp_path / "resumed", scn, log=lambda s: None)
-        assert (half["iteration"], half["complete"]) == (1, True)
+
+        def stop_after_the_first(line: str) -> None:
+            if line.startswith("update 1/"):
+                raise Interrupted
+
+        with pytest.raises(Interrupted):
+            train(tiny, intersection, 1.0, method, seed, tmp_path / "resumed", scn, log=stop_after_the_first)
+        half = checkpoint.load(tmp_path / "resumed")
+        assert (half["iteration"], half["complete"]) == (1, False)
         lines: list[str] = []
         resumed = train(tiny, intersection, 1.0, method, seed, tmp_path / "resumed", scn, log=lines.append)
         return straight, resumed, lines

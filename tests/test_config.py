@@ -1,4 +1,5 @@
-"""`scale: smoke`: params.yaml's smoke section over the base sections, and its mistakes."""
+"""`scale: quick` and `scale: smoke`: params.yaml's section of that name over the base sections,
+and its mistakes; the learners' caps and the plateau test's params."""
 
 from __future__ import annotations
 
@@ -14,9 +15,10 @@ from hgrl.config import ConfigError, apply_scale
 ROOT = Path(__file__).resolve().parent.parent
 
 BASE = {
-    "ppo": {"iterations": 15, "workers": 2, "gamma": 0.99},
+    "ppo": {"max_iterations": 15, "workers": 2, "gamma": 0.99},
     "eval": {"seeds": [100, 101, 102]},
-    "smoke": {"ppo": {"iterations": 1, "workers": 0}, "wang": {"iterations": 1}},
+    "quick": {"ppo": {"max_iterations": 5}},
+    "smoke": {"ppo": {"max_iterations": 1, "workers": 0}, "wang": {"max_iterations": 1}},
 }
 
 
@@ -26,17 +28,19 @@ def test_smoke_overrides_only_its_keys():
     out = apply_scale(data)
     assert out == {
         "scale": "smoke",
-        "ppo": {"iterations": 1, "workers": 0, "gamma": 0.99},  # gamma kept from the base section
+        "ppo": {"max_iterations": 1, "workers": 0, "gamma": 0.99},  # gamma kept from the base section
         "eval": {"seeds": [100, 101, 102]},  # no smoke keys: untouched
-        "wang": {"iterations": 1},  # a section only the smoke overrides name
+        "wang": {"max_iterations": 1},  # a section only the smoke overrides name
     }
     assert data == before  # the caller's data is not modified
+    quick = apply_scale({**copy.deepcopy(BASE), "scale": "quick"})
+    assert quick["ppo"] == {"max_iterations": 5, "workers": 2, "gamma": 0.99} and "wang" not in quick
 
 
 @pytest.mark.parametrize("scale", ["default", None], ids=["default", "unset"])
-def test_default_scale_changes_nothing_and_drops_smoke(scale):
+def test_default_scale_changes_nothing_and_drops_the_scales(scale):
     data = copy.deepcopy(BASE) if scale is None else {**copy.deepcopy(BASE), "scale": scale}
-    expected = {k: v for k, v in copy.deepcopy(data).items() if k != "smoke"}
+    expected = {k: v for k, v in copy.deepcopy(data).items() if k not in ("smoke", "quick")}
     assert apply_scale(data) == expected
 
 
@@ -45,11 +49,13 @@ def test_default_scale_changes_nothing_and_drops_smoke(scale):
     [
         ({"scale": "huge"}, "scale"),
         ({"scale": "Smoke"}, "scale"),
-        ({"scale": "smoke", "smoke": [{"ppo": {"iterations": 1}}]}, "smoke"),
-        ({"scale": "default", "smoke": "ppo.iterations=1"}, "smoke"),  # checked even when not applied
+        ({"scale": "smoke", "smoke": [{"ppo": {"max_iterations": 1}}]}, "smoke"),
+        ({"scale": "default", "smoke": "ppo.max_iterations=1"}, "smoke"),  # checked even when not applied
+        ({"scale": "default", "quick": "ppo.max_iterations=1"}, "quick"),
         ({"scale": "default", "smoke": []}, "smoke"),  # an empty list is not an empty mapping
         ({"scale": "smoke", "smoke": {"ppo": [1]}}, "smoke.ppo"),
-        ({"scale": "smoke", "ppo": 3, "smoke": {"ppo": {"iterations": 1}}}, "ppo"),
+        ({"scale": "quick", "quick": {"train": 10}}, "quick.train"),
+        ({"scale": "smoke", "ppo": 3, "smoke": {"ppo": {"max_iterations": 1}}}, "ppo"),
         (["scale", "smoke"], "params"),
     ],
 )
@@ -58,38 +64,90 @@ def test_scale_mistakes_name_the_key(data, key):
         apply_scale(data)
 
 
-def test_load_applies_the_smoke_section_of_params_yaml(tmp_path):
+@pytest.mark.parametrize("scale", ["smoke", "quick"])
+def test_load_applies_the_section_of_its_scale(tmp_path, scale):
     raw = yaml.safe_load((ROOT / "params.yaml").read_text())
-    smoke = raw["smoke"]
+    overrides = raw[scale]
     path = tmp_path / "params.yaml"
-    path.write_text(yaml.safe_dump({**raw, "scale": "smoke"}))
+    path.write_text(yaml.safe_dump({**raw, "scale": scale}))
     base = config.load(ROOT / "params.yaml")
     small = config.load(path)
-    assert base.scale == "default" and small.scale == "smoke"
-    assert smoke["ppo"]["iterations"] != base.ppo.iterations  # the smoke budgets are not the defaults
+    assert base.scale == "default" and small.scale == scale
+    assert overrides["ppo"]["max_iterations"] < base.ppo.max_iterations  # the scale's budgets are not the defaults
     expected = base.to_dict()
-    for section, changes in smoke.items():
+    for section, changes in overrides.items():
         expected[section].update(changes)
-    assert small.to_dict() == {**expected, "scale": "smoke"}
-    assert small.ppo.iterations == small.wang.iterations == small.yan.iterations == 1
-    assert small.eval.seeds == (100, 101) and small.episode.horizon_s == 120.0
+    assert small.to_dict() == {**expected, "scale": scale}
+
+
+def test_the_scales_budgets():
+    base = config.load(ROOT / "params.yaml")
+    assert base.train.stop_at_plateau and base.train.min_updates == 20 and base.train.plateau_window == 10
+    assert base.caps() == {"ppo.max_iterations": 80, "wang.max_iterations": 80, "yan.max_iterations": 60}
+    raw = yaml.safe_load((ROOT / "params.yaml").read_text())
+    quick = config.from_dict(apply_scale({**raw, "scale": "quick"}))
+    assert set(quick.caps().values()) == {10} and not quick.train.stop_at_plateau  # today's short budget
+    smoke = config.from_dict(apply_scale({**raw, "scale": "smoke"}))
+    assert set(smoke.caps().values()) == {1} and smoke.eval.seeds == (100, 101) and smoke.episode.horizon_s == 120.0
 
 
 def test_load_names_the_file_and_key_of_a_bad_scale(tmp_path):
     path = tmp_path / "params.yaml"
     path.write_text((ROOT / "params.yaml").read_text().replace("\nscale: default", "\nscale: tiny", 1))
-    with pytest.raises(ConfigError, match=r"params\.yaml: scale: must be one of default, smoke, got 'tiny'"):
+    with pytest.raises(ConfigError, match=r"params\.yaml: scale: must be one of default, quick, smoke, got 'tiny'"):
         config.load(path)
 
 
-def test_a_bad_smoke_budget_is_refused_at_the_default_scale_too(tmp_path):
+@pytest.mark.parametrize("scale", ["smoke", "quick"])
+def test_a_bad_scale_budget_is_refused_at_the_default_scale_too(tmp_path, scale):
     raw = yaml.safe_load((ROOT / "params.yaml").read_text())
     assert raw["scale"] == "default"
-    raw["smoke"]["ppo"]["iterations"] = 0
+    raw[scale]["ppo"]["max_iterations"] = 0
     path = tmp_path / "params.yaml"
     path.write_text(yaml.safe_dump(raw))
-    with pytest.raises(ConfigError, match=r"params\.yaml: with scale smoke: ppo\.iterations: must be >= 1"):
+    with pytest.raises(ConfigError, match=rf"params\.yaml: with scale {scale}: ppo\.max_iterations: must be >= 1"):
         config.load(path)
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"ppo": {"max_iterations": 15}}, r"ppo\.max_iterations: must be >= train\.min_updates \(20\), got 15"),
+        ({"yan": {"max_iterations": 19}}, r"yan\.max_iterations: must be >= train\.min_updates \(20\)"),
+        ({"wang": {"epsilon_updates": 25}}, r"wang\.epsilon_updates: must be <= train\.min_updates \(20\), got 25"),
+        ({"train": {"plateau_window": 2}}, r"train\.plateau_window: must be >= 3"),
+        ({"train": {"min_updates": 0}}, r"train\.min_updates: must be >= 1"),
+        ({"train": {"plateau_entropy_tol": -0.01}}, r"train\.plateau_entropy_tol: must be >= 0"),
+        ({"train": {"plateau_loss_tol": -1.0}}, r"train\.plateau_loss_tol: must be >= 0"),
+        ({"train": {"plateau_action_tol": float("nan")}}, r"train\.plateau_action_tol: must be >= 0"),
+        ({"ppo": {"lr_final_frac": 0.0}}, r"ppo\.lr_final_frac: must be in \(0, 1\]"),
+        ({"wang": {"epsilon_updates": 0}}, r"wang\.epsilon_updates: must be >= 1"),
+        ({"ppo": {"iterations": 10}}, r"ppo\.iterations: unknown key"),  # the earlier name of the cap
+    ],
+)
+def test_budget_and_plateau_mistakes_name_the_key(tmp_path, changes, message):
+    raw = yaml.safe_load((ROOT / "params.yaml").read_text())
+    for section, values in changes.items():
+        raw[section].update(values)
+    path = tmp_path / "params.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    with pytest.raises(ConfigError, match=message):
+        config.load(path)
+
+
+def test_a_checkpoint_of_the_earlier_layout_reads_with_the_new_names():
+    """A policy trained when the budget was `iterations` (and epsilon a share of it) still loads."""
+    old = config.load(ROOT / "params.yaml").to_dict()
+    for section in ("ppo", "wang", "yan"):
+        old[section]["iterations"] = 10
+        del old[section]["max_iterations"]
+    del old["wang"]["epsilon_updates"], old["train"]["min_updates"], old["ppo"]["lr_final_frac"]
+    old["wang"]["epsilon_fraction"], old["train"]["plateau_return_tol"] = 0.5, 0.05
+    cfg = config.from_dict(old)
+    assert set(cfg.caps().values()) == {10}
+    old["yan"]["platoon_gap_m"] = 10.0  # a key no version had: still refused
+    with pytest.raises(ConfigError, match=r"yan\.platoon_gap_m: unknown key"):
+        config.from_dict(old)
 
 
 @pytest.mark.parametrize(

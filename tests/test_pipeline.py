@@ -100,7 +100,7 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
     assert len(listed) == len(every) + 2 == 21
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
-    assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.iterations == 1
+    assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.max_iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
     # a used folder is refused, before anything is written into it
     done = subprocess.run(
@@ -117,13 +117,13 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
 REDUCED = {
     "scenario": {"intersections": ["II"], "penetrations": [1.0], "demand_vph": {"I": [600], "II": [900]}},
     "episode": {"horizon_s": 80.0, "warmup_s": 10.0, "drain_max_s": 80.0},
-    "ppo": {"iterations": 1, "horizon_s": 40.0, "workers": 0, "compile": False},
-    "wang": {"iterations": 1, "learning_starts": 50},
-    "yan": {"iterations": 1},
+    "ppo": {"max_iterations": 1, "horizon_s": 40.0, "workers": 0, "compile": False},
+    "wang": {"max_iterations": 1, "learning_starts": 50, "epsilon_updates": 1},
+    "yan": {"max_iterations": 1},
     "eval": {"seeds": [100, 101], "workers": 2},
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
-    "train": {"seeds": [0, 1]},
+    "train": {"seeds": [0, 1], "min_updates": 1},
     "hdv": {"intersection": "II", "penetrations": [0.5]},
     "planner": {"horizon_s": 10.0},
     "robustness": {
@@ -283,7 +283,7 @@ def test_queued_experiments_run_in_parallel_without_clobbering_each_other(projec
     """A sweep on DVC's queue: two experiments of the reduced study, queued with different
     `reward.w_v` and run by two workers at once (`dvc queue start -j 2`), each in its own
     workspace copy; `dvc exp show` lists both with the training curves of their own reward."""
-    write_params(project, {**REDUCED, "train": {"seeds": [0]}})
+    write_params(project, {**REDUCED, "train": {**REDUCED["train"], "seeds": [0]}})
     run(project, "git", "commit", "-qam", "reduced study")
     for name, w_v in (("low", "0.1"), ("high", "0.5")):
         dvc(project, "exp", "run", "--queue", "-S", f"reward.w_v={w_v}", "-n", name)

@@ -39,7 +39,7 @@ def tiny(cfg) -> config.Config:
     cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
     return cfg.replace(
         "ppo",
-        iterations=1,
+        max_iterations=1,
         workers=2,
         episodes_per_update=2,
         horizon_s=40.0,

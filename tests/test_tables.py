@@ -273,3 +273,58 @@ def test_a_method_with_rows_and_no_place_in_the_order_fails(rows, controller, pe
     assert not set(tables.ABLATION_ONLY) & set(
         tables.main_table(rows, "I", (900.0,), PENETRATIONS)["model"].str.lower()
     )
+
+
+def _log(updates: int, plateau_at: int | None, entropy: float | None = None, greedy: float | None = None):
+    """A training log of `updates` rows whose plateau test first holds at `plateau_at`."""
+    log = pd.DataFrame({"iteration": range(1, updates + 1), "charts/mean_reward": -0.3})
+    log["plateau"] = [int(plateau_at is not None and i >= plateau_at) for i in log["iteration"]]
+    if entropy is not None:
+        log["losses/entropy"] = np.linspace(0.69, entropy, updates)
+    if greedy is not None:
+        log["losses/greedy_change"] = np.linspace(0.3, greedy, updates)
+    return log
+
+
+def test_trained_says_where_each_run_ended_and_its_final_entropy():
+    at_plateau = [_log(38, 38, 0.04), _log(41, 41, 0.051), _log(45, 45, 0.04)]
+    assert tables.trained(at_plateau) == "plateau 38/41/45, entropy 0.04/0.05/0.04"
+    mixed = [_log(38, 38, 0.04), _log(80, None, 0.2)]
+    assert tables.trained(mixed) == "plateau 38/cap 80, entropy 0.04/0.20"
+    capped = [_log(10, None, 0.62), _log(10, None, 0.6)]
+    assert tables.trained(capped) == "cap 10, entropy 0.62/0.60"
+    # trained on past its plateau (stop_at_plateau off): where the test first held
+    assert tables.trained([_log(10, 7, 0.5)]) == "plateau 7, entropy 0.50"
+    # Wang has no entropy: the share of greedy actions its last update changed
+    assert tables.trained([_log(30, 30, greedy=0.01), _log(80, None, greedy=0.05)]) == (
+        "plateau 30/cap 80, greedy change 0.01/0.05"
+    )
+
+
+def test_tables_with_logs_carry_the_training_of_every_learned_row(rows):
+    logs = {}
+    for x in ("I", "II"):
+        for c, ps in (("hgrl", PENETRATIONS), ("wang", PENETRATIONS), ("yan", (1.0,))):
+            for p in ps:
+                for s in (0, 1):
+                    kind = {"greedy": 0.01} if c == "wang" else {"entropy": 0.05 + 0.01 * s}
+                    logs[f"{x}-p{p}-{c}-s{s}"] = _log(30 + s, 30 + s if c != "yan" else None, **kind)
+    for c in ("drl", "gnn", "grl", "grl_a", "grl_sat"):
+        for s in (0, 1):
+            logs[f"I-p1.0-{c}-s{s}"] = _log(80, None, 0.3)
+    t3 = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS, logs)
+    by_model = dict(zip(zip(t3["model"], t3["penetration"], strict=True), t3["trained"], strict=True))
+    assert by_model[("HGRL", 0.5)] == "plateau 30/31, entropy 0.05/0.06"
+    assert by_model[("Wang", 1.0)] == "plateau 30/31, greedy change 0.01/0.01"
+    assert by_model[("Yan", 1.0)] == "cap 30/31, entropy 0.05/0.06"
+    assert by_model[("Resolver", 1.0)] == by_model[("TL", 1.0)] == ""  # no training
+    assert list(t3.columns[:3]) == ["model", "penetration", "trained"]
+    without = tables.main_table(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    pd.testing.assert_frame_equal(t3.drop(columns="trained"), without)  # the figures are the same
+    md = tables.to_markdown(t3)
+    assert "| model | penetration | trained |" in md and "| HGRL | 1 | plateau 30/31, entropy 0.05/0.06 |" in md
+    t6 = tables.ablation_table(rows, logs=logs)
+    assert list(t6["trained"]) == ["cap 80, entropy 0.30/0.30"] * 5 + ["plateau 30/31, entropy 0.05/0.06"]
+    del logs["I-p1.0-grl-s1"]
+    with pytest.raises(ConfigError, match=r"--logs: no training log of I-p1.0-grl-s1"):
+        tables.ablation_table(rows, logs=logs)

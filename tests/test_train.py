@@ -26,13 +26,15 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory) -> tuple[config.Config, Path]:
-    """A budget of two updates of two 40 s episodes, written as a params file too."""
+    """A cap of two updates of two 40 s episodes (no plateau: its window is longer), written as a
+    params file too (the plateau's minimum and Wang's exploration within the cap, as `load` wants)."""
     cfg = config.load(ROOT / "params.yaml")
     cfg = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
     cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
     cfg = cfg.replace(
-        "ppo", iterations=2, workers=2, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
+        "ppo", max_iterations=2, workers=2, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
     )
+    cfg = cfg.replace("train", min_updates=2).replace("wang", epsilon_updates=2)
     path = tmp_path_factory.mktemp("params") / "params.yaml"
     path.write_text(yaml.safe_dump(cfg.to_dict()))
     assert config.load(path) == cfg
@@ -126,7 +128,7 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     proc = _train_cli(params, out, tmp_path / "scn")
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode == 0, stderr
-    assert "resuming after update 1 of 2" in stdout
+    assert "resuming after update 1 of at most 2" in stdout
     pd.testing.assert_frame_equal(pd.read_csv(out / checkpoint.LOG_FILE), reference)
     resumed, uninterrupted = checkpoint.load(out)["learner"]["model"], checkpoint.load(trained)["learner"]["model"]
     assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
@@ -242,39 +244,74 @@ def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
-def test_plateau_needs_a_flat_return_and_a_flat_entropy():
-    from hgrl.learn.train import plateaued
-
-    cfg = config.TrainConfig(plateau_window=5, plateau_return_tol=0.05, plateau_entropy_tol=0.02)
-
-    def log(returns, entropies=None):
-        rows = [{"charts/mean_reward": r} for r in returns]
-        for row, e in zip(rows, entropies or [], strict=False):
-            row["losses/entropy"] = e
-        return rows
-
-    noisy = [-0.30, -0.20, -0.25, -0.35, -0.22, -0.28, -0.21, -0.33, -0.26, -0.24]
-    assert plateaued(log(noisy, [0.1] * 10), cfg)  # the return moves within its noise
-    assert not plateaued(log(noisy[:9], [0.1] * 9), cfg)  # fewer than two windows
-    rising = [-0.50 + 0.04 * i for i in range(10)]
-    assert not plateaued(log(rising, [0.1] * 10), cfg)  # still improving, beyond noise and tolerance
-    falling_entropy = [0.5 - 0.03 * i for i in range(10)]
-    assert not plateaued(log(noisy, falling_entropy), cfg)  # the policy still sharpening
-    assert plateaued(log(noisy), cfg)  # no entropy (the DQN): the return alone
-    assert not plateaued(log(noisy), cfg, exploring=True)  # epsilon still decaying
-
-
-def test_a_run_can_end_at_its_plateau(tiny, tmp_path):
+def test_a_run_ends_at_its_plateau_or_its_cap_and_is_then_complete(tiny, tmp_path):
+    """A short window and minimum (3 updates) under a cap of 5: the run stops where the plateau
+    test first holds, or at the cap if it never does; its checkpoint is complete and its log ends
+    there; the same command again trains nothing."""
     cfg, _ = tiny
-    cfg = cfg.replace("ppo", iterations=3, compile=False)
-    # windows of one update and wide tolerances: the plateau is reached at update 2 of 3
-    cfg = cfg.replace("train", plateau_window=1, plateau_return_tol=1e9, plateau_entropy_tol=1e9, stop_at_plateau=True)
+    cfg = cfg.replace("ppo", max_iterations=5, compile=False)
+    cfg = cfg.replace("train", min_updates=3, plateau_window=3, plateau_entropy_tol=1e9)
     lines: list[str] = []
     out = tmp_path / "I-p1.0-hgrl-s0"
     payload = train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=lines.append)
-    assert (payload["iteration"], payload["complete"]) == (2, True)
-    assert [r["plateau"] for r in payload["log"]] == [0, 1]
-    assert "plateau: stopping" in lines[-1]
+    log = pd.read_csv(out / checkpoint.LOG_FILE)
+    flags = list(log["plateau"])
+    stopped = payload["iteration"]
+    assert payload["complete"] and checkpoint.load_policy(out)["complete"]
+    assert list(log["iteration"]) == list(range(1, stopped + 1)) and len(payload["log"]) == stopped
+    if stopped < 5:  # at its plateau: the first update the test held, after min_updates
+        assert flags == [0] * (stopped - 1) + [1] and stopped >= 3 and "plateau: stopping" in lines[-1]
+    else:  # at its cap: the test never held
+        assert flags == [0] * 5
+    # three points have a t-interval of 12.7 standard errors: the slope cannot be significant here
+    assert stopped == 3
+    for col in ("plateau/return_slope_lo", "plateau/entropy_slope_hi", "plateau/entropy_change"):
+        assert log[col].iloc[:2].isna().all() and log[col].iloc[2:].notna().all()  # from a full window on
+    before = (out / checkpoint.FILE).read_bytes(), (out / checkpoint.LOG_FILE).read_bytes()
     again: list[str] = []
     train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=again.append)
-    assert again == [f"{out}: already trained (2 updates)"]
+    assert again == [f"{out}: already trained (3 updates, at its plateau (update 3))"]
+    assert ((out / checkpoint.FILE).read_bytes(), (out / checkpoint.LOG_FILE).read_bytes()) == before
+    # a larger cap: the run is complete (its cap did not end it), not trained again
+    again.clear()
+    train(cfg.replace("ppo", max_iterations=8), "I", 1.0, "hgrl", 0, out, tmp_path / "scn", log=again.append)
+    assert again == [f"{out}: already trained (3 updates, at its plateau (update 3))"]
+    # with stop_at_plateau off it goes on to its cap from where it stopped
+    again.clear()
+    go_on = cfg.replace("train", stop_at_plateau=False)
+    payload = train(go_on, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=again.append)
+    assert again[0] == f"{out}: resuming after update 3 of at most 5"
+    assert (payload["iteration"], payload["complete"]) == (5, True)
+    assert pd.read_csv(out / checkpoint.LOG_FILE).iloc[:3].equals(log)
+
+
+def test_a_resumed_run_keeps_its_cap(trained, tiny, tmp_path):
+    """The learning rate is annealed over the cap, so a run that ended at its cap, or one
+    interrupted, is not continued under another; other learners' caps and the seed list do not
+    matter."""
+    cfg, _ = tiny
+    with pytest.raises(config.ConfigError, match=r"holds a run of ppo.max_iterations 2, not 3 \(the schedules span"):
+        train(cfg.replace("ppo", max_iterations=3), "I", 1.0, "hgrl", 0, trained, log=lambda s: None)
+    lines: list[str] = []
+    other = cfg.replace("wang", max_iterations=99).replace("yan", max_iterations=7).replace("train", seeds=(0, 5))
+    train(other, "I", 1.0, "hgrl", 0, trained, log=lines.append)
+    assert lines == [f"{trained}: already trained (2 updates)"]
+    with pytest.raises(config.ConfigError, match="trained with other params"):
+        train(cfg.replace("ppo", lr_final_frac=0.5), "I", 1.0, "hgrl", 0, trained, log=lambda s: None)
+    with pytest.raises(config.ConfigError, match="trained with other params"):  # the stopping rule is the run's
+        train(cfg.replace("train", min_updates=1), "I", 1.0, "hgrl", 0, trained, log=lambda s: None)
+
+
+def test_the_learning_rate_anneals_over_the_cap_to_its_floor(tiny):
+    from hgrl.learn.ppo import PPOLearner
+    from hgrl.model import ModelDims
+
+    cfg, _ = tiny
+    cfg = cfg.replace("ppo", max_iterations=80, lr_final_frac=0.1, compile=False)
+    learner = PPOLearner(cfg, "hgrl", ModelDims.from_config(cfg, 28), 0)
+    rates = [learner.learning_rate(i) for i in range(80)]
+    assert rates[0] == cfg.ppo.learning_rate and all(a > b for a, b in zip(rates, rates[1:], strict=False))
+    assert rates[-1] == pytest.approx(cfg.ppo.learning_rate * (0.1 + 0.9 / 80))  # never below 10 % before the cap
+    assert learner.learning_rate(40) == pytest.approx(cfg.ppo.learning_rate * 0.55)
+    flat = PPOLearner(cfg.replace("ppo", anneal_lr=False), "hgrl", ModelDims.from_config(cfg, 28), 0)
+    assert flat.learning_rate(79) == cfg.ppo.learning_rate

@@ -171,7 +171,7 @@ def test_wang_training_is_seeded(cfg, tmp_path):
     from hgrl.learn.train import train
 
     tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace(
-        "wang", iterations=2, learning_starts=50, hidden=(32, 32)
+        "wang", max_iterations=2, learning_starts=50, hidden=(32, 32)
     )
     a = train(tiny, "II", 1.0, "wang", 3, tmp_path / "a", scenario_dir=tmp_path / "scn", log=lambda s: None)
     b = train(tiny, "II", 1.0, "wang", 3, tmp_path / "b", scenario_dir=tmp_path / "scn", log=lambda s: None)
@@ -244,7 +244,7 @@ def test_wang_training_resumes_exactly(cfg, train_resumed, assert_same_state):
     10 gradient steps), so both are checkpointed mid-cycle."""
     tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace(
         "wang",
-        iterations=2,
+        max_iterations=2,
         hidden=(32, 32),
         buffer_size=300,
         learning_starts=50,
@@ -252,13 +252,15 @@ def test_wang_training_resumes_exactly(cfg, train_resumed, assert_same_state):
         target_update=10,
     )
     straight, resumed, lines = train_resumed(tiny, "wang", "wang", seed=2)
-    assert any("resuming after update 1 of 2" in s for s in lines)
+    assert any("resuming after update 1 of at most 2" in s for s in lines)
     assert [s.split(" |")[0] for s in lines if s.startswith("update ")] == ["update 2/2"]  # only the second ran
     log = straight["log"]
     assert log[0]["charts/replay_size"] == 300 and log[0]["global_step"] > 300  # wrapped in update 1
     assert log[0]["global_step"] % 300 != 0  # ... and stopped mid-lap: the write position matters
     assert 0 < log[0]["charts/gradient_steps"] and log[0]["charts/gradient_steps"] % 10 != 0  # target != net
     assert log[1]["charts/gradient_steps"] > log[0]["charts/gradient_steps"]
-    assert resumed["log"] == log
+    # the plateau test's probe: the share of the update's observations whose greedy action it changed
+    assert all(0 < r["losses/greedy_change"] <= 1 for r in log)
+    assert_same_state(resumed["log"], log)
     assert (resumed["iteration"], resumed["complete"]) == (2, True)
     assert_same_state(resumed["learner"], straight["learner"])  # model, target, optimizer, replay, updates

@@ -114,7 +114,7 @@ def test_yan_needs_full_penetration(cfg, tmp_path):
 def test_yan_training_is_seeded(cfg, tmp_path):
     from hgrl.learn.train import train
 
-    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace("yan", iterations=2)
+    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace("yan", max_iterations=2)
     a = train(tiny, "I", 1.0, "yan", 1, tmp_path / "a", scenario_dir=tmp_path / "scn", log=lambda s: None)
     b = train(tiny, "I", 1.0, "yan", 1, tmp_path / "b", scenario_dir=tmp_path / "scn", log=lambda s: None)
     assert a["log"] == b["log"] and a["log"][-1]["global_step"] > 0
@@ -124,11 +124,12 @@ def test_yan_training_is_seeded(cfg, tmp_path):
 def test_yan_training_resumes_exactly(cfg, train_resumed, assert_same_state):
     """1 update, then a resume to 2, gives the run of 2 updates straight through: the same log,
     weights and Adam state (its moments and step count)."""
-    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace("yan", iterations=2)
+    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0).replace("yan", max_iterations=2)
     straight, resumed, lines = train_resumed(tiny, "yan", "yan", seed=1)
-    assert any("resuming after update 1 of 2" in s for s in lines)
+    assert any("resuming after update 1 of at most 2" in s for s in lines)
     assert [s.split(" |")[0] for s in lines if s.startswith("update ")] == ["update 2/2"]  # only the second ran
-    assert resumed["log"] == straight["log"] and len(straight["log"]) == 2
+    assert_same_state(resumed["log"], straight["log"])
+    assert len(straight["log"]) == 2
     assert (resumed["iteration"], resumed["complete"]) == (2, True)
     assert_same_state(resumed["learner"], straight["learner"])
     steps = {int(s["step"]) for s in straight["learner"]["optimizer"]["state"].values()}

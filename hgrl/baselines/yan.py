@@ -33,8 +33,9 @@ Changed, and why:
   original keeps one per worker), so results do not depend on which worker ran an episode;
 - there is no conflict resolver: the policy alone avoids collisions, and SUMO's safe speed (car
   following) still acts; collisions are counted, never removed;
-- the budget (`yan.iterations` updates of ppo.episodes_per_update episodes) is sized
-  for two cores; the original ran about 200 iterations of 256 rollouts.
+- the budget (at most `yan.max_iterations` updates of ppo.episodes_per_update episodes, ending
+  at the plateau test of hgrl.learn.plateau) is sized for two cores; the original ran 200
+  iterations of 256 rollouts on 16 workers (its results/*/config.yaml).
 """
 
 from __future__ import annotations

@@ -151,6 +151,10 @@ def run_dqn_episode(
 class DQNLearner:
     """Online and target Q-networks, the replay buffer and the update schedule of one run."""
 
+    cap_key = "wang.max_iterations"
+    # hgrl.learn.plateau: the return flat, epsilon at its floor, the TD loss and the greedy actions settled
+    plateau_kind = "value"
+
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
         self.cfg, self.seed = cfg, seed
         w = cfg.wang
@@ -165,13 +169,13 @@ class DQNLearner:
         else:
             self.replay = ReplayBuffer(w.buffer_size, obs_dim)
         self.updates = 0
-        self.iterations = w.iterations
+        self.max_iterations = w.max_iterations
 
     def epsilon(self, iteration: int) -> float:
-        """Linear decay from epsilon_start to epsilon_end over the first epsilon_fraction of the budget."""
+        """Linear decay from epsilon_start to epsilon_end over the first `wang.epsilon_updates`
+        updates, whatever the cap: at its floor from update epsilon_updates + 1 on."""
         w = self.cfg.wang
-        span = max(1.0, w.epsilon_fraction * w.iterations)
-        frac = min(1.0, iteration / span)
+        frac = min(1.0, iteration / w.epsilon_updates)
         return w.epsilon_start + frac * (w.epsilon_end - w.epsilon_start)
 
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:
@@ -189,6 +193,8 @@ class DQNLearner:
         generator = torch.Generator().manual_seed(self.seed * 1_000_003 + iteration)
         losses, qs = [], []
         n_updates = len(new) // w.train_every if self.replay.size >= w.learning_starts else 0
+        probe = torch.from_numpy(np.array([t[0] for t in new], dtype=np.float32)) if new else None
+        greedy_before = self._greedy(probe) if new else None
         self.net.train()
         prioritized = isinstance(self.replay, PrioritizedReplay)
         for _ in range(n_updates):
@@ -215,13 +221,21 @@ class DQNLearner:
                 self.target.load_state_dict(self.net.state_dict())
             losses.append(float(loss.detach()))
             qs.append(float(q.detach().mean()))
+        changed = float((self._greedy(probe) != greedy_before).float().mean()) if new else float("nan")
         return {
             "losses/td_loss": float(np.mean(losses)) if losses else float("nan"),
             "losses/q_values": float(np.mean(qs)) if qs else float("nan"),
+            "losses/greedy_change": changed,
             "charts/epsilon": self.epsilon(iteration),
             "charts/gradient_steps": self.updates,
             "charts/replay_size": self.replay.size,
         }
+
+    def _greedy(self, obs: torch.Tensor) -> torch.Tensor:
+        """The online network's argmax actions on `obs` (the plateau test's probe: an update's
+        own observations, before and after its gradient steps)."""
+        with torch.no_grad():
+            return self.net(obs).argmax(-1)
 
     def state_dict(self) -> dict:
         return {

@@ -159,12 +159,15 @@ def run_ppo_episode(
 class PPOLearner:
     """The actor-critic, its optimizer and the PPO update of one training run."""
 
+    cap_key = "ppo.max_iterations"
+    plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
+
     def __init__(self, cfg: Config, method: str, dims: ModelDims, seed: int):
         self.cfg, self.seed = cfg, seed
         torch.manual_seed(seed)
         self.net = ActorCritic(method, dims)
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
-        self.iterations = cfg.ppo.iterations
+        self.max_iterations = cfg.ppo.max_iterations
         # compiled once per run; the first update pays the compilation (inductor caches it on disk).
         # Past dynamo's recompile limit a function would silently run eagerly, with other float
         # sums: fail instead, so a run's numbers never depend on how often it recompiled.
@@ -176,9 +179,19 @@ class PPOLearner:
     def epsilon(self, iteration: int) -> float:
         return 0.0
 
+    def learning_rate(self, iteration: int) -> float:
+        """The step of update `iteration` (0-based): annealed linearly over the cap from
+        `learning_rate` towards `learning_rate x lr_final_frac`, so it never vanishes before the
+        cap however late the plateau comes (annealed to 0, the last updates before the cap would
+        barely move the policy and any flat curve there would pass for a plateau)."""
+        p = self.cfg.ppo
+        if not p.anneal_lr:
+            return p.learning_rate
+        return p.learning_rate * (1.0 - (1.0 - p.lr_final_frac) * iteration / p.max_iterations)
+
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:
         p = self.cfg.ppo
-        lr = p.learning_rate * (1.0 - iteration / p.iterations if p.anneal_lr else 1.0)
+        lr = self.learning_rate(iteration)
         for group in self.optimizer.param_groups:
             group["lr"] = lr
         steps = [s for r in results for s in r["steps"]]

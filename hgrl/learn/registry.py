@@ -28,13 +28,18 @@ from hgrl.model import ActorCritic, ModelDims
 
 
 class Learner(Protocol):
-    """The trainable side of a method: its network, update rule and budget."""
+    """The trainable side of a method: its network, update rule, cap and plateau rule. The
+    training loop (hgrl.learn.train) ends a run at its plateau or its cap, whatever the learner:
+    a new learner (a subclass of PPOLearner, say) gets the stopping logic by these attributes."""
 
     net: nn.Module
-    iterations: int  # updates of a full training run
+    max_iterations: int  # the cap: a run ends at its plateau or after this many updates
+    cap_key: str  # the params key of the cap, e.g. "ppo.max_iterations" (named in errors)
+    plateau_kind: str  # which plateau rule judges its log (hgrl.learn.plateau.RULES)
 
     def epsilon(self, iteration: int) -> float:
-        """Exploration rate of the update's episodes (0 for the policy-gradient learners)."""
+        """Exploration rate of the update's episodes (0 for the policy-gradient learners),
+        non-increasing, at its floor from some update within `train.min_updates` on."""
         ...
 
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:

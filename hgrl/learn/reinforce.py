@@ -64,13 +64,16 @@ class ReinforceLearner:
     normaliser runs here over the update's episodes in job order, not in each worker, so a run
     does not depend on which worker played which episode."""
 
+    cap_key = "yan.max_iterations"
+    plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
+
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
         self.cfg, self.seed = cfg, seed
         torch.manual_seed(seed)
         y = cfg.yan
         self.net = PolicyMLP(obs_dim, tuple(y.hidden), len(y.accelerations))
         self.optimizer = torch.optim.RMSprop(self.net.parameters(), lr=y.learning_rate)
-        self.iterations = y.iterations
+        self.max_iterations = y.max_iterations
         self.reward_stats = RunningStats()
         self.return_stats = RunningStats()
         self.running_return = 0.0

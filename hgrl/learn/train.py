@@ -1,5 +1,6 @@
 """Train one shared policy of a learned method (its registry entry's learner) for one
-intersection and CAV penetration rate: resumable, one checkpoint and log row per update."""
+intersection and CAV penetration rate, until its plateau (hgrl.learn.plateau) or its learner's
+cap: resumable, one checkpoint and log row per update."""
 
 from __future__ import annotations
 
@@ -13,7 +14,8 @@ import torch_geometric
 
 from hgrl import __version__, checkpoint, scenario
 from hgrl.atomic import atomic_write
-from hgrl.config import Config, ConfigError, TrainConfig
+from hgrl.config import Config, ConfigError
+from hgrl.learn import plateau
 from hgrl.learn.jobs import episode_jobs
 from hgrl.learn.registry import METHODS, obs_dim_of
 from hgrl.learn.rollout import RolloutWorkers
@@ -41,37 +43,17 @@ def _write_log(path: Path, rows: list[dict]) -> None:
 
 
 def _comparable(cfg_dict: dict) -> dict:
-    """The config of a run, less the budget and its stopping rule (a finished run may be
-    extended) and the list of the study's training seeds (a run is one of them)."""
+    """The config of a run, less what a resumed run may change: the list of the study's training
+    seeds (a run is one of them), `train.stop_at_plateau` (whether to go on past the plateau:
+    neither the updates nor the plateau flags depend on it) and the learners' caps (the run's own
+    cap is compared on its own: PPO's learning rate is annealed over it, see `train`)."""
     d = {k: dict(v) if isinstance(v, dict) else v for k, v in cfg_dict.items()}
-    d["ppo"].pop("iterations", None)
-    d["wang"].pop("iterations", None)
-    d["yan"].pop("iterations", None)
-    d.pop("train", None)
+    for section in d.values():
+        if isinstance(section, dict):
+            section.pop("max_iterations", None)
+    d["train"].pop("seeds", None)
+    d["train"].pop("stop_at_plateau", None)
     return d
-
-
-def plateaued(rows: list[dict], cfg: TrainConfig, exploring: bool = False) -> bool:
-    """Whether the run has reached its plateau (see config.TrainConfig): between its last two
-    windows of updates, the mean reward per decision (the training curve's return) moved by no
-    more than `plateau_return_tol` of its magnitude or than the windows' noise (twice the
-    standard error of the difference of their means: training episodes draw their demand level,
-    so the curve is noisy), and the mean policy entropy by no more than `plateau_entropy_tol`
-    nats. Never while a value-based learner is still `exploring`."""
-    w = cfg.plateau_window
-    if exploring or len(rows) < 2 * w:
-        return False
-    returns = np.array([r["charts/mean_reward"] for r in rows[-2 * w :]], dtype=float)
-    before, after = returns[:w], returns[w:]
-    if not np.isfinite(returns).all():
-        return False
-    noise = 2.0 * np.sqrt((before.var(ddof=1) + after.var(ddof=1)) / w) if w > 1 else 0.0
-    if abs(after.mean() - before.mean()) > max(cfg.plateau_return_tol * abs(before.mean()), noise):
-        return False
-    if "losses/entropy" not in rows[-1]:
-        return True
-    entropy = np.array([r["losses/entropy"] for r in rows[-2 * w :]], dtype=float)
-    return bool(abs(entropy[w:].mean() - entropy[:w].mean()) <= cfg.plateau_entropy_tol)
 
 
 def training_config(cfg: Config, method: str) -> Config:
@@ -102,14 +84,16 @@ def train(
     dims = ModelDims.from_config(cfg, obs_dim)
     torch.set_num_threads(cfg.ppo.torch_threads)
     learner = METHODS[method].learner(cfg, dims, seed)
-    budget = learner.iterations
+    cap = learner.max_iterations
+    # Wang's epsilon once decayed: it reaches its floor within train.min_updates (config.check_budgets)
+    floor = learner.epsilon(max(cap, cfg.train.min_updates))
     meta = {
         "method": method,
         "intersection": intersection,
         "penetration": penetration,
         "seed": seed,
         "obs_dim": obs_dim,
-        "iterations": budget,
+        "iterations": cap,
         "config": cfg.to_dict(),
         "versions": versions(),
     }
@@ -122,21 +106,34 @@ def train(
                 raise ConfigError(f"--out: {out} holds a run with {key}={old[key]!r}, not {meta[key]!r}")
         if _comparable(old["config"]) != _comparable(meta["config"]):
             raise ConfigError(f"--out: {out} holds a run trained with other params; use another --out or remove it")
-        learner.load_state_dict(payload["learner"])
         start_it, rows = payload["iteration"], list(payload["log"])
-        if start_it >= budget or (cfg.train.stop_at_plateau and rows and rows[-1].get("plateau")):
-            log(f"{out}: already trained ({start_it} updates)")
+        reached = plateau.first_plateau(rows)
+        at_plateau = cfg.train.stop_at_plateau and reached is not None
+        # A run that stopped at its plateau is complete under any cap that would have let it run
+        # that far: the cap did not end it. Any other run is the run of its own cap.
+        if old["iterations"] != cap and not (at_plateau and start_it <= cap):
+            raise ConfigError(
+                f"--out: {out} holds a run of {learner.cap_key} {old['iterations']}, not {cap} (the schedules span "
+                "the cap: another cap is another run); use another --out or remove it"
+            )
+        if at_plateau or start_it >= cap:
+            how = f", at its plateau (update {reached})" if at_plateau else ""
+            log(f"{out}: already trained ({start_it} updates{how})")
+            if not payload["complete"]:  # trained past its plateau with stop_at_plateau off, asked now with it on
+                payload = {**payload, "complete": True}
+                checkpoint.save_atomic(ckpt_path, payload)
             _write_log(out / checkpoint.LOG_FILE, rows)
             checkpoint.save_atomic(out / checkpoint.POLICY_FILE, checkpoint.policy_of(payload))
             return payload
-        log(f"{out}: resuming after update {start_it} of {budget}")
+        learner.load_state_dict(payload["learner"])
+        log(f"{out}: resuming after update {start_it} of at most {cap}")
 
     workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
     payload, session_s = {}, 0.0
     total_decisions = int(rows[-1]["global_step"]) if rows else 0
     total_episodes = int(rows[-1]["episodes"]) if rows else 0
     try:
-        for it in range(start_it, budget):
+        for it in range(start_it, cap):
             t0 = time.perf_counter()
             results = workers.run(learner.net, episode_jobs(cfg, intersection, seed, it, learner.epsilon(it)))
             t1 = time.perf_counter()
@@ -159,9 +156,9 @@ def train(
                     },
                 }
             )
-            exploring = learner.epsilon(it) > learner.epsilon(budget - 1)
-            rows[-1]["plateau"] = int(plateaued(rows, cfg.train, exploring))
-            stop = it + 1 >= budget or (cfg.train.stop_at_plateau and bool(rows[-1]["plateau"]))
+            rows[-1].update(plateau.assess(rows, cfg.train, learner.plateau_kind, floor))
+            at_plateau = bool(rows[-1][plateau.FLAG])
+            stop = it + 1 >= cap or (cfg.train.stop_at_plateau and at_plateau)
             payload = {
                 "format": checkpoint.FORMAT,
                 "meta": meta,
@@ -174,14 +171,14 @@ def train(
             checkpoint.save_atomic(ckpt_path, payload)
             checkpoint.save_atomic(out / checkpoint.POLICY_FILE, checkpoint.policy_of(payload))
             session_s += t2 - t0
-            left = (budget - it - 1) * session_s / (it + 1 - start_it)
+            left = (cap - it - 1) * session_s / (it + 1 - start_it)  # at most: to the cap
             r = rows[-1]
             losses = " ".join(f"{k.split('/')[1]} {v:.3g}" for k, v in r.items() if k.startswith("losses/"))
             log(
-                f"update {it + 1}/{budget} | episodes {total_episodes} | decisions {total_decisions} | "
+                f"update {it + 1}/{cap} | episodes {total_episodes} | decisions {total_decisions} | "
                 f"reward {r['charts/mean_reward']:.3f} | travel {r['train/travel_time_s']:.1f} s | {losses} | "
-                f"rollout {t1 - t0:.1f} s update {t2 - t1:.1f} s | left {left / 60:.1f} min"
-                + (" | plateau: stopping" if stop and it + 1 < budget else "")
+                f"rollout {t1 - t0:.1f} s update {t2 - t1:.1f} s | left at most {left / 60:.1f} min"
+                + ((" | plateau: stopping" if stop else " | plateau") if at_plateau else "")
             )
             if stop:
                 break

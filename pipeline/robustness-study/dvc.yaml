@@ -45,6 +45,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -119,6 +120,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -192,6 +194,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -211,6 +214,7 @@ stages:
       - scale
       - train
       - smoke
+      - quick
       - sumo
       - scenario.demand_vph
       - scenario.turning_ratios
@@ -270,6 +274,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -340,6 +345,7 @@ stages:
       - hgrl/learn/__init__.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
