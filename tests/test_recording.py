@@ -40,6 +40,7 @@ def setup(tmp_path_factory):
     cfg = config.load(ROOT / "params.yaml")
     cfg = cfg.replace("episode", horizon_s=60.0, warmup_s=10.0, drain_max_s=60.0)
     cfg = cfg.replace("ppo", max_iterations=1, workers=0, horizon_s=40.0, update_epochs=1, minibatches=2)
+    cfg = cfg.replace("train", min_updates=1).replace("wang", epsilon_updates=1)  # a params file `load` accepts
     base = tmp_path_factory.mktemp("rec")
     params = base / "params.yaml"
     params.write_text(yaml.safe_dump(cfg.to_dict()))

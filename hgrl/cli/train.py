@@ -1,4 +1,5 @@
-"""Train one shared policy of a learned method for one intersection and CAV penetration rate."""
+"""Train one shared policy of a learned method for one intersection and CAV penetration rate,
+until its plateau or its learner's cap (params.yaml `train`, `ppo.max_iterations` and the like)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from pathlib import Path
 
 from hgrl import config
 from hgrl.config import ConfigError
+from hgrl.learn import plateau
 from hgrl.learn.train import train
 from hgrl.methods import LEARNED
 
@@ -53,7 +55,9 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    print(f"wrote {args.out} ({payload['iteration']} updates, {time.perf_counter() - start:.0f} s)")
+    reached = plateau.first_plateau(payload["log"])
+    ended = f"plateau at update {reached}" if reached is not None else "no plateau: ended at its cap"
+    print(f"wrote {args.out} ({payload['iteration']} updates, {ended}, {time.perf_counter() - start:.0f} s)")
     return 0
 
 
