@@ -57,14 +57,15 @@ def load(directory: str | Path) -> dict[str, Any]:
     return _read(directory, FILE, FORMAT, "checkpoint")
 
 
-def policy_of(payload: dict[str, Any]) -> dict[str, Any]:
-    """The shipped part of a training checkpoint: the acting network's weights and the metadata."""
+def policy_of(payload: dict[str, Any], weights: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The shipped part of a training checkpoint: the acting network's weights (`weights`, the
+    learner's own by default; a method may ship them in fewer bytes) and the metadata."""
     return {
         "format": POLICY_FORMAT,
         "meta": payload["meta"],
         "iteration": payload["iteration"],
         "complete": payload["complete"],
-        "weights": payload["learner"]["model"],
+        "weights": payload["learner"]["model"] if weights is None else weights,
     }
 
 

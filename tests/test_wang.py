@@ -9,10 +9,11 @@ import numpy as np
 import pytest
 import torch
 
+from hgrl import checkpoint
 from hgrl.baselines import wang
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.state import GO, STOP
-from hgrl.learn.dqn import PrioritizedReplay, ReplayBuffer
+from hgrl.learn.dqn import PrioritizedReplay, ReplayBuffer, float16_if_same_actions
 
 
 @pytest.fixture
@@ -91,6 +92,27 @@ def test_dueling_head_mean_zero_advantage():
     assert torch.allclose(logits.mean(1), c51.value(c51.trunk(obs)), atol=1e-6)
     probs = torch.softmax(logits, -1)
     assert torch.allclose(c51(obs), (probs * torch.linspace(-2, 2, 5)).sum(-1))
+
+
+def test_policy_ships_float16_only_where_no_greedy_action_changes():
+    torch.manual_seed(0)
+    net = wang.DuelingQNetwork(6, (16,), num_atoms=5, v_min=-2.0, v_max=2.0)
+    state = {"model": net.state_dict(), "replay": {"obs": torch.randn(200, 6)}}
+    shipped = float16_if_same_actions(wang.DuelingQNetwork(6, (16,), num_atoms=5, v_min=-2.0, v_max=2.0), state)
+    assert all(v.dtype == torch.float16 for v in shipped.values())
+    assert sum(v.numel() * v.element_size() for v in shipped.values()) * 2 == sum(
+        v.numel() * v.element_size() for v in state["model"].values()
+    )
+    # a near tie that float16 rounds away: A(s, 1) = 1.0004 > A(s, 0) = 1.0 in float32, equal in float16
+    tie = wang.DuelingQNetwork(6, (16,))
+    with torch.no_grad():
+        tie.advantage.weight.zero_()
+        tie.advantage.bias.copy_(torch.tensor([1.0, 1.0004]))
+    state = {"model": tie.state_dict(), "replay": {"obs": torch.randn(20, 6)}}
+    assert tie(state["replay"]["obs"]).argmax(-1).eq(1).all()
+    shipped = float16_if_same_actions(wang.DuelingQNetwork(6, (16,)), state)
+    assert all(v.dtype == torch.float32 for v in shipped.values())
+    assert all(torch.equal(shipped[k], state["model"][k]) for k in shipped)
 
 
 def test_categorical_projection_by_hand():
@@ -178,6 +200,10 @@ def test_wang_training_is_seeded(cfg, tmp_path):
     assert a["log"] == b["log"] and a["log"][-1]["charts/gradient_steps"] > 0
     assert all(torch.equal(a["learner"]["model"][k], b["learner"]["model"][k]) for k in a["learner"]["model"])
     assert a["meta"]["obs_dim"] == wang.obs_dim(4)  # the T: four straight and left movements
+    # the policy file ships the weights in float16 where no buffered greedy action changes
+    policy = checkpoint.load_policy(tmp_path / "a")
+    expected = float16_if_same_actions(wang.DuelingQNetwork(a["meta"]["obs_dim"], (32, 32), num_atoms=51), a["learner"])
+    assert all(torch.equal(policy["weights"][k], expected[k]) for k in expected)
 
 
 def _transitions(first: int, n: int, obs_dim: int = 2):

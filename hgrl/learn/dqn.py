@@ -135,6 +135,25 @@ def q_network(cfg: Config, obs_dim: int) -> DuelingQNetwork:
     return DuelingQNetwork(obs_dim, tuple(w.hidden), num_atoms=w.num_atoms, v_min=w.v_min, v_max=w.v_max)
 
 
+def float16_if_same_actions(net: DuelingQNetwork, state: dict) -> dict:
+    """The online network's weights as Wang's policy file ships them: in float16 (half the bytes
+    of its 512-wide MLP, which every full run adds to git) when the network rounded to them takes
+    the same greedy action as the float32 one on every observation of the replay buffer, else
+    the float32 weights unchanged. Evaluation loads either into float32 parameters."""
+    weights = state["model"]
+    half = {k: v.half() if v.is_floating_point() else v for k, v in weights.items()}
+    obs = state["replay"]["obs"]
+    if len(obs) == 0:
+        return weights
+    net.load_state_dict(weights)
+    net.eval()
+    with torch.no_grad():
+        full = net(obs).argmax(-1)
+        net.load_state_dict(half)  # copied into the float32 parameters: the float16 values, as evaluation has them
+        rounded = net(obs).argmax(-1)
+    return half if bool(torch.equal(full, rounded)) else weights
+
+
 def run_dqn_episode(
     cfg: Config, net: DuelingQNetwork, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
 ) -> dict:

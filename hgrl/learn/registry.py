@@ -19,7 +19,7 @@ from hgrl.config import Config
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.features import obs_dim
 from hgrl.episode import Controller
-from hgrl.learn.dqn import DQNLearner, q_network, run_dqn_episode
+from hgrl.learn.dqn import DQNLearner, float16_if_same_actions, q_network, run_dqn_episode
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.ppo import GraphPolicyController, PPOLearner, run_ppo_episode
 from hgrl.learn.reinforce import ReinforceLearner, run_reinforce_episode
@@ -66,6 +66,8 @@ class Method:
     obs_dim: Callable[[Config, Path], int]  # (cfg, unsignalized net file)
     env_class: type[IntersectionEnv]
     configure: Callable[[Config], Config] = lambda cfg: cfg  # the params the method trains with
+    # (cfg, dims, learner state) -> the weights its policy file ships once the run is complete
+    ship: Callable[[Config, ModelDims, dict], dict] = lambda cfg, dims, state: state["model"]
 
 
 def _graph_obs_dim(cfg: Config, net_file: Path) -> int:
@@ -121,6 +123,7 @@ METHODS: dict[str, Method] = {
         learner=lambda cfg, dims, seed: DQNLearner(cfg, dims.obs_dim, seed),
         episode=run_dqn_episode,
         controller=lambda net, greedy: WangController(net),  # greedy in Q by construction
+        ship=lambda cfg, dims, state: float16_if_same_actions(q_network(cfg, dims.obs_dim), state),
         obs_dim=_wang_obs_dim,
         env_class=IntersectionEnv,
     ),

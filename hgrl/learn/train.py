@@ -56,6 +56,14 @@ def _comparable(cfg_dict: dict) -> dict:
     return d
 
 
+def _policy(payload: dict, cfg: Config, method: str, dims: ModelDims) -> dict:
+    """The policy file of a checkpoint payload: a complete run ships the weights its method
+    chooses (`Method.ship`: Wang's in float16 where that changes no greedy action), an
+    unfinished one (refused by evaluation) the learner's own."""
+    weights = METHODS[method].ship(cfg, dims, payload["learner"]) if payload["complete"] else None
+    return checkpoint.policy_of(payload, weights)
+
+
 def training_config(cfg: Config, method: str) -> Config:
     """The params a run of `method` trains with: its registry entry's (`Method.configure`), the
     training drain (`ppo.drain_s`: an episode whose policy holds vehicles would otherwise run
@@ -123,7 +131,7 @@ def train(
                 payload = {**payload, "complete": True}
                 checkpoint.save_atomic(ckpt_path, payload)
             _write_log(out / checkpoint.LOG_FILE, rows)
-            checkpoint.save_atomic(out / checkpoint.POLICY_FILE, checkpoint.policy_of(payload))
+            checkpoint.save_atomic(out / checkpoint.POLICY_FILE, _policy(payload, cfg, method, dims))
             return payload
         learner.load_state_dict(payload["learner"])
         log(f"{out}: resuming after update {start_it} of at most {cap}")
@@ -169,7 +177,7 @@ def train(
             }
             _write_log(out / checkpoint.LOG_FILE, rows)
             checkpoint.save_atomic(ckpt_path, payload)
-            checkpoint.save_atomic(out / checkpoint.POLICY_FILE, checkpoint.policy_of(payload))
+            checkpoint.save_atomic(out / checkpoint.POLICY_FILE, _policy(payload, cfg, method, dims))
             session_s += t2 - t0
             left = (cap - it - 1) * session_s / (it + 1 - start_it)  # at most: to the cap
             r = rows[-1]
