@@ -48,6 +48,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -59,12 +60,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/ppo.py
@@ -113,6 +117,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -124,12 +129,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/ppo.py
@@ -180,6 +188,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -191,12 +200,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/ppo.py
@@ -247,6 +259,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -258,12 +271,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/ppo.py
@@ -311,6 +327,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -322,12 +339,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/ppo.py
@@ -376,6 +396,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -387,12 +408,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/ppo.py
@@ -430,6 +454,81 @@ stages:
       - data/logs/${hdv.intersection}-p${item.penetration}-hgrl_hdv:
           cache: false
 
+  train_hgrl_planner:  # beyond the paper: HGRL's network taught by the lookahead planner (DAgger), then PPO
+    matrix:
+      intersection: ${hgrl_planner.intersections}
+      penetration: ${hgrl_planner.penetrations}
+    cmd: python -m pipeline.train --method hgrl_planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/policies/${item.intersection}-p${item.penetration}-hgrl_planner --logs data/logs/${item.intersection}-p${item.penetration}-hgrl_planner --state data/runs/train/${item.intersection}-p${item.penetration}-hgrl_planner
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+    params:
+      - scale
+      - train
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+      - team
+      - planner.horizon_s
+      - planner.candidates
+      - planner.waiting_m
+      - planner.movements
+      - hgrl_planner
+    outs:
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl_planner:
+          cache: false
+      - data/logs/${item.intersection}-p${item.penetration}-hgrl_planner:
+          cache: false
+
   evaluate_hgrl:
     matrix:
       intersection: ${scenario.intersections}
@@ -465,6 +564,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -533,6 +633,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -600,6 +701,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -667,6 +769,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -734,6 +837,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -801,6 +905,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -832,6 +937,75 @@ stages:
       - safety
     outs:
       - data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv:
+          cache: false
+
+  evaluate_hgrl_planner:  # beyond the paper: HGRL taught by the planner, at its cells
+    matrix:
+      intersection: ${hgrl_planner.intersections}
+      penetration: ${hgrl_planner.penetrations}
+    cmd: python -m pipeline.evaluate --controller hgrl_planner --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_planner --out data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv
+    deps:
+      - data/scenarios
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl_planner
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - train.seeds
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv:
           cache: false
 
   evaluate_baseline:
@@ -868,6 +1042,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -935,6 +1110,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -1002,6 +1178,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -1134,6 +1311,7 @@ stages:
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py

@@ -196,10 +196,23 @@ planner:                        # beyond the paper: the lookahead planner over t
   waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
   movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
   penetrations: [1.0]           # its evaluate_planner stages: these rates on every intersection of `scenario`
+hgrl_planner:                   # beyond the paper: HGRL's network taught by the planner (DAgger), then PPO from there
+  intersections: [II]           # its cells (stages train_hgrl_planner, evaluate_hgrl_planner): these intersections of
+  penetrations: [1.0]           # `scenario` at these rates of planner.penetrations (II: where the planner beats the resolver)
+  imitation_updates: 6          # DAgger updates first (ppo.episodes_per_update episodes each, with the planner's
+                                # lookahead), then ppo.iterations PPO updates
+  planner_updates: 1            # the first this many imitation updates the planner acts (DAgger's beta = 1),
+                                # then the student (beta = 0); every decision is labelled with the planner's action
+  imitation_epochs: 4           # passes over the aggregated dataset (every imitation update's steps) per update
+  imitation_minibatches: 16     # minibatches of decision steps per pass
+  learning_rate: 3.0e-4         # Adam step of the imitation updates (the same optimizer; PPO's: ppo.learning_rate)
+  stop_weight: 1.0              # weight of a Stop label in the cross-entropy (the planner's holds are rare; 1: plain)
+  team_reward: false            # the whole run with reward.w_team = team.w_team (as hgrl_team); off: the paper's reward
 scale: default                  # default | smoke: `dvc exp run -S scale=smoke` applies `smoke` below
 smoke:                          # tiny budgets: the whole pipeline in a few minutes, results not meaningful
   episode: {horizon_s: 120.0, warmup_s: 10.0, drain_max_s: 120.0}
   ppo: {iterations: 1, horizon_s: 60.0, workers: 0, episodes_per_update: 1}   # episodes in the trainer: no worker start-up
   wang: {iterations: 1, learning_starts: 100}
   yan: {iterations: 1}
+  hgrl_planner: {imitation_updates: 1}
   eval: {seeds: [100, 101], workers: 1}

@@ -435,6 +435,41 @@ class PlannerConfig:
 
 
 @dataclass(frozen=True)
+class HgrlPlannerConfig:
+    """The `hgrl_planner` method (beyond the paper): HGRL's network taught by the lookahead planner
+    (`planner`) with DAgger for `imitation_updates` updates, then trained by PPO (`ppo`) from
+    there; at every (intersection, penetration) of `intersections` x `penetrations`."""
+
+    intersections: tuple[str, ...] = ("II",)  # its cells: each of `scenario.intersections`,
+    penetrations: tuple[float, ...] = (1.0,)  # at each rate of `planner.penetrations` (its planner row)
+    imitation_updates: int = 6  # DAgger updates before the PPO updates (ppo.iterations)
+    planner_updates: int = 1  # of them, the first this many have the planner act (DAgger's beta 1), then the student
+    imitation_epochs: int = 4  # passes over the aggregated dataset per imitation update
+    imitation_minibatches: int = 16  # minibatches of decision steps per pass
+    learning_rate: float = 3.0e-4  # of the imitation updates (the PPO updates: ppo.learning_rate)
+    stop_weight: float = 1.0  # weight of a Stop label in the cross-entropy (1: plain cross-entropy)
+    team_reward: bool = False  # the whole run with reward.w_team = team.w_team, as hgrl_team
+
+    def validate(self, key: str) -> None:
+        _require(len(self.intersections) >= 1, f"{key}.intersections", "needs at least one intersection")
+        for name in self.intersections:
+            check_intersection(name, f"{key}.intersections")
+        _require(len(self.penetrations) >= 1, f"{key}.penetrations", "needs at least one rate")
+        for pen in self.penetrations:
+            check_penetration(pen, f"{key}.penetrations")
+        _require(self.imitation_updates >= 1, f"{key}.imitation_updates", f"must be >= 1, got {self.imitation_updates}")
+        _require(
+            0 <= self.planner_updates <= self.imitation_updates,
+            f"{key}.planner_updates",
+            f"must be in [0, imitation_updates = {self.imitation_updates}], got {self.planner_updates}",
+        )
+        for name in ("imitation_epochs", "imitation_minibatches"):
+            _require(getattr(self, name) >= 1, f"{key}.{name}", f"must be >= 1, got {getattr(self, name)}")
+        _require(self.learning_rate > 0, f"{key}.learning_rate", "must be > 0")
+        _require(math.isfinite(self.stop_weight) and self.stop_weight > 0, f"{key}.stop_weight", "must be > 0")
+
+
+@dataclass(frozen=True)
 class AblationConfig:
     """The cell of the ablation study (paper Table 6) and the variants trained for it."""
 
@@ -658,6 +693,7 @@ class Config:
     runtime: RuntimeConfig = field(default_factory=RuntimeConfig)
     faults: FaultsConfig = field(default_factory=FaultsConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
+    hgrl_planner: HgrlPlannerConfig = field(default_factory=HgrlPlannerConfig)
     scale: str = "default"  # default | smoke (params.yaml's `smoke` overrides applied by `load`)
 
     def validate(self, key: str = "") -> None:
@@ -677,6 +713,25 @@ class Config:
             f"must not exceed the episode (episode.horizon_s + episode.drain_max_s = {episode_s:g} s), "
             f"got {self.planner.horizon_s:g}",
         )
+        taught = self.hgrl_planner
+        for name in taught.intersections:
+            _require(
+                name in self.scenario.intersections,
+                "hgrl_planner.intersections",
+                f"{name} is not one of scenario.intersections ({', '.join(self.scenario.intersections)})",
+            )
+            _require(
+                self.planner.movements is None or name in self.planner.movements,
+                "planner.movements",
+                f"no movements for intersection {name}, where hgrl_planner is taught by the planner",
+            )
+        for pen in taught.penetrations:
+            _require(
+                pen in self.planner.penetrations,
+                "hgrl_planner.penetrations",
+                f"{pen:g} is not one of planner.penetrations {list(self.planner.penetrations)} "
+                "(its rows are paired with the planner's)",
+            )
 
     def replace(self, section: str, **changes: Any) -> Config:
         """A copy with some keys of one section changed (validated)."""
@@ -688,8 +743,8 @@ class Config:
         """The params of a run as plain data (a checkpoint's `meta.config`), less `runtime`: where
         the episodes ran changes nothing they compute, so a run trained on Ray resumes locally and
         its checkpoint is the same bytes; less what was added beyond the paper while it is at
-        its default (`faults` all off, `graph.hdv_nodes` off, the `hdv` cells and `planner`): the checkpoints
-        of the paper's setting keep their bytes."""
+        its default (`faults` all off, `graph.hdv_nodes` off, the `hdv` cells, `planner` and
+        `hgrl_planner`): the checkpoints of the paper's setting keep their bytes."""
         d = _plain(dataclasses.asdict(self))
         d.pop("runtime")
         if self.faults == FaultsConfig():
@@ -700,6 +755,8 @@ class Config:
             d.pop("hdv")
         if self.planner == PlannerConfig():
             d.pop("planner")
+        if self.hgrl_planner == HgrlPlannerConfig():
+            d.pop("hgrl_planner")
         return d
 
 

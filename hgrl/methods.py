@@ -33,9 +33,10 @@ VARIANTS: dict[str, Variant] = {
     "grl_sat": Variant("heterogeneous", "gcn", True),
     "hgrl": Variant("heterogeneous", "gat", True),
 }
-# Beyond the paper (SPEC section 9): HGRL's network trained with the cooperative reward term, and
-# with the HDVs near the junction as a second node type of its graph.
-EXTENSIONS = ("hgrl_team", "hgrl_hdv")
+# Beyond the paper (SPEC section 9): HGRL's network trained with the cooperative reward term, with
+# the HDVs near the junction as a second node type of its graph, and taught by the lookahead
+# planner (imitation with DAgger, then PPO).
+EXTENSIONS = ("hgrl_team", "hgrl_hdv", "hgrl_planner")
 # Learned baselines (SPEC section 7), trained by the same command with their own learners.
 LEARNED_BASELINES = ("wang", "yan")
 LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
@@ -60,6 +61,7 @@ LABELS = {
     "hgrl": "HGRL",
     "hgrl_team": "HGRL + team reward",
     "hgrl_hdv": "HGRL + HDV nodes",
+    "hgrl_planner": "HGRL (planner-taught)",
     "drl": "DRL",
     "gnn": "GNN",
     "grl": "GRL",

@@ -14,7 +14,8 @@ side (or is the single point 0: the two rows equal on every run and seed), *unde
 contains 0. Lines beyond the paper (no paper figure): HGRL below the resolver
 alone and below NoTL on the other junction type, in every cell the paper prints HGRL in; and in
 every cell our rows have the planner in (a clairvoyant reference), the planner below the resolver
-alone and HGRL below the planner.
+alone, HGRL below the planner, and HGRL taught by the planner (`hgrl_planner`) below the resolver
+alone and below the planner where its rows exist.
 """
 
 from __future__ import annotations
@@ -62,8 +63,14 @@ TABLE6 = ("table6", "I", 900.0, 1.0)
 # Beyond the paper: HGRL against the resolver alone in every cell, and against NoTL on the
 # all-way stop junction at penetration 1.0 (where it is evaluated).
 BEYOND = (("resolver", None), ("notl_allway", 1.0))
-# Beyond the paper, in every cell of Tables 3 and 4 our rows have the planner in: (model, reference).
-PLANNER_LINES = (("planner", "resolver"), ("hgrl", "planner"))
+# Beyond the paper, in every cell of Tables 3 and 4 our rows have the planner in: (model, reference);
+# a line whose model has no rows there is not scored.
+PLANNER_LINES = (
+    ("planner", "resolver"),
+    ("hgrl", "planner"),
+    ("hgrl_planner", "resolver"),
+    ("hgrl_planner", "planner"),
+)
 VERDICTS = ("holds", "does not hold", "undecided")
 UNFINISHED = "n_unfinished"  # measured vehicles that never left (IQM per episode)
 LONG = ["source", "intersection", "penetration", "demand_vph", "metric", "controller", "value"]
@@ -347,7 +354,8 @@ SECTIONS = {
     "table4": "Table 4: HGRL against each model the paper prints, Intersection II, 900 veh/h",
     "table6": "Table 6: the ablation ranking per metric as adjacent pairs, Intersection I, 900 veh/h, p 1.0",
     "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction; the "
-    "planner (a clairvoyant reference) against the resolver alone, and HGRL against the planner",
+    "planner (a clairvoyant reference) against the resolver alone, HGRL against the planner, and HGRL taught by "
+    "the planner against both",
 }
 
 
@@ -382,7 +390,9 @@ METHOD = (
     "`allway_stop` junction, in every cell the paper prints HGRL in; and in every cell of Tables 3 and 4 the planner "
     "was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that knows the future "
     "arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone (Planner < "
-    "Resolver), and HGRL against the planner (HGRL < Planner) where both rows exist. Note: unfinished trips of a "
+    "Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the planner (imitation of its "
+    "decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, where both rows exist. "
+    "Note: unfinished trips of a "
     "row (the IQM per episode), "
     "whose travel time is then that of the few vehicles that crossed.\n"
 )

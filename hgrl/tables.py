@@ -18,8 +18,9 @@ AT_EVERY_RATE = ("resolver", "wang", "hgrl")
 AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "hgrl_team")
 # Rows at the rates their rows have, beside the rows of every rate: HGRL with HDV nodes at the
 # rates it was trained for (params.yaml `hdv`), the planner at the cells of its `evaluate_planner`
-# stages (a clairvoyant reference, methods.CLAIRVOYANT).
-AT_SOME_RATES = ("hgrl_hdv", "planner")
+# stages (a clairvoyant reference, methods.CLAIRVOYANT), HGRL taught by the planner at its cells
+# (params.yaml `hgrl_planner`).
+AT_SOME_RATES = ("hgrl_hdv", "planner", "hgrl_planner")
 AT_A_RATE = (*AT_EVERY_RATE, *AT_SOME_RATES)
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 # Rows of Tables 3 and 4, and the rows that belong to Table 6 only; any other controller with
@@ -30,6 +31,9 @@ ABLATION_ONLY = tuple(c for c in ABLATION if c not in MAIN_ROWS)
 # planner (the resolver with a lookahead: what a Stop/Go policy over the resolver could gain).
 LEARNED_ROWS = tuple(c for c in MAIN_ROWS if c in LEARNED)
 VS_RESOLVER_ROWS = (*LEARNED_ROWS, *CLAIRVOYANT)
+# The reference beside the resolver in "What learning changed": each learned row also minus the
+# planner, paired by seed, at the cells the planner has rows in.
+PLANNER = "planner"
 
 
 def _cells(rows: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
@@ -94,9 +98,18 @@ def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) ->
     its travel time minus the resolver row's, paired by evaluation seed (same scenario); IQM over
     training runs x evaluation seeds with the stratified bootstrap interval (over the seeds for
     the planner, which has one run). Columns d<demand>_resolver_diff_share[_lo|_hi],
-    d<demand>_travel_vs_resolver_s[_lo|_hi]."""
+    d<demand>_travel_vs_resolver_s[_lo|_hi]; where the planner has rows at the cell, a learned
+    row's travel time minus the planner's, paired the same way, d<demand>_travel_vs_planner_s[_lo|_hi]
+    (NaN elsewhere)."""
     sel = rows[(rows["intersection"] == intersection) & rows["demand_vph"].isin(demands)]
-    base = sel[sel["controller"] == "resolver"].groupby(["penetration", "demand_vph", "seed"])["travel_time_s"].mean()
+
+    def per_seed(controller: str) -> pd.Series:  # travel time by (penetration, demand_vph, seed)
+        mine = sel[sel["controller"] == controller]
+        return mine.groupby(["penetration", "demand_vph", "seed"])["travel_time_s"].mean()
+
+    resolver, planner = per_seed("resolver"), per_seed(PLANNER)
+    planner_cells = set(planner.index.droplevel("seed"))
+    names = ("resolver_diff_share", "travel_vs_resolver_s", "travel_vs_planner_s")
     out = []
     for c in VS_RESOLVER_ROWS:
         if c in AT_SOME_RATES:  # the rates its rows have
@@ -109,20 +122,28 @@ def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) ->
                 mine = sel[(sel["controller"] == c) & (sel["penetration"] == p) & (sel["demand_vph"] == d)]
                 if mine.empty:
                     continue
-                share = score_frame(mine, "resolver_diff_share")
                 travel = score_frame(mine, "travel_time_s")
-                paired = travel - base.reindex([(p, d, s) for s in travel.columns]).to_numpy()[None, :]
-                col = f"d{d:g}_"
-                for name, matrix in (("resolver_diff_share", share), ("travel_vs_resolver_s", paired)):
-                    rec[col + name], rec[col + name + "_lo"], rec[col + name + "_hi"] = iqm_interval(matrix.to_numpy())
+                matrices = {"resolver_diff_share": score_frame(mine, "resolver_diff_share")}
+                references = {"resolver": resolver}
+                if c != PLANNER and (p, d) in planner_cells:
+                    references[PLANNER] = planner
+                for ref, base in references.items():
+                    matrices[f"travel_vs_{ref}_s"] = (
+                        travel - base.reindex([(p, d, s) for s in travel.columns]).to_numpy()[None, :]
+                    )
+                for name, matrix in matrices.items():
+                    col = f"d{d:g}_{name}"
+                    rec[col], rec[f"{col}_lo"], rec[f"{col}_hi"] = iqm_interval(matrix.to_numpy())
             if len(rec) > 2:
                 out.append(rec)
-    return pd.DataFrame(out)
+    frame = pd.DataFrame(out)
+    cols = [f"d{d:g}_{n}{b}" for d in demands for n in names for b in ("", "_lo", "_hi")]
+    return frame[["model", "penetration", *(c for c in cols if c in frame)]] if out else frame
 
 
 def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:
     """Cells as 'IQM [lo, hi]' (the 95 % interval); a cell whose interval is one point shows
-    its value alone."""
+    its value alone, a cell without a value '–'."""
     value_cols = [c for c in frame.columns if f"{c}_lo" in frame.columns and f"{c}_hi" in frame.columns]
     bounds = {f"{c}_{b}" for c in value_cols for b in ("lo", "hi")}
     head = [c for c in frame.columns if c not in value_cols and c not in bounds and c not in ("episodes", "runs")]
@@ -131,6 +152,9 @@ def to_markdown(frame: pd.DataFrame, digits: int = 1) -> str:
         cells = [f"{r[c]:g}" if isinstance(r[c], float) else str(r[c]) for c in head]
         for c in value_cols:
             lo, hi = r[f"{c}_lo"], r[f"{c}_hi"]
+            if pd.isna(r[c]):
+                cells.append("–")
+                continue
             one_point = pd.isna(lo) or (round(lo, digits) == round(hi, digits) == round(r[c], digits))
             cells.append(f"{r[c]:.{digits}f}" + ("" if one_point else f" [{lo:.{digits}f}, {hi:.{digits}f}]"))
         lines.append("| " + " | ".join(cells) + " |")

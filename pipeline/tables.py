@@ -269,7 +269,10 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
                 "made over the rule. The planner (the resolver with a lookahead that knows the future arrivals: "
                 "a clairvoyant reference, not a deployable controller; docs/planner.md) is shown at the cells it "
                 "was evaluated at: its difference is what a Stop/Go policy over the resolver could gain with "
-                "that foresight.\n\n" + tables.to_markdown(effect, digits=2)
+                "that foresight. At those cells each learned row also has its travel time minus the planner's "
+                "(`travel_vs_planner_s`, paired the same way; – elsewhere); HGRL (planner-taught) is HGRL's network "
+                "trained first to imitate the planner's decisions, then by PPO.\n\n"
+                + tables.to_markdown(effect, digits=2)
             )
         _write_text(out / "tables" / f"{name}.md", text)
         print(f"{name}: {len(frame)} rows", flush=True)

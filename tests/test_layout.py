@@ -160,7 +160,7 @@ LAYERS = [
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
     ("hgrl.episode",),
     ("hgrl.baselines", "hgrl.baselines.rules", "hgrl.baselines.wang", "hgrl.baselines.yan", "hgrl.baselines.planner"),
-    ("hgrl.learn", "hgrl.learn.jobs", "hgrl.learn.ppo", "hgrl.learn.dqn", "hgrl.learn.reinforce"),
+    ("hgrl.learn", "hgrl.learn.jobs", "hgrl.learn.ppo", "hgrl.learn.dqn", "hgrl.learn.reinforce", "hgrl.learn.dagger"),
     ("hgrl.learn.registry",),
     ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),
     ("hgrl.controllers", "hgrl.evaluation", "hgrl.tables", "hgrl.scorecard"),

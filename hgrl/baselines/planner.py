@@ -56,9 +56,18 @@ class Planner(BaseController):
         self.holdable = holdable_movements(cfg, intersection, scenario_dir)
 
     def act(self, env: PlannerEnv) -> dict[str, int]:
-        candidates = env.candidates(self.holdable)
-        if len(candidates) == 1:  # nothing to branch on: the resolver's action, no lookahead
-            return candidates[0]
-        k = planning.best([branch_score(b) for b in env.lookahead(candidates)])
-        env.record_choice(k)
+        candidates, k = choose(env, self.holdable)
+        if len(candidates) > 1:
+            env.record_choice(k)
         return candidates[k]
+
+
+def choose(env: PlannerEnv, holdable: frozenset[str] | None) -> tuple[list[dict[str, int]], int]:
+    """The planner's candidates at the current step and the index of the one it executes: with
+    one candidate (nothing to branch on) the resolver's action, without a lookahead; else the
+    best-scored in the lookahead (`planning.best`). What `Planner.act` executes, and what
+    `hgrl_planner`'s imitation labels (`hgrl.learn.dagger`)."""
+    candidates = env.candidates(holdable)
+    if len(candidates) == 1:
+        return candidates, 0
+    return candidates, planning.best([branch_score(b) for b in env.lookahead(candidates)])

@@ -20,6 +20,7 @@ class EpisodeJob:
     demand_vph: float
     sample_seed: int  # the policy's action sampling / exploration
     epsilon: float = 0.0  # exploration rate of the value-based learners
+    iteration: int = 0  # the update it belongs to (a learner with phases, hgrl.learn.dagger, reads it)
 
 
 def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int, epsilon: float = 0.0) -> list[EpisodeJob]:
@@ -37,6 +38,7 @@ def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int, epsi
                 demand_vph=float(levels[rng.integers(len(levels))]),
                 sample_seed=int(rng.integers(2**31)),
                 epsilon=epsilon,
+                iteration=iteration,
             )
         )
     return jobs

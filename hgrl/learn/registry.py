@@ -19,6 +19,7 @@ from hgrl.config import Config
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.features import obs_dim
 from hgrl.episode import Controller
+from hgrl.learn.dagger import DaggerLearner, run_dagger_episode
 from hgrl.learn.dqn import DQNLearner, q_network, run_dqn_episode
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.ppo import GraphPolicyController, PPOLearner, run_ppo_episode
@@ -110,6 +111,18 @@ METHODS: dict[str, Method] = {
     # Beyond the paper: HGRL's network and learner under other params (SPEC section 9).
     "hgrl_team": _extension("hgrl_team", lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team)),
     "hgrl_hdv": _extension("hgrl_hdv", lambda cfg: cfg.replace("graph", hdv_nodes=True)),
+    # HGRL's network taught by the lookahead planner (hgrl.learn.dagger), then PPO; it drives the
+    # ordinary environment in evaluation (its imitation episodes run in the planner's).
+    "hgrl_planner": Method(
+        name="hgrl_planner",
+        network=lambda cfg, dims: ActorCritic("hgrl", dims),
+        learner=lambda cfg, dims, seed: DaggerLearner(cfg, dims, seed),
+        episode=run_dagger_episode,
+        controller=lambda net, greedy: GraphPolicyController(net, greedy, name="hgrl_planner"),
+        obs_dim=_graph_obs_dim,
+        env_class=IntersectionEnv,
+        configure=lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team) if cfg.hgrl_planner.team_reward else cfg,
+    ),
     "wang": Method(
         name="wang",
         network=lambda cfg, dims: q_network(cfg, dims.obs_dim),

@@ -77,10 +77,12 @@ class RolloutWorkers:
         ctx = worker_context()
         for _ in range(self.n):
             parent, child = ctx.Pipe()
+            # Not daemonic: a worker may start a process of its own (the planner's lookahead in
+            # hgrl_planner's imitation episodes); `close` ends the workers.
             p = ctx.Process(
                 target=_worker,
                 args=(child, cfg.to_dict(), method, dims, intersection, penetration),
-                daemon=True,
+                daemon=False,
             )
             p.start()
             self.conns.append(parent)

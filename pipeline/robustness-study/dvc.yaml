@@ -43,6 +43,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -117,6 +118,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -190,6 +192,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -268,6 +271,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -338,6 +342,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
