@@ -720,11 +720,6 @@ class Config:
                 "hgrl_planner.intersections",
                 f"{name} is not one of scenario.intersections ({', '.join(self.scenario.intersections)})",
             )
-            _require(
-                self.planner.movements is None or name in self.planner.movements,
-                "planner.movements",
-                f"no movements for intersection {name}, where hgrl_planner is taught by the planner",
-            )
         for pen in taught.penetrations:
             _require(
                 pen in self.planner.penetrations,

@@ -29,6 +29,7 @@ LONGEST_FIRST = (
     "test_ppo.py::test_the_compiled_update_is_reproducible_and_matches_the_eager_one",
     "test_faults.py",
     "test_hdv_nodes.py",
+    "test_hgrl_planner.py",
 )
 
 

@@ -68,8 +68,8 @@ def test_load_applies_the_smoke_section_of_params_yaml(tmp_path):
     assert base.scale == "default" and small.scale == "smoke"
     assert smoke["ppo"]["iterations"] != base.ppo.iterations  # the smoke budgets are not the defaults
     expected = base.to_dict()
-    for section, changes in smoke.items():
-        expected[section].update(changes)
+    for section, changes in smoke.items():  # a section beyond the paper at its default is not in to_dict
+        expected.setdefault(section, dict(raw[section])).update(changes)
     assert small.to_dict() == {**expected, "scale": "smoke"}
     assert small.ppo.iterations == small.wang.iterations == small.yan.iterations == 1
     assert small.eval.seeds == (100, 101) and small.episode.horizon_s == 120.0

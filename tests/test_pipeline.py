@@ -55,6 +55,8 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
         out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
+        taught = params["hgrl_planner"]
+        out |= {f"{kind}_hgrl_planner@{x}-{p}" for x in taught["intersections"] for p in taught["penetrations"]}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
     out |= {f"evaluate_planner@{x}-{p}" for x in xs for p in params["planner"]["penetrations"]}
@@ -76,7 +78,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2) + 6 + 12 + 2
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 2
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -95,10 +97,10 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
-    assert set(kinds) == every and len(every) == 19
+    assert set(kinds) == every and len(every) == 21
     # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
-    assert len(listed) == len(every) + 2 == 21
+    assert len(listed) == len(every) + 2 == 23
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
     assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
@@ -126,6 +128,7 @@ REDUCED = {
     "train": {"seeds": [0, 1]},
     "hdv": {"intersection": "II", "penetrations": [0.5]},
     "planner": {"horizon_s": 10.0},
+    "hgrl_planner": {"imitation_updates": 1},  # then one PPO update (ppo.iterations)
     "robustness": {
         "intersection": "II",
         "penetrations": [1.0],
@@ -149,7 +152,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
         "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
-        *("Resolver", "Wang", "HGRL", "Planner", "TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
+        *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)"),
+        *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
         "HGRL + team reward",
     ]
     assert list(table4["penetration"])[:2] == [0.5, 1.0]
@@ -160,7 +164,11 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     md = (res / "tables" / "table4.md").read_text()
     assert "Scale: default" in md and "interquartile mean" in md and "## What learning changed" in md
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
-    assert list(effect["model"]) == ["Wang", "HGRL", "HGRL + HDV nodes", "Yan", "HGRL + team reward", "Planner"]
+    assert list(effect["model"]) == [
+        *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "Yan", "HGRL + team reward", "Planner")
+    ]
+    at_planner = effect[effect["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
+    assert at_planner.drop("Planner").notna().all() and pd.isna(at_planner["Planner"])  # paired with the planner
     share = effect.set_index("model")["d900_resolver_diff_share"]
     assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
     # the scorecard: Table 4 at p 1.0 (the one rate here) and the lines beyond the paper; Tables 3 and 6 are
@@ -228,7 +236,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     hdv = {f"II-p0.5-hgrl_hdv-s{s}" for s in (0, 1)}
-    assert runs == {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)} | hdv
+    learned = ("hgrl", "wang", "yan", "drl", "hgrl_team", "hgrl_planner")
+    assert runs == {f"II-p1.0-{m}-s{s}" for m in learned for s in (0, 1)} | hdv
     assert "up to date" in dvc(project, "status").stdout
 
     # A fresh clone (no DVC cache, no training state) re-runs only the recording, the one output

@@ -186,3 +186,22 @@ def test_lines_beyond_the_paper_on_the_planner_at_the_cells_it_has():
     assert travel["ours_reference"] == pytest.approx(35.0)  # IQM of 33, 35, 37
     md = scorecard.to_markdown(card, missing, "")
     assert "| II | 0.7 | 900 | travel time | Planner < Resolver | – |" in md
+
+
+def test_lines_beyond_the_paper_on_hgrl_taught_by_the_planner():
+    """HGRL taught by the planner against the resolver alone and the planner, where its rows are."""
+    rows = _rows(BASE | {"planner": 33.0, "hgrl_planner": 31.0})
+    card, _ = scorecard.scorecard(scorecard.read_paper(PAPER), rows)
+    taught = card[(card.source == "beyond") & (card.model == "hgrl_planner")]
+    assert list(zip(taught["claim"], taught["metric"], strict=True)) == [
+        (claim, m)
+        for claim in ("HGRL (planner-taught) < Resolver", "HGRL (planner-taught) < Planner")
+        for m in ("travel_time_s", "waiting_time_s", "fuel_ml")
+    ]
+    # 31 (+1 for run 1) against the resolver's 32 and the planner's 33, seed by seed
+    travel = taught.set_index(["reference", "metric"]).loc[("planner", "travel_time_s")]
+    assert travel["ours_model"] == pytest.approx(33.5) and travel["verdict"] == "holds"
+    assert set(taught.loc[taught.reference == "resolver", "verdict"]) == {"undecided"}  # 31 or 32 vs 32
+    # without its rows, no line (and none counted as missing: the lines are beyond the paper)
+    card, missing = scorecard.scorecard(scorecard.read_paper(PAPER), _rows(BASE | {"planner": 33.0}))
+    assert not (card.model == "hgrl_planner").any() and missing == 123 - 12

@@ -273,3 +273,33 @@ def test_a_method_with_rows_and_no_place_in_the_order_fails(rows, controller, pe
     assert not set(tables.ABLATION_ONLY) & set(
         tables.main_table(rows, "I", (900.0,), PENETRATIONS)["model"].str.lower()
     )
+
+
+def test_hgrl_taught_by_the_planner_is_paired_with_the_resolver_and_the_planner(rows):
+    """Its row beside the planner's in Tables 3 and 4, and in "What learning changed" its travel
+    time minus the resolver's and minus the planner's, seed by seed; the planner column only at
+    the cells the planner has."""
+    with_planner = _planner_rows(rows)
+    taught = with_planner[(with_planner.controller == "hgrl") & (with_planner.intersection == "I")]
+    taught = taught[taught.penetration == 1.0].assign(controller="hgrl_planner")
+    taught["travel_time_s"] += 1.5
+    both = pd.concat([with_planner, taught], ignore_index=True)
+    t3 = tables.main_table(both, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    at = list(zip(t3["model"], t3["penetration"], strict=True))
+    assert at[at.index(("Planner", 1.0)) + 1] == ("HGRL (planner-taught)", 1.0)
+    effect = tables.vs_resolver(both, "I", (600.0, 900.0, 1200.0), PENETRATIONS).set_index(["model", "penetration"])
+    row = effect.loc[("HGRL (planner-taught)", 1.0)]
+    mine = _cell(both, "hgrl_planner", 1.0, 900.0).to_numpy()
+    for ref, col in (("resolver", "d900_travel_vs_resolver_s"), ("planner", "d900_travel_vs_planner_s")):
+        diff = mine - _cell(both, ref, 1.0, 900.0).to_numpy()  # (runs, seeds) minus (1, seeds)
+        iqm, lo, hi = iqm_interval(diff)
+        assert (row[col], row[f"{col}_lo"], row[f"{col}_hi"]) == pytest.approx((iqm, lo, hi))
+    assert effect.loc[("HGRL", 1.0), "d900_travel_vs_planner_s"] == pytest.approx(
+        iqm_interval(_cell(both, "hgrl", 1.0, 900.0).to_numpy() - _cell(both, "planner", 1.0, 900.0).to_numpy())[0]
+    )
+    assert pd.isna(effect.loc[("HGRL", 0.5), "d900_travel_vs_planner_s"])  # no planner at 0.5
+    assert pd.isna(effect.loc[("Planner", 1.0), "d900_travel_vs_planner_s"])
+    columns = [c for c in effect.columns if c.startswith("d600_") and not c.endswith(("_lo", "_hi"))]
+    assert columns == ["d600_resolver_diff_share", "d600_travel_vs_resolver_s", "d600_travel_vs_planner_s"]
+    md = tables.to_markdown(effect.reset_index(), digits=2)
+    assert "| HGRL | 0.5 |" in md and md.split("| HGRL | 0.5 |")[1].splitlines()[0].rstrip().endswith("– |")

@@ -253,8 +253,14 @@ class DaggerLearner(PPOLearner):
     on the aggregated dataset, then `PPOLearner`'s updates (module docstring)."""
 
     def __init__(self, cfg: Config, dims: ModelDims, seed: int):
+        # what the planner would refuse at the first episode, refused before any: a worker's
+        # error would end the training with the worker's traceback, not this message
         if cfg.faults.observation_faults or cfg.faults.hdv_variability:
             raise ConfigError("faults: hgrl_planner is taught by the planner, which runs on the true state only")
+        moves = cfg.planner.movements
+        for x in cfg.hgrl_planner.intersections:
+            if moves is not None and x not in moves:
+                raise ConfigError(f"planner.movements: no movements for intersection {x}, where hgrl_planner is taught")
         super().__init__(cfg, "hgrl", dims, seed)
         self.imitation_updates = cfg.hgrl_planner.imitation_updates
         self.iterations += self.imitation_updates  # the PPO budget after them
