@@ -227,7 +227,11 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
     names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
-    assert names <= set(curves) and curves["step"] == 0  # one update per run at this scale
+    # one update per run at this scale; hgrl_planner's imitation update and its PPO update: steps 0 and 1
+    assert names <= set(curves) and curves["step"] == 1
+    taught = pd.read_csv(project / "data/logs/II-p1.0-hgrl_planner/s0.csv")
+    assert taught["losses/imitation_loss"].notna().tolist() == [True, False]  # imitation, then PPO
+    assert curves["II-p1.0-hgrl_planner-s0"]["reward"] == pytest.approx(taught["charts/mean_reward"].iloc[-1])
     log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s1.csv")
     assert curves["II-p1.0-hgrl-s1"]["reward"] == pytest.approx(log["charts/mean_reward"].iloc[-1])
     shown = json.loads(dvc(project, "metrics", "show", "--json").stdout)
