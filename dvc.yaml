@@ -48,6 +48,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -59,12 +60,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -115,6 +119,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -126,12 +131,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -185,6 +193,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -196,12 +205,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -255,6 +267,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -266,12 +279,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -321,6 +337,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -332,12 +349,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -388,6 +408,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
       - hgrl/baselines/wang.py
       - hgrl/baselines/yan.py
       - hgrl/checkpoint.py
@@ -399,12 +420,15 @@ stages:
       - hgrl/env/core.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
       - hgrl/env/state.py
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -444,6 +468,81 @@ stages:
       - data/logs/${hdv.intersection}-p${item.penetration}-hgrl_hdv:
           cache: false
 
+  train_hgrl_planner:  # beyond the paper: HGRL's network taught by the lookahead planner (DAgger), then PPO
+    matrix:
+      intersection: ${hgrl_planner.intersections}
+      penetration: ${hgrl_planner.penetrations}
+    cmd: python -m pipeline.train --method hgrl_planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/policies/${item.intersection}-p${item.penetration}-hgrl_planner --logs data/logs/${item.intersection}-p${item.penetration}-hgrl_planner --state data/runs/train/${item.intersection}-p${item.penetration}-hgrl_planner
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+    params:
+      - scale
+      - train
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+      - team
+      - planner.horizon_s
+      - planner.candidates
+      - planner.waiting_m
+      - planner.movements
+      - hgrl_planner
+    outs:
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl_planner:
+          cache: false
+      - data/logs/${item.intersection}-p${item.penetration}-hgrl_planner:
+          cache: false
+
   evaluate_hgrl:
     matrix:
       intersection: ${scenario.intersections}
@@ -479,6 +578,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -547,6 +647,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -614,6 +715,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -681,6 +783,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -748,6 +851,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -815,6 +919,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -846,6 +951,75 @@ stages:
       - safety
     outs:
       - data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv:
+          cache: false
+
+  evaluate_hgrl_planner:  # beyond the paper: HGRL taught by the planner, at its cells
+    matrix:
+      intersection: ${hgrl_planner.intersections}
+      penetration: ${hgrl_planner.penetrations}
+    cmd: python -m pipeline.evaluate --controller hgrl_planner --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_planner --out data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv
+    deps:
+      - data/scenarios
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl_planner
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - train.seeds
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv:
           cache: false
 
   evaluate_baseline:
@@ -882,6 +1056,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -949,6 +1124,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -1016,6 +1192,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py
@@ -1148,6 +1325,7 @@ stages:
       - hgrl/episode.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/policy.py

@@ -75,8 +75,8 @@ def test_load_applies_the_section_of_its_scale(tmp_path, scale):
     assert base.scale == "default" and small.scale == scale
     assert overrides["ppo"]["max_iterations"] < base.ppo.max_iterations  # the scale's budgets are not the defaults
     expected = base.to_dict()
-    for section, changes in overrides.items():
-        expected[section].update(changes)
+    for section, changes in overrides.items():  # a section beyond the paper at its default is not in to_dict
+        expected.setdefault(section, dict(raw[section])).update(changes)
     assert small.to_dict() == {**expected, "scale": scale}
 
 

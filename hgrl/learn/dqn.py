@@ -173,6 +173,7 @@ class DQNLearner:
     cap_key = "wang.max_iterations"
     # hgrl.learn.plateau: the return flat, epsilon at its floor, the TD loss and the greedy actions settled
     plateau_kind = "value"
+    judged_from = 0  # every update is judged by the plateau test
 
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
         self.cfg, self.seed = cfg, seed

@@ -161,6 +161,7 @@ class PPOLearner:
 
     cap_key = "ppo.max_iterations"
     plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
+    judged_from = 0  # every update is judged by the plateau test
 
     def __init__(self, cfg: Config, method: str, dims: ModelDims, seed: int):
         self.cfg, self.seed = cfg, seed

@@ -66,6 +66,7 @@ class ReinforceLearner:
 
     cap_key = "yan.max_iterations"
     plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
+    judged_from = 0  # every update is judged by the plateau test
 
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
         self.cfg, self.seed = cfg, seed

@@ -164,7 +164,7 @@ def train(
                     },
                 }
             )
-            rows[-1].update(plateau.assess(rows, cfg.train, learner.plateau_kind, floor))
+            rows[-1].update(plateau.assess(rows[learner.judged_from :], cfg.train, learner.plateau_kind, floor))
             at_plateau = bool(rows[-1][plateau.FLAG])
             stop = it + 1 >= cap or (cfg.train.stop_at_plateau and at_plateau)
             payload = {

@@ -43,6 +43,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -118,6 +119,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -192,6 +194,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -272,6 +275,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
@@ -343,6 +347,7 @@ stages:
       - hgrl/evaluation.py
       - hgrl/graph.py
       - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
       - hgrl/learn/plateau.py
