@@ -503,6 +503,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py

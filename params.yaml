@@ -200,11 +200,11 @@ planner:                        # beyond the paper: the lookahead planner over t
                                 # back in turn (a Stop for its agents) while a conflicting movement has CAVs waiting
   waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
   movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
-  penetrations: [1.0]           # its evaluate_planner stages: these rates on every intersection of `scenario`
+  penetrations: [1.0, 0.7]      # its evaluate_planner stages: these rates on every intersection of `scenario`
 hgrl_planner:                   # beyond the paper: HGRL's network taught by the planner (DAgger), then PPO from there
   intersections: [II]           # its cells (stages train_hgrl_planner, evaluate_hgrl_planner): these intersections of
   penetrations: [1.0]           # `scenario` at these rates of planner.penetrations (II: where the planner beats the resolver)
-  imitation_updates: 6          # DAgger updates first (ppo.episodes_per_update episodes each, with the planner's
+  imitation_updates: 3          # DAgger updates first (ppo.episodes_per_update episodes each, with the planner's
                                 # lookahead), then PPO updates to the plateau (ppo.max_iterations at most)
   planner_updates: 1            # the first this many imitation updates the planner acts (DAgger's beta = 1),
                                 # then the student (beta = 0); every decision is labelled with the planner's action

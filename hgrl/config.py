@@ -467,7 +467,7 @@ class HgrlPlannerConfig:
 
     intersections: tuple[str, ...] = ("II",)  # its cells: each of `scenario.intersections`,
     penetrations: tuple[float, ...] = (1.0,)  # at each rate of `planner.penetrations` (its planner row)
-    imitation_updates: int = 6  # DAgger updates before the PPO updates (to the plateau, ppo.max_iterations at most)
+    imitation_updates: int = 3  # DAgger updates before the PPO updates (to the plateau, ppo.max_iterations at most)
     planner_updates: int = 1  # of them, the first this many have the planner act (DAgger's beta 1), then the student
     imitation_epochs: int = 4  # passes over the aggregated dataset per imitation update
     imitation_minibatches: int = 16  # minibatches of decision steps per pass

@@ -18,6 +18,8 @@ import itertools
 import os
 import re
 import shlex
+import subprocess
+import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -361,19 +363,31 @@ def test_every_documented_command_parses_and_names_what_exists():
 
 
 def test_stage_names_expand_as_dvc_names_them():
-    """The expansion of foreach / matrix stages gives exactly the stage names of the committed locks."""
+    """The expansion of foreach / matrix stages gives exactly the stage names DVC lists, and
+    every stage of a committed lock is one of them (a lock may lack the stages of a run still
+    under way)."""
     for dvc_yaml in stage_files():
-        lock = dvc_yaml.with_name("dvc.lock")
-        if not lock.is_file():
-            continue
-        # the lock's top-level stage keys (parsing the whole lock, 0.7 MB, would take seconds)
-        locked = set(re.findall(r"^  ([^\s#][^:]*):\s*$", lock.read_text(), flags=re.MULTILINE))
         names = stage_names(dvc_yaml)
-        groups = {n.split("@")[0] for n in locked if "@" in n}
-        assert locked <= names, f"{dvc_yaml}: not expanded: {sorted(locked - names)}"
-        assert names - groups == locked, (
-            f"{dvc_yaml}: expanded but not in {lock.name}: {sorted(names - groups - locked)}"
+        listed = subprocess.run(
+            [sys.executable, "-m", "dvc", "stage", "list", "--name-only", str(dvc_yaml.relative_to(ROOT))],
+            cwd=ROOT,
+            env={**os.environ, "DVC_NO_ANALYTICS": "1"},
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.split()
+        listed = {n.rpartition(":")[2] for n in listed}
+        groups = {n.split("@")[0] for n in listed if "@" in n}
+        assert names - groups == listed, (
+            f"{dvc_yaml}: expanded {sorted(names - groups - listed)}, not {sorted(listed - names)}"
         )
+        lock = dvc_yaml.with_name("dvc.lock")
+        if lock.is_file():
+            # the lock's top-level stage keys (parsing the whole lock, 0.7 MB, would take seconds)
+            locked = set(re.findall(r"^  ([^\s#][^:]*):\s*$", lock.read_text(), flags=re.MULTILINE))
+            assert locked <= names, (
+                f"{dvc_yaml}: {lock.name} holds stages dvc.yaml no longer has: {sorted(locked - names)}"
+            )
     assert "train_hgrl@I-1.0" in stage_names(ROOT / "dvc.yaml")
 
 

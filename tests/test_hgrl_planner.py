@@ -52,7 +52,7 @@ def tiny(cfg) -> config.Config:
     tiny = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
     tiny = tiny.replace(
         "ppo",
-        iterations=1,
+        max_iterations=1,
         workers=0,
         episodes_per_update=1,
         horizon_s=HORIZON_S,
@@ -60,7 +60,7 @@ def tiny(cfg) -> config.Config:
         minibatches=2,
         compile=False,
     )
-    tiny = tiny.replace("planner", horizon_s=10.0)
+    tiny = tiny.replace("planner", horizon_s=10.0).replace("train", min_updates=1).replace("wang", epsilon_updates=1)
     return tiny.replace("hgrl_planner", imitation_updates=2, planner_updates=1, imitation_minibatches=4)
 
 
@@ -182,7 +182,7 @@ def test_a_short_run_is_deterministic_and_resumes_exactly(tiny, tmp_path, assert
     assert len(unpack(partial["learner"]["dataset"])) > 0
     lines: list[str] = []
     train(tiny, X, 1.0, "hgrl_planner", 0, b, scn, log=lines.append)
-    assert lines[0] == f"{b}: resuming after update 1 of 3"
+    assert lines[0] == f"{b}: resuming after update 1 of at most 3"
     assert (a / checkpoint.LOG_FILE).read_bytes() == (b / checkpoint.LOG_FILE).read_bytes()
     straight, resumed = checkpoint.load(a), checkpoint.load(b)
     assert_same_state(straight["learner"], resumed["learner"])  # weights, optimizer, DAgger dataset
