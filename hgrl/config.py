@@ -738,6 +738,12 @@ class Config:
             f"must not exceed the episode (episode.horizon_s + episode.drain_max_s = {episode_s:g} s), "
             f"got {self.planner.horizon_s:g}",
         )
+        for pen in self.planner.penetrations:  # its stages evaluate on the scenarios stage's files
+            _require(
+                pen in self.scenario.penetrations,
+                "planner.penetrations",
+                f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
+            )
         taught = self.hgrl_planner
         for name in taught.intersections:
             _require(

@@ -237,7 +237,7 @@ def _exit_code(tiny, tmp_path, capsys, changes: dict, key: str) -> None:
         ({"hgrl_planner.stop_weight": 0.0}, "hgrl_planner.stop_weight"),
         ({"hgrl_planner.intersections": []}, "hgrl_planner.intersections"),
         ({"scenario.intersections": ["I"]}, "hgrl_planner.intersections"),
-        ({"hgrl_planner.penetrations": [0.7]}, "hgrl_planner.penetrations"),
+        ({"hgrl_planner.penetrations": [0.5]}, "hgrl_planner.penetrations"),
         ({"planner.movements": {"I": ["N-L"]}}, "planner.movements"),
         ({"hgrl_planner.epochs": 2}, "hgrl_planner.epochs"),  # an unknown key
         ({"faults.loss_prob": 0.5}, "faults"),  # the planner teaches on the true state only

@@ -127,7 +127,7 @@ REDUCED = {
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
     "train": {"seeds": [0, 1], "min_updates": 1},
     "hdv": {"intersection": "II", "penetrations": [0.5]},
-    "planner": {"horizon_s": 10.0},
+    "planner": {"horizon_s": 10.0, "penetrations": [1.0]},
     "hgrl_planner": {"imitation_updates": 1},  # then one PPO update (ppo.iterations)
     "robustness": {
         "intersection": "II",
@@ -293,13 +293,15 @@ def test_bad_parameter_fails_the_first_stage_clearly(project):
 
 
 def test_queued_experiments_run_in_parallel_without_clobbering_each_other(project):
-    """A sweep on DVC's queue: two experiments of the reduced study, queued with different
-    `reward.w_v` and run by two workers at once (`dvc queue start -j 2`), each in its own
-    workspace copy; `dvc exp show` lists both with the training curves of their own reward."""
+    """A sweep on DVC's queue: two experiments of one cell of the reduced study (its scenarios,
+    HGRL's training and evaluation), queued with different `reward.w_v` and run by two workers at
+    once (`dvc queue start -j 2`), each in its own workspace copy; `dvc exp show` lists both with
+    their params, and each trained on its own reward."""
     write_params(project, {**REDUCED, "train": {**REDUCED["train"], "seeds": [0]}})
     run(project, "git", "commit", "-qam", "reduced study")
+    target = "evaluate_hgrl@II-1.0"
     for name, w_v in (("low", "0.1"), ("high", "0.5")):
-        dvc(project, "exp", "run", "--queue", "-S", f"reward.w_v={w_v}", "-n", name)
+        dvc(project, "exp", "run", "--queue", "-S", f"reward.w_v={w_v}", "-n", name, target)
     dvc(project, "queue", "start", "-j", "2")
     deadline = time.monotonic() + 900
     while time.monotonic() < deadline:
@@ -314,8 +316,10 @@ def test_queued_experiments_run_in_parallel_without_clobbering_each_other(projec
     reward = {}
     for name, data in revs.items():
         assert data["params"]["params.yaml"]["data"]["reward"]["w_v"] == {"low": 0.1, "high": 0.5}[name]
-        curves = data["metrics"]["data/results/curves/metrics.json"]["data"]
-        reward[name] = curves["II-p1.0-hgrl-s0"]["reward"]
-        assert data["metrics"]["data/results/metrics.json"]["data"]["II_p1p0_d900_hgrl_travel_time_s"] > 0
+        dvc(project, "exp", "apply", name)  # the experiment's outputs into the workspace
+        log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s0.csv")
+        reward[name] = float(log["charts/mean_reward"].iloc[-1])
+        rows = pd.read_csv(project / "data/eval/II-p1.0-hgrl.csv")
+        assert rows["travel_time_s"].gt(0).all() and set(rows["seed"]) == {100, 101}
     # each experiment trained on its own reward: the speed term's weight raises the mean reward
     assert reward["high"] > reward["low"]

@@ -79,6 +79,7 @@ def test_planner_is_one_registry_entry():
         ({"candidates": ["resolver", "everything"]}, "planner.candidates"),
         ({"waiting_m": 0.0}, "planner.waiting_m"),
         ({"penetrations": ()}, "planner.penetrations"),
+        ({"penetrations": (1.0, 0.65)}, "planner.penetrations"),  # not a rate of scenario.penetrations
         ({"penetrations": (1.5,)}, "planner.penetrations"),
     ],
 )

@@ -1,0 +1,99 @@
+"""The study stage by stage: `python -m pipeline.stage_by_stage [--only PATTERN ...] [--commit]`
+goes through the stages of dvc.yaml (or of the stage file given) in DVC's order, one `dvc repro
+--single-item` each (DVC skips a stage that is up to date), and for every stage that ran
+appends a time-stamped line to data/stage_times.tsv (stage, start and end in UTC, seconds, the
+machine). With --commit each stage's outputs and lock entry are committed to git as soon as it ends, so a run that spans
+several sittings (or a machine that is taken away) loses at most the stage under way: the next
+call goes on with the stages still to run (a training stage resumes its seeds' checkpoints
+where they are still on the machine). Stops at the first stage that fails."""
+
+from __future__ import annotations
+
+import argparse
+import fnmatch
+import os
+import socket
+import subprocess
+import sys
+import time
+from datetime import UTC, datetime
+from pathlib import Path
+
+from pipeline.first_look import stages_run
+
+TIMES = Path("data/stage_times.tsv")
+HEADER = "stage\tstart_utc\tend_utc\tseconds\thost\n"
+
+
+def _dvc(*args: str, capture: bool = False) -> subprocess.CompletedProcess:
+    env = {**os.environ, "DVC_NO_ANALYTICS": "1"}
+    return subprocess.run([sys.executable, "-m", "dvc", *args], env=env, text=True, capture_output=capture)
+
+
+def in_order(target: str | None) -> list[str]:
+    """Every stage of the graph, in the order `dvc repro` runs them."""
+    done = _dvc("repro", "--dry", "--force", *([target] if target else []), capture=True)
+    if done.returncode != 0:
+        raise SystemExit(f"error: dvc repro --dry failed:\n{done.stderr}")
+    return stages_run(done.stdout)
+
+
+def repro(stage: str) -> tuple[int, bool]:
+    """`dvc repro --single-item stage`, its output passed through: (exit code, whether it ran)."""
+    env = {**os.environ, "DVC_NO_ANALYTICS": "1"}
+    cmd = [sys.executable, "-m", "dvc", "repro", "--single-item", stage]
+    ran = False
+    with subprocess.Popen(cmd, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT) as proc:
+        for line in proc.stdout:
+            print(line, end="", flush=True)
+            ran = ran or line.startswith("Running stage ")
+    return proc.returncode, ran
+
+
+def _stamp() -> str:
+    return datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def _commit(stage: str) -> None:
+    paths = [p for p in ("data", "dvc.lock", "pipeline/robustness-study/dvc.lock") if Path(p).exists()]
+    subprocess.run(["git", "add", "-A", *paths], check=True)
+    staged = subprocess.run(["git", "diff", "--cached", "--quiet"])
+    if staged.returncode != 0:
+        subprocess.run(["git", "commit", "-q", "-m", f"Stage {stage}: its outputs and lock entry"], check=True)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of `python -m pipeline.stage_by_stage` (tests/test_docs.py checks the documented commands with it)."""
+    p = argparse.ArgumentParser(prog="python -m pipeline.stage_by_stage", description=__doc__)
+    p.add_argument("target", nargs="?", help="a stage file (e.g. pipeline/robustness-study/dvc.yaml); default dvc.yaml")
+    p.add_argument("--only", nargs="+", default=["*"], help="run only the stages matching these patterns")
+    p.add_argument("--commit", action="store_true", help="commit each stage's outputs and lock entry to git")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    stages = [s for s in in_order(args.target) if any(fnmatch.fnmatch(s, pat) for pat in args.only)]
+    print(f"{len(stages)} stages to go through: {' '.join(stages)}", flush=True)
+    if not TIMES.exists():
+        TIMES.parent.mkdir(parents=True, exist_ok=True)
+        TIMES.write_text(HEADER)
+    for stage in stages:
+        start, t0 = _stamp(), time.perf_counter()
+        print(f"{start} {stage}", flush=True)
+        code, ran = repro(stage)
+        seconds = time.perf_counter() - t0
+        if code == 0 and not ran:
+            continue  # up to date
+        if code != 0:
+            print(f"error: stage {stage} failed (exit {code}) after {seconds:.0f} s", file=sys.stderr)
+            return code
+        with TIMES.open("a") as f:
+            f.write(f"{stage}\t{start}\t{_stamp()}\t{seconds:.0f}\t{socket.gethostname()}\n")
+        if args.commit:
+            _commit(stage)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
