@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import subprocess
@@ -311,15 +312,18 @@ def test_queued_experiments_run_in_parallel_without_clobbering_each_other(projec
         time.sleep(5)
     assert status.count("Success") == 2, status
     shown = json.loads(dvc(project, "exp", "show", "--json").stdout)
-    revs = {r["name"]: r["data"] for c in shown for e in c.get("experiments") or [] for r in e["revs"]}
+    revs = {r["name"]: r for c in shown for e in c.get("experiments") or [] for r in e["revs"]}
     assert set(revs) == {"low", "high"}
     reward = {}
-    for name, data in revs.items():
-        assert data["params"]["params.yaml"]["data"]["reward"]["w_v"] == {"low": 0.1, "high": 0.5}[name]
-        dvc(project, "exp", "apply", name)  # the experiment's outputs into the workspace
-        log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s0.csv")
+    for name, exp in revs.items():
+        assert exp["data"]["params"]["params.yaml"]["data"]["reward"]["w_v"] == {"low": 0.1, "high": 0.5}[name]
+
+        def committed(path: str, rev: str = exp["rev"]) -> pd.DataFrame:  # the file as the experiment committed it
+            return pd.read_csv(io.StringIO(run(project, "git", "show", f"{rev}:{path}").stdout))
+
+        log = committed("data/logs/II-p1.0-hgrl/s0.csv")
         reward[name] = float(log["charts/mean_reward"].iloc[-1])
-        rows = pd.read_csv(project / "data/eval/II-p1.0-hgrl.csv")
+        rows = committed("data/eval/II-p1.0-hgrl.csv")
         assert rows["travel_time_s"].gt(0).all() and set(rows["seed"]) == {100, 101}
     # each experiment trained on its own reward: the speed term's weight raises the mean reward
     assert reward["high"] > reward["low"]
