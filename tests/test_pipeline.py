@@ -202,12 +202,14 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
         state = project / f"data/runs/train/II-p1.0-hgrl/s{s}"
         assert (logs / f"s{s}.csv").read_bytes() == (state / "train_log.csv").read_bytes()
         assert (policies / f"s{s}.pt").stat().st_size < (state / "checkpoint.pt").stat().st_size
-    # seed 1 trained after seed 0 in the stage's process is seed 1 trained alone, byte for byte
-    alone = project / "data/runs/alone"
-    args = ("--method", "hgrl", "--intersection", "II", "--penetration", "1.0", "--seed", "1", "--out", str(alone))
-    run(project, sys.executable, "-m", "hgrl.cli.train", *args, "--scenario-dir", str(project / "data/runs/alone-scn"))
-    assert (alone / "train_log.csv").read_bytes() == (logs / "s1.csv").read_bytes()
-    assert (alone / "policy.pt").read_bytes() == (policies / "s1.pt").read_bytes()
+    # the seeds trained at once, one process each, are the stage's (one after another), byte for byte
+    side = project / "data/runs/side"
+    cell = ("--method", "hgrl", "--intersection", "II", "--penetration", "1.0")
+    folders = ("--out", str(side / "out"), "--logs", str(side / "logs"), "--state", str(side / "state"))
+    run(project, sys.executable, "-m", "pipeline.train", *cell, *folders, "--jobs", "2")
+    for s in (0, 1):
+        assert (side / "logs" / f"s{s}.csv").read_bytes() == (logs / f"s{s}.csv").read_bytes()
+        assert (side / "out" / f"s{s}.pt").read_bytes() == (policies / f"s{s}.pt").read_bytes()
     middle = sorted(rows["travel_time_s"])[1:3]  # IQM of 2 runs x 2 seeds: the middle two
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(sum(middle) / 2, abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
@@ -327,3 +329,13 @@ def test_queued_experiments_run_in_parallel_without_clobbering_each_other(projec
         assert rows["travel_time_s"].gt(0).all() and set(rows["seed"]) == {100, 101}
     # each experiment trained on its own reward: the speed term's weight raises the mean reward
     assert reward["high"] > reward["low"]
+
+
+def test_train_stage_overlaps_seeds_only_where_the_update_leaves_a_core_idle():
+    from pipeline.train import OVERLAP_FROM, default_jobs
+
+    cfg = config.load(ROOT / "params.yaml")
+    assert default_jobs(cfg, "hgrl") == default_jobs(cfg, "yan") == len(cfg.train.seeds) > 1
+    assert default_jobs(cfg, "wang") == 1  # its update already uses both cores
+    assert default_jobs(cfg.replace("ppo", max_iterations=OVERLAP_FROM - 1), "hgrl") == 1  # compilation dominates
+    assert default_jobs(cfg.replace("runtime", backend="ray"), "hgrl") == 1

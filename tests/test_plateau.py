@@ -4,9 +4,11 @@ learning and holds once it has settled."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from hgrl import config
 from hgrl.learn import plateau
@@ -153,3 +155,17 @@ def test_the_first_plateau_of_a_log():
     assert plateau.first_plateau(rows[:22]) is None
     with pytest.raises(ValueError, match="unknown plateau rule"):
         plateau.assess(rows, CFG, "greedy")
+
+
+def test_the_convergence_benchmark_reads_every_committed_training_stage():
+    from hgrl.cli.bench import bench_convergence
+
+    root = Path(__file__).resolve().parent.parent
+    lock = root / "dvc.lock"
+    rows = bench_convergence(root, [lock], root / "data/stage_times.tsv")
+    trained = {r["stage"]: r for r in rows}
+    expected = {s for s in yaml.safe_load(lock.read_text())["stages"] if s.startswith("train_")}
+    assert set(trained) == expected
+    for r in rows:  # one entry per training seed, each ended at its plateau or its cap
+        assert len(r["updates"]) == len(r["plateau"]) == len(r["last"]) >= 1
+        assert all(p == "cap" or 1 <= int(p) <= u for p, u in zip(r["plateau"], r["updates"], strict=True))

@@ -1,4 +1,5 @@
-"""Benchmarks that print figures: `python -m hgrl.cli.bench env|train|attention|record|planner`."""
+"""Benchmarks that print figures:
+`python -m hgrl.cli.bench env|train|attention|record|planner|convergence`."""
 
 from __future__ import annotations
 
@@ -331,6 +332,46 @@ def bench_record(
     }
 
 
+def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
+    """Per training stage of the committed run: each run's updates, where its plateau held (or
+    "cap"), its last entropy (Wang: greedy change), and the stage's wall time from
+    `data/stage_times.tsv` (its latest line; none if the stage has not run stage by stage)."""
+    import pandas as pd  # noqa: PLC0415  (start-up cost: only this benchmark reads tables)
+    import yaml  # noqa: PLC0415
+
+    from hgrl.learn import plateau  # noqa: PLC0415
+
+    seconds = {}
+    if times.exists():
+        for r in pd.read_csv(times, sep="\t").itertuples():
+            seconds[r.stage] = int(r.seconds)
+    rows = []
+    for lock in locks:
+        for stage, entry in (yaml.safe_load(lock.read_text()) or {}).get("stages", {}).items():
+            logs = [o["path"] for o in entry.get("outs", []) if "/logs/" in o["path"]]
+            if not stage.split("@")[0].endswith("_train") and not stage.startswith("train_") or not logs:
+                continue
+            runs = sorted((lock.parent / logs[0]).glob("s*.csv"), key=lambda f: int(f.stem[1:]))
+            updates, ended, last = [], [], []
+            for f in runs:
+                log = pd.read_csv(f)
+                reached = plateau.first_plateau(log.to_dict("records"))
+                updates.append(int(log["iteration"].iloc[-1]))
+                ended.append(str(reached) if reached is not None else "cap")
+                col = "losses/entropy" if "losses/entropy" in log else "losses/greedy_change"
+                last.append(float(log[col].iloc[-1]) if col in log else math.nan)
+            rows.append(
+                {
+                    "stage": stage,
+                    "updates": updates,
+                    "plateau": ended,
+                    "last": last,
+                    "seconds": seconds.get(stage),
+                }
+            )
+    return rows
+
+
 def _wall_and_cpu(fn) -> tuple[float, float]:
     """Wall and CPU seconds of `fn()`; CPU counts this process and the children it waited for."""
 
@@ -389,11 +430,36 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--horizon-s", type=float, default=None, help="demand horizon (default episode.horizon_s)")
     q.add_argument("--state", choices=("precise", "default"), default="precise", help="SUMO's state-saving options")
     q.add_argument("--params", default="params.yaml")
+    c = sub.add_parser("convergence", help="the committed training runs: updates to plateau, stage wall time")
+    c.add_argument("--root", type=Path, default=Path("."), help="the project (its dvc.lock files and data/)")
     return p
+
+
+def _print_convergence(root: Path) -> int:
+    locks = [f for f in (root / "dvc.lock", root / "pipeline/robustness-study/dvc.lock") if f.exists()]
+    rows = bench_convergence(root, locks, root / "data/stage_times.tsv")
+    if not rows:
+        print(f"error: no training stage in the dvc.lock files of {root}", file=sys.stderr)
+        return 2
+    print(f"{'stage':<28} {'updates':<14} {'plateau at':<16} {'last entropy':<20} {'stage s':>8} {'s/update':>9}")
+    total = 0
+    for r in rows:
+        secs = r["seconds"]
+        per = f"{secs / sum(r['updates']):9.1f}" if secs and sum(r["updates"]) else f"{'-':>9}"
+        total += secs or 0
+        print(
+            f"{r['stage']:<28} {'/'.join(map(str, r['updates'])):<14} {'/'.join(r['plateau']):<16} "
+            f"{'/'.join(f'{v:.3f}' for v in r['last']):<20} {secs if secs is not None else '-':>8} {per}"
+        )
+    timed = sum(r["seconds"] is not None for r in rows)
+    print(f"{timed} of {len(rows)} stages timed stage by stage: {total} s ({total / 3600:.2f} h) of training")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.what == "convergence":
+        return _print_convergence(args.root)
     if args.what == "attention":
         print(f"conflict attention forward, {args.degree} conflict neighbours per node, K = {args.k}")
         print(f"{'N':>7} {'|E_conf|':>9} {'sparse ms':>10} {'dense ms':>10} {'dense/sparse':>13}")
