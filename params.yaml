@@ -114,7 +114,8 @@ wang:                           # the Wang baseline: distributional dueling doub
   prioritized_replay_alpha: 0.5  # their MultiAgentPrioritizedReplayBuffer (0: uniform replay)
   prioritized_replay_beta: 0.4  # importance-sampling exponent (RLlib's default)
   prioritized_replay_eps: 1.0e-6
-  torch_threads: 2              # update threads (the rollout workers idle meanwhile; the same sums every run)
+  torch_threads: 1              # update threads: one, so that a training stage overlaps its seeds (on two
+                                # threads the update is 1.2-1.5x faster and leaves the rollout's cores idle)
 yan:                            # the Yan baseline: the original's policy gradient, full penetration only (rollouts as ppo.*)
   max_iterations: 60            # the cap, as ppo.max_iterations (the original: 200 updates of 256 episodes)
   hidden: [64, 64]              # MLP, tanh (the original's FFN)
@@ -138,7 +139,9 @@ train:                          # the training runs of every learned cell
   plateau_entropy_tol: 0.02     # PPO, PG: entropy slope not significantly < 0, or its fitted change within this [nats]
   plateau_loss_tol: 0.1         # DQN: epsilon at its floor, TD-loss slope not significant or its fitted change
                                 # within this share of its mean, and
-  plateau_action_tol: 0.02      # the greedy actions an update changes (losses/greedy_change) at most this share
+  plateau_action_tol: 0.05      # the greedy actions an update changes (losses/greedy_change) at most this share
+                                # on average (Wang at I p 1.0: 0.02-0.04 per update for 40 updates of flat
+                                # return, near-tie states flipping; docs/method.md)
   stop_at_plateau: true         # end a run at its plateau; off: train every run to its cap (the flag still logged)
   hold_bound: false             # training episodes with the hold bound (env.max_hold_s) too; off: it is a
                                 # shield of evaluation only. Trained with it, HGRL learns to Stop and be released

@@ -6,13 +6,13 @@ params resumes (an interrupted `dvc repro` goes on where it stopped); a finished
 of other params, trains again from the start. Training episodes build their networks and
 seeded demand in a private temporary folder.
 
-Where the method's update runs on one thread (PPO's and Yan's: `ppo.torch_threads` 1) and a run
-may last `OVERLAP_FROM` updates or more, its seeds train at once, one process each (`--jobs`),
-so that one seed's rollout fills the core another seed's update leaves idle. Each run is the
-same, byte for byte, as that seed trained alone (a run's results depend on its seed and params
-only; tests/test_pipeline.py checks it). Where the update uses every core (Wang's:
-`wang.torch_threads` 2), the runs are short, or the episodes run on Ray, the seeds train one
-after another in this process, which pays PyTorch's import and compilation once."""
+Where the method's update runs on one thread (`ppo.torch_threads`, Yan's too, and
+`wang.torch_threads`: 1) and a run may last `OVERLAP_FROM` updates or more, its seeds train at
+once, one process each (`--jobs`), so that one seed's rollout fills the core another seed's
+update leaves idle. Each run is the same, byte for byte, as that seed trained alone (a run's
+results depend on its seed and params only; tests/test_pipeline.py checks it). Where the update
+uses several threads, the runs are short, or the episodes run on Ray, the seeds train one after
+another in this process, which pays PyTorch's import and compilation once."""
 
 from __future__ import annotations
 
@@ -57,7 +57,7 @@ OVERLAP_FROM = 20
 
 def default_jobs(cfg: config.Config, method: str) -> int:
     """The seeds trained at once: all of them where the update leaves cores idle, else one."""
-    cap = cfg.yan.max_iterations if method == "yan" else cfg.ppo.max_iterations
+    cap = {"wang": cfg.wang.max_iterations, "yan": cfg.yan.max_iterations}.get(method, cfg.ppo.max_iterations)
     if cfg.runtime.backend != "local" or update_threads(cfg, method) > 1 or cap < OVERLAP_FROM:
         return 1
     return len(cfg.train.seeds)

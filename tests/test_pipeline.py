@@ -335,7 +335,8 @@ def test_train_stage_overlaps_seeds_only_where_the_update_leaves_a_core_idle():
     from pipeline.train import OVERLAP_FROM, default_jobs
 
     cfg = config.load(ROOT / "params.yaml")
-    assert default_jobs(cfg, "hgrl") == default_jobs(cfg, "yan") == len(cfg.train.seeds) > 1
-    assert default_jobs(cfg, "wang") == 1  # its update already uses both cores
+    assert default_jobs(cfg, "hgrl") == default_jobs(cfg, "yan") == default_jobs(cfg, "wang") == 3
+    assert default_jobs(cfg.replace("wang", torch_threads=2), "wang") == 1  # its update uses both cores
+    assert default_jobs(cfg.replace("wang", max_iterations=OVERLAP_FROM - 1), "wang") == 1
     assert default_jobs(cfg.replace("ppo", max_iterations=OVERLAP_FROM - 1), "hgrl") == 1  # compilation dominates
     assert default_jobs(cfg.replace("runtime", backend="ray"), "hgrl") == 1
