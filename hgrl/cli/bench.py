@@ -441,7 +441,7 @@ def _print_convergence(root: Path) -> int:
     if not rows:
         print(f"error: no training stage in the dvc.lock files of {root}", file=sys.stderr)
         return 2
-    print(f"{'stage':<28} {'updates':<14} {'plateau at':<16} {'last entropy':<20} {'stage s':>8} {'s/update':>9}")
+    print(f"{'stage':<28} {'updates':<14} {'plateau at':<16} {'entropy|greedy':<20} {'stage s':>8} {'s/update':>9}")
     total = 0
     for r in rows:
         secs = r["seconds"]
