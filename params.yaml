@@ -94,7 +94,9 @@ ppo:                            # SPEC section 6
   compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
 wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
                                 # (rollouts as ppo.workers / episodes / horizon)
-  max_iterations: 80            # the cap, as ppo.max_iterations (an update after ppo.episodes_per_update episodes)
+  max_iterations: 50            # the cap, as ppo.max_iterations (an update after ppo.episodes_per_update episodes).
+                                # 50, not PPO's 80: below p 1.0 the return is flat from about update 20 while the
+                                # greedy change stays above 0.04 (I p 0.5-0.8 at cap 80: as high at 50-80 as at 20-50)
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
   gamma: 0.99
