@@ -3,6 +3,7 @@ over training runs x evaluation seeds and its stratified bootstrap 95 % interval
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -188,7 +189,9 @@ def vs_resolver(rows: pd.DataFrame, intersection: str, demands, penetrations) ->
                     )
                 for name, matrix in matrices.items():
                     col = f"d{d:g}_{name}"
-                    rec[col], rec[f"{col}_lo"], rec[f"{col}_hi"] = iqm_interval(matrix.to_numpy())
+                    # no column: a measure the row does not have (Yan drives without the resolver)
+                    value = iqm_interval(matrix.to_numpy()) if matrix.size else (math.nan,) * 3
+                    rec[col], rec[f"{col}_lo"], rec[f"{col}_hi"] = value
             if len(rec) > 2:
                 out.append(rec)
     frame = pd.DataFrame(out)

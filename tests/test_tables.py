@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -138,6 +140,20 @@ def test_vs_resolver_pairs_each_learned_row_with_the_resolver_by_seed(rows):
     assert (row["d900_travel_vs_resolver_s"], row["d900_travel_vs_resolver_s_lo"]) == pytest.approx((iqm, lo))
     assert row["d900_travel_vs_resolver_s_hi"] == pytest.approx(hi)
     assert row["d900_resolver_diff_share"] == pytest.approx(0.11)  # seeds 100-102: 0.10, 0.11, 0.12 per run
+
+
+def test_a_row_without_the_resolver_has_no_share_and_no_warning(rows):
+    """Yan drives without the resolver: its share of decisions that differ from the resolver's
+    is NaN in every episode, so its row has none (not a bootstrap over no values)."""
+    rows = rows.copy()
+    rows.loc[rows["controller"] == "yan", "resolver_diff_share"] = np.nan
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        effect = tables.vs_resolver(rows, "I", (600.0, 900.0, 1200.0), PENETRATIONS)
+    yan = effect[effect.model == "Yan"].iloc[0]
+    assert pd.isna(yan[["d900_resolver_diff_share", "d900_resolver_diff_share_lo"]]).all()
+    diff = _cell(rows, "yan", 1.0, 900.0).to_numpy() - _cell(rows, "resolver", 1.0, 900.0).to_numpy()
+    assert yan["d900_travel_vs_resolver_s"] == pytest.approx(iqm_interval(diff)[0])  # still paired by seed
 
 
 def test_penetration_curves_are_long_with_bands_and_references(rows):
