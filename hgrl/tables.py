@@ -261,6 +261,7 @@ def penetration_curves(rows: pd.DataFrame, intersection: str, metric: str) -> pd
 TRAINING_COLUMNS = {
     "charts/mean_reward": "reward",
     "losses/entropy": "entropy",
+    "losses/greedy_change": "greedy_change",  # DQN's settling: the share of greedy actions an update changed
     "train/travel_time_s": "travel_time_s",
     "plateau": "plateau",
 }

@@ -2,8 +2,9 @@
 goes through the stages of dvc.yaml (or of the stage file given) in DVC's order, one `dvc repro
 --single-item` each (DVC skips a stage that is up to date), and for every stage that ran
 appends a time-stamped line to data/stage_times.tsv (stage, start and end in UTC, seconds, the
-machine). With --commit each stage's outputs and lock entry are committed to git as soon as it ends, so a run that spans
-several sittings (or a machine that is taken away) loses at most the stage under way: the next
+machine) and writes its output to data/stage_logs/<stage>.log. With --commit each stage's
+outputs and lock entry are committed to git as soon as it ends, so a run that spans several
+sittings (or a machine that is taken away) loses at most the stage under way: the next
 call goes on with the stages still to run (a training stage resumes its seeds' checkpoints
 where they are still on the machine). Stops at the first stage that fails."""
 
@@ -19,9 +20,11 @@ import time
 from datetime import UTC, datetime
 from pathlib import Path
 
+from hgrl.cli.scaleout import stage_log_name
 from pipeline.first_look import stages_run
 
 TIMES = Path("data/stage_times.tsv")
+LOGS = Path("data/stage_logs")  # each stage's output, its latest run (hgrl/cli/scaleout.py reads the trainings')
 HEADER = "stage\tstart_utc\tend_utc\tseconds\thost\n"
 
 
@@ -38,16 +41,17 @@ def in_order(target: str | None) -> list[str]:
     return stages_run(done.stdout)
 
 
-def repro(stage: str) -> tuple[int, bool]:
-    """`dvc repro --single-item stage`, its output passed through: (exit code, whether it ran)."""
+def repro(stage: str) -> tuple[int, bool, str]:
+    """`dvc repro --single-item stage`, its output passed through: (exit code, whether it ran, the output)."""
     env = {**os.environ, "DVC_NO_ANALYTICS": "1"}
     cmd = [sys.executable, "-m", "dvc", "repro", "--single-item", stage]
-    ran = False
+    ran, lines = False, []
     with subprocess.Popen(cmd, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT) as proc:
         for line in proc.stdout:
             print(line, end="", flush=True)
+            lines.append(line)
             ran = ran or line.startswith("Running stage ")
-    return proc.returncode, ran
+    return proc.returncode, ran, "".join(lines)
 
 
 def _stamp() -> str:
@@ -81,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
     for stage in stages:
         start, t0 = _stamp(), time.perf_counter()
         print(f"{start} {stage}", flush=True)
-        code, ran = repro(stage)
+        code, ran, output = repro(stage)
         seconds = time.perf_counter() - t0
         if code == 0 and not ran:
             continue  # up to date
@@ -90,6 +94,8 @@ def main(argv: list[str] | None = None) -> int:
             return code
         with TIMES.open("a") as f:
             f.write(f"{stage}\t{start}\t{_stamp()}\t{seconds:.0f}\t{socket.gethostname()}\n")
+        LOGS.mkdir(parents=True, exist_ok=True)
+        (LOGS / stage_log_name(stage)).write_text(f"{start} {stage}\n{output}")
         if args.commit:
             _commit(stage)
     return 0

@@ -84,6 +84,26 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame, logs: dict[str, pd.Dat
     )
 
 
+def unfinished_note(frame: pd.DataFrame) -> str:
+    """A line under a table naming the rows that leave trips unfinished (IQM per episode above 0 at
+    some demand), with their counts: their travel time is read with these (a trip that never
+    ended counts up to the episode's end); empty where every row finishes its trips."""
+    columns = [c for c in frame.columns if c == "n_unfinished" or c.endswith("_n_unfinished")]
+    marked = []
+    for _, row in frame.iterrows():
+        counts = [(c.removesuffix("n_unfinished")[1:-1], row[c]) for c in columns if row[c] > 0]  # (demand or "", n)
+        if counts:
+            at = ", ".join(f"{n:g} at {d} veh/h" if d else f"{n:g}" for d, n in counts)
+            where = f" at p {row['penetration']:g}" if "penetration" in frame else ""
+            marked.append(f"{row['model']}{where} ({at})")
+    if not marked:
+        return ""
+    return (
+        f"\n**Rows that leave trips unfinished** (IQM per episode): {'; '.join(marked)}. Read their travel "
+        "and waiting times with these counts: a trip that never ended counts up to the episode's end.\n"
+    )
+
+
 def _split_safety(frame: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame | None]:
     """A table's columns without and with the surrogate safety measures (one Markdown block each;
     the CSV keeps them together)."""
@@ -109,9 +129,10 @@ def _safety_caption(cfg: Config) -> str:
     )
 
 
-def _save_png(fig, path: Path) -> None:
-    """Lay out, write atomically (no software tag: the bytes depend on the data only), close."""
-    fig.tight_layout()
+def _save_png(fig, path: Path, top_in: float = 0.0) -> None:
+    """Lay out (keeping `top_in` inches at the top for the figure's title), write atomically (no
+    software tag: the bytes depend on the data only), close."""
+    fig.tight_layout(rect=(0, 0, 1, 1 - top_in / fig.get_figheight()))
     atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", metadata={"Software": None}))
     plt.close(fig)
 
@@ -242,6 +263,58 @@ def _training_figure(path: Path, curves: pd.DataFrame) -> None:
     _save_png(fig, path)
 
 
+def run_ends(cell: pd.DataFrame) -> dict[int, tuple[int, bool]]:
+    """Per training seed of one cell's curves: (the update its run ended at, whether its plateau
+    test held there); a run without a plateau ended at its cap, its last update."""
+    ends = {}
+    for seed, run in cell.groupby("train_seed"):
+        reached = run.loc[run["plateau"] == 1, "iteration"]
+        ends[int(seed)] = (int(reached.iloc[0]), True) if not reached.empty else (int(run["iteration"].iloc[-1]), False)
+    return ends
+
+
+def _method_training_figures(folder: Path, curves: pd.DataFrame) -> list[Path]:
+    """One figure per learned method, `training_<method>.png`: a row per cell it was trained at,
+    its curves in the columns (mean agent reward; the policy's settling: entropy, or for DQN the
+    share of greedy actions an update changed; the training episodes' travel time), a line per
+    training seed, a dot where a run's plateau test first held and a cross where its cap ended it.
+    A row's title gives each run's end, as the tables' `trained` column does."""
+    curves = curves.assign(cell=curves["run"].str.rsplit("-", n=1).str[0])
+    seeds = sorted(curves["train_seed"].unique())
+    colours = {s: plt.get_cmap("tab10")(i % 10) for i, s in enumerate(seeds)}
+    written = []
+    order = sorted(curves["method"].unique(), key=lambda m: (LEARNED.index(m) if m in LEARNED else len(LEARNED), m))
+    for method in order:
+        part = curves[curves["method"] == method]
+        cells = sorted(part["cell"].unique(), key=lambda c: (c.split("-")[0], c))
+        settle = ("greedy_change", "greedy actions changed") if part["entropy"].isna().all() else ("entropy", "entropy")
+        columns = (("reward", "mean agent reward"), settle, ("travel_time_s", "training travel time [s]"))
+        fig, axes = plt.subplots(len(cells), 3, figsize=(11, 0.6 + 2.0 * len(cells)), dpi=72, squeeze=False)
+        for row, cell in zip(axes, cells, strict=True):
+            of_cell = part[part["cell"] == cell]
+            ends = run_ends(of_cell)
+            for seed, run in of_cell.groupby("train_seed"):
+                at, reached = ends[seed]
+                end = run[run["iteration"] == at]
+                for ax, (col, _) in zip(row, columns, strict=True):
+                    ax.plot(run["iteration"], run[col], color=colours[seed], lw=1, label=f"seed {seed}")
+                    ax.plot(end["iteration"], end[col], "o" if reached else "x", color=colours[seed], ms=6)
+            for ax, (_, label) in zip(row, columns, strict=True):
+                ax.set_ylabel(label, fontsize=8)
+                ax.grid(alpha=0.3)
+            text = " / ".join(f"{at}" if reached else f"cap {at}" for at, reached in ends.values())
+            row[1].set_title(f"{cell}: plateau at {text}", fontsize=9)
+        for ax in axes[-1]:
+            ax.set_xlabel("update")
+        axes[0][0].legend(fontsize=7)
+        label = tables.LABELS.get(method, method)
+        fig.suptitle(f"Training of {label}, every cell (dot: plateau; cross: the cap ended the run)", fontsize=10)
+        path = folder / f"training_{method}.png"
+        _save_png(fig, path, top_in=0.4)
+        written.append(path)
+    return written
+
+
 def _scorecard(cfg: Config, rows: pd.DataFrame, paper_dir: Path, out: Path, logs: dict[str, pd.DataFrame]) -> None:
     card, missing = scorecard.scorecard(scorecard.read_paper(paper_dir), rows)
     _write_csv(out / "scorecard.csv", card)
@@ -274,7 +347,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
     for name, title, frame, effect in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
         general, safety = _split_safety(frame)
-        text = _caption(cfg, title, rows, runs) + tables.to_markdown(general)
+        text = _caption(cfg, title, rows, runs) + tables.to_markdown(general) + unfinished_note(frame)
         if safety is not None:
             text += _safety_caption(cfg) + tables.to_markdown(safety, digits=2)
         if effect is not None and not effect.empty:
@@ -306,6 +379,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)
         _training_figure(out / "figures" / "training.png", training)
+        _method_training_figures(out / "figures", training)
     logs: dict[str, list[pd.DataFrame]] = {}
     for method in (*a.methods, "hgrl") if a.methods else ():
         for seed in cfg.train.seeds:

@@ -190,6 +190,7 @@ LAYERS = [
         "hgrl.cli.conflicts",
         "hgrl.cli.bench",
         "hgrl.cli.shots",
+        "hgrl.cli.scaleout",
     ),
 ]
 

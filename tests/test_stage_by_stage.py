@@ -1,5 +1,6 @@
 """pipeline.stage_by_stage on a scratch git + DVC project of two chained stages: each stage run
-alone in DVC's order, time-stamped, committed with its lock entry; a second call runs nothing."""
+alone in DVC's order, time-stamped, its output kept, committed with its lock entry; a second call
+runs nothing."""
 
 from __future__ import annotations
 
@@ -54,6 +55,9 @@ def test_stages_run_one_by_one_in_order_each_committed(tmp_path):
     lines = (repo / "data" / "stage_times.tsv").read_text().splitlines()
     assert lines[0].split("\t") == ["stage", "start_utc", "end_utc", "seconds", "host"]
     assert [line.split("\t")[0] for line in lines[1:]] == ["first", "second"]  # DVC's order
+    output = (repo / "data" / "stage_logs" / "second.log").read_text().splitlines()  # the stage's own output
+    assert output[0] == f"{lines[2].split(chr(9))[1]} second" and "Running stage 'second':" in output
+    assert sorted(p.name for p in (repo / "data" / "stage_logs").iterdir()) == ["first.log", "second.log"]
     log = run(repo, "git", "log", "--format=%s").stdout.splitlines()
     assert log == ["Stage second: its outputs and lock entry", "Stage first: its outputs and lock entry", "pipeline"]
     assert run(repo, "git", "status", "--porcelain").stdout == ""  # each stage committed with its outputs

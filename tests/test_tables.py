@@ -188,6 +188,39 @@ def test_training_curves_name_each_run_its_method_and_seed():
     assert curves["travel_time_s"].iloc[2] == 50.0 and curves["reward"].iloc[1] == -0.4
 
 
+def test_each_method_gets_a_training_figure_of_its_cells_with_where_each_run_ended(tmp_path):
+    from matplotlib import image
+
+    from pipeline.tables import _method_training_figures, run_ends
+
+    def log(n: int, plateau_at: int | None, settle: str) -> pd.DataFrame:
+        it = np.arange(1, n + 1)
+        return pd.DataFrame(
+            {
+                "iteration": it,
+                "charts/mean_reward": -1.0 / it,
+                settle: 0.7 / it,
+                "train/travel_time_s": 60.0 - it,
+                "plateau": (it >= plateau_at).astype(int) if plateau_at else 0,
+            }
+        )
+
+    entropy, greedy = "losses/entropy", "losses/greedy_change"
+    runs = {
+        "I-p1.0-hgrl-s0": log(25, 22, entropy),
+        "I-p1.0-hgrl-s1": log(30, None, entropy),  # ended by its cap
+        "II-p1.0-hgrl-s0": log(21, 21, entropy),
+        "I-p0.7-wang-s0": log(24, 20, greedy),
+    }
+    curves = tables.training_curves(runs)
+    assert run_ends(curves[curves["run"].str.startswith("I-p1.0-hgrl")]) == {0: (22, True), 1: (30, False)}
+    paths = _method_training_figures(tmp_path, curves)
+    assert [p.name for p in paths] == ["training_hgrl.png", "training_wang.png"]
+    hgrl, wang = (image.imread(p) for p in paths)
+    assert hgrl.shape[0] > 1.5 * wang.shape[0]  # a row per cell: two for HGRL, one for Wang
+    assert wang[..., :3].std() > 0.05  # drawn, not blank
+
+
 def test_return_curves_average_the_runs_of_each_variant():
     runs = [
         pd.DataFrame({"iteration": [1, 2, 3], "charts/mean_reward": [-0.6, -0.4, -0.2]}),
@@ -223,6 +256,25 @@ def test_the_markdown_puts_the_safety_measures_in_a_block_of_their_own(rows):
     assert {f"d{d}_{m}" for d in (600, 900, 1200) for m in SAFETY_METRICS} <= set(safety.columns)
     assert "d900_travel_time_s" not in safety
     assert len(general.columns) + len(safety.columns) == len(frame.columns) + 2
+
+
+def test_rows_that_leave_trips_unfinished_are_named_under_the_table():
+    from pipeline.tables import unfinished_note
+
+    frame = pd.DataFrame(
+        {
+            "model": ["HGRL", "Yan"],
+            "penetration": [1.0, 1.0],
+            "d600_n_unfinished": [0.0, 176.0],
+            "d900_n_unfinished": [0.0, 0.0],
+            "d1200_n_unfinished": [0.0, 499.5],
+        }
+    )
+    note = unfinished_note(frame)
+    assert "Yan at p 1 (176 at 600 veh/h, 499.5 at 1200 veh/h)" in note and "HGRL" not in note
+    assert unfinished_note(frame.assign(d600_n_unfinished=0.0, d1200_n_unfinished=0.0)) == ""
+    ablation = pd.DataFrame({"model": ["DRL", "HGRL"], "n_unfinished": [3.0, 0.0]})  # Table 6: one cell
+    assert "DRL (3)" in unfinished_note(ablation)
 
 
 def _planner_rows(rows: pd.DataFrame, base: float = 33.0) -> pd.DataFrame:

@@ -1,5 +1,5 @@
 """Benchmarks that print figures:
-`python -m hgrl.cli.bench env|train|attention|record|planner|convergence`."""
+`python -m hgrl.cli.bench env|train|attention|record|planner|convergence|cores`."""
 
 from __future__ import annotations
 
@@ -351,7 +351,7 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
             logs = [o["path"] for o in entry.get("outs", []) if "/logs/" in o["path"]]
             if not stage.split("@")[0].endswith("_train") and not stage.startswith("train_") or not logs:
                 continue
-            runs = sorted((lock.parent / logs[0]).glob("s*.csv"), key=lambda f: int(f.stem[1:]))
+            runs = sorted((root / logs[0]).glob("s*.csv"), key=lambda f: int(f.stem[1:]))
             updates, ended, last = [], [], []
             for f in runs:
                 log = pd.read_csv(f)
@@ -432,7 +432,42 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--params", default="params.yaml")
     c = sub.add_parser("convergence", help="the committed training runs: updates to plateau, stage wall time")
     c.add_argument("--root", type=Path, default=Path("."), help="the project (its dvc.lock files and data/)")
+    m = sub.add_parser("cores", help="the committed run's stage time estimated on more cores (hgrl/cli/scaleout.py)")
+    m.add_argument("--cores", type=int, nargs="+", default=[16, 64])
+    m.add_argument("--start-s", type=float, default=15.0, help="a stage's start: its process, imports and DVC's check")
+    m.add_argument("--root", type=Path, default=Path("."), help="the project (its dvc.lock files and data/)")
     return p
+
+
+def _print_cores(root: Path, cores: list[int], start_s: float) -> int:
+    import yaml  # noqa: PLC0415
+
+    from hgrl.cli import scaleout  # noqa: PLC0415
+
+    tsv = root / "data/stage_times.tsv"
+    if not tsv.exists() or any(n < 1 for n in cores):
+        print(f"error: {'--cores must be at least 1' if tsv.exists() else f'no {tsv}'}", file=sys.stderr)
+        return 2
+    times = scaleout.read_times(tsv)
+    files = {"default run": ("dvc.lock", ""), "robustness study": ("pipeline/robustness-study/dvc.lock", None)}
+    print(f"{'':<18} {'kind':<9} {'stages':>6} {'here (2) h':>10}" + "".join(f" {f'{n} cores h':>11}" for n in cores))
+    for title, (lock, prefix) in files.items():
+        if not (root / lock).exists():
+            continue
+        prefix = "pipeline/robustness-study/dvc.yaml:" if prefix is None else prefix
+        stages = scaleout.stage_times(root, yaml.safe_load((root / lock).read_text()) or {}, times, prefix)
+        if not stages:
+            continue
+        lone = scaleout.lone_update_times(stages)
+        groups = ", ".join(f"{g} {v:.1f}" for g, v in sorted(lone.items()))
+        for kind in ("train", "evaluate", "other", "all"):
+            of = [s for s in stages if kind in (s.kind, "all")]
+            est = [sum(scaleout.estimate(s, n, lone, start_s) for s in of) / 3600 for n in cores]
+            here = sum(s.seconds for s in of) / 3600
+            print(f"{title:<18} {kind:<9} {len(of):>6} {here:>10.2f}" + "".join(f" {e:>11.2f}" for e in est))
+            title = ""
+        print(f"{'':<18} a training update with one run left, s: {groups or 'none timed'}")
+    return 0
 
 
 def _print_convergence(root: Path) -> int:
@@ -460,6 +495,8 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.what == "convergence":
         return _print_convergence(args.root)
+    if args.what == "cores":
+        return _print_cores(args.root, args.cores, args.start_s)
     if args.what == "attention":
         print(f"conflict attention forward, {args.degree} conflict neighbours per node, K = {args.k}")
         print(f"{'N':>7} {'|E_conf|':>9} {'sparse ms':>10} {'dense ms':>10} {'dense/sparse':>13}")
