@@ -7,7 +7,8 @@ every model the paper prints in that cell. Table 6: the paper's ranking of the a
 per metric, as its adjacent pairs (best < second, second < third, ...), so the ranking holds
 exactly when every pair does. Ours per side: the cell's IQM and 95 % interval (as the tables);
 the relative gain (reference - model) / reference with the 95 % interval of the two cells'
-paired bootstrap (`paired_iqm_replicates`: seed by seed, over the training runs). Verdict on
+paired bootstrap (`paired_iqm_replicates`: seed by seed, over the training runs; a rule's
+episode of a seed stands for every training run of a learned row it is compared with). Verdict on
 the interval of the difference reference - model (the gain's sign, defined also where a
 reference is 0): *holds* if it lies on the paper's side of 0, *does not hold* if on the other
 side (or is the single point 0: the two rows equal on every run and seed), *undecided* if it
@@ -149,7 +150,8 @@ def paired_iqm_replicates(a: np.ndarray, b: np.ndarray, samples: int = BOOTSTRAP
     As `stats.iqm_interval` (the same seed: the first side's replicates are the tables' draw): a side
     with two or more runs is resampled over its runs task by task (the two sides independently,
     the tasks fixed: the pair is compared seed by seed); a one-run side (a rule, which has one
-    outcome per seed) stays as it is, since on fixed tasks it has no spread. If neither side has
+    outcome per seed) stays as it is, since on fixed tasks it has no spread, and its IQM is over
+    its row repeated for every run of the other side (`paired_iqms`). If neither side has
     two runs, the tasks are resampled, the same draw for both. The matrices must be complete (no
     NaN) and have the same number of tasks.
     """
@@ -170,11 +172,28 @@ def paired_iqm_replicates(a: np.ndarray, b: np.ndarray, samples: int = BOOTSTRAP
     out = []
     for m in (a, b):
         if len(m) < 2:
-            out.append(np.full(samples, iqm(m)))
+            out.append(np.full(samples, iqm(_as_runs(m, max(len(a), len(b))))))
         else:
             boot = m[rng.integers(len(m), size=(samples, len(m), tasks)), np.arange(tasks)]
             out.append(iqms(boot.reshape(samples, -1)))
     return np.stack(out, axis=1)
+
+
+def _as_runs(m: np.ndarray, runs: int) -> np.ndarray:
+    """A one-run side (a rule) against a side of `runs` training runs: its row once per run, so
+    that both IQMs are over the same runs x seeds. (The IQM of a rule's three episodes is their
+    mean, that of a learned row's nine the mean of the middle five: a learned row whose every
+    episode equals the rule's would otherwise differ from it.)"""
+    return np.repeat(m, runs, axis=0) if len(m) == 1 else m
+
+
+def paired_iqms(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+    """The IQMs of two (runs, tasks) score matrices compared seed by seed, a one-run side
+    repeated for every run of the other (`_as_runs`): the point that `paired_iqm_replicates`
+    gives the interval of."""
+    a, b = (np.asarray(m, dtype=float) for m in (a, b))
+    runs = max(len(a), len(b))
+    return iqm(_as_runs(a, runs)), iqm(_as_runs(b, runs))
 
 
 @dataclass(frozen=True)
@@ -293,6 +312,7 @@ def score(claim: Claim, cells: Cells) -> dict | None:
     seeds = sorted(set(a.columns) & set(b.columns))
     gain, lo, hi, d_lo, d_hi = float(_gain_pct(m, r)), math.nan, math.nan, math.nan, math.nan
     if seeds:
+        gain = float(_gain_pct(*paired_iqms(a[seeds].to_numpy(), b[seeds].to_numpy())))
         boot = paired_iqm_replicates(a[seeds].to_numpy(), b[seeds].to_numpy())
         # the verdict on the difference (reference - model), which is defined when the reference is 0
         d_lo, d_hi = (float(v) for v in np.percentile(boot[:, 1] - boot[:, 0], [2.5, 97.5]))
@@ -376,25 +396,26 @@ def _count_text(c: dict[str, int]) -> str:
 METHOD = (
     "The paper's figures are `data/paper/` (its Tables 3, 4 and 6 as printed); ours are this study's tables "
     "(`data/results/tables/`). The absolute values differ (the paper's are about twice ours), so only orderings "
-    "and relative gains are compared. A claim is the ordering the paper prints in one cell for one metric "
-    '("HGRL < TL": its HGRL figure below its TL figure; "HGRL > Wang" where it prints HGRL above): Tables 3 '
-    "and 4, HGRL against every model the paper prints in that cell; Table 6, the paper's ranking of the ablation "
-    "variants per metric as its adjacent pairs (best < second < ...), which all hold exactly when the ranking "
-    "does. The paper's NoTL is our NoTL on the `priority` junction (`scenario.junction_type`). Ours: each row's "
-    "IQM [95 % interval] as in the tables, and the relative gain (reference - model) / reference in % with the "
-    "95 % interval of a paired bootstrap (the two rows compared seed by seed, each learned row resampled over "
-    "its training runs). Verdict on the interval of the difference: **holds** if it lies on the paper's side of "
-    "0, **does not hold** if on the other side (or is the single point 0: the two rows equal on every run and "
-    "seed), **undecided** if it contains 0. Beyond the paper (no paper figure; the claim is the first row below the "
-    "second): HGRL against the resolver alone (every CAV Go, the same conflict resolver) and against NoTL on the "
-    "`allway_stop` junction, in every cell the paper prints HGRL in; and in every cell of Tables 3 and 4 the planner "
-    "was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that knows the future "
-    "arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone (Planner < "
-    "Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the planner (imitation of its "
-    "decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, where both rows exist. "
-    "Note: unfinished trips of a "
-    "row (the IQM per episode), "
-    "whose travel time is then that of the few vehicles that crossed.\n"
+    'and relative gains are compared. A claim is the ordering the paper prints in one cell for one metric ("HGRL '
+    '< TL": its HGRL figure below its TL figure; "HGRL > Wang" where it prints HGRL above): Tables 3 and 4, HGRL '
+    "against every model the paper prints in that cell; Table 6, the paper's ranking of the ablation variants per"
+    " metric as its adjacent pairs (best < second < ...), which all hold exactly when the ranking does. The "
+    "paper's NoTL is our NoTL on the `priority` junction (`scenario.junction_type`). Ours: each row's IQM [95 % "
+    "interval] as in the tables, and the relative gain (reference - model) / reference in % with the 95 % "
+    "interval of a paired bootstrap (the two rows compared seed by seed, each learned row resampled over its "
+    "training runs; against a learned row a rule's episode of each seed stands for every training run, so that "
+    "both IQMs are over the same episodes: the gain is of these IQMs, and a learned row equal to the rule episode"
+    " by episode gains exactly 0). Verdict on the interval of the difference: **holds** if it lies on the paper's"
+    " side of 0, **does not hold** if on the other side (or is the single point 0: the two rows equal on every "
+    "run and seed), **undecided** if it contains 0. Beyond the paper (no paper figure; the claim is the first row"
+    " below the second): HGRL against the resolver alone (every CAV Go, the same conflict resolver) and against "
+    "NoTL on the `allway_stop` junction, in every cell the paper prints HGRL in; and in every cell of Tables 3 "
+    "and 4 the planner was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that "
+    "knows the future arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone "
+    "(Planner < Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the planner (imitation "
+    "of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, where both rows "
+    "exist. Note: unfinished trips of a row (the IQM per episode), whose travel time is then that of the few "
+    "vehicles that crossed.\n"
 )
 
 

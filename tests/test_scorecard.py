@@ -156,6 +156,26 @@ def test_two_rules_are_compared_seed_by_seed():
         paired_iqm_replicates(b, b[:, :3])
 
 
+def test_a_learned_row_equal_to_the_rule_episode_by_episode_gains_nothing():
+    """A rule has one episode per seed, a learned row one per run and seed: compared with the rule's
+    episode standing for every run, a row equal to it episode by episode gains exactly 0 (the IQM
+    of the rule's three episodes alone is their mean, here 37, against 35.5 for the same values
+    twice over)."""
+    rows = _rows(BASE)
+    skewed = {100: 30.0, 101: 31.0, 102: 50.0}
+    for controller in ("resolver", "hgrl"):
+        sel = rows.controller == controller
+        rows.loc[sel, "travel_time_s"] = rows.loc[sel, "seed"].map(skewed)
+    card = scorecard.scorecard(scorecard.read_paper(PAPER), rows)[0]
+    line = card[(card.claim == "HGRL < Resolver") & (card.metric == "travel_time_s")].iloc[0]
+    assert (line["gain_pct"], line["difference_lo"], line["difference_hi"]) == (0.0, 0.0, 0.0)
+    assert line["verdict"] == "does not hold"  # equal on every run and seed: no ordering
+    assert line["ours_reference"] == pytest.approx(37.0)  # the table's IQM of the rule's three episodes
+    rule = np.array([[30.0, 31.0, 50.0]])
+    assert scorecard.paired_iqms(np.vstack([rule, rule]), rule) == (35.5, 35.5)
+    assert np.all(paired_iqm_replicates(np.vstack([rule, rule]), rule) == 35.5)
+
+
 def test_lines_beyond_the_paper_on_the_planner_at_the_cells_it_has():
     rows = _rows(BASE | {"planner": 33.0})
     # the planner and the resolver also at II, p 0.7 (no HGRL rows there), and the planner at
