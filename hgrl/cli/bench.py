@@ -445,16 +445,21 @@ def _print_cores(root: Path, cores: list[int], start_s: float) -> int:
     from hgrl.cli import scaleout  # noqa: PLC0415
 
     tsv = root / "data/stage_times.tsv"
-    if not tsv.exists() or any(n < 1 for n in cores):
-        print(f"error: {'--cores must be at least 1' if tsv.exists() else f'no {tsv}'}", file=sys.stderr)
+    if any(n < 1 for n in cores):
+        print("error: --cores must be at least 1", file=sys.stderr)
+        return 2
+    if not tsv.exists():
+        print(f"error: no {tsv}", file=sys.stderr)
         return 2
     times = scaleout.read_times(tsv)
-    files = {"default run": ("dvc.lock", ""), "robustness study": ("pipeline/robustness-study/dvc.lock", None)}
+    files = {
+        "default run": ("dvc.lock", ""),
+        "robustness study": ("pipeline/robustness-study/dvc.lock", "pipeline/robustness-study/dvc.yaml:"),
+    }
     print(f"{'':<18} {'kind':<9} {'stages':>6} {'here (2) h':>10}" + "".join(f" {f'{n} cores h':>11}" for n in cores))
     for title, (lock, prefix) in files.items():
         if not (root / lock).exists():
             continue
-        prefix = "pipeline/robustness-study/dvc.yaml:" if prefix is None else prefix
         stages = scaleout.stage_times(root, yaml.safe_load((root / lock).read_text()) or {}, times, prefix)
         if not stages:
             continue
