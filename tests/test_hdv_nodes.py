@@ -92,7 +92,9 @@ def test_the_default_params_hold_no_hdv_keys_and_bad_rates_are_refused(cfg):
 
 
 def test_hgrl_hdv_trains_and_drives_with_hdv_nodes_under_the_default_params(cfg, tmp_path):
-    tiny = cfg.replace("ppo", max_iterations=1, workers=0, episodes_per_update=1, horizon_s=40.0, update_epochs=1)
+    tiny = cfg.replace(
+        "ppo", max_iterations=1, workers=0, episodes_per_update=1, horizon_s=40.0, update_epochs=1, compile=False
+    )  # uncompiled: one update, where compiling would take longer than the update
     out = tmp_path / "I-p0.5-hgrl_hdv"
     payload = train(tiny, "I", 0.5, "hgrl_hdv", 0, out, scenario_dir=tmp_path / "scn", log=lambda s: None)
     meta = payload["meta"]

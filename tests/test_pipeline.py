@@ -123,7 +123,7 @@ REDUCED = {
     "ppo": {"max_iterations": 1, "horizon_s": 40.0, "workers": 0, "compile": False},
     "wang": {"max_iterations": 1, "learning_starts": 50, "epsilon_updates": 1},
     "yan": {"max_iterations": 1},
-    "eval": {"seeds": [100, 101], "workers": 2},
+    "eval": {"seeds": [100, 101], "workers": 1},  # in the stage process: no worker start-up
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
     "train": {"seeds": [0, 1], "min_updates": 1},
@@ -311,7 +311,7 @@ def test_queued_experiments_run_in_parallel_without_clobbering_each_other(projec
         status = dvc(project, "queue", "status").stdout
         if "Running" not in status and "Queued" not in status:
             break
-        time.sleep(5)
+        time.sleep(1)
     assert status.count("Success") == 2, status
     shown = json.loads(dvc(project, "exp", "show", "--json").stdout)
     revs = {r["name"]: r for c in shown for e in c.get("experiments") or [] for r in e["revs"]}

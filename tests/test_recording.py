@@ -39,7 +39,9 @@ def setup(tmp_path_factory):
     """A one-update HGRL model and a short episode configuration (also as a params file)."""
     cfg = config.load(ROOT / "params.yaml")
     cfg = cfg.replace("episode", horizon_s=60.0, warmup_s=10.0, drain_max_s=60.0)
-    cfg = cfg.replace("ppo", max_iterations=1, workers=0, horizon_s=40.0, update_epochs=1, minibatches=2)
+    cfg = cfg.replace(
+        "ppo", max_iterations=1, workers=0, horizon_s=40.0, update_epochs=1, minibatches=2, compile=False
+    )  # one update: compiling it would take longer than running it
     cfg = cfg.replace("train", min_updates=1).replace("wang", epsilon_updates=1)  # a params file `load` accepts
     base = tmp_path_factory.mktemp("rec")
     params = base / "params.yaml"
@@ -380,7 +382,7 @@ def test_the_recording_renders_in_a_browser_without_viewer_errors(recorded, tmp_
 
     _, rrd, mcap = recorded
     t = float(sorted(trace_reader.read_trace(mcap)["time_s"].unique())[10])
-    lines = shots.shoot(rrd, [t], tmp_path, wait_s=40.0, size=(1280, 800))
+    lines = shots.shoot(rrd, [t], tmp_path, wait_s=60.0, size=(960, 600))  # small: software GL draws it sooner
     (png,) = tmp_path.glob("*.png")
     assert png.stat().st_size > 50_000  # a blank page is a few kB
     assert any("Wasm loaded" in line for line in lines)  # the viewer started

@@ -7,8 +7,9 @@ if it shows an error of the viewer (its ERROR log lines, uncaught exceptions).
 
     python -m hgrl.cli.shots data/recordings/I-p1.0-hgrl-s0-d900-s100.rrd --times 60 300 600 --out data/runs/shots
 
-Each screenshot waits in real time for the viewer to load and draw (`--wait-s`, default 60 s:
-software rendering here is slow; a plain `chromium --screenshot` captures a blank page)."""
+Each screenshot waits in real time for the viewer to load and draw: until the viewer has started
+and three captures in a row are the same picture, at most `--wait-s` (default 60 s: software
+rendering here is slow; a plain `chromium --screenshot` captures a blank page)."""
 
 from __future__ import annotations
 
@@ -151,6 +152,21 @@ def _seek(tools: DevTools, session: str, size: tuple[int, int], t: float) -> Non
     _key(tools, session, "Enter", "Enter", 13, text="\r")
 
 
+def _drawn(tools: DevTools, session: str, wait_s: float, poll_s: float = 2.0, same: int = 3) -> bytes:
+    """The page as a PNG once the viewer has started ("Wasm loaded" on the console) and `same`
+    captures in a row, `poll_s` apart, are the same picture: it has loaded and drawn. At most
+    `wait_s` of real time; then the last capture."""
+    deadline, last, repeats = time.monotonic() + wait_s, b"", 0
+    while True:
+        time.sleep(poll_s)
+        png = base64.b64decode(tools.call("Page.captureScreenshot", session, format="png")["data"])
+        started = any("Wasm loaded" in line for line in _console_lines(tools.events))
+        repeats = repeats + 1 if started and png == last else 1
+        last = png
+        if repeats >= same or time.monotonic() >= deadline:
+            return png
+
+
 def shoot(rrd: Path, times: list[float | None], out: Path, wait_s: float, size: tuple[int, int]) -> list[str]:
     """One PNG per time in `out` (`None`: the time the viewer opens at, `<stem>-open.png`);
     returns the browser console's lines."""
@@ -186,16 +202,15 @@ def shoot(rrd: Path, times: list[float | None], out: Path, wait_s: float, size: 
                         mobile=False,
                     )
                     tools.call("Page.navigate", session, url=url)
-                    time.sleep(wait_s)  # real time: the viewer loads, decodes and draws
+                    png = _drawn(tools, session, wait_s)  # real time: the viewer loads, decodes and draws
                     if t is None:  # as the viewer opens the recording
                         name = "open"
                     else:
                         _seek(tools, session, size, t)
-                        time.sleep(min(wait_s, 20.0))  # and draws the new time
+                        png = _drawn(tools, session, min(wait_s, 20.0))  # and draws the new time
                         name = f"t{t:g}"
-                    png = tools.call("Page.captureScreenshot", session, format="png")["data"]
                     path = out / f"{rrd.stem}-{name}.png"
-                    path.write_bytes(base64.b64decode(png))
+                    path.write_bytes(png)
                     print(f"wrote {path}", flush=True)
                     tools.call("Target.closeTarget", targetId=target)
             finally:
@@ -217,7 +232,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--times", type=float, nargs="+", default=[60.0, 300.0, 600.0], help="sim_time [s] of each shot")
     p.add_argument("--opening", action="store_true", help="also one shot as the viewer opens (`<stem>-open.png`)")
     p.add_argument("--out", type=Path, default=Path("data/runs/shots"))
-    p.add_argument("--wait-s", type=float, default=60.0)
+    p.add_argument("--wait-s", type=float, default=60.0, help="at most this long for the viewer to draw [s]")
     p.add_argument("--size", type=int, nargs=2, default=[1600, 1000], metavar=("W", "H"))
     return p
 
