@@ -3,6 +3,8 @@ helpers of the training tests (a resumed run next to a straight one, state-dict 
 
 from __future__ import annotations
 
+import resource
+import time
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +41,31 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
         return next((i for i, first in enumerate(LONGEST_FIRST) if name.startswith(first)), len(LONGEST_FIRST))
 
     items.sort(key=rank)  # stable: within a rank, the collection order
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption(
+        "--cpu-times",
+        type=Path,
+        metavar="TSV",
+        help="append each test's wall and CPU seconds (this process and the subprocesses it waited "
+        "for: stages, CLIs, browsers) to TSV; `-n 0` for figures free of the other worker",
+    )
+
+
+def _cpu_s() -> float:
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item: pytest.Item, nextitem):
+    out = item.config.getoption("cpu_times")
+    wall, cpu = time.monotonic(), _cpu_s()
+    yield
+    if out is not None:  # setup, call and teardown of the test
+        with open(out, "a") as f:
+            f.write(f"{time.monotonic() - wall:.1f}\t{_cpu_s() - cpu:.1f}\t{item.nodeid}\n")
 
 
 @pytest.fixture(scope="session")

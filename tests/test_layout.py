@@ -4,6 +4,8 @@ the code it imports."""
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import yaml
@@ -202,3 +204,19 @@ def test_each_module_imports_only_its_own_layer_or_those_below():
     assert package == set(layer), f"modules not in LAYERS: {sorted(package - set(layer))}"
     upward = [(m, d, layer[m], layer[d]) for m in package for d in graph[m] if layer[d] > layer[m]]
     assert upward == [], upward
+
+
+def test_cpu_times_lists_each_test_with_its_wall_and_cpu_seconds(tmp_path):
+    """`pytest --cpu-times FILE` (tests/conftest.py): one line per test, wall and CPU seconds."""
+    out = tmp_path / "cpu.tsv"
+    target = "tests/test_stats.py"
+    done = subprocess.run(
+        [sys.executable, "-m", "pytest", "-n", "0", "-q", "-p", "no:cacheprovider", "--cpu-times", str(out), target],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    rows = [line.split("\t") for line in out.read_text().splitlines()]
+    assert len(rows) == int(done.stdout.split(" passed")[0].split()[-1]) > 0
+    assert all(float(wall) >= 0 and float(cpu) >= 0 and node.startswith(target) for wall, cpu, node in rows)
