@@ -1,5 +1,6 @@
 """Shared fixtures: the project's params, tiny real scenarios built through hgrl.scenario, and
-helpers of the training tests (a resumed run next to a straight one, state-dict comparison)."""
+helpers of the training tests (a resumed run next to a straight one, state-dict comparison); the
+order the xdist workers take the tests in, and `--cpu-times` (each test's wall and CPU seconds)."""
 
 from __future__ import annotations
 
