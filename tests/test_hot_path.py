@@ -1,0 +1,155 @@
+"""The environment's hot path changes nothing it computes: short real episodes of every environment
+(Stop/Go with the resolver, a hold-releasing random policy, right-turn agents, observation faults,
+Yan's accelerations, the planner's lookahead) give the same result rows and the same step-by-step
+trace (observations, rewards, executed actions, override reasons, graph inputs) as the stored
+expectation, which was written by the environment before its hot path was rewritten."""
+
+from __future__ import annotations
+
+import hashlib
+
+import numpy as np
+import pytest
+
+from hgrl.baselines.planner import Planner
+from hgrl.baselines.rules import ResolverOnly
+from hgrl.baselines.yan import YanEnv
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.lookahead import PlannerEnv
+from hgrl.episode import BaseController, run_episode
+
+pytestmark = pytest.mark.xdist_group("hot_path")
+
+
+class RandomStopGo(BaseController):
+    """Go with probability `p_go`, drawn per agent in the env's agent order; records a digest of
+    every step's observations, rewards, infos and graph input."""
+
+    name = "random"
+
+    def __init__(self, seed: int, p_go: float = 0.6, env_class: type[IntersectionEnv] = IntersectionEnv, n: int = 2):
+        self.rng = np.random.default_rng(seed)
+        self.p_go = p_go
+        self.env_class = env_class
+        self.n = n  # actions: 0..n-1 (2: Stop/Go; Yan's accelerations)
+        self.trace = hashlib.sha256()
+        self.steps = 0
+
+    def act(self, env):
+        inp = env.graph_input(hdv_nodes=True)
+        self._add(inp.ids, inp.movements, inp.xy_m, inp.features, inp.agent)
+        draws = self.rng.random(len(env.agents))
+        if self.n == 2:
+            return {a: int(d < self.p_go) for a, d in zip(env.agents, draws, strict=True)}
+        return {a: int(d * self.n) for a, d in zip(env.agents, draws, strict=True)}
+
+    def observe(self, env, result):
+        obs, rewards, terms, truncs, infos = result
+        self.steps += 1
+        for a in sorted(obs):
+            info = infos[a]
+            self._add(
+                a,
+                obs[a],
+                rewards[a],
+                terms[a],
+                truncs[a],
+                info.get("chosen"),
+                info.get("executed"),
+                info.get("override"),
+                info.get("released"),
+                sorted((info.get("reward_terms") or {}).items()),
+            )
+        self._add(env.agents, env.snapshot.time_s, sorted(env.snapshot.queue_veh.items()))
+        self._add(sorted(env.snapshot.queue_wait_s.items()))
+
+    def _add(self, *values) -> None:
+        for v in values:
+            if isinstance(v, np.ndarray):
+                v = np.round(v.astype(np.float64), 9).tolist()
+            elif isinstance(v, float):
+                v = round(v, 9)
+            self.trace.update(repr(v).encode())
+
+
+def _row(row: dict) -> dict:
+    return {
+        k: round(v, 6) if isinstance(v, float) else v
+        for k, v in row.items()
+        if k not in ("sumo_version", "hgrl_version")
+    }
+
+
+CASES = {
+    # name: (params changes, controller factory, intersection, demand, penetration, seed)
+    "resolver_I_900_p07": ({}, lambda: ResolverOnly(), "I", 900, 0.7, 3),
+    "random_I_1200_p10": ({}, lambda: RandomStopGo(1, p_go=0.5), "I", 1200, 1.0, 4),
+    "random_II_900_p06": ({}, lambda: RandomStopGo(2, p_go=0.7), "II", 900, 0.6, 5),
+    "right_turns_I_900_p08": (
+        {"env": {"right_turn_agents": True}},
+        lambda: RandomStopGo(3, p_go=0.8),
+        "I",
+        900,
+        0.8,
+        6,
+    ),
+    "faults_I_900_p07": (
+        {"faults": {"position_noise_m": 1.0, "speed_noise_mps": 0.5, "delay_steps": 1, "loss_prob": 0.3}},
+        lambda: RandomStopGo(4, p_go=0.7),
+        "I",
+        900,
+        0.7,
+        7,
+    ),
+    "hdv_variability_I_900_p06": (
+        {"faults": {"hdv_variability": True}},
+        lambda: RandomStopGo(5, p_go=0.7),
+        "I",
+        900,
+        0.6,
+        8,
+    ),
+    "yan_I_900_p10": ({}, lambda: RandomStopGo(6, env_class=YanEnv, n=3), "I", 900, 1.0, 9),
+}
+
+
+def _changed(cfg, changes: dict):
+    for section, keys in changes.items():
+        cfg = cfg.replace(section, **keys)
+    return cfg
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_episode_rows_and_traces_are_unchanged(cfg, scenario_dir, data_regression, case):
+    changes, make, intersection, demand, penetration, seed = CASES[case]
+    controller = make()
+    row, _ = run_episode(
+        _changed(cfg, changes), controller, intersection, demand, penetration, seed, scenario_dir=scenario_dir
+    )
+    out = {"row": _row(row)}
+    if isinstance(controller, RandomStopGo):
+        assert controller.steps > 20  # the trace covers a real episode
+        out["steps"] = controller.steps
+        out["trace_sha256"] = controller.trace.hexdigest()
+    data_regression.check(out)
+
+
+class _TracedPlanner(Planner):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.trace = hashlib.sha256()
+
+    def observe(self, env, result):
+        super().observe(env, result)
+        _, rewards, _, _, infos = result
+        for a in sorted(rewards):
+            self.trace.update(repr((a, round(rewards[a], 9), infos[a].get("executed"))).encode())
+
+
+def test_the_planner_episode_is_unchanged(cfg, scenario_dir, data_regression):
+    short = cfg.replace("episode", horizon_s=60.0, drain_max_s=60.0).replace("planner", horizon_s=10.0)
+    planner = _TracedPlanner(short, "I", scenario_dir)
+    assert planner.env_class is PlannerEnv
+    row, _ = run_episode(short, planner, "I", 1125, 1.0, seed=10, scenario_dir=scenario_dir)
+    assert row["planner_branches"] > 0  # the lookahead ran
+    data_regression.check({"row": _row(row), "trace_sha256": planner.trace.hexdigest()})
