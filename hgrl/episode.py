@@ -106,7 +106,15 @@ def run_episode(
     try:
         with tempfile.TemporaryDirectory() as tmp:
             out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
-            env = controller.env_class(cfg, scn, output_dir=out_dir, control=controller.controls_cavs, ssm=ssm, gui=gui)
+            env = controller.env_class(
+                cfg,
+                scn,
+                output_dir=out_dir,
+                control=controller.controls_cavs,
+                ssm=ssm,
+                gui=gui,
+                read_every_step=observer is not None,  # a recording's map shows the exit lanes too
+            )
             try:
                 env.reset()
                 if observer is not None:

@@ -10,7 +10,7 @@ from pathlib import Path
 import libsumo
 from libsumo import constants as tc  # re-exported: the variable ids of subscription results
 
-from hgrl.scenario import JUNCTION_ID, Scenario, sumo_binary
+from hgrl.scenario import Scenario, sumo_binary
 
 # Speed modes (SUMO TraCI "speed mode" bit set): bit0 safe speed, bit1 max accel, bit2 max decel,
 # bit3 right of way at intersections, bit4 brake hard for red lights.
@@ -19,18 +19,15 @@ SPEED_MODE_GO = 0b10111  # safe speed, accel/decel limits kept; junction right o
 SPEED_MODE_SAFE_SPEED = 0b00001  # safe speed only (car following); no accel/decel bounds, no right of way
 SPEED_MODE_STOP = 0b10011  # as GO, and a commanded stop may brake harder than `decel`
 
-# Vehicle variables subscribed around the junction every step.
-VEHICLE_VARS = (
-    tc.VAR_LANE_ID,
-    tc.VAR_LANEPOSITION,
-    tc.VAR_SPEED,
+# Vehicle variables of every step (subscribed per vehicle from its departure, hgrl.env.reader).
+STEP_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION, tc.VAR_SPEED)
+# And of a decision step (read then only, unless every step needs them: `Simulation.decision_reader`).
+DECISION_VARS = (
     tc.VAR_ACCELERATION,
     tc.VAR_POSITION,
     tc.VAR_ANGLE,
     tc.VAR_WAITING_TIME,
     tc.VAR_ACCUMULATED_WAITING_TIME,
-    tc.VAR_TYPE,
-    tc.VAR_ROUTE_ID,
 )
 
 # What a saved state holds beyond SUMO's defaults: the random number generators, and positions
@@ -191,12 +188,38 @@ class Simulation:
         _active = self
         self.closed = False
 
-    def subscribe_junction(self, radius_m: float) -> None:
-        """Subscribe the vehicle variables of every vehicle within radius_m of the junction."""
-        self.api.junction.subscribeContext(JUNCTION_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS))
+    def subscribe_vehicle(self, vid: str, variables: tuple[int, ...]) -> None:
+        """Subscribe `variables` of one vehicle; its results come with `vehicle_results`."""
+        self.vehicle.subscribe(vid, variables)
 
-    def junction_vehicles(self) -> dict[str, dict[int, object]]:
-        return self.api.junction.getContextSubscriptionResults(JUNCTION_ID)
+    def unsubscribe_vehicle(self, vid: str) -> None:
+        self.vehicle.unsubscribe(vid)
+
+    def vehicle_results(self) -> dict[str, dict[int, object]]:
+        """Every subscribed vehicle's variables after the last step, by id in sorted order."""
+        return self.vehicle.getAllSubscriptionResults()
+
+    def departed_ids(self) -> tuple[str, ...]:
+        """Vehicles inserted in the last step."""
+        return self.simulation.getDepartedIDList()
+
+    def vehicle_ids(self) -> tuple[str, ...]:
+        """Vehicles in the network."""
+        return self.vehicle.getIDList()
+
+    def decision_reader(self):
+        """A function vid -> (acceleration, (x, y), angle, waiting s, accumulated waiting s), the
+        DECISION_VARS of one vehicle at the current step (direct reads: cheaper than subscribing
+        them for every step when only decision steps need them)."""
+        v = self.vehicle
+        acc, pos, angle, wait, acc_wait = (
+            v.getAcceleration,
+            v.getPosition,
+            v.getAngle,
+            v.getWaitingTime,
+            v.getAccumulatedWaitingTime,
+        )
+        return lambda vid: (acc(vid), pos(vid), angle(vid), wait(vid), acc_wait(vid))
 
     def step(self, until_s: float = 0.0) -> None:
         self.api.simulationStep(until_s)

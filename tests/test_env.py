@@ -123,7 +123,7 @@ def test_go_into_an_occupied_box_becomes_stop(make_env, make_state, make_snapsho
 
 def test_a_committed_agent_keeps_its_go_and_holds_the_box(make_env, make_state, make_snapshot):
     env = make_env(intersection="I")
-    env._executed = {"a": GO}
+    env.state.executed = {"a": GO}
     # 10 m/s at 3 m from the line cannot stop with 4.5 m/s^2: it counts as in the box
     snap = make_snapshot(env, {"a": make_state("E-S", 3.0, speed=10.0), "b": make_state("N-S", 1.0)}, {"N-S": 50.0})
     executed, reasons = env.resolve({"a": GO, "b": GO}, ["a", "b"], snap)
@@ -169,7 +169,7 @@ def test_env_reports_the_terms_it_rewards(make_env):
             crossing = env.conflicts[before.vehicles[a].movement]
             assert -1.0 <= parts["r_team"] <= 0.0 and (crossing or parts["r_team"] == 0.0)
             after = env.snapshot.vehicles.get(a)
-            if after is not None and a not in env._finished:
+            if after is not None and a not in env.finished:
                 assert parts["r_v"] == pytest.approx(after.speed_mps / SPEED_LIMIT_MPS)
             checked += 1
     assert checked >= 100

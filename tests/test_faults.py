@@ -3,8 +3,6 @@ seeded and deterministic, visible to the policy only, and off by default."""
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 
@@ -24,7 +22,8 @@ def _run(cfg, build, out_dir, penetration=1.0, seed=0, steps=STEPS):
     """Every agent always Go (the policy ignores what it observes, so the ground truth cannot
     depend on an observation fault): per step the observations, the graph input, the true
     snapshot and the rewards."""
-    env = IntersectionEnv(cfg, build(intersection="I", demand=900, penetration=penetration, seed=seed), out_dir)
+    scn = build(intersection="I", demand=900, penetration=penetration, seed=seed)
+    env = IntersectionEnv(cfg, scn, out_dir, read_every_step=True)  # the truth whole, as a faulted run reads it
     trace = []
     try:
         obs, _ = env.reset()
@@ -295,7 +294,7 @@ def test_bad_fault_values_are_refused(cfg, changes, key):
     ],
 )
 def test_bad_hdv_spreads_are_refused(cfg, name, spread, key):
-    hdv = dataclasses.replace(cfg.faults.hdv, **{name: spread})
+    hdv = cfg.faults.hdv.model_copy(update={name: spread})  # not validated: cfg.replace does that
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
         cfg.replace("faults", hdv=hdv)
 

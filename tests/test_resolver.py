@@ -106,8 +106,8 @@ class _CheckedEnv(IntersectionEnv):
     violations: list = []
     box_movements: set = set()
 
-    def _sim_step(self) -> None:
-        super()._sim_step()
+    def _sim_step(self, decision: bool = False) -> None:
+        super()._sim_step(decision)
         box = sorted({v.movement for v in self.snapshot.vehicles.values() if v.in_box})
         type(self).box_movements |= set(box)
         type(self).violations += [(a, b) for a, b in itertools.combinations(box, 2) if b in self.conflicts[a]]

@@ -59,8 +59,8 @@ class YanEnv(IntersectionEnv):
 
     has_resolver = False
 
-    def __init__(self, cfg, scn, output_dir, control: bool = True, ssm: bool = False, gui: bool = False):
-        super().__init__(cfg, scn, output_dir, control, ssm, gui)
+    def __init__(self, cfg, scn, output_dir, **kwargs):
+        super().__init__(cfg, scn, output_dir, **kwargs)
         self.accelerations = tuple(cfg.yan.accelerations)
         self._act_space = spaces.Discrete(len(self.accelerations))
         self.max_foes = max(len(v) for v in self.conflicts.values())
@@ -81,17 +81,10 @@ class YanEnv(IntersectionEnv):
         self.step_arrivals += self.sim.arrived_number()
         self.step_collisions += self.sim.collision_number()
 
-    def _command(self, executed: dict[str, int]) -> None:
-        dt = self.cfg.sumo.step_length_s
-        for a, level in executed.items():
-            if a in self._released:
-                continue
-            st = self.snapshot.vehicles.get(a)
-            if st is None:
-                continue
-            self.sim.vehicle.setSpeedMode(a, SPEED_MODE_SAFE_SPEED)  # the original's obey_safe_speed
-            v = st.speed_mps + self.accelerations[level] * dt
-            self.sim.vehicle.setSpeed(a, min(max(v, 0.0), SPEED_LIMIT_MPS))
+    def _speed_command(self, action: int, st) -> tuple[int, float]:
+        """The chosen acceleration level for one simulation step, under SUMO's safe speed only."""
+        v = st.speed_mps + self.accelerations[action] * self.cfg.sumo.step_length_s
+        return SPEED_MODE_SAFE_SPEED, min(max(v, 0.0), SPEED_LIMIT_MPS)  # the original's obey_safe_speed
 
 
 def platoons(is_cav: list[bool]) -> list[tuple[int, int]]:

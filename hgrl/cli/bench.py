@@ -26,47 +26,152 @@ from hgrl.learn.jobs import episode_jobs, play
 from hgrl.sim import Simulation, SumoOutputs, sumo_args
 
 
-def bench_env(cfg: config.Config, intersection: str, demand: float, penetration: float, seed: int) -> dict:
-    """Raw libsumo stepping vs the environment (observations, rewards, resolver, all-Go policy),
-    on the same scenario and for the same simulated time."""
+class _LoggedSimulation(Simulation):
+    """A simulation that logs every call the environment makes of SUMO's vehicle API, by the
+    number of steps simulated before it: the environment's own traffic, to replay in raw libsumo."""
+
+    def __init__(self, args: list[str], log: list[list[tuple[str, tuple]]]):
+        super().__init__(args)
+        self.log = log
+        api = self.vehicle
+
+        class Logged:
+            def __getattr__(_, name: str):
+                f = getattr(api, name)
+
+                def call(*a):
+                    log[-1].append((name, a))
+                    return f(*a)
+
+                return call
+
+        self.vehicle = Logged()
+
+    def step(self, until_s: float = 0.0) -> None:
+        super().step(until_s)
+        self.log.append([])
+
+
+class _LoggedEnv(IntersectionEnv):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.log: list[list[tuple[str, tuple]]] = [[]]
+
+    def _start_simulation(self, args: list[str]) -> Simulation:
+        return _LoggedSimulation(args, self.log)
+
+
+_COMMANDS = ("setSpeed", "setSpeedMode", "setAccel", "setDecel", "setTau", "setSpeedFactor", "setImperfection")
+
+
+def _replay(scn: scenario.Scenario, cfg: config.Config, log: list, out_dir: Path, reading: bool) -> float:
+    """Raw libsumo driving the logged traffic: the logged commands before each step (with
+    `reading`, every logged call: the subscriptions, their results and the decision steps'
+    reads too, and the departures and the clock each step, as the environment reads them);
+    wall seconds of the stepping."""
+    out = SumoOutputs(*(out_dir / n for n in ("trip.xml", "coll.xml", "stat.xml")))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    raw = Simulation(sumo_args(scn, cfg.sumo.step_length_s, cfg.sumo.emergency_brake_threshold, out))
+    veh, step = raw.vehicle, raw.step
+    calls = [[(getattr(veh, n), a) for n, a in k if reading or n in _COMMANDS] for k in log]
+    departed, now = raw.simulation.getDepartedIDList, raw.simulation.getTime
+    start = time.perf_counter()
+    for k in calls[:-1]:
+        for f, a in k:
+            f(*a)
+        step()
+        if reading:
+            departed()
+            now()
+    wall = time.perf_counter() - start
+    raw.close()
+    return wall
+
+
+def _own_split(env: IntersectionEnv) -> list[tuple[str, float]]:
+    """cProfile of one all-Go episode: the share of its time per module of ours and per SUMO call."""
+    import cProfile  # noqa: PLC0415
+    import pstats  # noqa: PLC0415
+
+    prof = cProfile.Profile()
+    prof.enable()
+    _all_go(env)
+    prof.disable()
+    by: dict[str, float] = {}
+    for (file, _, name), (_, _, tottime, _, _) in pstats.Stats(prof).stats.items():  # type: ignore[attr-defined]
+        if "libsumo" in name:
+            key = "SUMO " + name.split("_libsumo.")[-1].split(" ")[-1].rstrip(">}")
+        elif "/hgrl/" in file:
+            key = "hgrl/" + file.rsplit("/hgrl/", 1)[1]
+        else:
+            key = "other (Python, numpy)"
+        by[key] = by.get(key, 0.0) + tottime
+    total = sum(by.values())
+    return sorted(((k, v / total) for k, v in by.items()), key=lambda kv: -kv[1])
+
+
+def _all_go(env: IntersectionEnv) -> tuple[int, int]:
+    """One episode with every agent Go: (decision steps, decisions)."""
+    env.reset()
+    decisions = steps = 0
+    while not env.done:
+        decisions += len(env.agents)
+        env.step(dict.fromkeys(env.agents, GO))
+        steps += 1
+    env.close()
+    return steps, decisions
+
+
+def bench_env(
+    cfg: config.Config, intersection: str, demand: float, penetration: float, seed: int, repeats: int = 3
+) -> dict:
+    """The environment with every agent Go (observations, rewards, resolver, speed commands)
+    against raw libsumo driving the same traffic: SUMO replaying, step by step, the commands the
+    environment sent (the same vehicles on the same trajectories), without and with what the
+    environment reads of SUMO (its subscriptions and reads, their results unused); and SUMO
+    driving every vehicle itself (its own junction rules: other traffic). Best of `repeats`."""
     with tempfile.TemporaryDirectory() as tmp:
-        scn = scenario.build(cfg, intersection, demand, penetration, seed, out_dir=Path(tmp) / "scn")
-
-        env = IntersectionEnv(cfg, scn, output_dir=Path(tmp) / "env")
-        start = time.perf_counter()
-        env.reset()
-        decisions = env_steps = 0
-        while not env.done:
-            decisions += len(env.agents)
-            env.step(dict.fromkeys(env.agents, GO))
-            env_steps += 1
-        env_wall = time.perf_counter() - start
-        sim_end_s = env.sim.time_s()
-        env.close()
-
-        out = SumoOutputs(*(Path(tmp) / "raw" / n for n in ("trip.xml", "coll.xml", "stat.xml")))
-        out.tripinfo.parent.mkdir()
-        raw = Simulation(sumo_args(scn, cfg.sumo.step_length_s, cfg.sumo.emergency_brake_threshold, out))
-        step = raw.step
-        n_steps = round(sim_end_s / cfg.sumo.step_length_s)
-        start = time.perf_counter()
-        for _ in range(n_steps):
-            step()
-        raw_wall = time.perf_counter() - start
-        raw.close()
-
-    sim_steps = n_steps
+        tmp = Path(tmp)
+        scn = scenario.build(cfg, intersection, demand, penetration, seed, out_dir=tmp / "scn")
+        logged = _LoggedEnv(cfg, scn, output_dir=tmp / "log")
+        _all_go(logged)
+        log = logged.log
+        env = IntersectionEnv(cfg, scn, output_dir=tmp / "env")
+        env_wall, raw_wall, read_wall, own_wall = [], [], [], []
+        for i in range(repeats):
+            start = time.perf_counter()
+            env_steps, decisions = _all_go(env)
+            env_wall.append(time.perf_counter() - start)
+            raw_wall.append(_replay(scn, cfg, log, tmp / f"raw{i}", reading=False))
+            read_wall.append(_replay(scn, cfg, log, tmp / f"read{i}", reading=True))
+            own_out = SumoOutputs(*(tmp / f"own{i}" / n for n in ("trip.xml", "coll.xml", "stat.xml")))
+            own_out.tripinfo.parent.mkdir()
+            own = Simulation(sumo_args(scn, cfg.sumo.step_length_s, cfg.sumo.emergency_brake_threshold, own_out))
+            start = time.perf_counter()
+            for _ in range(len(log) - 1):
+                own.step()
+            own_wall.append(time.perf_counter() - start)
+            own.close()
+        split = _own_split(env)
+    n_steps = len(log) - 1
+    sim_s = n_steps * cfg.sumo.step_length_s
+    env_s, raw_s, read_s, own_s = (min(w) for w in (env_wall, raw_wall, read_wall, own_wall))
     return {
         "scenario": f"{intersection} {demand:g} veh/h p={penetration:g} seed={seed}",
-        "simulated_s": sim_end_s,
-        "sim_steps": sim_steps,
-        "raw_steps_per_s": sim_steps / raw_wall,
-        "env_sim_steps_per_s": sim_steps / env_wall,
-        "env_steps_per_s": env_steps / env_wall,
-        "decisions_per_s": decisions / env_wall,
-        "ratio_env_to_raw": (sim_steps / env_wall) / (sim_steps / raw_wall),
-        "raw_sim_s_per_wall_s": sim_end_s / raw_wall,
-        "env_sim_s_per_wall_s": sim_end_s / env_wall,
+        "simulated_s": sim_s,
+        "sim_steps": n_steps,
+        "commands": sum(n in _COMMANDS for k in log for n, _ in k),
+        "sumo_calls": sum(len(k) for k in log),
+        "raw_steps_per_s": n_steps / raw_s,
+        "read_steps_per_s": n_steps / read_s,
+        "own_steps_per_s": n_steps / own_s,
+        "env_sim_steps_per_s": n_steps / env_s,
+        "env_steps_per_s": env_steps / env_s,
+        "decisions_per_s": decisions / env_s,
+        "ratio_env_to_raw": raw_s / env_s,
+        "ratio_env_to_read": read_s / env_s,
+        "ratio_read_to_raw": raw_s / read_s,
+        "split": split,
     }
 
 
@@ -160,8 +265,8 @@ class _ProbeEnv(PlannerEnv):
         self.probes: list[tuple[float, list]] = []  # (time, branches) per lookahead
         return super().reset(seed, options)
 
-    def _sim_step(self) -> None:
-        super()._sim_step()
+    def _sim_step(self, decision: bool = False) -> None:
+        super()._sim_step(decision)
         self.real.append(
             (self.sim.time_s(), self.sim.vehicle_count() + self.sim.pending_count(), self.sim.arrived_number())
         )
@@ -399,6 +504,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--demand", type=float, default=900.0)
     e.add_argument("--penetration", type=float, default=1.0)
     e.add_argument("--seed", type=int, default=0)
+    e.add_argument("--repeats", type=int, default=3, help="timed runs of each; the best is printed")
     e.add_argument("--params", default="params.yaml")
     t = sub.add_parser("train", help="training decisions/s: rollout, update, end to end; the environment alone")
     t.add_argument("--intersection", default="I")
@@ -580,13 +686,27 @@ def main(argv: list[str] | None = None) -> int:
             f"(rollout / that = {r['rollout_per_s'] / r['env_per_s']:.2f})"
         )
         return 0
-    r = bench_env(cfg, args.intersection, args.demand, args.penetration, args.seed)
-    print(f"scenario: {r['scenario']}, {r['simulated_s']:.0f} simulated s, {r['sim_steps']} SUMO steps")
-    for label, key in (("raw libsumo         ", "raw"), ("environment (all Go)", "env")):
-        steps = r["raw_steps_per_s"] if key == "raw" else r["env_sim_steps_per_s"]
-        print(f"  {label} {steps:9.0f} steps/s  {r[f'{key}_sim_s_per_wall_s']:7.0f} sim s/wall s")
+    r = bench_env(cfg, args.intersection, args.demand, args.penetration, args.seed, args.repeats)
+    print(
+        f"scenario: {r['scenario']}, {r['simulated_s']:.0f} simulated s, {r['sim_steps']} SUMO steps "
+        f"(best of {args.repeats})"
+    )
+    print(f"  the environment's traffic: {r['commands']} speed commands, {r['sumo_calls']} calls of SUMO's vehicle API")
+    for label, key in (
+        ("raw libsumo, the same traffic (its commands)", "raw"),
+        ("  + the environment's subscriptions and reads", "read"),
+        ("environment (all Go)", "env_sim"),
+        ("raw libsumo, SUMO driving itself (other traffic)", "own"),
+    ):
+        steps = r[f"{key}_steps_per_s"]
+        print(f"  {label:<50} {steps:8.0f} steps/s {steps * r['simulated_s'] / r['sim_steps']:7.0f} sim s/wall s")
     print(f"    env steps/s {r['env_steps_per_s']:.0f}, decisions/s {r['decisions_per_s']:.0f}")
-    print(f"  ratio env/raw        {r['ratio_env_to_raw']:.2f}")
+    print(f"  ratio env / raw                    {r['ratio_env_to_raw']:.2f}")
+    print(f"  ratio env / raw with our reading   {r['ratio_env_to_read']:.2f}")
+    print(f"  ratio raw with our reading / raw   {r['ratio_read_to_raw']:.2f}")
+    print("  where the environment's time goes (cProfile of one episode, share of its time):")
+    for name, share in r["split"][:12]:
+        print(f"    {100 * share:5.1f} %  {name}")
     return 0
 
 

@@ -69,6 +69,72 @@ def observations(cfg: Config, snap: Snapshot, inbound_lanes: list[str], agents: 
     return obs
 
 
+_PENDING = object()  # an observation not built yet
+
+
+class Observations(dict):
+    """agent -> observation (`observations`), each array built when it is first read: the
+    PettingZoo API returns every agent's observation, and the graph controllers read none of them
+    (they read the graph input). A plain dict to its readers (iterating, `items()`, `dict(...)`,
+    pickling build what is missing)."""
+
+    def __init__(self, cfg: Config, inbound_lanes: list[str]):
+        super().__init__()
+        self._cfg = cfg
+        self._lanes = inbound_lanes
+        self._of: dict[str, list] = {}  # pending agent -> [policy snapshot, its lane features or None]
+
+    def add(self, env, agents: list[str]) -> None:
+        """`agents`' observations at `env`'s current step, as its policy sees them (the policy
+        snapshot is taken now: the fault layer draws its view at the same steps as ever)."""
+        group = [env.policy_snapshot(agents), None]
+        for a in agents:
+            super().__setitem__(a, _PENDING)
+            self._of[a] = group
+
+    def __getitem__(self, agent: str) -> np.ndarray:
+        value = super().__getitem__(agent)
+        if value is _PENDING:
+            group = self._of.pop(agent)
+            snap = group[0]
+            if group[1] is None:
+                group[1] = lane_features(self._cfg, snap, self._lanes)
+            st = snap.vehicles.get(agent)
+            ego = ego_features(self._cfg, st) if st is not None else np.zeros(EGO_DIM, dtype=np.float32)
+            value = np.concatenate([ego, group[1]])
+            super().__setitem__(agent, value)
+        return value
+
+    def get(self, agent, default=None):
+        return self[agent] if agent in self else default
+
+    def __iter__(self):
+        return iter(list(self.keys()))
+
+    def keys(self):
+        return super().keys()
+
+    def values(self):
+        return [self[a] for a in self.keys()]
+
+    def items(self):
+        return [(a, self[a]) for a in self.keys()]
+
+    def copy(self) -> dict:
+        return dict(self.items())
+
+    def __eq__(self, other) -> bool:
+        return dict(self.items()) == other
+
+    __hash__ = None
+
+    def __repr__(self) -> str:
+        return repr(dict(self.items()))
+
+    def __reduce__(self):
+        return (dict, (dict(self.items()),))
+
+
 def graph_input(
     cfg: Config, snap: Snapshot, inbound_lanes: list[str], agents: list[str], hdv_nodes: bool = False
 ) -> GraphInput:

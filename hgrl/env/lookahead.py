@@ -21,8 +21,8 @@ from pathlib import Path
 from hgrl import scenario
 from hgrl.config import Config, ConfigError
 from hgrl.env import planning
-from hgrl.env.core import SUBSCRIPTION_RADIUS_M, IntersectionEnv
-from hgrl.env.state import GO, Snapshot, StepCounters
+from hgrl.env.core import IntersectionEnv
+from hgrl.env.state import GO, EpisodeState, StepCounters
 from hgrl.sim import LOAD_ARGS, SPEED_MODE_STOP, STATE_ARGS
 
 
@@ -48,22 +48,6 @@ class PlannerCounters:
     branches: int = 0  # decision steps simulated ahead (more than one candidate)
     changed: int = 0  # of them, those where a candidate other than the resolver's was executed
     lookahead_sim_s: float = 0.0  # simulated seconds of every lookahead (all candidates)
-
-
-@dataclass(frozen=True)
-class EnvState:
-    """What `IntersectionEnv` keeps in Python at a decision step, beside SUMO's state."""
-
-    snapshot: Snapshot
-    agents: list[str]
-    finished: set[str]
-    executed: dict[str, int]
-    last_acc: dict[str, float]
-    released: set[str]
-    hold_released: set[str]
-    box_mode: dict[str, int]
-    standstill_s: float
-    end_s: float
 
 
 def branch_score(branch: Branch) -> float:
@@ -99,7 +83,7 @@ class PlannerEnv(IntersectionEnv):
     def candidates(self, holdable: frozenset[str] | None) -> list[dict[str, int]]:
         """The planner's candidate joint actions at the current step (`planning.candidates`)."""
         acting = list(self.agents)
-        committed, entering = self._occupying(acting, self.snapshot)
+        committed, entering = self.occupying(acting, self.snapshot)
         p = self.cfg.planner
         return planning.candidates(
             acting,
@@ -111,7 +95,7 @@ class PlannerEnv(IntersectionEnv):
             p.candidates,
             p.waiting_m,
             holdable,
-            self._hold_released,
+            self.state.hold_released,
         )
 
     def lookahead(self, candidates: list[dict[str, int]]) -> list[Branch]:
@@ -123,7 +107,9 @@ class PlannerEnv(IntersectionEnv):
             self._worker = _Worker(self.cfg, self.scn, self.ssm)
         path = self._worker.dir / "state.xml"
         self.sim.save_state(path)
-        branches = self._worker.run(path, self._export(), candidates, self.cfg.planner.horizon_s, self.snapshot.time_s)
+        branches = self._worker.run(
+            path, self.state.copy(), candidates, self.cfg.planner.horizon_s, self.snapshot.time_s
+        )
         self.planner_counters.branches += 1
         self.planner_counters.lookahead_sim_s += sum(b.sim_s for b in branches)
         return branches
@@ -145,20 +131,6 @@ class PlannerEnv(IntersectionEnv):
             self._worker.close()
             self._worker = None
 
-    def _export(self) -> EnvState:
-        return EnvState(
-            snapshot=self.snapshot,
-            agents=list(self.agents),
-            finished=set(self._finished),
-            executed=dict(self._executed),
-            last_acc=dict(self._last_acc),
-            released=set(self._released),
-            hold_released=set(self._hold_released),
-            box_mode=dict(self._box_mode),
-            standstill_s=self._standstill_s,
-            end_s=self.end_s,
-        )
-
 
 class BranchEnv(IntersectionEnv):
     """The lookahead's environment, in the second process: loads a saved state with the real
@@ -176,7 +148,7 @@ class BranchEnv(IntersectionEnv):
         if not self._starting:  # starting: the saved state replaces whatever would be simulated
             super()._advance_until_agents()
 
-    def branch(self, state_file: Path, state: EnvState, actions: dict[str, int], horizon_s: float) -> Branch:
+    def branch(self, state_file: Path, state: EpisodeState, actions: dict[str, int], horizon_s: float) -> Branch:
         # A fresh SUMO per branch: loading a state into a simulation that has run past its time
         # inserts route-file vehicles twice (measured: 55 vehicles against the real 50 after 20 s);
         # a start costs about as much as a load.
@@ -184,37 +156,31 @@ class BranchEnv(IntersectionEnv):
         self.reset()
         self._starting = False
         self.sim.load_state(state_file)
-        self.sim.subscribe_junction(SUBSCRIPTION_RADIUS_M)  # SUMO drops subscriptions on loading
+        self.reader.subscribe(self.sim.vehicle_ids())  # SUMO drops subscriptions on loading
         self._restore(state)
         t0 = self.sim.time_s()
-        self.end_s = min(state.end_s, t0 + horizon_s)
+        self.state.end_s = min(state.end_s, t0 + horizon_s)
         self._total_s, self._arrived = 0.0, 0
         self.step(actions)
         while not self.done:
             self.step(dict.fromkeys(self.agents, GO))
         return Branch(self._total_s, self._arrived, self.sim.time_s() - t0, self.counters.locked_up)
 
-    def _restore(self, s: EnvState) -> None:
-        self.counters = StepCounters()
-        self.done = False
-        self.snapshot = s.snapshot
-        self.agents = list(s.agents)
-        self._finished = set(s.finished)
-        self._executed = dict(s.executed)
-        self._last_acc = dict(s.last_acc)
-        self._released = set(s.released)
-        self._hold_released = set(s.hold_released)
-        self._box_mode = dict(s.box_mode)
-        self._standstill_s = s.standstill_s
-        veh = self.sim.vehicle
-        for a in self.agents:  # SUMO drops speed modes on loading; commanded speeds follow in step()
-            if a not in self._released:
-                veh.setSpeedMode(a, SPEED_MODE_STOP)
-        for a, mode in self._box_mode.items():
-            veh.setSpeedMode(a, mode)
+    def _restore(self, state: EpisodeState) -> None:
+        """The real episode's Python state, its counters fresh, and what SUMO dropped on loading
+        sent again: the agents' speed modes (their speeds follow in `step`) and the box's."""
+        s = self.state = state.copy()
+        s.counters = StepCounters()
+        s.done = False
+        s.commanded = {}
+        for a in s.agents:
+            if a not in s.released:
+                self._set_speed_mode(a, SPEED_MODE_STOP)
+        for a, mode in s.box_mode.items():
+            self.sim.vehicle.setSpeedMode(a, mode)
 
-    def _sim_step(self) -> None:
-        super()._sim_step()
+    def _sim_step(self, decision: bool = False) -> None:
+        super()._sim_step(decision)
         self._total_s += self.cfg.sumo.step_length_s * (self.sim.vehicle_count() + self.sim.pending_count())
         self._arrived += self.sim.arrived_number()
 
@@ -253,7 +219,7 @@ class _Worker:
         self._receive("start")
 
     def run(
-        self, state_file: Path, state: EnvState, candidates: list[dict[str, int]], horizon_s: float, time_s: float
+        self, state_file: Path, state: EpisodeState, candidates: list[dict[str, int]], horizon_s: float, time_s: float
     ) -> list[Branch]:
         self.conn.send((str(state_file), state, candidates, horizon_s))
         return self._receive(f"t = {time_s:g} s")

@@ -3,8 +3,10 @@ cooperative term beyond the paper (SPEC section 9), weight `reward.w_team` (0: o
 
 from __future__ import annotations
 
-from hgrl.config import RewardConfig
-from hgrl.env.state import GO, SPEED_LIMIT_MPS
+from collections.abc import Mapping
+
+from hgrl.config import Config, RewardConfig
+from hgrl.env.state import GO, SPEED_LIMIT_MPS, Snapshot, VehicleState
 
 REWARD_TERMS = ("r_w", "r_v", "p_j", "p_c", "r_team")
 
@@ -34,3 +36,28 @@ def total_reward(rc: RewardConfig, terms: dict[str, float]) -> float:
     """eq. 4: r = w_w r_w + w_v r_v + w_j p_j + p_c, plus w_team r_team."""
     r = rc.w_w * terms["r_w"] + rc.w_v * terms["r_v"] + rc.w_j * terms["p_j"] + terms["p_c"]
     return float(r + rc.w_team * terms["r_team"])
+
+
+def agent_reward(
+    cfg: Config,
+    conflicts: Mapping[str, frozenset[str]],
+    movement_lane: Mapping[str, str],
+    st0: VehicleState,
+    st1: VehicleState,
+    executed: int,
+    overridden: bool,
+    before: Snapshot,
+    after: Snapshot,
+    prev_acc_mps2: float,
+) -> tuple[float, dict[str, float]]:
+    """One agent's reward of one decision step, from its state at the decision (`st0`, in
+    `before`) and at the end of the step (`st1`, in `after`): r_w takes the sign of the executed
+    action and the agent's lane wait at the decision; r_v and the jerk term use the state at the
+    end of the step, the team term the conflicting movements' waits then."""
+    norm = cfg.env.waiting_norm_s
+    w_lane = min(before.queue_wait_s[movement_lane[st0.movement]] / norm, 1.0)
+    crossing = sorted(conflicts.get(st0.movement, ()))  # a set: sum in one order, whatever the hash seed
+    wait = after.queue_wait_s
+    team = sum(min(wait[movement_lane[m]] / norm, 1.0) for m in crossing) / len(crossing) if crossing else 0.0
+    terms = reward_terms(cfg.reward, w_lane, executed, overridden, st1.speed_mps, st1.acc_mps2, prev_acc_mps2, team)
+    return total_reward(cfg.reward, terms), terms

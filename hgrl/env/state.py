@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -36,8 +37,10 @@ class Snapshot:
 
     time_s: float
     vehicles: dict[str, VehicleState]
-    queue_veh: dict[str, int]  # inbound lane -> halting vehicles
-    queue_wait_s: dict[str, float]  # inbound lane -> mean waiting time of the halting vehicles
+    # inbound lane -> halting vehicles, and their mean waiting time; None in a snapshot of a step
+    # that is not a decision step (hgrl.env.reader: its decision variables are not read either)
+    queue_veh: dict[str, int] | None
+    queue_wait_s: dict[str, float] | None
 
 
 @dataclass
@@ -52,3 +55,29 @@ class StepCounters:
     deadlock_s: float = 0.0  # time with vehicles in the box and none of them moving
     locked_up: bool = False  # the box stood still for episode.lockup_s: the episode was ended
     drain_limit_hit: bool = False  # the episode ended at the drain limit with vehicles left
+
+
+@dataclass
+class EpisodeState:
+    """Everything the environment keeps in Python about the running episode, in one object:
+    `reset` starts a new one, the planner's lookahead exports it whole and restores it in its
+    second process (hgrl.env.lookahead), so a field added here travels with it."""
+
+    snapshot: Snapshot | None = None  # the latest step's (at a decision step, whole)
+    counters: StepCounters = field(default_factory=StepCounters)
+    done: bool = False
+    end_s: float = 0.0  # the drain limit: demand horizon + episode.drain_max_s
+    agents: list[str] = field(default_factory=list)
+    finished: set[str] = field(default_factory=set)  # agents whose trajectory has ended
+    executed: dict[str, int] = field(default_factory=dict)  # agent -> action executed in its last step
+    last_acc: dict[str, float] = field(default_factory=dict)  # agent -> acceleration at its last reward
+    released: set[str] = field(default_factory=set)  # agents handed back to car following in the box
+    hold_released: set[str] = field(default_factory=set)  # past env.max_hold_s: their Stops execute as Go
+    standstill_s: float = 0.0  # current run of steps with a standing, occupied box
+    box_mode: dict[str, int] = field(default_factory=dict)  # released CAV still in the box -> its speed mode
+    # agent -> (speed mode, speed) last sent to SUMO (None: not sent), so a command is sent only when
+    # it changes; SUMO keeps both until changed (its state files do not: a restored episode resends)
+    commanded: dict[str, tuple[int | None, float | None]] = field(default_factory=dict)
+
+    def copy(self) -> EpisodeState:
+        return copy.deepcopy(self)
