@@ -6,7 +6,9 @@ expectation, which was written by the environment before its hot path was rewrit
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
+import pickle
 
 import numpy as np
 import pytest
@@ -15,8 +17,10 @@ from hgrl.baselines.planner import Planner
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.baselines.yan import YanEnv
 from hgrl.env.core import IntersectionEnv
-from hgrl.env.lookahead import PlannerEnv
+from hgrl.env.lookahead import BranchEnv, PlannerEnv
+from hgrl.env.state import GO, EpisodeState
 from hgrl.episode import BaseController, run_episode
+from hgrl.sim import STATE_ARGS
 
 pytestmark = pytest.mark.xdist_group("hot_path")
 
@@ -153,3 +157,56 @@ def test_the_planner_episode_is_unchanged(cfg, scenario_dir, data_regression):
     row, _ = run_episode(short, planner, "I", 1125, 1.0, seed=10, scenario_dir=scenario_dir)
     assert row["planner_branches"] > 0  # the lookahead ran
     data_regression.check({"row": _row(row), "trace_sha256": planner.trace.hexdigest()})
+
+
+@dataclasses.dataclass
+class _ExtendedState(EpisodeState):
+    """The episode state with a field added (as a later change would add one)."""
+
+    probe: list[str] = dataclasses.field(default_factory=list)
+
+
+def test_a_field_added_to_the_episode_state_travels_through_the_lookahead(cfg, build, tmp_path):
+    """`reset` starts a fresh state, and the lookahead's second environment restores the real
+    one's whole (through the pickling of the pipe), every field, the new one too."""
+    scn = build(intersection="I", demand=900, penetration=1.0, seed=11)
+    real = IntersectionEnv(cfg, scn, tmp_path / "real")
+    real.extra_sumo_args = STATE_ARGS
+    real.reset()
+    for _ in range(15):
+        real.step(dict.fromkeys(real.agents, GO))
+    assert real.agents and real.state.executed  # a state worth exporting
+    state_file = tmp_path / "state.xml"
+    real.sim.save_state(state_file)
+    exported = pickle.loads(pickle.dumps(_ExtendedState(**vars(real.state), probe=["travels"]).copy()))
+    real.close()
+
+    branch = BranchEnv(cfg, scn, tmp_path / "branch")
+    try:
+        branch.branch(state_file, exported, dict.fromkeys(exported.agents, GO), horizon_s=2.0)
+        restored = branch.state
+        assert isinstance(restored, _ExtendedState) and restored.probe == ["travels"]
+        assert restored.finished >= exported.finished and restored.end_s <= exported.end_s
+        branch.reset()
+        fresh = branch.state  # reset starts afresh
+        assert (
+            type(fresh) is EpisodeState and not fresh.executed and not fresh.finished and fresh.counters.decisions == 0
+        )
+    finally:
+        branch.close()
+
+
+class _EveryStepEnv(IntersectionEnv):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **{**kwargs, "read_every_step": True})
+
+
+def test_reading_every_step_whole_changes_nothing(cfg, scenario_dir, datadir):
+    """A recorded episode reads every step whole (exit lanes too): the same episode as ever."""
+    import yaml
+
+    controller = RandomStopGo(1, p_go=0.5, env_class=_EveryStepEnv)
+    row, _ = run_episode(cfg, controller, "I", 1200, 1.0, 4, scenario_dir=scenario_dir)
+    stored = yaml.safe_load((datadir / "test_episode_rows_and_traces_are_unchanged_random_I_1200_p10_.yml").read_text())
+    assert _row(row) == stored["row"]
+    assert controller.trace.hexdigest() == stored["trace_sha256"]
