@@ -157,8 +157,26 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
             text = Path(path).read_text()
             Path(path).write_text(_GENERATED_HEADER.sub("", text, count=1))
 
+        inputs = (tuple(args), *(Path(f).read_bytes() for f in args if f.startswith(tmp)))
+        key = (inputs, *(_stamp(src / f"{intersection}.{ext}.xml") for ext in ("edg", "con")))
+        if _BUILT.get(net_file) == (key, _stamp(net_file)):
+            return net_file  # built by this process from the same inputs, untouched since
         atomic_write(net_file, run)
+        _BUILT[net_file] = (key, _stamp(net_file))
     return net_file
+
+
+# net file -> (its inputs, its stamp) as this process last built it: a training worker plays many
+# episodes of one network, and netconvert costs about 0.2 s a run (5 % of a training episode).
+_BUILT: dict[Path, tuple] = {}
+
+
+def _stamp(path: Path) -> tuple[int, int] | None:
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        return None
+    return st.st_mtime_ns, st.st_size
 
 
 def _lane_rates_vps(cfg: Config, moves: tuple[Movement, ...], demand_vph: float) -> dict[str, float]:

@@ -25,7 +25,7 @@ from hgrl.env import faults, features
 from hgrl.env.execution import ExecutionLayer
 from hgrl.env.features import GraphInput
 from hgrl.env.reader import SnapshotReader, route_file_vehicles
-from hgrl.env.reward import agent_reward
+from hgrl.env.reward import CrossingLanes, agent_reward
 from hgrl.env.state import STOP, EpisodeState, Snapshot, StepCounters
 from hgrl.sim import SPEED_MODE_STOP, Simulation, SsmDevice, SumoOutputs, sumo_args
 
@@ -70,6 +70,7 @@ class IntersectionEnv(ExecutionLayer, ParallelEnv):
         self._lane_lengths: dict[str, float] = {}  # internal lane -> length, read from SUMO once
         rel = conflicts.relation(cfg.env.conflict_source, scn.net_file)
         self.conflicts = conflicts.conflict_map(rel, [m.name for m in self.moves])
+        self._crossing_lanes = CrossingLanes(self.conflicts, self.movement_lane)
         self.obs_dim = features.obs_dim(len(self.inbound_lanes))
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(self.obs_dim,), dtype=np.float32)
         self._act_space = spaces.Discrete(2)
@@ -427,7 +428,7 @@ class IntersectionEnv(ExecutionLayer, ParallelEnv):
         last_acc[agent] = st1.acc_mps2
         return agent_reward(
             self.cfg,
-            self.conflicts,
+            self._crossing_lanes,
             self.movement_lane,
             st0,
             st1,

@@ -124,8 +124,9 @@ class SnapshotReader:
         vehicles = {}
         for vid, st in snap.vehicles.items():
             acc, (x, y), heading, wait, acc_wait = read(vid)
-            vehicles[vid] = st._replace(
-                x_m=x, y_m=y, acc_mps2=acc, waiting_s=wait, accumulated_waiting_s=acc_wait, heading_deg=heading
+            movement, is_cav, _, _, speed, _, lane, dist, _, in_box, inbound, _, progress, _ = st
+            vehicles[vid] = VehicleState(
+                movement, is_cav, x, y, speed, acc, lane, dist, wait, in_box, inbound, acc_wait, progress, heading
             )
         return self._with_queues(Snapshot(snap.time_s, vehicles, None, None))
 

@@ -40,7 +40,7 @@ def total_reward(rc: RewardConfig, terms: dict[str, float]) -> float:
 
 def agent_reward(
     cfg: Config,
-    conflicts: Mapping[str, frozenset[str]],
+    crossing_lanes: Mapping[str, tuple[str, ...]],
     movement_lane: Mapping[str, str],
     st0: VehicleState,
     st1: VehicleState,
@@ -53,11 +53,26 @@ def agent_reward(
     """One agent's reward of one decision step, from its state at the decision (`st0`, in
     `before`) and at the end of the step (`st1`, in `after`): r_w takes the sign of the executed
     action and the agent's lane wait at the decision; r_v and the jerk term use the state at the
-    end of the step, the team term the conflicting movements' waits then."""
+    end of the step, the team term the conflicting movements' waits then (`crossing_lanes`:
+    movement -> the inbound lanes of its conflicting movements, `CrossingLanes`)."""
     norm = cfg.env.waiting_norm_s
     w_lane = min(before.queue_wait_s[movement_lane[st0.movement]] / norm, 1.0)
-    crossing = sorted(conflicts.get(st0.movement, ()))  # a set: sum in one order, whatever the hash seed
+    crossing = crossing_lanes[st0.movement]
     wait = after.queue_wait_s
-    team = sum(min(wait[movement_lane[m]] / norm, 1.0) for m in crossing) / len(crossing) if crossing else 0.0
+    team = sum(min(wait[lane] / norm, 1.0) for lane in crossing) / len(crossing) if crossing else 0.0
     terms = reward_terms(cfg.reward, w_lane, executed, overridden, st1.speed_mps, st1.acc_mps2, prev_acc_mps2, team)
     return total_reward(cfg.reward, terms), terms
+
+
+class CrossingLanes(dict):
+    """movement -> the inbound lanes of its conflicting movements, in the sorted order of the
+    movements (a set: the team term sums in one order, whatever the hash seed); each movement's
+    worked out at its first reward."""
+
+    def __init__(self, conflicts: Mapping[str, frozenset[str]], movement_lane: Mapping[str, str]):
+        super().__init__()
+        self.conflicts, self.movement_lane = conflicts, movement_lane
+
+    def __missing__(self, movement: str) -> tuple[str, ...]:
+        lanes = self[movement] = tuple(self.movement_lane[m] for m in sorted(self.conflicts.get(movement, ())))
+        return lanes
