@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import multiprocessing as mp
+from collections.abc import Callable
 from dataclasses import dataclass
 from multiprocessing.context import BaseContext
 from pathlib import Path
 
 import libsumo
+from libsumo import _libsumo  # the functions libsumo's Python wrappers call: the hot path calls them directly
 from libsumo import constants as tc  # re-exported: the variable ids of subscription results
 
 from hgrl.scenario import Scenario, sumo_binary
@@ -21,7 +23,7 @@ SPEED_MODE_STOP = 0b10011  # as GO, and a commanded stop may brake harder than `
 
 # Vehicle variables of every step (subscribed per vehicle from its departure, hgrl.env.reader).
 STEP_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION, tc.VAR_SPEED)
-# And of a decision step (read then only, unless every step needs them: `Simulation.decision_reader`).
+# And of a decision step (read then only, unless every step needs them: hgrl.env.reader).
 DECISION_VARS = (
     tc.VAR_ACCELERATION,
     tc.VAR_POSITION,
@@ -156,6 +158,63 @@ def _base_args(scn: Scenario, step_length_s: float, emergency_threshold: float, 
     ]
 
 
+@dataclass
+class HotPath:
+    """The SUMO calls of every step, as plain functions: libsumo's own (`_libsumo`), without the
+    Python wrapper each of libsumo's calls goes through (a frame and its argument handling, a
+    measurable share of a step at tens of thousands of calls an episode); TraCI's for sumo-gui."""
+
+    step: Callable[[float], None]
+    time: Callable[[], float]
+    departed: Callable[[], tuple[str, ...]]
+    results: Callable[[], dict]
+    subscribe: Callable[[str, tuple[int, ...]], None]
+    unsubscribe: Callable[[str], None]
+    set_speed: Callable[[str, float], None]
+    set_speed_mode: Callable[[str, int], None]
+    acceleration: Callable[[str], float]
+    position: Callable[[str], tuple[float, float]]
+    angle: Callable[[str], float]
+    waiting: Callable[[str], float]
+    accumulated_waiting: Callable[[str], float]
+
+    @classmethod
+    def of(cls, api) -> HotPath:
+        if api is libsumo:
+            f = _libsumo
+            return cls(
+                f.simulation_step,  # libsumo's simulationStep also runs step listeners: we have none
+                f.simulation_getTime,
+                f.simulation_getDepartedIDList,
+                f.vehicle_getAllSubscriptionResults,
+                f.vehicle_subscribe,
+                f.vehicle_unsubscribe,
+                f.vehicle_setSpeed,
+                f.vehicle_setSpeedMode,
+                f.vehicle_getAcceleration,
+                f.vehicle_getPosition,
+                f.vehicle_getAngle,
+                f.vehicle_getWaitingTime,
+                f.vehicle_getAccumulatedWaitingTime,
+            )
+        v, sim = api.vehicle, api.simulation
+        return cls(
+            api.simulationStep,
+            sim.getTime,
+            sim.getDepartedIDList,
+            v.getAllSubscriptionResults,
+            v.subscribe,
+            v.unsubscribe,
+            v.setSpeed,
+            v.setSpeedMode,
+            v.getAcceleration,
+            v.getPosition,
+            v.getAngle,
+            v.getWaitingTime,
+            v.getAccumulatedWaitingTime,
+        )
+
+
 class Simulation:
     """One running SUMO simulation in this process, through libsumo; with `gui`, in sumo-gui
     through TraCI instead (same API, a socket per call: for watching an episode, not for speed)."""
@@ -185,47 +244,34 @@ class Simulation:
         self.api = api
         self.vehicle, self.lane = api.vehicle, api.lane
         self.simulation, self.trafficlight = api.simulation, api.trafficlight
+        self.fast = HotPath.of(api)
         _active = self
         self.closed = False
 
     def subscribe_vehicle(self, vid: str, variables: tuple[int, ...]) -> None:
         """Subscribe `variables` of one vehicle; its results come with `vehicle_results`."""
-        self.vehicle.subscribe(vid, variables)
+        self.fast.subscribe(vid, variables)
 
     def unsubscribe_vehicle(self, vid: str) -> None:
-        self.vehicle.unsubscribe(vid)
+        self.fast.unsubscribe(vid)
 
     def vehicle_results(self) -> dict[str, dict[int, object]]:
         """Every subscribed vehicle's variables after the last step, by id in sorted order."""
-        return self.vehicle.getAllSubscriptionResults()
+        return self.fast.results()
 
     def departed_ids(self) -> tuple[str, ...]:
         """Vehicles inserted in the last step."""
-        return self.simulation.getDepartedIDList()
+        return self.fast.departed()
 
     def vehicle_ids(self) -> tuple[str, ...]:
         """Vehicles in the network."""
         return self.vehicle.getIDList()
 
-    def decision_reader(self):
-        """A function vid -> (acceleration, (x, y), angle, waiting s, accumulated waiting s), the
-        DECISION_VARS of one vehicle at the current step (direct reads: cheaper than subscribing
-        them for every step when only decision steps need them)."""
-        v = self.vehicle
-        acc, pos, angle, wait, acc_wait = (
-            v.getAcceleration,
-            v.getPosition,
-            v.getAngle,
-            v.getWaitingTime,
-            v.getAccumulatedWaitingTime,
-        )
-        return lambda vid: (acc(vid), pos(vid), angle(vid), wait(vid), acc_wait(vid))
-
     def step(self, until_s: float = 0.0) -> None:
-        self.api.simulationStep(until_s)
+        self.fast.step(until_s)
 
     def time_s(self) -> float:
-        return self.simulation.getTime()
+        return self.fast.time()
 
     def arrived_number(self) -> int:
         """Vehicles that left the network in the last step."""

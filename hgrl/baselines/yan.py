@@ -81,6 +81,8 @@ class YanEnv(IntersectionEnv):
         self.step_arrivals += self.sim.arrived_number()
         self.step_collisions += self.sim.collision_number()
 
+    _go_command = None  # every level's speed depends on the current one
+
     def _speed_command(self, action: int, st) -> tuple[int, float]:
         """The chosen acceleration level for one simulation step, under SUMO's safe speed only."""
         v = st.speed_mps + self.accelerations[action] * self.cfg.sumo.step_length_s

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import resource
 import sys
@@ -23,33 +24,31 @@ from hgrl.env.lookahead import PlannerEnv
 from hgrl.env.state import GO
 from hgrl.episode import run_episode
 from hgrl.learn.jobs import episode_jobs, play
-from hgrl.sim import Simulation, SumoOutputs, sumo_args
+from hgrl.sim import HotPath, Simulation, SumoOutputs, sumo_args
 
 
 class _LoggedSimulation(Simulation):
-    """A simulation that logs every call the environment makes of SUMO's vehicle API, by the
-    number of steps simulated before it: the environment's own traffic, to replay in raw libsumo."""
+    """A simulation that logs every call the environment makes of SUMO's hot path (`HotPath`),
+    by the number of steps simulated before it: the environment's own traffic and reading, to
+    replay in raw libsumo."""
 
     def __init__(self, args: list[str], log: list[list[tuple[str, tuple]]]):
         super().__init__(args)
-        self.log = log
-        api = self.vehicle
+        fast = self.fast
 
-        class Logged:
-            def __getattr__(_, name: str):
-                f = getattr(api, name)
+        def logged(name: str):
+            f = getattr(fast, name)
 
-                def call(*a):
+            def call(*a):
+                if name == "step":
+                    log.append([])
+                else:
                     log[-1].append((name, a))
-                    return f(*a)
+                return f(*a)
 
-                return call
+            return call
 
-        self.vehicle = Logged()
-
-    def step(self, until_s: float = 0.0) -> None:
-        super().step(until_s)
-        self.log.append([])
+        self.fast = HotPath(**{f.name: logged(f.name) for f in dataclasses.fields(HotPath)})
 
 
 class _LoggedEnv(IntersectionEnv):
@@ -61,28 +60,25 @@ class _LoggedEnv(IntersectionEnv):
         return _LoggedSimulation(args, self.log)
 
 
-_COMMANDS = ("setSpeed", "setSpeedMode", "setAccel", "setDecel", "setTau", "setSpeedFactor", "setImperfection")
+_COMMANDS = ("set_speed", "set_speed_mode")
 
 
 def _replay(scn: scenario.Scenario, cfg: config.Config, log: list, out_dir: Path, reading: bool) -> float:
-    """Raw libsumo driving the logged traffic: the logged commands before each step (with
-    `reading`, every logged call: the subscriptions, their results and the decision steps'
-    reads too, and the departures and the clock each step, as the environment reads them);
-    wall seconds of the stepping."""
+    """Raw libsumo driving the logged traffic: the logged speed commands before each step (with
+    `reading`, every logged call: the clock, the departures, the subscriptions, their results and
+    the decision steps' reads too, as the environment makes them); wall seconds of the stepping.
+    The HDVs' own parameters (`faults.hdv_variability`) are not replayed: bench them off."""
     out = SumoOutputs(*(out_dir / n for n in ("trip.xml", "coll.xml", "stat.xml")))
     out_dir.mkdir(parents=True, exist_ok=True)
     raw = Simulation(sumo_args(scn, cfg.sumo.step_length_s, cfg.sumo.emergency_brake_threshold, out))
-    veh, step = raw.vehicle, raw.step
-    calls = [[(getattr(veh, n), a) for n, a in k if reading or n in _COMMANDS] for k in log]
-    departed, now = raw.simulation.getDepartedIDList, raw.simulation.getTime
+    fast = raw.fast
+    calls = [[(getattr(fast, n), a) for n, a in k if reading or n in _COMMANDS] for k in log]
+    step = fast.step
     start = time.perf_counter()
     for k in calls[:-1]:
         for f, a in k:
             f(*a)
-        step()
-        if reading:
-            departed()
-            now()
+        step(0.0)
     wall = time.perf_counter() - start
     raw.close()
     return wall
@@ -161,7 +157,7 @@ def bench_env(
         "simulated_s": sim_s,
         "sim_steps": n_steps,
         "commands": sum(n in _COMMANDS for k in log for n, _ in k),
-        "sumo_calls": sum(len(k) for k in log),
+        "sumo_calls": sum(len(k) for k in log) + len(log) - 1,
         "raw_steps_per_s": n_steps / raw_s,
         "read_steps_per_s": n_steps / read_s,
         "own_steps_per_s": n_steps / own_s,
@@ -691,7 +687,7 @@ def main(argv: list[str] | None = None) -> int:
         f"scenario: {r['scenario']}, {r['simulated_s']:.0f} simulated s, {r['sim_steps']} SUMO steps "
         f"(best of {args.repeats})"
     )
-    print(f"  the environment's traffic: {r['commands']} speed commands, {r['sumo_calls']} calls of SUMO's vehicle API")
+    print(f"  the environment's traffic: {r['commands']} speed commands in {r['sumo_calls']} calls of SUMO")
     for label, key in (
         ("raw libsumo, the same traffic (its commands)", "raw"),
         ("  + the environment's subscriptions and reads", "read"),

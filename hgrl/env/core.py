@@ -270,9 +270,10 @@ class IntersectionEnv(ExecutionLayer, ParallelEnv):
         """One SUMO step, its snapshot (whole if `decision`) and the lock-up watchdog. Right of
         way in the box is set after it, once per step: by `_release_entered` in a decision step,
         else in `_advance_until_agents`."""
-        self.sim.step()
+        fast = self.sim.fast
+        fast.step(0.0)
         s = self.state
-        snap, box_standing = self.reader.read(self.sim.time_s(), s.agents)
+        snap, box_standing = self.reader.read(fast.time(), s.agents)
         if decision:
             snap = self.reader.complete(snap)
         s.snapshot = snap

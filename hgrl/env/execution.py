@@ -95,20 +95,26 @@ class ExecutionLayer:
         s = self.state
         vehicles = s.snapshot.vehicles
         commanded = s.commanded
-        veh = self.sim.vehicle
+        fast = self.sim.fast
+        released, go = s.released, self._go_command
         for a, action in executed.items():
-            if a in s.released:
+            if a in released:
                 continue
             st = vehicles.get(a)
             if st is None:
                 continue
+            last = commanded.get(a)
+            if action == GO and last == go:
+                continue  # a Go held: nothing to send (its command depends on nothing but the action)
             mode, speed = self._speed_command(action, st)
-            last_mode, last_speed = commanded.get(a, (None, None))
+            last_mode, last_speed = (None, None) if last is None else last
             if mode != last_mode:
-                veh.setSpeedMode(a, mode)
+                fast.set_speed_mode(a, mode)
             if speed != last_speed:
-                veh.setSpeed(a, speed)
+                fast.set_speed(a, speed)
             commanded[a] = (mode, speed)
+
+    _go_command = (SPEED_MODE_GO, SPEED_LIMIT_MPS)  # what `_speed_command` sends for a Go (None: it depends)
 
     def _speed_command(self, action: int, st: VehicleState) -> tuple[int, float]:
         """(speed mode, speed) of one agent for one simulation step: Go accelerates at a_max
@@ -120,7 +126,7 @@ class ExecutionLayer:
 
     def _set_speed_mode(self, vid: str, mode: int) -> None:
         """A speed mode sent outside `_command` (an agent's first, a restored episode's)."""
-        self.sim.vehicle.setSpeedMode(vid, mode)
+        self.sim.fast.set_speed_mode(vid, mode)
         self.state.commanded[vid] = (mode, self.state.commanded.get(vid, (None, None))[1])
 
     def _stop_acc(self, st: VehicleState) -> float:
@@ -146,7 +152,7 @@ class ExecutionLayer:
                 continue
             st = vehicles.get(a)
             if st is not None and not self._in_zone(st):
-                self.sim.vehicle.setSpeed(a, -1.0)
+                self.sim.fast.set_speed(a, -1.0)
                 s.released.add(a)
                 s.box_mode[a] = SPEED_MODE_GO  # as commanded in the zone
         self._box_right_of_way()
@@ -160,8 +166,12 @@ class ExecutionLayer:
         if not box_mode:
             return
         vehicles = self.state.snapshot.vehicles
-        threats = {
-            st.movement for st in vehicles.values() if self.sumo_driven(st) and (st.in_box or self._entering(st))
+        conflicts = self.conflicts
+        watched = set().union(*(conflicts[vehicles[a].movement] for a in box_mode if a in vehicles))
+        threats = {  # of the movements that can cross a released CAV's path
+            st.movement
+            for st in vehicles.values()
+            if st.movement in watched and self.sumo_driven(st) and (st.in_box or self._entering(st))
         }
         for a in list(box_mode):
             st = vehicles.get(a)
@@ -170,5 +180,5 @@ class ExecutionLayer:
                 continue
             mode = SPEED_MODE_DEFAULT if self.conflicts[st.movement] & threats else SPEED_MODE_GO
             if box_mode.get(a) != mode:
-                self.sim.vehicle.setSpeedMode(a, mode)
+                self.sim.fast.set_speed_mode(a, mode)
                 box_mode[a] = mode

@@ -57,7 +57,8 @@ class SnapshotReader:
         self.lane_length = lane_length
         self.every_step = every_step
         self._vars = STEP_VARS + DECISION_VARS if every_step else STEP_VARS
-        self._decision = None if every_step else sim.decision_reader()
+        f = sim.fast
+        self._decision = (f.acceleration, f.position, f.angle, f.waiting, f.accumulated_waiting)
 
     def subscribe(self, vehicles: Collection[str] = ()) -> None:
         """Subscribe `vehicles` (those already in the network: after loading a saved state, whose
@@ -69,13 +70,15 @@ class SnapshotReader:
         """The snapshot of the step just simulated (whole with `every_step`, else without the
         decision variables until `complete`), and whether vehicles are in the box and none of
         them moves (the watchdog's test). `keep`: vehicles kept on an exit lane (the agents)."""
-        sim = self.sim
-        for vid in sim.departed_ids():
-            sim.subscribe_vehicle(vid, self._vars)
+        f = self.sim.fast
+        subscribe, variables = f.subscribe, self._vars
+        for vid in f.departed():
+            subscribe(vid, variables)
         inbound_lanes, static, every = self._inbound, self.static, self.every_step
         vehicles = {}
         box_any = box_moving = False
-        for vid, d in sim.vehicle_results().items():
+        unsubscribe = f.unsubscribe
+        for vid, d in f.results().items():
             lane = d[_LANE]
             speed = d[_SPEED]
             pos = d[_POS]
@@ -86,7 +89,7 @@ class SnapshotReader:
                 if speed >= HALTING_SPEED_MPS:
                     box_moving = True
             elif not inbound and not every and vid not in keep:
-                sim.unsubscribe_vehicle(vid)  # on its exit lane: nothing reads it any more
+                unsubscribe(vid)  # on its exit lane: nothing reads it any more
                 continue
             movement, is_cav = static[vid]
             if every:
@@ -120,13 +123,26 @@ class SnapshotReader:
         already handed out keep what they had)."""
         if snap.queue_veh is not None:
             return snap
-        read = self._decision
+        acceleration, position, angle, waiting, accumulated = self._decision
         vehicles = {}
         for vid, st in snap.vehicles.items():
-            acc, (x, y), heading, wait, acc_wait = read(vid)
+            x, y = position(vid)
             movement, is_cav, _, _, speed, _, lane, dist, _, in_box, inbound, _, progress, _ = st
             vehicles[vid] = VehicleState(
-                movement, is_cav, x, y, speed, acc, lane, dist, wait, in_box, inbound, acc_wait, progress, heading
+                movement,
+                is_cav,
+                x,
+                y,
+                speed,
+                acceleration(vid),
+                lane,
+                dist,
+                waiting(vid),
+                in_box,
+                inbound,
+                accumulated(vid),
+                progress,
+                angle(vid),
             )
         return self._with_queues(Snapshot(snap.time_s, vehicles, None, None))
 
