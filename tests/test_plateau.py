@@ -13,8 +13,17 @@ import yaml
 from hgrl import config
 from hgrl.learn import plateau
 
-CFG = config.TrainConfig(
-    min_updates=20, plateau_window=10, plateau_entropy_tol=0.02, plateau_loss_tol=0.1, plateau_action_tol=0.02
+CFG = (  # params.yaml's train section at the tolerances these logs are built around
+    config.load(Path(__file__).resolve().parent.parent / "params.yaml")
+    .replace(
+        "train",
+        min_updates=20,
+        plateau_window=10,
+        plateau_entropy_tol=0.02,
+        plateau_loss_tol=0.1,
+        plateau_action_tol=0.02,
+    )
+    .train
 )
 FLOOR = 0.02  # Wang's epsilon_end
 
@@ -145,7 +154,7 @@ def test_a_dqn_whose_td_loss_still_falls_fails():
     falling = 3.0 - 0.03 * np.arange(30) + _noise(30, 0.02, seed=5)  # -0.27 over the window: 12 % of its mean
     out = plateau.assess(value_log(SETTLED_RETURN, EPSILON, falling, CHANGED), CFG, plateau.VALUE, FLOOR)
     assert out[plateau.FLAG] == 0 and 0.1 < out["plateau/td_loss_change"] < 0.2
-    loose = config.TrainConfig(min_updates=20, plateau_window=10, plateau_loss_tol=0.2)
+    loose = CFG.model_copy(update={"plateau_loss_tol": 0.2})
     assert plateau.assess(value_log(SETTLED_RETURN, EPSILON, falling, CHANGED), loose, plateau.VALUE, FLOOR)["plateau"]
 
 

@@ -90,8 +90,7 @@ def test_advantages_use_scaled_rewards_and_report_unscaled_returns():
     assert steps[1].rewards.tolist() == [0.0, 4.0]  # the records keep the unscaled rewards (logged as is)
 
 
-def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
-    from hgrl.config import PPOConfig
+def test_update_moves_the_policy_towards_positive_advantages(cfg, random_graphs):
     from hgrl.learn.ppo import ppo_update
     from hgrl.model import ActorCritic, ModelDims
 
@@ -121,7 +120,7 @@ def test_update_moves_the_policy_towards_positive_advantages(random_graphs):
         model,
         torch.optim.Adam(model.parameters(), lr=1e-3),
         steps,
-        PPOConfig(update_epochs=4, minibatches=4, norm_adv=False),
+        cfg.replace("ppo", update_epochs=4, minibatches=4, norm_adv=False).ppo,
         torch.Generator().manual_seed(0),
     )
     after = torch.softmax(model(graphs[0])[0], -1)[:, 1].mean()
