@@ -3,17 +3,47 @@
 from __future__ import annotations
 
 import math
+import sys
+import types
 from dataclasses import dataclass
 
 import torch
 from torch import nn
 from torch.nn import functional as F
-from torch_geometric.nn import GATv2Conv, GCNConv
-from torch_geometric.utils import softmax
 
 from hgrl.config import Config
 from hgrl.graph import CONF, COOP, EGO_DIM, HOMO, GraphBatch, StepGraph
 from hgrl.methods import VARIANTS
+
+
+class _DynamoPlaceholder(types.ModuleType):
+    """`torch._dynamo` in sys.modules while PyTorch Geometric imports: any use of it fails loudly."""
+
+    def __getattr__(self, name: str):
+        raise RuntimeError(f"torch._dynamo.{name} used while PyTorch Geometric imports (hgrl.model._import_pyg)")
+
+
+def _import_pyg():
+    """PyTorch Geometric's layers, without the import of `torch._dynamo` (1.5 s of a 2.2 s PyG
+    import) that `torch_geometric.isinstance` makes at import time only so that its
+    `is_torch_instance` can name `torch._dynamo.OptimizedModule` when called. torch itself loads
+    `torch._dynamo` lazily, on first use: while PyG imports, a placeholder stands in for it in
+    sys.modules, removed afterwards, so `torch.compile` or `is_torch_instance` later import the
+    real module as they would have. A process that already has PyG or `torch._dynamo` imports
+    as usual."""
+    placeholder = None
+    if "torch_geometric" not in sys.modules and "torch._dynamo" not in sys.modules:
+        placeholder = sys.modules["torch._dynamo"] = _DynamoPlaceholder("torch._dynamo")
+    try:
+        from torch_geometric.nn import GATv2Conv, GCNConv  # noqa: PLC0415  (behind the placeholder)
+        from torch_geometric.utils import softmax  # noqa: PLC0415
+    finally:
+        if placeholder is not None and sys.modules.get("torch._dynamo") is placeholder:
+            del sys.modules["torch._dynamo"]
+    return GATv2Conv, GCNConv, softmax
+
+
+GATv2Conv, GCNConv, softmax = _import_pyg()
 
 
 def topk_mask(score: torch.Tensor, group: torch.Tensor, k: int) -> torch.Tensor:

@@ -9,7 +9,6 @@ from collections.abc import Iterable
 
 import numpy as np
 import pandas as pd
-from scipy import stats
 
 BOOTSTRAP_SAMPLES = 2000
 BOOTSTRAP_SEED = 0  # the intervals are a pure function of the rows
@@ -24,12 +23,16 @@ def mean_ci95(values) -> tuple[float, float]:
         return math.nan, math.nan
     if len(x) == 1:
         return float(x[0]), math.nan
+    from scipy import stats  # noqa: PLC0415  (start-up cost, 1.5 s: an evaluation stage only writes rows)
+
     return float(x.mean()), float(stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / math.sqrt(len(x)))
 
 
 def _iqm(samples: np.ndarray) -> np.ndarray:
     """Interquartile mean along the last axis: the mean of the middle half (scipy's trim_mean
     with 25 % cut from each end, as rliable)."""
+    from scipy import stats  # noqa: PLC0415  (start-up cost, as in mean_ci95)
+
     return stats.trim_mean(samples, 0.25, axis=-1)
 
 

@@ -4,11 +4,14 @@ the code it imports."""
 from __future__ import annotations
 
 import ast
+import json
 import subprocess
 import sys
 from pathlib import Path
 
 import yaml
+
+from hgrl.methods import CLAIRVOYANT, RULE_BASED
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("hgrl", "pipeline")
@@ -125,6 +128,47 @@ def test_the_tables_stage_runs_without_libsumo_or_torch():
     assert not code & {"hgrl.sim", "hgrl.env.core", "hgrl.model", "hgrl.learn.ppo", "hgrl.evaluation"}
 
 
+# What only a learned controller (torch, PyTorch Geometric) or the tables (scipy.stats) need.
+HEAVY = ("torch", "torch_geometric", "scipy.stats")
+# A controller's evaluation stage as dvc.yaml runs it (`python -m pipeline.evaluate`), each
+# controller in turn in one process; then the heavy modules it loaded, as JSON on the last line.
+EVALUATE_IN_TURN = """
+import json, runpy, sys
+heavy, controllers, out, common = json.loads(sys.argv[1])
+for c in controllers:
+    sys.argv = ["pipeline.evaluate", "--controller", c, "--out", f"{out}/{c}.csv", *common]
+    try:
+        runpy.run_module("pipeline.evaluate", run_name="__main__", alter_sys=True)
+    except SystemExit as done:
+        assert done.code == 0, (c, done.code)
+print(json.dumps(sorted(m for m in heavy if m in sys.modules)))
+"""
+
+
+def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
+    """A rule's or the planner's evaluation stage (a real episode each) imports neither torch
+    nor PyTorch Geometric (about 6 s of start-up), nor scipy.stats (1.5 s): they load only where
+    a learned controller is chosen, or in the tables."""
+    params = yaml.safe_load((ROOT / "params.yaml").read_text())
+    params["scenario"]["demand_vph"] = {"I": [600], "II": [600]}
+    params["episode"] = {**params["episode"], "horizon_s": 40.0, "warmup_s": 10.0, "drain_max_s": 40.0}
+    params["eval"] = {**params["eval"], "seeds": [100], "workers": 1}
+    params["planner"] = {**params["planner"], "horizon_s": 5.0}
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    common = ["--intersection", "I", "--penetration", "1.0", "--params", str(tmp_path / "params.yaml")]
+    common += ["--scenario-dir", str(tmp_path / "scenarios")]
+    controllers = [*RULE_BASED, *CLAIRVOYANT]
+    done = subprocess.run(
+        [sys.executable, "-c", EVALUATE_IN_TURN, json.dumps([HEAVY, controllers, str(tmp_path), common])],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert all((tmp_path / f"{c}.csv").is_file() for c in controllers)
+    assert json.loads(done.stdout.splitlines()[-1]) == []
+
+
 def test_every_stage_lists_exactly_the_code_it_imports():
     graph = import_graph()
     files = (ROOT / "dvc.yaml", ROOT / "pipeline/robustness-study/dvc.yaml")  # the study, its robustness group
@@ -157,6 +201,8 @@ LAYERS = [
         "hgrl.env.features",
         "hgrl.env.faults",
         "hgrl.env.planning",
+        "hgrl.env.reader",
+        "hgrl.env.execution",
     ),
     ("hgrl.env.core", "hgrl.env.lookahead"),
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,7 +13,9 @@ import torch
 
 from hgrl.graph import collate
 from hgrl.methods import VARIANTS
-from hgrl.model import ActorCritic, ModelDims, TopKConflictAttention, topk_mask
+from hgrl.model import ActorCritic, ModelDims, TopKConflictAttention, _DynamoPlaceholder, topk_mask
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def _random_edges(n, e, seed):
@@ -78,6 +83,30 @@ def test_every_variant_gives_per_agent_outputs(method, random_graphs):
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError, match="unknown method 'hgrl2'"):
         ActorCritic("hgrl2", ModelDims(obs_dim=28))
+
+
+# In a fresh process: hgrl.model imports PyG without torch._dynamo, which loads on first use.
+DYNAMO_ON_FIRST_USE = """
+import sys
+import torch
+import hgrl.model
+assert "torch._dynamo" not in sys.modules and "_dynamo" not in vars(torch), "PyG imported torch._dynamo"
+import torch_geometric
+compiled = torch.compile(torch.nn.Linear(2, 2))
+assert torch_geometric.is_torch_instance(compiled, torch.nn.Linear)
+assert type(sys.modules["torch._dynamo"]) is type(sys) and torch._dynamo is sys.modules["torch._dynamo"]
+"""
+
+
+def test_pyg_imports_without_torch_dynamo_which_still_loads_on_first_use():
+    """A learned controller's stage does not pay for torch._dynamo (1.5 s) when PyG imports;
+    torch.compile and PyG's is_torch_instance find the real module afterwards."""
+    done = subprocess.run(
+        [sys.executable, "-W", "ignore", "-c", DYNAMO_ON_FIRST_USE], cwd=ROOT, capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    with pytest.raises(RuntimeError, match="torch._dynamo.OptimizedModule used while PyTorch Geometric imports"):
+        _DynamoPlaceholder("torch._dynamo").OptimizedModule  # noqa: B018
 
 
 def test_each_variant_builds_the_layers_its_ablation_row_names():
