@@ -58,6 +58,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -129,6 +131,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -203,6 +207,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -277,6 +283,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -347,6 +355,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -418,6 +428,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -490,6 +502,8 @@ stages:
       - hgrl/conflicts.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -568,6 +582,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -637,6 +653,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -705,6 +723,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -773,6 +793,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -841,6 +863,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -909,6 +933,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -978,6 +1004,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -1046,6 +1074,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -1114,6 +1144,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -1182,6 +1214,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -1316,6 +1350,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py

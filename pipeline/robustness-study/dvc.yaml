@@ -32,6 +32,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -108,6 +110,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -183,6 +187,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -264,6 +270,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
@@ -336,6 +344,8 @@ stages:
       - hgrl/controllers.py
       - hgrl/env/__init__.py
       - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
