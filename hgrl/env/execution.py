@@ -4,6 +4,7 @@ right of way. Not part of the learning objective: the policy chooses Stop/Go, th
 
 from __future__ import annotations
 
+import functools
 import math
 
 from hgrl.env.resolver import is_committed, is_entering, resolve
@@ -131,15 +132,23 @@ class ExecutionLayer:
 
     def _stop_acc(self, st: VehicleState) -> float:
         """IDM acceleration towards a standing virtual leader at the stop line."""
+        a, tau, b2, jam, floor = self._idm
+        v = st.speed_mps
+        s_star = jam + v * tau + v**2 / b2
+        acc = a * (1.0 - (v / SPEED_LIMIT_MPS) ** 4 - (s_star / max(st.dist_m, 0.01)) ** 2)
+        return max(acc, floor)
+
+    @functools.cached_property
+    def _idm(self) -> tuple[float, float, float, float, float]:
+        """The IDM's constants of `_stop_acc`: a_max, tau, 2 sqrt(a b), jam gap, -emergency decel."""
         v = self.cfg.vehicles
-        gap = max(st.dist_m, 0.01)
-        s_star = (
-            self.cfg.env.stop_gap_m
-            + st.speed_mps * v.tau_s
-            + st.speed_mps**2 / (2.0 * math.sqrt(v.accel_mps2 * v.decel_mps2))
+        return (
+            v.accel_mps2,
+            v.tau_s,
+            2.0 * math.sqrt(v.accel_mps2 * v.decel_mps2),
+            self.cfg.env.stop_gap_m,
+            -v.emergency_decel_mps2,
         )
-        acc = v.accel_mps2 * (1.0 - (st.speed_mps / SPEED_LIMIT_MPS) ** 4 - (s_star / gap) ** 2)
-        return max(acc, -v.emergency_decel_mps2)
 
     # -- the box --------------------------------------------------------------------------
 

@@ -57,6 +57,7 @@ class SnapshotReader:
         self.lane_length = lane_length
         self.every_step = every_step
         self._vars = STEP_VARS + DECISION_VARS if every_step else STEP_VARS
+        self._lane_kinds: dict[str, tuple[bool, bool, float]] = {}  # lane -> (inbound, in the box, length)
         f = sim.fast
         self._decision = (f.acceleration, f.position, f.angle, f.waiting, f.accumulated_waiting)
 
@@ -74,16 +75,18 @@ class SnapshotReader:
         subscribe, variables = f.subscribe, self._vars
         for vid in f.departed():
             subscribe(vid, variables)
-        inbound_lanes, static, every = self._inbound, self.static, self.every_step
+        static, every, kinds = self.static, self.every_step, self._lane_kinds
+        new = tuple.__new__  # VehicleState(...) without the frame of its generated __new__
         vehicles = {}
         box_any = box_moving = False
         unsubscribe = f.unsubscribe
         for vid, d in f.results().items():
             lane = d[_LANE]
+            kind = kinds.get(lane)
+            if kind is None:
+                kind = self._lane_kind(lane)
+            inbound, in_box, length_m = kind
             speed = d[_SPEED]
-            pos = d[_POS]
-            inbound = lane in inbound_lanes
-            in_box = not inbound and lane.startswith(BOX_PREFIX)
             if in_box:
                 box_any = True
                 if speed >= HALTING_SPEED_MPS:
@@ -91,32 +94,42 @@ class SnapshotReader:
             elif not inbound and not every and vid not in keep:
                 unsubscribe(vid)  # on its exit lane: nothing reads it any more
                 continue
+            pos = d[_POS]
             movement, is_cav = static[vid]
             if every:
                 x, y = d[_XY]
                 acc, wait, acc_wait, heading = d[_ACC], d[_WAIT], d[_ACC_WAIT], d[_ANGLE]
             else:
                 x = y = acc = wait = acc_wait = heading = _UNREAD
-            vehicles[vid] = VehicleState(
-                movement,
-                is_cav,
-                x,
-                y,
-                speed,
-                acc,
-                lane,
-                LANE_LENGTH_M - pos if inbound else 0.0,
-                wait,
-                in_box,
-                inbound,
-                acc_wait,
-                min(pos / self.lane_length(lane), 1.0) if in_box else 0.0,
-                heading,
+            vehicles[vid] = new(
+                VehicleState,
+                (
+                    movement,
+                    is_cav,
+                    x,
+                    y,
+                    speed,
+                    acc,
+                    lane,
+                    LANE_LENGTH_M - pos if inbound else 0.0,
+                    wait,
+                    in_box,
+                    inbound,
+                    acc_wait,
+                    min(pos / length_m, 1.0) if in_box else 0.0,
+                    heading,
+                ),
             )
         snap = Snapshot(time_s, vehicles, None, None)
         if every:
             snap = self._with_queues(snap)
         return snap, box_any and not box_moving
+
+    def _lane_kind(self, lane: str) -> tuple[bool, bool, float]:
+        inbound = lane in self._inbound
+        in_box = not inbound and lane.startswith(BOX_PREFIX)
+        kind = self._lane_kinds[lane] = (inbound, in_box, self.lane_length(lane) if in_box else 0.0)
+        return kind
 
     def complete(self, snap: Snapshot) -> Snapshot:
         """The snapshot with its decision variables and lane queues (a new object: snapshots
@@ -124,25 +137,29 @@ class SnapshotReader:
         if snap.queue_veh is not None:
             return snap
         acceleration, position, angle, waiting, accumulated = self._decision
+        new = tuple.__new__
         vehicles = {}
         for vid, st in snap.vehicles.items():
             x, y = position(vid)
             movement, is_cav, _, _, speed, _, lane, dist, _, in_box, inbound, _, progress, _ = st
-            vehicles[vid] = VehicleState(
-                movement,
-                is_cav,
-                x,
-                y,
-                speed,
-                acceleration(vid),
-                lane,
-                dist,
-                waiting(vid),
-                in_box,
-                inbound,
-                accumulated(vid),
-                progress,
-                angle(vid),
+            vehicles[vid] = new(
+                VehicleState,
+                (
+                    movement,
+                    is_cav,
+                    x,
+                    y,
+                    speed,
+                    acceleration(vid),
+                    lane,
+                    dist,
+                    waiting(vid),
+                    in_box,
+                    inbound,
+                    accumulated(vid),
+                    progress,
+                    angle(vid),
+                ),
             )
         return self._with_queues(Snapshot(snap.time_s, vehicles, None, None))
 
