@@ -706,10 +706,16 @@ def check_method_penetration(method: str, penetration: float, key: str = "--pene
 
 
 def _plain(value: Any) -> Any:
+    """Lists for tuples, and a string object of its own for every string value: validation hands
+    back one object for every occurrence of a `Literal`'s value, and pickle writes a repeated
+    object as a reference, so a checkpoint's bytes would depend on it (they are those of the
+    values as read from YAML, one object each)."""
     if isinstance(value, dict):
         return {k: _plain(v) for k, v in value.items()}
     if isinstance(value, tuple | list):
         return [_plain(v) for v in value]
+    if isinstance(value, str):
+        return value.encode().decode()
     return value
 
 

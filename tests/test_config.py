@@ -189,3 +189,20 @@ def test_a_robustness_level_is_a_faults_setting():
 def test_safety_mistakes_name_the_key(changes, message):
     with pytest.raises(ConfigError, match=message):
         config.load(ROOT / "params.yaml").replace("safety", **changes)
+
+
+def test_a_runs_config_holds_each_string_value_as_its_own_object():
+    """A checkpoint pickles `Config.to_dict`, and pickle writes a repeated object as a reference:
+    validation hands back one object for every occurrence of a Literal's value ('tl', 'resolver'),
+    which would change a checkpoint's bytes against one whose config was read from YAML."""
+    d = config.load(ROOT / "params.yaml").to_dict()
+
+    def strings(v):
+        if isinstance(v, dict):
+            return [s for x in v.values() for s in strings(x)]
+        if isinstance(v, list):
+            return [s for x in v for s in strings(x)]
+        return [v] if isinstance(v, str) and len(v) > 1 else []  # 1-character strings are one object in Python
+
+    values = strings(d)
+    assert len(values) > 20 and len({id(s) for s in values}) == len(values)
