@@ -12,11 +12,16 @@ episode of a seed stands for every training run of a learned row it is compared 
 the interval of the difference reference - model (the gain's sign, defined also where a
 reference is 0): *holds* if it lies on the paper's side of 0, *does not hold* if on the other
 side (or is the single point 0: the two rows equal on every run and seed), *undecided* if it
-contains 0. Lines beyond the paper (no paper figure): HGRL below the resolver
-alone and below NoTL on the other junction type, in every cell the paper prints HGRL in; and in
-every cell our rows have the planner in (a clairvoyant reference), the planner below the resolver
-alone, HGRL below the planner, and HGRL taught by the planner (`hgrl_planner`) below the resolver
-alone and below the planner where its rows exist.
+contains 0, *not comparable* where either row leaves trips unfinished, locks up or hits its drain
+limit in the cell (a claim against a row that did not finish its trips is not a comparison).
+Beside each verdict, the one after Holm's correction over its family (the paper's claims; the
+lines beyond it), from each line's two-sided bootstrap p-value (its own draw of P_VALUE_SAMPLES
+replicates, so that the smallest p-value a line can have, 2 / (replicates + 1), is below what
+the correction asks of it). Lines beyond the paper (no paper figure): HGRL below the resolver
+alone and below NoTL on the other junction type, in every cell
+the paper prints HGRL in; and in every cell our rows have the planner in (a clairvoyant
+reference), the planner below the resolver alone, HGRL below the planner, and HGRL taught by the
+planner (`hgrl_planner`) below the resolver alone and below the planner where its rows exist.
 """
 
 from __future__ import annotations
@@ -72,8 +77,18 @@ PLANNER_LINES = (
     ("hgrl_planner", "resolver"),
     ("hgrl_planner", "planner"),
 )
-VERDICTS = ("holds", "does not hold", "undecided")
+NOT_COMPARABLE = "not comparable"
+VERDICTS = ("holds", "does not hold", "undecided", NOT_COMPARABLE)
+DECIDED = ("holds", "does not hold")
 UNFINISHED = "n_unfinished"  # measured vehicles that never left (IQM per episode)
+# What makes a row unable to support a verdict in a cell, besides unfinished trips: an episode
+# that locked up or hit its drain limit (its travel time is that of the vehicles that got through).
+FAILED_EPISODES = {"locked_up": "locked up", "drain_limit_hit": "hit the drain limit"}
+FAMILY_ALPHA = 0.05  # Holm's correction: the family-wise error rate of a family's decided verdicts
+# The p-values' own draw, larger than the intervals' (BOOTSTRAP_SAMPLES): a bootstrap p-value is at
+# least 2 / (samples + 1), and Holm's correction over a family of m lines needs the smallest below
+# FAMILY_ALPHA / m (123 of the paper's claims: 0.0004; 2000 replicates resolve 0.001 at best).
+P_VALUE_SAMPLES = 40_000
 LONG = ["source", "intersection", "penetration", "demand_vph", "metric", "controller", "value"]
 
 
@@ -272,6 +287,53 @@ def verdict(lo: float, hi: float, direction: int) -> str:
     return "holds" if lo > 0 else "does not hold" if hi < 0 else "undecided"
 
 
+def two_sided_p(differences: np.ndarray, lo: float, hi: float) -> float:
+    """The two-sided bootstrap p-value of "the difference reference - model is 0": twice the
+    smaller share of replicates on either side of 0 (each share counting the observed pair, as
+    (k + 1) / (n + 1)); 0 where the two rows are equal on every run and seed (`verdict`'s "does
+    not hold" with no sampling in it)."""
+    d = np.asarray(differences, dtype=float)
+    if lo == hi == 0.0:
+        return 0.0
+    n = len(d)
+    below, above = (np.sum(d <= 0) + 1) / (n + 1), (np.sum(d >= 0) + 1) / (n + 1)
+    return float(min(1.0, 2.0 * min(below, above)))
+
+
+def holm(p_values: np.ndarray) -> np.ndarray:
+    """Holm's step-down adjusted p-values of one family (Holm 1979): the k-th smallest times
+    (m - k + 1), made monotone, at most 1. A verdict stays decided after the correction where its
+    adjusted p-value is at most FAMILY_ALPHA."""
+    p = np.asarray(p_values, dtype=float)
+    order = np.argsort(p, kind="stable")
+    m = len(p)
+    adjusted = np.minimum(1.0, np.maximum.accumulate((m - np.arange(m)) * p[order]))
+    out = np.empty(m)
+    out[order] = adjusted
+    return out
+
+
+def with_holm(card: pd.DataFrame) -> pd.DataFrame:
+    """The card with each line's Holm-adjusted p-value and verdict, over its family: the paper's
+    claims one family, the lines beyond the paper another; the lines judged "not comparable" are
+    in neither (no test was made). A verdict decided before the correction stays where its
+    adjusted p-value is at most FAMILY_ALPHA and becomes "undecided" otherwise; so the corrected
+    counts of decided verdicts never exceed the uncorrected ones."""
+    card = card.copy()
+    card["p_holm"] = math.nan
+    card["verdict_holm"] = card["verdict"]
+    if card.empty:
+        return card
+    for beyond in (False, True):
+        family = (card["source"] == "beyond") == beyond
+        tested = family & (card["verdict"] != NOT_COMPARABLE) & card["p_value"].notna()
+        if tested.any():
+            card.loc[tested, "p_holm"] = holm(card.loc[tested, "p_value"].to_numpy())
+        lost = family & card["verdict"].isin(DECIDED) & ~(card["p_holm"] <= FAMILY_ALPHA)
+        card.loc[lost, "verdict_holm"] = "undecided"
+    return card
+
+
 def _gain_pct(model, reference) -> np.ndarray:
     """(reference - model) / reference in %; NaN where the reference is 0."""
     model, reference = np.asarray(model, dtype=float), np.asarray(reference, dtype=float)
@@ -288,6 +350,25 @@ class Cells:
     def __init__(self, rows: pd.DataFrame):
         self._groups = {k: g for k, g in rows.groupby(self.KEYS, sort=False)}
         self._frames: dict[tuple, pd.DataFrame] = {}
+
+    def failures(self, intersection: str, penetration: float, demand_vph: float, controller: str) -> list[str]:
+        """Why the row cannot support a verdict in the cell (none: it can): trips unfinished (IQM
+        per episode > 0), episodes that locked up or hit the drain limit."""
+        key = (intersection, penetration, demand_vph, controller)
+        group = self._groups.get(key)
+        if group is None:
+            return []
+        out = []
+        if UNFINISHED in group:
+            n = iqm(self.frame(*key, UNFINISHED).to_numpy())
+            if n > 0:
+                out.append(f"{n:g} trips unfinished")
+        for column, what in FAILED_EPISODES.items():
+            if column in group:
+                k = int((group[column] > 0).sum())
+                if k:
+                    out.append(f"{what} in {k} of {len(group)} episodes")
+        return out
 
     def frame(self, intersection: str, penetration: float, demand_vph: float, controller: str, metric: str):
         """The cell's score frame, or None if our rows do not have the cell."""
@@ -319,10 +400,16 @@ def score(claim: Claim, cells: Cells) -> dict | None:
         gains = _gain_pct(boot[:, 0], boot[:, 1])
         if not np.isnan(gains).any():
             lo, hi = (float(v) for v in np.percentile(gains, [2.5, 97.5]))
+        fine = paired_iqm_replicates(a[seeds].to_numpy(), b[seeds].to_numpy(), samples=P_VALUE_SAMPLES)
+        p_value = two_sided_p(fine[:, 1] - fine[:, 0], d_lo, d_hi)
+    else:
+        p_value = math.nan
     sign = "<" if claim.direction > 0 else ">"
-    # a row that keeps vehicles out has a low travel time for the few that cross: say so
-    unfinished = [(c, iqm(cells.frame(*where, c, UNFINISHED).to_numpy())) for c in (claim.model, claim.reference)]
-    note = "; ".join(f"{LABELS[c]}: {n:g} trips unfinished" for c, n in unfinished if n > 0)
+    # a row that keeps vehicles out has a low travel time for the few that cross: it cannot
+    # support a verdict there, whatever its travel time
+    failures = {c: cells.failures(*where, c) for c in (claim.model, claim.reference)}
+    note = "; ".join(f"{LABELS[c]}: {', '.join(why)}" for c, why in failures.items() if why)
+    judged = NOT_COMPARABLE if note else verdict(d_lo, d_hi, claim.direction)
     return {
         "source": claim.source,
         "intersection": claim.intersection,
@@ -346,7 +433,8 @@ def score(claim: Claim, cells: Cells) -> dict | None:
         "gain_pct_hi": hi,
         "difference_lo": d_lo,
         "difference_hi": d_hi,
-        "verdict": verdict(d_lo, d_hi, claim.direction),
+        "p_value": p_value,
+        "verdict": judged,
         "note": note,
     }
 
@@ -362,11 +450,12 @@ def scorecard(paper: pd.DataFrame, rows: pd.DataFrame) -> tuple[pd.DataFrame, in
             missing += claim.source != "beyond"
         else:
             lines.append(line)
-    return pd.DataFrame(lines), missing
+    return with_holm(pd.DataFrame(lines)), missing
 
 
-def counts(card: pd.DataFrame) -> dict[str, int]:
-    return {v: int((card["verdict"] == v).sum()) if len(card) else 0 for v in VERDICTS}
+def counts(card: pd.DataFrame, column: str = "verdict") -> dict[str, int]:
+    """Lines per verdict (`column` "verdict_holm": after Holm's correction)."""
+    return {v: int((card[column] == v).sum()) if len(card) else 0 for v in VERDICTS}
 
 
 SECTIONS = {
@@ -407,15 +496,20 @@ METHOD = (
     "both IQMs are over the same episodes: the gain is of these IQMs, and a learned row equal to the rule episode"
     " by episode gains exactly 0). Verdict on the interval of the difference: **holds** if it lies on the paper's"
     " side of 0, **does not hold** if on the other side (or is the single point 0: the two rows equal on every "
-    "run and seed), **undecided** if it contains 0. Beyond the paper (no paper figure; the claim is the first row"
+    "run and seed), **undecided** if it contains 0; **not comparable** where either row leaves trips "
+    "unfinished (IQM per episode above 0), or has an episode that locked up or hit its drain limit: its travel "
+    "time is then that of the vehicles that got through, whatever it is. After Holm's correction: each "
+    f"comparable line's two-sided bootstrap p-value (from {P_VALUE_SAMPLES} replicates of its own), adjusted "
+    "over its family (the paper's claims; the lines beyond the paper), a decided verdict kept where the "
+    "adjusted value is at most 0.05. Beyond the paper (no "
+    "paper figure; the claim is the first row"
     " below the second): HGRL against the resolver alone (every CAV Go, the same conflict resolver) and against "
     "NoTL on the `allway_stop` junction, in every cell the paper prints HGRL in; and in every cell of Tables 3 "
     "and 4 the planner was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that "
     "knows the future arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone "
     "(Planner < Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the planner (imitation "
     "of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, where both rows "
-    "exist. Note: unfinished trips of a row (the IQM per episode), whose travel time is then that of the few "
-    "vehicles that crossed.\n"
+    "exist. Note: why a row is not comparable.\n"
 )
 
 
@@ -428,7 +522,9 @@ def to_markdown(card: pd.DataFrame, missing: int, caption: str) -> str:
         "# Reproduction scorecard\n",
         f"**The paper's claims: {_count_text(counts(paper))}** ({len(paper)} claims"
         + (f"; {missing} not scored: their cells are not in this study" if missing else "")
-        + f"). Beyond the paper: {_count_text(counts(beyond))} ({len(beyond)} lines).\n",
+        + f"); after Holm's correction over the comparable claims: {_count_text(counts(paper, 'verdict_holm'))}. "
+        f"Beyond the paper: {_count_text(counts(beyond))} ({len(beyond)} lines); after Holm's correction: "
+        f"{_count_text(counts(beyond, 'verdict_holm'))}.\n",
         caption,
         METHOD,
     ]
@@ -439,7 +535,7 @@ def to_markdown(card: pd.DataFrame, missing: int, caption: str) -> str:
         text.append(f"\n## {title}\n\n{_count_text(counts(part))}.\n")
         head = (
             "| intersection | p | demand | metric | claim | paper | paper gain % | ours: model | ours: reference "
-            "| our gain % | verdict | note |"
+            "| our gain % | verdict | after Holm | note |"
         )
         text += [head, "|" + "---|" * (head.count("|") - 1)]
         for _, r in part.iterrows():
@@ -456,6 +552,7 @@ def to_markdown(card: pd.DataFrame, missing: int, caption: str) -> str:
                 _ci(r["ours_reference"], r["ours_reference_lo"], r["ours_reference_hi"], 1),
                 _ci(r["gain_pct"], r["gain_pct_lo"], r["gain_pct_hi"], 1),
                 f"**{r['verdict']}**" if r["verdict"] == "does not hold" else r["verdict"],
+                r["verdict_holm"],
                 r["note"],
             ]
             text.append("| " + " | ".join(cells) + " |")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import shutil
 from pathlib import Path
 
@@ -107,7 +108,8 @@ def test_the_verdict_follows_the_papers_figure_and_our_rows(tmp_path):
     assert tl["ours_reference"] == pytest.approx(62.0) and tl["ours_model"] == pytest.approx(32.5)
     assert tl["gain_pct"] == pytest.approx(100 * (62.0 - 32.5) / 62.0)
     assert tl["gain_pct_lo"] <= tl["gain_pct"] <= tl["gain_pct_hi"] and tl["gain_pct_lo"] > 0
-    assert _line(card, "yan")["note"] == "Yan: 3 trips unfinished"
+    yan = _line(card, "yan")
+    assert (yan["note"], yan["verdict"]) == ("Yan: 3 trips unfinished", "not comparable")
     # one row of the paper's Table 4 changed: its TL now below its HGRL, so our ordering contradicts it
     flipped = _copy(tmp_path)
     text = (flipped / "table4.csv").read_text()
@@ -225,3 +227,57 @@ def test_lines_beyond_the_paper_on_hgrl_taught_by_the_planner():
     # without its rows, no line (and none counted as missing: the lines are beyond the paper)
     card, missing = scorecard.scorecard(scorecard.read_paper(PAPER), _rows(BASE | {"planner": 33.0}))
     assert not (card.model == "hgrl_planner").any() and missing == 123 - 12
+
+
+def test_a_row_that_does_not_finish_its_trips_gives_no_verdict_whatever_its_travel_time():
+    """Yan leaves 3 trips unfinished per episode: against it no claim holds or fails, neither with
+    its travel time far above HGRL's nor below it; a row with an episode at the drain limit or
+    locked up likewise (named in the note), and the other rows' verdicts stand."""
+    paper = scorecard.read_paper(PAPER)
+    for yan in (100.0, 10.0):
+        card, _ = scorecard.scorecard(paper, _rows(BASE | {"yan": yan}))
+        line = _line(card, "yan")
+        assert line["verdict"] == line["verdict_holm"] == "not comparable"
+        assert line["note"] == "Yan: 3 trips unfinished" and np.isnan(line["p_holm"])
+    rows = _rows(BASE).assign(drain_limit_hit=0, locked_up=0)
+    rows.loc[(rows.controller == "wang") & (rows.seed == 101), "drain_limit_hit"] = 1
+    rows.loc[(rows.controller == "tl") & (rows.seed == 100), "locked_up"] = 1
+    card, _ = scorecard.scorecard(paper, rows)
+    assert _line(card, "wang")["verdict"] == "not comparable"
+    assert _line(card, "wang")["note"] == "Wang: hit the drain limit in 2 of 6 episodes"
+    assert _line(card, "tl")["note"] == "TL: locked up in 1 of 3 episodes"
+    assert _line(card, "notl")["verdict"] == "holds"  # 30 against 50 on every seed
+    assert "not comparable" in scorecard.to_markdown(card, 0, "")
+
+
+def test_holms_adjusted_p_values():
+    p = np.array([0.01, 0.04, 0.03, 0.5])
+    # sorted 0.01, 0.03, 0.04, 0.5 times 4, 3, 2, 1 = 0.04, 0.09, 0.08, 0.5; made monotone
+    assert scorecard.holm(p) == pytest.approx([0.04, 0.09, 0.09, 0.5])
+    assert (scorecard.holm(p) >= p).all() and scorecard.holm(np.array([0.9, 0.6])).tolist() == [1.0, 1.0]
+    assert scorecard.two_sided_p(np.array([1.0, 2.0, 3.0]), 1.0, 3.0) == pytest.approx(0.5)  # 2 x 1/4
+    assert scorecard.two_sided_p(np.zeros(5), 0.0, 0.0) == 0.0  # equal rows: no sampling in it
+
+
+def test_holm_corrected_counts_never_exceed_the_uncorrected_ones():
+    """A family of nine comparable claims, six decided at 95 % of which three only just (p 0.02-0.04):
+    after Holm's correction those three are undecided, the clear ones keep their verdict, the
+    "not comparable" line is in no family, and the beyond-the-paper lines are corrected apart."""
+    p = [0.001, 0.002, 0.003, 0.02, 0.03, 0.04, 0.3, 0.6, 0.9, math.nan, 0.001, 0.04]
+    verdicts = ["holds", "does not hold", "holds", "holds", "holds", "does not hold"] + ["undecided"] * 3
+    verdicts += ["not comparable", "holds", "holds"]
+    card = pd.DataFrame({"source": ["table3"] * 10 + ["beyond"] * 2, "p_value": p, "verdict": verdicts})
+    card = scorecard.with_holm(card)
+    paper_lines = card[card.source != "beyond"]
+    before, after = scorecard.counts(paper_lines), scorecard.counts(paper_lines, "verdict_holm")
+    assert before == {"holds": 4, "does not hold": 2, "undecided": 3, "not comparable": 1}
+    assert after == {"holds": 2, "does not hold": 1, "undecided": 6, "not comparable": 1}
+    assert paper_lines.verdict_holm.tolist()[:6] == ["holds", "does not hold", "holds"] + ["undecided"] * 3
+    assert np.isnan(card.p_holm[9]) and card.p_holm[4] == pytest.approx(0.03 * 5)  # 5th smallest of 9
+    # the beyond family has two lines: 0.001 x 2 and 0.04 x 1 (its own m, not the paper's 9)
+    assert card.p_holm[10:].tolist() == pytest.approx([0.002, 0.04])
+    assert card.verdict_holm[10:].tolist() == ["holds", "holds"]
+    # and on the card of our rows: never more decided after the correction than before
+    real, _ = scorecard.scorecard(scorecard.read_paper(PAPER), _rows(BASE | {"tl": 32.6, "notl": 32.8}))
+    decided = [sum(scorecard.counts(real, c)[v] for v in scorecard.DECIDED) for c in ("verdict", "verdict_holm")]
+    assert decided[1] <= decided[0] and (real.p_holm.dropna() >= real.p_value[real.p_holm.notna()]).all()
