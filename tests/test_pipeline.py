@@ -177,7 +177,11 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     card = pd.read_csv(res / "scorecard.csv")
     assert set(card["source"]) == {"table4", "beyond"} and set(card["intersection"]) == {"II"}
     assert set(card["penetration"]) == {1.0} and len(card[card["source"] == "table4"]) == 12
-    assert card["verdict"].isin(["holds", "does not hold", "undecided"]).all()
+    assert card["verdict"].isin(["holds", "does not hold", "undecided", "not comparable"]).all()
+    assert card["verdict_holm"].isin(["holds", "does not hold", "undecided", "not comparable"]).all()
+    # a line is not comparable exactly where its note names what a row failed (unfinished trips, ...)
+    failed = card["note"].fillna("") != ""
+    assert ((card["verdict"] == "not comparable") == failed).all()
     assert "not scored: their cells are not in this study" in (res / "scorecard.md").read_text()
     table6 = pd.read_csv(res / "tables" / "table6.csv")
     assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
