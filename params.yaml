@@ -136,9 +136,14 @@ train:                          # the training runs of every learned cell
   seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
   min_updates: 20               # the plateau test (hgrl/learn/plateau.py) holds after this many updates at the
                                 # earliest (a flat start is a policy that has not begun to learn)
-  plateau_window: 10            # over the last this many updates: the return's OLS slope not significantly > 0
-                                # (95 % t-interval reaching 0), and the policy settled, by the learner's rule:
-  plateau_entropy_tol: 0.02     # PPO, PG: entropy slope not significantly < 0, or its fitted change within this [nats]
+  plateau_window: 10            # over the last this many updates, all three: the return shown flat (the whole
+                                # 95 % interval of its fitted change over the window, the drawn demand a
+  plateau_return_band: 0.5      # covariate, within +- this x the return's standard deviation over the run);
+                                # the policy moved from its start (a run that never moved trains to its cap):
+  plateau_min_entropy_drop: 0.1 # PPO, PG: the window's mean entropy this many nats below the first window's;
+  plateau_min_moved: 0.05       # DQN: the greedy action changed on this share of a fixed probe set of states;
+                                # and the policy settled, by the learner's rule:
+  plateau_entropy_tol: 0.05     # PPO, PG: the 95 % interval of the entropy's fitted change within +- this [nats]
   plateau_loss_tol: 0.1         # DQN: epsilon at its floor, TD-loss slope not significant or its fitted change
                                 # within this share of its mean, and
   plateau_action_tol: 0.05      # the greedy actions an update changes (losses/greedy_change) at most this share

@@ -347,18 +347,24 @@ class HdvConfig(_Section):
 class TrainConfig(_Section):
     """The training runs of every learned cell, and when a run has converged (its plateau,
     hgrl.learn.plateau): after `min_updates` updates, over the last `plateau_window` updates, the
-    return's least-squares slope is not significantly positive (its 95 % interval reaches 0),
-    and the policy has settled by its learner's rule: PPO and policy gradient, the entropy's slope
-    not significantly negative or its fitted change within `plateau_entropy_tol` nats; DQN,
-    epsilon at its floor, the TD loss's slope not significant or its fitted change within
-    `plateau_loss_tol` of its mean, and the share of greedy actions an update changed at most
-    `plateau_action_tol` on average. A run ends there (`stop_at_plateau`) or at its learner's cap.
+    return shown flat (the 95 % interval of its fitted change within +-`plateau_return_band` x
+    its spread over the run), the policy moved from its start (PPO and policy gradient: the
+    entropy at least `plateau_min_entropy_drop` below its first window's; DQN: the greedy action
+    changed on at least `plateau_min_moved` of a fixed probe set) and settled by its learner's
+    rule: PPO and policy gradient, the 95 % interval of the entropy's fitted change within
+    +-`plateau_entropy_tol` nats; DQN, epsilon at its floor, the TD loss's slope not significant
+    or its fitted change within `plateau_loss_tol` of its mean, and the share of greedy actions
+    an update changed at most `plateau_action_tol` on average. A run ends there
+    (`stop_at_plateau`) or at its learner's cap.
     """
 
     seeds: Seeds  # training seeds of every learned cell (one model each)
     min_updates: int = Field(ge=1)  # no plateau before this many updates
-    plateau_window: int = Field(ge=3, description="a slope's interval needs n - 2 >= 1 degrees of freedom")
-    plateau_entropy_tol: float = Field(ge=0, allow_inf_nan=False)  # [nats] a change this small is settled
+    plateau_window: int = Field(ge=4, description="a slope beside the demand covariate needs n - 3 >= 1 dof")
+    plateau_return_band: float = Field(gt=0, allow_inf_nan=False)  # x the return's spread: a change this small is flat
+    plateau_min_entropy_drop: float = Field(ge=0, allow_inf_nan=False)  # [nats] below the first window: moved
+    plateau_min_moved: float = Field(ge=0, le=1, allow_inf_nan=False)  # DQN: probe share of greedy actions changed
+    plateau_entropy_tol: float = Field(ge=0, allow_inf_nan=False)  # [nats] an entropy change this small is settled
     plateau_loss_tol: float = Field(ge=0, allow_inf_nan=False)  # a TD-loss change this small (of its mean) is flat
     plateau_action_tol: float = Field(ge=0, allow_inf_nan=False)  # mean share of greedy actions changed, at most
     stop_at_plateau: bool  # end a run at its plateau (else train to the cap)
@@ -819,7 +825,14 @@ RENAMED = {
     "yan.iterations": "yan.max_iterations",
 }
 RETIRED = ("wang.epsilon_fraction", "train.plateau_return_tol")
-ADDED = {"ppo.lr_final_frac": 0.1, "wang.epsilon_updates": 10, "train.min_updates": 20}
+ADDED = {
+    "ppo.lr_final_frac": 0.1,
+    "wang.epsilon_updates": 10,
+    "train.min_updates": 20,
+    "train.plateau_return_band": 0.5,
+    "train.plateau_min_entropy_drop": 0.1,
+    "train.plateau_min_moved": 0.05,
+}
 
 
 def _current_layout(data: dict[str, Any]) -> dict[str, Any]:

@@ -19,27 +19,34 @@ CFG = (  # params.yaml's train section at the tolerances these logs are built ar
         "train",
         min_updates=20,
         plateau_window=10,
-        plateau_entropy_tol=0.02,
+        plateau_return_band=0.5,
+        plateau_min_entropy_drop=0.1,
+        plateau_min_moved=0.05,
+        plateau_entropy_tol=0.05,
         plateau_loss_tol=0.1,
         plateau_action_tol=0.02,
     )
     .train
 )
 FLOOR = 0.02  # Wang's epsilon_end
+N = 40  # updates of every synthetic log
 
 
 def _noise(n: int, scale: float, seed: int = 0) -> np.ndarray:
     return np.random.default_rng(seed).normal(0.0, scale, n)
 
 
-def policy_log(returns, entropies) -> list[dict]:
-    return [
+def policy_log(returns, entropies, demand=None) -> list[dict]:
+    rows = [
         {"iteration": i + 1, "charts/mean_reward": float(r), "losses/entropy": float(e)}
         for i, (r, e) in enumerate(zip(returns, entropies, strict=True))
     ]
+    for r, d in zip(rows, demand if demand is not None else [], strict=False):
+        r["train/demand_vph"] = float(d)
+    return rows
 
 
-def value_log(returns, epsilons, losses, changed) -> list[dict]:
+def value_log(returns, epsilons, losses, changed, moved) -> list[dict]:
     return [
         {
             "iteration": i + 1,
@@ -47,8 +54,9 @@ def value_log(returns, epsilons, losses, changed) -> list[dict]:
             "charts/epsilon": float(e),
             "losses/td_loss": float(loss),
             "losses/greedy_change": float(c),
+            "losses/greedy_moved": float(m),
         }
-        for i, (r, e, loss, c) in enumerate(zip(returns, epsilons, losses, changed, strict=True))
+        for i, (r, e, loss, c, m) in enumerate(zip(returns, epsilons, losses, changed, moved, strict=True))
     ]
 
 
@@ -56,9 +64,16 @@ def flag(rows, kind=plateau.POLICY) -> int:
     return plateau.assess(rows, CFG, kind, FLOOR)[plateau.FLAG]
 
 
-# A settled PPO run: 30 updates, the return flat around -0.2 with noise, the entropy at 0.04
-SETTLED_RETURN = -0.2 + _noise(30, 0.03)
-SETTLED_ENTROPY = 0.04 + _noise(30, 0.002, seed=1)
+def first(rows, kind=plateau.POLICY) -> int | None:
+    """The first update at which the test holds, judging the log as training does (row by row)."""
+    return next((n for n in range(1, len(rows) + 1) if flag(rows[:n], kind)), None)
+
+
+# A PPO run that learned and settled: the return rises from -0.8 to -0.2 over the first 20
+# updates and is then flat with noise; the entropy falls from 0.69 to 0.05 and stays there.
+RAMP = np.minimum(np.arange(N), 20) / 20
+LEARNED_RETURN = -0.8 + 0.6 * RAMP + _noise(N, 0.03)
+LEARNED_ENTROPY = 0.69 - 0.64 * RAMP + _noise(N, 0.002, seed=1)
 
 
 def test_the_slope_and_its_interval_are_those_of_ordinary_least_squares():
@@ -74,88 +89,145 @@ def test_the_slope_and_its_interval_are_those_of_ordinary_least_squares():
         plateau.trend([1.0, float("nan"), 2.0])
 
 
-def test_a_settled_policy_passes():
-    rows = policy_log(SETTLED_RETURN, SETTLED_ENTROPY)
+def test_the_demand_covariate_takes_the_draws_out_of_the_trend():
+    """A flat return that follows the drawn demand: alone, a window that drew its heavy demands
+    late reads as a falling trend; beside the demand the trend is 0 within a tight interval."""
+    demand = np.array([600, 750, 600, 900, 750, 1050, 900, 1200, 1050, 1200], dtype=float)
+    y = -0.2 - 0.0005 * (demand - 900) + _noise(10, 0.005, seed=7)
+    alone, beside = plateau.trend(y), plateau.trend(y, demand)
+    assert alone.hi < 0  # significantly falling, by the draws alone
+    assert beside.lo < 0 < beside.hi and beside.hi - beside.lo < 0.2 * (alone.hi - alone.lo)
+    assert plateau.trend(y, np.full(10, 900.0)) == alone  # a constant demand is no covariate
+    with pytest.raises(ValueError, match="one finite value per point"):
+        plateau.trend(y, demand[:9])
+
+
+def test_a_run_that_learned_and_settled_passes():
+    rows = policy_log(LEARNED_RETURN, LEARNED_ENTROPY)
     out = plateau.assess(rows, CFG, plateau.POLICY)
-    assert out[plateau.FLAG] == 1
-    assert out["plateau/return_slope_lo"] <= 0 and abs(out["plateau/entropy_change"]) <= 0.02
+    assert out[plateau.FLAG] == 1 and out[plateau.MOVED] == 1
+    assert -out["plateau/return_band"] <= out["plateau/return_change_lo"] < out["plateau/return_change_hi"]
+    assert out["plateau/return_change_hi"] <= out["plateau/return_band"]
+    assert out["plateau/entropy_drop"] == pytest.approx(0.64 - 0.64 * np.mean(RAMP[:10]), abs=0.01)
+    # not while it is still learning: the window must be past the ramp's end (update 20)
+    assert 29 <= first(rows) <= N
 
 
-def test_a_rising_return_fails():
-    rising = -0.8 + 0.02 * np.arange(30) + _noise(30, 0.01)
-    out = plateau.assess(policy_log(rising, SETTLED_ENTROPY), CFG, plateau.POLICY)
-    assert out[plateau.FLAG] == 0 and out["plateau/return_slope_lo"] > 0
-
-
-def test_flat_returns_at_a_high_falling_entropy_fail():
-    """Two flat return windows compare equal, but the policy is still sharpening: entropy 0.6
-    falling by 0.01 nats an update."""
-    entropy = 0.75 - 0.01 * np.arange(30) + _noise(30, 0.003, seed=2)
-    rows = policy_log(SETTLED_RETURN, entropy)
-    assert abs(np.mean(SETTLED_RETURN[-10:]) - np.mean(SETTLED_RETURN[-20:-10])) < 0.05  # flat windows
-    assert 0.4 < entropy[-10:].mean() < 0.6
+def test_a_run_flat_from_its_start_never_moved_and_trains_to_its_cap():
+    """Yan's committed runs: a flat noisy return and the uniform policy's entropy ln 3 for 40
+    updates. The old rule called it settled at update 20; it has not left its start."""
+    flat = -0.5 + _noise(N, 0.03, seed=2)
+    uniform = math.log(3) + _noise(N, 0.001, seed=3)
+    rows = policy_log(flat, uniform)
+    assert first(rows) is None
     out = plateau.assess(rows, CFG, plateau.POLICY)
-    assert out[plateau.FLAG] == 0
-    assert out["plateau/entropy_slope_hi"] < 0 and out["plateau/entropy_change"] < -0.02
+    assert out[plateau.MOVED] == 0 and abs(out["plateau/entropy_drop"]) < 0.01
+    logged = [r | plateau.assess(rows[: i + 1], CFG, plateau.POLICY) for i, r in enumerate(rows)]
+    assert not plateau.ever_moved(logged) and plateau.ever_moved(
+        [
+            r | plateau.assess(policy_log(LEARNED_RETURN, LEARNED_ENTROPY)[: i + 1], CFG, plateau.POLICY)
+            for i, r in enumerate(policy_log(LEARNED_RETURN, LEARNED_ENTROPY))
+        ]
+    )
 
 
-def test_a_flat_high_entropy_is_settled_and_a_slow_drift_within_tolerance_too():
-    flat_high = 0.6 + _noise(30, 0.01, seed=3)  # not falling: the interval of its slope reaches 0
-    assert flag(policy_log(SETTLED_RETURN, flat_high)) == 1
-    drifting = 0.05 - 0.001 * np.arange(30)  # significantly falling, but by 0.009 nats over the window
+def test_a_noisy_rising_return_fails():
+    """Still rising by 0.01 an update under noise 0.05: its slope is not significant in a window
+    (the old rule's "lower bound <= 0" called it flat) but its interval leaves the band."""
+    rising = LEARNED_RETURN + 0.01 * np.arange(N) + _noise(N, 0.05, seed=8)
+    out = plateau.assess(policy_log(rising, LEARNED_ENTROPY), CFG, plateau.POLICY)
+    t = plateau.trend(rising[-10:])
+    assert t.lo <= 0 < t.hi  # not significantly rising: the old rule would have stopped here
+    assert out[plateau.FLAG] == 0 and out["plateau/return_change_hi"] > out["plateau/return_band"]
+
+
+def test_an_oscillating_return_fails():
+    """After learning, the return swings by +-0.2 with a period of 8 updates: no trend, but the
+    window cannot show it flat."""
+    swinging = LEARNED_RETURN + 0.2 * np.sign(np.sin(2 * np.pi * np.arange(N) / 8)) * (np.arange(N) >= 20)
+    rows = policy_log(swinging, LEARNED_ENTROPY)
+    assert [flag(rows[:n]) for n in range(30, N + 1)] == [0] * (N - 29)
+
+
+def test_a_rising_entropy_is_not_settled():
+    """hgrl_planner's committed runs: the entropy rising from 0.13 to 0.32 over the last ten
+    updates (the old rule took "not falling" for settled)."""
+    rising = LEARNED_ENTROPY + np.maximum(0, np.arange(N) - 29) * 0.02
+    out = plateau.assess(policy_log(LEARNED_RETURN, rising), CFG, plateau.POLICY)
+    assert out[plateau.FLAG] == 0 and out["plateau/entropy_change_lo"] > CFG.plateau_entropy_tol
+
+
+def test_a_falling_entropy_is_not_settled_and_a_slow_drift_within_tolerance_is():
+    falling = 0.75 - 0.01 * np.arange(N) + _noise(N, 0.003, seed=5)  # -0.09 over the window
+    out = plateau.assess(policy_log(LEARNED_RETURN, falling), CFG, plateau.POLICY)
+    assert out[plateau.FLAG] == 0 and out["plateau/entropy_change_hi"] < -CFG.plateau_entropy_tol
+    drifting = LEARNED_ENTROPY - 0.002 * np.arange(N)  # -0.018 over the window, significantly
     assert plateau.trend(drifting[-10:]).hi < 0
-    assert flag(policy_log(SETTLED_RETURN, drifting)) == 1
+    assert flag(policy_log(LEARNED_RETURN, drifting)) == 1
 
 
 def test_nothing_plateaus_before_min_updates():
-    rows = policy_log(SETTLED_RETURN, SETTLED_ENTROPY)
-    assert [flag(rows[:n]) for n in (9, 10, 19)] == [0, 0, 0]  # the window full at 10, min_updates 20
-    assert flag(rows[:20]) == 1
-    assert math.isnan(plateau.assess(rows[:9], CFG, plateau.POLICY)["plateau/return_slope_lo"])
-    assert not math.isnan(plateau.assess(rows[:10], CFG, plateau.POLICY)["plateau/return_slope_lo"])
+    returns = np.where(np.arange(N) < 10, -0.8, -0.2) + _noise(N, 0.01)  # learned at update 10
+    rows = policy_log(returns, np.full(N, 0.05) + _noise(N, 0.001, seed=6))
+    learned = [{**r, "losses/entropy": 0.69} if i < 10 else r for i, r in enumerate(rows)]
+    assert [flag(learned[:n]) for n in (9, 10, 19)] == [0, 0, 0]  # the window full at 10, min_updates 20
+    assert flag(learned[:20]) == 1
+    assert math.isnan(plateau.assess(learned[:9], CFG, plateau.POLICY)["plateau/return_change_lo"])
+    assert not math.isnan(plateau.assess(learned[:10], CFG, plateau.POLICY)["plateau/return_change_lo"])
 
 
 def test_an_update_without_decisions_in_the_window_fails():
-    entropy = SETTLED_ENTROPY.copy()
+    entropy = LEARNED_ENTROPY.copy()
     entropy[-3] = float("nan")  # an update in which no agent acted
-    assert flag(policy_log(SETTLED_RETURN, entropy)) == 0
-    returns = SETTLED_RETURN.copy()
+    assert flag(policy_log(LEARNED_RETURN, entropy)) == 0
+    returns = LEARNED_RETURN.copy()
     returns[-1] = float("nan")
-    assert flag(policy_log(returns, SETTLED_ENTROPY)) == 0
+    assert flag(policy_log(returns, LEARNED_ENTROPY)) == 0
 
 
 # A settled DQN run: epsilon decayed to its floor over the first 10 updates, the TD loss flat
 # around 2.0, the greedy actions changing for 1 % of the observations.
-EPSILON = np.maximum(FLOOR, 1.0 - 0.098 * np.arange(30))
+EPSILON = np.maximum(FLOOR, 1.0 - 0.098 * np.arange(N))
 EPSILON[10:] = FLOOR
-TD_LOSS = 2.0 + _noise(30, 0.05, seed=4)
-CHANGED = np.full(30, 0.01)
+TD_LOSS = 2.0 + _noise(N, 0.05, seed=4)
+CHANGED = np.full(N, 0.01)
+MOVED = np.minimum(0.3, 0.02 * np.arange(N))  # the greedy actions against the initial network
+
+
+def dqn(returns=LEARNED_RETURN, epsilons=EPSILON, losses=TD_LOSS, changed=CHANGED, moved=MOVED) -> list[dict]:
+    return value_log(returns, epsilons, losses, changed, moved)
 
 
 def test_a_settled_dqn_passes():
-    out = plateau.assess(value_log(SETTLED_RETURN, EPSILON, TD_LOSS, CHANGED), CFG, plateau.VALUE, FLOOR)
-    assert out[plateau.FLAG] == 1
+    out = plateau.assess(dqn(), CFG, plateau.VALUE, FLOOR)
+    assert out[plateau.FLAG] == 1 and out[plateau.MOVED] == 1 and out["plateau/greedy_moved"] == pytest.approx(0.3)
     assert out["plateau/greedy_change"] == pytest.approx(0.01) and out["plateau/td_loss_change"] < 0.1
 
 
+def test_a_dqn_whose_greedy_actions_never_left_the_initial_network_fails():
+    """Every other test settled, but the probe's greedy actions are the initial network's on 98 %
+    of its states: the run has not moved."""
+    out = plateau.assess(dqn(moved=np.full(N, 0.02)), CFG, plateau.VALUE, FLOOR)
+    assert out[plateau.FLAG] == 0 and out[plateau.MOVED] == 0
+
+
 def test_a_dqn_still_exploring_fails():
-    slow = np.maximum(FLOOR, 1.0 - 0.04 * np.arange(30))  # at its floor only from update 26
-    assert flag(value_log(SETTLED_RETURN, slow, TD_LOSS, CHANGED), plateau.VALUE) == 0
-    assert flag(value_log(SETTLED_RETURN, EPSILON, TD_LOSS, CHANGED), plateau.VALUE) == 1
+    slow = np.maximum(FLOOR, 1.0 - 0.026 * np.arange(N))  # at its floor only from update 39
+    assert flag(dqn(epsilons=slow), plateau.VALUE) == 0
+    assert flag(dqn(), plateau.VALUE) == 1
 
 
 def test_a_dqn_whose_greedy_actions_still_change_fails():
-    changing = np.full(30, 0.08)
-    out = plateau.assess(value_log(SETTLED_RETURN, EPSILON, TD_LOSS, changing), CFG, plateau.VALUE, FLOOR)
+    out = plateau.assess(dqn(changed=np.full(N, 0.08)), CFG, plateau.VALUE, FLOOR)
     assert out[plateau.FLAG] == 0 and out["plateau/greedy_change"] == pytest.approx(0.08)
 
 
 def test_a_dqn_whose_td_loss_still_falls_fails():
-    falling = 3.0 - 0.03 * np.arange(30) + _noise(30, 0.02, seed=5)  # -0.27 over the window: 12 % of its mean
-    out = plateau.assess(value_log(SETTLED_RETURN, EPSILON, falling, CHANGED), CFG, plateau.VALUE, FLOOR)
+    falling = 3.0 - 0.03 * np.arange(N) + _noise(N, 0.02, seed=5)  # -0.27 over the window: 15 % of its mean
+    out = plateau.assess(dqn(losses=falling), CFG, plateau.VALUE, FLOOR)
     assert out[plateau.FLAG] == 0 and 0.1 < out["plateau/td_loss_change"] < 0.2
     loose = CFG.model_copy(update={"plateau_loss_tol": 0.2})
-    assert plateau.assess(value_log(SETTLED_RETURN, EPSILON, falling, CHANGED), loose, plateau.VALUE, FLOOR)["plateau"]
+    assert plateau.assess(dqn(losses=falling), loose, plateau.VALUE, FLOOR)["plateau"]
 
 
 def test_the_first_plateau_of_a_log():
@@ -176,5 +248,6 @@ def test_the_convergence_benchmark_reads_every_committed_training_stage():
     expected = {s for s in yaml.safe_load(lock.read_text())["stages"] if s.startswith("train_")}
     assert set(trained) == expected
     for r in rows:  # one entry per training seed, each ended at its plateau or its cap
-        assert len(r["updates"]) == len(r["plateau"]) == len(r["last"]) >= 1
+        assert len(r["updates"]) == len(r["plateau"]) == len(r["last"]) == len(r["moved"]) >= 1
+        assert set(r["moved"]) <= {"yes", "never moved", "-"}
         assert all(p == "cap" or 1 <= int(p) <= u for p, u in zip(r["plateau"], r["updates"], strict=True))

@@ -17,6 +17,7 @@ import yaml
 
 from hgrl import checkpoint, config
 from hgrl.cli import run as run_cli
+from hgrl.learn import plateau
 from hgrl.learn.train import train
 
 pytestmark = pytest.mark.xdist_group("train")  # one worker: the module's training run, once
@@ -245,12 +246,15 @@ def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
 
 
 def test_a_run_ends_at_its_plateau_or_its_cap_and_is_then_complete(tiny, tmp_path):
-    """A short window and minimum (3 updates) under a cap of 5: the run stops where the plateau
-    test first holds, or at the cap if it never does; its checkpoint is complete and its log ends
-    there; the same command again trains nothing."""
+    """A short window and minimum (4 updates) under a cap of 5, the bands wide open and any
+    entropy drop enough to count as moved: the run stops where the plateau test first holds, or
+    at the cap if it never does; its checkpoint is complete and its log ends there; the same
+    command again trains nothing. Judged as the study judges it (a drop of 0.1 nats to have
+    moved), the same real log never moved."""
     cfg, _ = tiny
     cfg = cfg.replace("ppo", max_iterations=5, compile=False)
-    cfg = cfg.replace("train", min_updates=3, plateau_window=3, plateau_entropy_tol=1e9)
+    loose = {"plateau_return_band": 1e9, "plateau_entropy_tol": 1e9}
+    cfg = cfg.replace("train", min_updates=4, plateau_window=4, plateau_min_entropy_drop=0.0, **loose)
     lines: list[str] = []
     out = tmp_path / "I-p1.0-hgrl-s0"
     payload = train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=lines.append)
@@ -260,29 +264,32 @@ def test_a_run_ends_at_its_plateau_or_its_cap_and_is_then_complete(tiny, tmp_pat
     assert payload["complete"] and checkpoint.load_policy(out)["complete"]
     assert list(log["iteration"]) == list(range(1, stopped + 1)) and len(payload["log"]) == stopped
     if stopped < 5:  # at its plateau: the first update the test held, after min_updates
-        assert flags == [0] * (stopped - 1) + [1] and stopped >= 3 and "plateau: stopping" in lines[-1]
+        assert flags == [0] * (stopped - 1) + [1] and stopped >= 4 and "plateau: stopping" in lines[-1]
     else:  # at its cap: the test never held
         assert flags == [0] * 5
-    # three points have a t-interval of 12.7 standard errors: the slope cannot be significant here
-    assert stopped == 3
-    for col in ("plateau/return_slope_lo", "plateau/entropy_slope_hi", "plateau/entropy_change"):
-        assert log[col].iloc[:2].isna().all() and log[col].iloc[2:].notna().all()  # from a full window on
+    # at update 4 the last window is the first: a drop of 0, moved at a minimum drop of 0
+    assert stopped == 4 and log[plateau.MOVED].iloc[-1] == 1
+    for col in plateau.COLUMNS[plateau.POLICY]:
+        assert log[col].iloc[:3].isna().all() and log[col].iloc[3:].notna().all()  # from a full window on
+    study = cfg.train.model_copy(update={"plateau_min_entropy_drop": 0.1})
+    judged = [plateau.assess(payload["log"][: i + 1], study, plateau.POLICY) for i in range(stopped)]
+    assert [j[plateau.FLAG] for j in judged] == [0] * stopped and not plateau.ever_moved(judged)
     before = (out / checkpoint.FILE).read_bytes(), (out / checkpoint.LOG_FILE).read_bytes()
     again: list[str] = []
     train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=again.append)
-    assert again == [f"{out}: already trained (3 updates, at its plateau (update 3))"]
+    assert again == [f"{out}: already trained (4 updates, at its plateau (update 4))"]
     assert ((out / checkpoint.FILE).read_bytes(), (out / checkpoint.LOG_FILE).read_bytes()) == before
     # a larger cap: the run is complete (its cap did not end it), not trained again
     again.clear()
     train(cfg.replace("ppo", max_iterations=8), "I", 1.0, "hgrl", 0, out, tmp_path / "scn", log=again.append)
-    assert again == [f"{out}: already trained (3 updates, at its plateau (update 3))"]
+    assert again == [f"{out}: already trained (4 updates, at its plateau (update 4))"]
     # with stop_at_plateau off it goes on to its cap from where it stopped
     again.clear()
     go_on = cfg.replace("train", stop_at_plateau=False)
     payload = train(go_on, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=again.append)
-    assert again[0] == f"{out}: resuming after update 3 of at most 5"
+    assert again[0] == f"{out}: resuming after update 4 of at most 5"
     assert (payload["iteration"], payload["complete"]) == (5, True)
-    assert pd.read_csv(out / checkpoint.LOG_FILE).iloc[:3].equals(log)
+    assert pd.read_csv(out / checkpoint.LOG_FILE).iloc[:4].equals(log)
 
 
 def test_a_resumed_run_keeps_its_cap(trained, tiny, tmp_path):

@@ -435,7 +435,8 @@ def bench_record(
 
 def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
     """Per training stage of the committed run: each run's updates, where its plateau held (or
-    "cap"), its last entropy (Wang: greedy change), and the stage's wall time from
+    "cap"), its last entropy (Wang: greedy change), whether its policy moved from its start
+    ("yes", "never moved", or "-" for a log from before the test logged it), and the stage's wall time from
     `data/stage_times.tsv` (its latest line; none if the stage has not run stage by stage)."""
     import pandas as pd  # noqa: PLC0415  (start-up cost: only this benchmark reads tables)
     import yaml  # noqa: PLC0415
@@ -453,7 +454,7 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
             if not stage.split("@")[0].endswith("_train") and not stage.startswith("train_") or not logs:
                 continue
             runs = sorted((root / logs[0]).glob("s*.csv"), key=lambda f: int(f.stem[1:]))
-            updates, ended, last = [], [], []
+            updates, ended, last, moved = [], [], [], []
             for f in runs:
                 log = pd.read_csv(f)
                 reached = plateau.first_plateau(log.to_dict("records"))
@@ -461,12 +462,17 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
                 ended.append(str(reached) if reached is not None else "cap")
                 col = "losses/entropy" if "losses/entropy" in log else "losses/greedy_change"
                 last.append(float(log[col].iloc[-1]) if col in log else math.nan)
+                if plateau.MOVED not in log:
+                    moved.append("-")
+                else:
+                    moved.append("yes" if plateau.ever_moved(log.to_dict("records")) else "never moved")
             rows.append(
                 {
                     "stage": stage,
                     "updates": updates,
                     "plateau": ended,
                     "last": last,
+                    "moved": moved,
                     "seconds": seconds.get(stage),
                 }
             )
@@ -583,7 +589,10 @@ def _print_convergence(root: Path) -> int:
     if not rows:
         print(f"error: no training stage in the dvc.lock files of {root}", file=sys.stderr)
         return 2
-    print(f"{'stage':<28} {'updates':<14} {'plateau at':<16} {'entropy|greedy':<20} {'stage s':>8} {'s/update':>9}")
+    print(
+        f"{'stage':<28} {'updates':<14} {'plateau at':<16} {'entropy|greedy':<20} {'moved':<24} "
+        f"{'stage s':>8} {'s/update':>9}"
+    )
     total = 0
     for r in rows:
         secs = r["seconds"]
@@ -591,7 +600,8 @@ def _print_convergence(root: Path) -> int:
         total += secs or 0
         print(
             f"{r['stage']:<28} {'/'.join(map(str, r['updates'])):<14} {'/'.join(r['plateau']):<16} "
-            f"{'/'.join(f'{v:.3f}' for v in r['last']):<20} {secs if secs is not None else '-':>8} {per}"
+            f"{'/'.join(f'{v:.3f}' for v in r['last']):<20} {'/'.join(r['moved']):<24} "
+            f"{secs if secs is not None else '-':>8} {per}"
         )
     timed = sum(r["seconds"] is not None for r in rows)
     print(f"{timed} of {len(rows)} stages timed stage by stage: {total} s ({total / 3600:.2f} h) of training")

@@ -4,6 +4,7 @@ replay (`wang.num_atoms: 1`, `wang.prioritized_replay_alpha: 0`)."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,8 @@ from torch import nn
 from hgrl.baselines.wang import DuelingQNetwork, WangCollector, categorical_target, double_q_target
 from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob, play
+
+PROBE_STATES = 4096  # at most this many of the first update's observations probe whether the policy moved
 
 
 class ReplayBuffer:
@@ -190,6 +193,10 @@ class DQNLearner:
             self.replay = ReplayBuffer(w.buffer_size, obs_dim)
         self.updates = 0
         self.max_iterations = w.max_iterations
+        # the plateau test's probe of whether the policy moved: the first update's observations
+        # and the initial network's greedy actions on them (hgrl.learn.plateau)
+        self.probe: torch.Tensor | None = None
+        self.probe_start: torch.Tensor | None = None
 
     def epsilon(self, iteration: int) -> float:
         """Linear decay from epsilon_start to epsilon_end over the first `wang.epsilon_updates`
@@ -215,6 +222,8 @@ class DQNLearner:
         n_updates = len(new) // w.train_every if self.replay.size >= w.learning_starts else 0
         probe = torch.from_numpy(np.array([t[0] for t in new], dtype=np.float32)) if new else None
         greedy_before = self._greedy(probe) if new else None
+        if self.probe is None and new:  # the network has taken no gradient step yet
+            self.probe, self.probe_start = probe[:PROBE_STATES], greedy_before[:PROBE_STATES]
         self.net.train()
         prioritized = isinstance(self.replay, PrioritizedReplay)
         for _ in range(n_updates):
@@ -242,10 +251,14 @@ class DQNLearner:
             losses.append(float(loss.detach()))
             qs.append(float(q.detach().mean()))
         changed = float((self._greedy(probe) != greedy_before).float().mean()) if new else float("nan")
+        moved = math.nan
+        if self.probe is not None:  # against the initial network, on the same states every update
+            moved = float((self._greedy(self.probe) != self.probe_start).float().mean())
         return {
             "losses/td_loss": float(np.mean(losses)) if losses else float("nan"),
             "losses/q_values": float(np.mean(qs)) if qs else float("nan"),
             "losses/greedy_change": changed,
+            "losses/greedy_moved": moved,
             "charts/epsilon": self.epsilon(iteration),
             "charts/gradient_steps": self.updates,
             "charts/replay_size": self.replay.size,
@@ -264,6 +277,8 @@ class DQNLearner:
             "optimizer": self.optimizer.state_dict(),
             "replay": self.replay.state_dict(),
             "updates": self.updates,
+            "probe": self.probe,
+            "probe_start": self.probe_start,
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -272,3 +287,4 @@ class DQNLearner:
         self.optimizer.load_state_dict(state["optimizer"])
         self.replay.load_state_dict(state["replay"])
         self.updates = state["updates"]
+        self.probe, self.probe_start = state.get("probe"), state.get("probe_start")

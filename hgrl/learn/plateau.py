@@ -2,23 +2,38 @@
 one rule per kind of learner (pure functions of the rows, no torch).
 
 After `train.min_updates` updates, over the last `train.plateau_window` updates (their log
-rows), a run has plateaued when
+rows), a run has plateaued when all three hold:
 
-- its return is no longer rising: the ordinary least-squares slope of `charts/mean_reward`
-  against the update has a 95 % t-interval whose lower bound is <= 0 (training episodes draw
-  their demand level, so the curve is noisy: a slope test, not two window means that compare
-  equal because both are noisy), and
-- its policy has settled, by the learner's rule (`Learner.plateau_kind`):
-  - `policy` (PPO, policy gradient): the entropy is no longer falling: the upper bound of the
-    95 % interval of the slope of `losses/entropy` is >= 0, or the fitted line changes by at
-    most `train.plateau_entropy_tol` nats over the window;
-  - `value` (DQN): epsilon is at its floor in every update of the window; the TD loss neither
-    falls nor rises significantly (its slope's interval contains 0, or the fitted line changes
-    by at most `train.plateau_loss_tol` of its mean); and the greedy actions no longer change:
-    the window's mean of `losses/greedy_change` (the share of an update's observations whose
-    argmax action the update changed) is at most `train.plateau_action_tol`.
+- **its return is shown flat** (an equivalence test, not "no evidence of rising", which a noisy
+  curve always gives): the whole 95 % t-interval of the return's fitted change over the window
+  (the least-squares slope of `charts/mean_reward` against the update, times the window's
+  length - 1) lies within +-`train.plateau_return_band` x the return's spread (its standard
+  deviation over the run's updates so far). Training episodes draw their demand level, and the
+  return follows it, so where the drawn demand (`train/demand_vph`) varies in the window the
+  line is fitted with it as a covariate: a window of heavy draws is not read as a trend;
+- **its policy has left its start** (a run that never moved is not converged, however flat it
+  is):
+  - `policy` (PPO, policy gradient): the window's mean entropy is at least
+    `train.plateau_min_entropy_drop` nats below the first window's. The entropy is the one
+    measure every policy learner logs at no cost, and it is what moving away from the uniform
+    start (or from an imitation start, for `hgrl_planner`, which is judged from its PPO updates)
+    changes first;
+  - `value` (DQN, which has no entropy): the greedy action changed, against the initial
+    network, on at least `train.plateau_min_moved` of a fixed probe set of states (the
+    observations of the run's first update; `losses/greedy_moved`);
+- **its policy has settled**, by the learner's rule (`Learner.plateau_kind`):
+  - `policy`: the entropy is shown flat: the 95 % interval of its fitted change over the window
+    lies within +-`train.plateau_entropy_tol` nats (a rising entropy is not settled, nor one
+    still falling);
+  - `value`: epsilon is at its floor in every update of the window; the TD loss neither falls
+    nor rises significantly (its slope's interval contains 0, or the fitted line changes by at
+    most `train.plateau_loss_tol` of its mean); and the greedy actions no longer change: the
+    window's mean of `losses/greedy_change` (the share of an update's observations whose argmax
+    action the update changed) is at most `train.plateau_action_tol`.
 
-A value that is not finite in the window (an update in which no agent acted) fails the test.
+A value that is not finite in the window (an update in which no agent acted) fails the test. A
+run that never moves trains to its cap, and its log's `plateau/moved` column stays 0 (`bench
+convergence` says "never moved").
 """
 
 from __future__ import annotations
@@ -35,11 +50,13 @@ POLICY = "policy"
 VALUE = "value"
 RULES = (POLICY, VALUE)
 FLAG = "plateau"  # the log row's 0/1 column
+MOVED = "plateau/moved"  # 0/1: the policy has left its start (by the window just judged)
 # The log columns a rule adds beside the flag (nan until the window is full), for a reader of the
 # log to see why a run has or has not plateaued.
+RETURN_COLUMNS = ("plateau/return_change_lo", "plateau/return_change_hi", "plateau/return_band")
 COLUMNS = {
-    POLICY: ("plateau/return_slope_lo", "plateau/entropy_slope_hi", "plateau/entropy_change"),
-    VALUE: ("plateau/return_slope_lo", "plateau/td_loss_change", "plateau/greedy_change"),
+    POLICY: (*RETURN_COLUMNS, MOVED, "plateau/entropy_drop", "plateau/entropy_change_lo", "plateau/entropy_change_hi"),
+    VALUE: (*RETURN_COLUMNS, MOVED, "plateau/greedy_moved", "plateau/td_loss_change", "plateau/greedy_change"),
 }
 EPSILON_ATOL = 1e-12  # epsilon "at its floor": equal to it up to float rounding
 
@@ -55,19 +72,29 @@ class Trend:
     change: float
 
 
-def trend(values) -> Trend:
+def trend(values, covariate=None) -> Trend:
     """The least-squares slope of `values` against 0, 1, ..., n - 1 with its two-sided 95 %
-    t-interval (n - 2 degrees of freedom); n >= 3 finite values."""
+    t-interval; with `covariate` (one value per point, not constant) fitted beside it, so that
+    the slope is the trend at a fixed covariate. n >= 3 finite values (4 with a covariate)."""
     y = np.asarray(values, dtype=float)
     n = len(y)
-    if n < 3 or not np.isfinite(y).all():
-        raise ValueError(f"a trend needs at least 3 finite values, got {list(y)}")
     x = np.arange(n, dtype=float) - (n - 1) / 2.0
-    sxx = float(x @ x)
-    slope = float(x @ (y - y.mean())) / sxx
-    residual = y - y.mean() - slope * x
-    se = math.sqrt(float(residual @ residual) / (n - 2) / sxx)
-    half = float(stats.t.ppf(0.975, n - 2)) * se
+    columns = [np.ones(n), x]
+    if covariate is not None:
+        c = np.asarray(covariate, dtype=float)
+        if len(c) != n or not np.isfinite(c).all():
+            raise ValueError(f"a covariate needs one finite value per point, got {list(c)}")
+        if np.ptp(c) > 0:
+            columns.append(c - c.mean())
+    if n < len(columns) + 1 or not np.isfinite(y).all():
+        raise ValueError(f"a trend needs at least {len(columns) + 1} finite values, got {list(y)}")
+    design = np.stack(columns, axis=1)
+    beta, *_ = np.linalg.lstsq(design, y, rcond=None)
+    residual = y - design @ beta
+    dof = n - design.shape[1]
+    se = math.sqrt(float(residual @ residual) / dof * float(np.linalg.inv(design.T @ design)[1, 1]))
+    slope = float(beta[1])
+    half = float(stats.t.ppf(0.975, dof)) * se
     return Trend(slope, slope - half, slope + half, slope * (n - 1))
 
 
@@ -80,35 +107,67 @@ def _window(rows: list[dict], key: str, w: int) -> np.ndarray | None:
 
 
 def assess(rows: list[dict], cfg: TrainConfig, kind: str, epsilon_floor: float = 0.0) -> dict[str, float]:
-    """The plateau columns of the last row of `rows` (the run's log so far): its flag (0/1) and
-    the rule's figures over the window (nan until the window is full)."""
+    """The plateau columns of the last row of `rows` (the run's log so far): its flag (0/1),
+    whether the policy has moved (0/1), and the rule's figures over the window (nan until the
+    window is full)."""
     if kind not in RULES:
         raise ValueError(f"unknown plateau rule {kind!r} (one of {', '.join(RULES)})")
     w = cfg.plateau_window
     out = dict.fromkeys(COLUMNS[kind], math.nan)
     settled = False
     if len(rows) >= w:
-        returns = _window(rows, "charts/mean_reward", w)
-        rising = True
-        if returns is not None:
-            t = trend(returns)
-            out["plateau/return_slope_lo"] = t.lo
-            rising = t.lo > 0
+        flat = _return_flat(rows, cfg, out)
         if kind == POLICY:
-            settled = _policy_settled(rows, cfg, out)
+            moved, steady = _policy_moved(rows, cfg, out), _policy_settled(rows, cfg, out)
         else:
-            settled = _value_settled(rows, cfg, epsilon_floor, out)
-        settled = settled and not rising
+            moved, steady = _value_moved(rows, cfg, out), _value_settled(rows, cfg, epsilon_floor, out)
+        out[MOVED] = int(moved)
+        settled = flat and moved and steady
     return {FLAG: int(settled and len(rows) >= cfg.min_updates), **out}
 
 
+def _return_flat(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
+    """The return's fitted change over the window, its whole 95 % interval within the band."""
+    w = cfg.plateau_window
+    returns = _window(rows, "charts/mean_reward", w)
+    if returns is None:
+        return False
+    demand = _window(rows, "train/demand_vph", w)
+    t = trend(returns, demand if demand is not None and w >= 4 else None)
+    run = np.array([r["charts/mean_reward"] for r in rows], dtype=float)
+    spread = float(np.std(run[np.isfinite(run)], ddof=1))
+    band = cfg.plateau_return_band * spread
+    lo, hi = t.lo * (w - 1), t.hi * (w - 1)
+    out["plateau/return_change_lo"], out["plateau/return_change_hi"], out["plateau/return_band"] = lo, hi, band
+    return -band <= lo and hi <= band
+
+
+def _policy_moved(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
+    w = cfg.plateau_window
+    first = np.array([r.get("losses/entropy", math.nan) for r in rows[:w]], dtype=float)
+    last = _window(rows, "losses/entropy", w)
+    if last is None or not np.isfinite(first).all():
+        return False
+    drop = float(first.mean() - last.mean())
+    out["plateau/entropy_drop"] = drop
+    return drop >= cfg.plateau_min_entropy_drop
+
+
 def _policy_settled(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
-    entropy = _window(rows, "losses/entropy", cfg.plateau_window)
+    w = cfg.plateau_window
+    entropy = _window(rows, "losses/entropy", w)
     if entropy is None:
         return False
     t = trend(entropy)
-    out["plateau/entropy_slope_hi"], out["plateau/entropy_change"] = t.hi, t.change
-    return t.hi >= 0 or abs(t.change) <= cfg.plateau_entropy_tol
+    lo, hi = t.lo * (w - 1), t.hi * (w - 1)
+    out["plateau/entropy_change_lo"], out["plateau/entropy_change_hi"] = lo, hi
+    return -cfg.plateau_entropy_tol <= lo and hi <= cfg.plateau_entropy_tol
+
+
+def _value_moved(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
+    moved = rows[-1].get("losses/greedy_moved", math.nan)
+    out["plateau/greedy_moved"] = float(moved)
+    return bool(np.isfinite(moved)) and float(moved) >= cfg.plateau_min_moved
 
 
 def _value_settled(rows: list[dict], cfg: TrainConfig, epsilon_floor: float, out: dict[str, float]) -> bool:
@@ -125,6 +184,11 @@ def _value_settled(rows: list[dict], cfg: TrainConfig, epsilon_floor: float, out
     at_floor = epsilon is not None and bool((epsilon <= epsilon_floor + EPSILON_ATOL).all())
     actions_settled = changed is not None and float(changed.mean()) <= cfg.plateau_action_tol
     return at_floor and loss_flat and actions_settled
+
+
+def ever_moved(rows) -> bool:
+    """Whether the policy left its start at any update of a log (its `plateau/moved` column)."""
+    return any(int(r.get(MOVED, 0) or 0) == 1 for r in rows if np.isfinite(r.get(MOVED, math.nan)))
 
 
 def first_plateau(rows) -> int | None:
