@@ -2,7 +2,9 @@
 (Stop/Go with the resolver, a hold-releasing random policy, right-turn agents, observation faults,
 Yan's accelerations, the planner's lookahead) give the same result rows and the same step-by-step
 trace (observations, rewards, executed actions, override reasons, graph inputs) as the stored
-expectation, which was written by the environment before its hot path was rewritten."""
+expectation, which was written by the environment before its hot path was rewritten (and written
+again, once, when a committed agent's Stop came to run as Go: a change of what the resolver
+executes, made after the hot path was shown to change nothing)."""
 
 from __future__ import annotations
 

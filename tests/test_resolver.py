@@ -11,7 +11,7 @@ import pytest
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.conflicts import conflict_map, paper_relation
 from hgrl.env.core import IntersectionEnv
-from hgrl.env.resolver import BOX_OCCUPIED, YIELD_PRIORITY, is_entering, resolve
+from hgrl.env.resolver import BOX_OCCUPIED, COMMITTED, YIELD_PRIORITY, is_entering, resolve
 from hgrl.env.state import GO, STOP, Snapshot, VehicleState
 from hgrl.episode import run_episode
 
@@ -64,10 +64,10 @@ def test_resolver_invariant_on_random_snapshots():
             # 2. no two movements granted in one step conflict
             assert vehicles[b].movement not in CMAP[vehicles[a].movement]
         for a in acting:
-            if actions[a] == STOP:
-                assert executed[a] == STOP and reasons[a] is None  # a Stop is never turned into Go
-            elif a in committed:
-                assert executed[a] == GO  # it cannot stop any more
+            if a in committed:  # it cannot stop any more: Go, and its Stop an override of its own
+                assert executed[a] == GO and reasons[a] == (COMMITTED if actions[a] == STOP else None)
+            elif actions[a] == STOP:
+                assert executed[a] == STOP and reasons[a] is None  # any other Stop is never turned into Go
             else:
                 assert (executed[a] == STOP) == (reasons[a] in (BOX_OCCUPIED, YIELD_PRIORITY))
         granted_total += len(granted)

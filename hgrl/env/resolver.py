@@ -10,6 +10,7 @@ from hgrl.env.state import GO, STOP, Snapshot, VehicleState
 # Override reasons.
 BOX_OCCUPIED = "box_occupied"  # a conflicting movement is in the box (or committed to it)
 YIELD_PRIORITY = "yield_priority"  # a conflicting movement with a longer wait goes first
+COMMITTED = "committed"  # a Stop of an agent that can no longer stop before its line: it goes on
 
 
 def is_committed(st: VehicleState, decel_mps2: float, stop_gap_m: float) -> bool:
@@ -45,7 +46,9 @@ def resolve(
          that chose Go earlier and can no longer stop before their line) or in `entering`
          (vehicles SUMO drives that may be in the box before the next decision), and
       2. no other Go executed in the same step is of a conflicting movement.
-    Committed agents keep their Go (they cannot stop). Among agents of mutually conflicting
+    Committed agents keep their Go whatever they choose now: one that chooses Stop could only
+    brake at or inside its line, so its Stop runs as Go, an override with its own reason
+    (`COMMITTED`). Among agents of mutually conflicting
     movements that choose Go in the same step, the movement with the longest mean queue wait
     goes first (ties: the agent nearer the line, then the id); the others Stop. Same-movement
     agents never conflict.
@@ -62,8 +65,9 @@ def resolve(
     executed = {a: STOP for a in acting}
     reasons: dict[str, str | None] = {a: None for a in acting}
     for a in committed:
-        if actions.get(a, STOP) == GO:
-            executed[a] = GO
+        executed[a] = GO
+        if actions.get(a, STOP) != GO:
+            reasons[a] = COMMITTED
     granted: set[str] = set()
     candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
 

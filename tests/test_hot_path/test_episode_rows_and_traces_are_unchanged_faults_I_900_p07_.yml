@@ -3,19 +3,19 @@ row:
   conflict_source: paper
   controller: random
   deadlock_s: 0.5
-  decisions: 1754
+  decisions: 1741
   demand_vph: 900
   depart_delay_s: 0.292556
   drain_limit_hit: 0
   drain_max_s: 120.0
-  emergency_brakes: 9
+  emergency_brakes: 5
   fault_delay_steps: 1
   fault_hdv_variability: 0
   fault_loss_prob: 0.3
   fault_position_noise_m: 1.0
   fault_speed_noise_mps: 0.5
-  fuel_ml: 37.916889
-  hold_releases: 23
+  fuel_ml: 37.714111
+  hold_releases: 22
   horizon_s: 120.0
   intersection: I
   junction_type: priority
@@ -27,22 +27,22 @@ row:
   n_not_inserted: 0
   n_unfinished: 0
   n_vehicles: 90
-  override_rate: 0.567275
-  overrides: 995
+  override_rate: 0.570362
+  overrides: 993
   penetration: 0.7
   pet_conflicts: 0
   pet_p5_s: 2.0
-  resolver_diff_share: 0.033067
+  resolver_diff_share: 0.033314
   seed: 7
-  sim_end_s: 188.0
+  sim_end_s: 184.5
   step_length_s: 0.5
   teleports: 0
-  time_loss_s: 30.184
-  travel_time_incl_delay_s: 46.781444
-  travel_time_s: 46.488889
+  time_loss_s: 30.132
+  travel_time_incl_delay_s: 46.731444
+  travel_time_s: 46.438889
   ttc_conflicts: 0
   ttc_p5_s: 1.6
-  waiting_time_s: 21.611111
+  waiting_time_s: 21.538889
   warmup_s: 10.0
-steps: 170
-trace_sha256: 34056a573867b778a31718e49a7eb97b9498958a7eba15f46eaa275f8ee7b270
+steps: 167
+trace_sha256: 76574f06693f35503a655bc8aebbc6e1322b01ebc30f3682a2db75cb5a084220

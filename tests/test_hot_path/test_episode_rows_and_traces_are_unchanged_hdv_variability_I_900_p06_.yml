@@ -3,18 +3,18 @@ row:
   conflict_source: paper
   controller: random
   deadlock_s: 1.0
-  decisions: 1891
+  decisions: 1860
   demand_vph: 900
   depart_delay_s: 0.757768
   drain_limit_hit: 0
   drain_max_s: 120.0
-  emergency_brakes: 7
+  emergency_brakes: 5
   fault_delay_steps: 0
   fault_hdv_variability: 1
   fault_loss_prob: 0.0
   fault_position_noise_m: 0.0
   fault_speed_noise_mps: 0.0
-  fuel_ml: 44.242946
+  fuel_ml: 43.949554
   hold_releases: 22
   horizon_s: 120.0
   intersection: I
@@ -27,22 +27,22 @@ row:
   n_not_inserted: 0
   n_unfinished: 0
   n_vehicles: 112
-  override_rate: 0.590693
-  overrides: 1117
+  override_rate: 0.594624
+  overrides: 1106
   penetration: 0.6
   pet_conflicts: 0
   pet_p5_s: 2.0
-  resolver_diff_share: 0.037546
+  resolver_diff_share: 0.033333
   seed: 8
-  sim_end_s: 199.0
+  sim_end_s: 194.0
   step_length_s: 0.5
   teleports: 0
-  time_loss_s: 39.424196
-  travel_time_incl_delay_s: 56.619375
-  travel_time_s: 55.861607
-  ttc_conflicts: 4
-  ttc_p5_s: 1.47
-  waiting_time_s: 27.200893
+  time_loss_s: 38.971875
+  travel_time_incl_delay_s: 56.168482
+  travel_time_s: 55.410714
+  ttc_conflicts: 3
+  ttc_p5_s: 1.52
+  waiting_time_s: 27.008929
   warmup_s: 10.0
-steps: 177
-trace_sha256: 06ead0af1bd5ea1f2f3d379f514d8640b9370135ed48e8c6fc31edb927d152f0
+steps: 172
+trace_sha256: 26bf2e6de6068a966e36fd6e0957284d0f033c1b194f23732d423428d9179bb2

@@ -3,46 +3,46 @@ row:
   conflict_source: paper
   controller: random
   deadlock_s: 3.0
-  decisions: 778
+  decisions: 883
   demand_vph: 900
-  depart_delay_s: 0.383535
+  depart_delay_s: 1.014848
   drain_limit_hit: 0
   drain_max_s: 120.0
-  emergency_brakes: 10
+  emergency_brakes: 3
   fault_delay_steps: 0
   fault_hdv_variability: 0
   fault_loss_prob: 0.0
   fault_position_noise_m: 0.0
   fault_speed_noise_mps: 0.0
-  fuel_ml: 31.386263
-  hold_releases: 13
+  fuel_ml: 30.642525
+  hold_releases: 10
   horizon_s: 120.0
   intersection: II
   junction_type: priority
   locked_up: 0
   min_pet_s: 2.0
-  min_ttc_s: 1.04
+  min_ttc_s: 1.48
   n_arrived: 99
   n_cav: 61
   n_not_inserted: 0
   n_unfinished: 0
   n_vehicles: 99
-  override_rate: 0.485861
-  overrides: 378
+  override_rate: 0.522084
+  overrides: 461
   penetration: 0.6
   pet_conflicts: 0
   pet_p5_s: 2.0
-  resolver_diff_share: 0.039846
+  resolver_diff_share: 0.05436
   seed: 5
-  sim_end_s: 184.0
+  sim_end_s: 190.0
   step_length_s: 0.5
   teleports: 0
-  time_loss_s: 19.529394
-  travel_time_incl_delay_s: 36.388586
-  travel_time_s: 36.005051
-  ttc_conflicts: 4
-  ttc_p5_s: 1.33
-  waiting_time_s: 10.853535
+  time_loss_s: 19.481818
+  travel_time_incl_delay_s: 36.974444
+  travel_time_s: 35.959596
+  ttc_conflicts: 1
+  ttc_p5_s: 1.599
+  waiting_time_s: 12.5
   warmup_s: 10.0
-steps: 157
-trace_sha256: 0093d5c9e61d3f6f4413046533a85a9e0c9d86c1efd648e0519bcf914aea19a3
+steps: 165
+trace_sha256: 1cb7f30dfa1d80392cbe66e2df2b204fa09b6005108746d1e78461c074c03302

@@ -3,46 +3,46 @@ row:
   conflict_source: paper
   controller: random
   deadlock_s: 0.0
-  decisions: 2944
+  decisions: 2575
   demand_vph: 1200
-  depart_delay_s: 0.325766
+  depart_delay_s: 0.336715
   drain_limit_hit: 0
   drain_max_s: 120.0
-  emergency_brakes: 15
+  emergency_brakes: 6
   fault_delay_steps: 0
   fault_hdv_variability: 0
   fault_loss_prob: 0.0
   fault_position_noise_m: 0.0
   fault_speed_noise_mps: 0.0
-  fuel_ml: 37.110146
-  hold_releases: 57
+  fuel_ml: 33.440219
+  hold_releases: 53
   horizon_s: 120.0
   intersection: I
   junction_type: priority
   locked_up: 0
   min_pet_s: 2.0
-  min_ttc_s: 1.08
+  min_ttc_s: 1.56
   n_arrived: 137
   n_cav: 137
   n_not_inserted: 0
   n_unfinished: 0
   n_vehicles: 137
-  override_rate: 0.403533
-  overrides: 1188
+  override_rate: 0.407767
+  overrides: 1050
   penetration: 1.0
   pet_conflicts: 0
   pet_p5_s: 2.0
-  resolver_diff_share: 0.078804
+  resolver_diff_share: 0.053592
   seed: 4
-  sim_end_s: 211.0
+  sim_end_s: 200.0
   step_length_s: 0.5
   teleports: 0
-  time_loss_s: 28.607956
-  travel_time_incl_delay_s: 45.256423
-  travel_time_s: 44.930657
-  ttc_conflicts: 2
+  time_loss_s: 24.035109
+  travel_time_incl_delay_s: 40.69073
+  travel_time_s: 40.354015
+  ttc_conflicts: 0
   ttc_p5_s: 1.6
-  waiting_time_s: 18.324818
+  waiting_time_s: 15.50365
   warmup_s: 10.0
-steps: 193
-trace_sha256: d89d41c907b8c62f33df3a5a8af345c258db573fcd1ec490bd7f6bfbf7b07e01
+steps: 183
+trace_sha256: 6a7e0c001038d81413fb4bee06be0b1d53f913cf6826dd39f9a6dc62652171f6

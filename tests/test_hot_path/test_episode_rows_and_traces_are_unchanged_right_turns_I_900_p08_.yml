@@ -3,46 +3,46 @@ row:
   conflict_source: paper
   controller: random
   deadlock_s: 0.0
-  decisions: 2378
+  decisions: 1901
   demand_vph: 900
   depart_delay_s: 0.316321
   drain_limit_hit: 0
   drain_max_s: 120.0
-  emergency_brakes: 16
+  emergency_brakes: 3
   fault_delay_steps: 0
   fault_hdv_variability: 0
   fault_loss_prob: 0.0
   fault_position_noise_m: 0.0
   fault_speed_noise_mps: 0.0
-  fuel_ml: 41.586321
-  hold_releases: 30
+  fuel_ml: 34.694434
+  hold_releases: 27
   horizon_s: 120.0
   intersection: I
   junction_type: priority
   locked_up: 0
-  min_pet_s: 1.29
-  min_ttc_s: 1.11
+  min_pet_s: 1.21
+  min_ttc_s: 1.53
   n_arrived: 106
   n_cav: 80
   n_not_inserted: 0
   n_unfinished: 0
   n_vehicles: 106
-  override_rate: 0.624054
-  overrides: 1484
+  override_rate: 0.635981
+  overrides: 1209
   penetration: 0.8
   pet_conflicts: 0
   pet_p5_s: 2.0
-  resolver_diff_share: 0.031119
+  resolver_diff_share: 0.03051
   seed: 6
-  sim_end_s: 197.0
+  sim_end_s: 185.5
   step_length_s: 0.5
   teleports: 0
-  time_loss_s: 34.982736
-  travel_time_incl_delay_s: 51.679528
-  travel_time_s: 51.363208
-  ttc_conflicts: 3
-  ttc_p5_s: 1.49
-  waiting_time_s: 25.165094
+  time_loss_s: 25.357547
+  travel_time_incl_delay_s: 42.038019
+  travel_time_s: 41.721698
+  ttc_conflicts: 0
+  ttc_p5_s: 1.6
+  waiting_time_s: 16.575472
   warmup_s: 10.0
-steps: 180
-trace_sha256: 5d218915c97ff637eed732b3690a2bb0941ec74be50c60af82df03ff9b57074d
+steps: 167
+trace_sha256: 05d0a768dad1f59257e7dab76b0a591e06917e8bec41ea60c14840e3265824c9
