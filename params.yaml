@@ -123,7 +123,7 @@ yan:                            # the Yan baseline: the original's policy gradie
   hidden: [64, 64]              # MLP, tanh (the original's FFN)
   accelerations: [-3.5, 0.0, 1.5]  # the three levels [m/s^2]
   learning_rate: 1.0e-3         # RMSprop, as the original
-  gamma: 0.99
+  gamma: 0.98                   # per 1 s decision step: the original's 0.99 per 0.5 s step (a 50 s horizon)
   ent_coef: 0.0                 # the original has no entropy bonus
   minibatches: 1                # one gradient step on the whole update batch (the original's n_gds = 1)
   collision_weight: 5.0         # reward per step = arrivals - this x collisions, centred and normalised
@@ -138,12 +138,12 @@ train:                          # the training runs of every learned cell
                                 # earliest (a flat start is a policy that has not begun to learn)
   plateau_window: 10            # over the last this many updates, all three: the return shown flat (the whole
                                 # 95 % interval of its fitted change over the window, the drawn demand a
-  plateau_return_band: 0.5      # covariate, within +- this x the return's standard deviation over the run);
+  plateau_return_band: 1.0      # covariate, within +- this x the return's standard deviation over the run);
                                 # the policy moved from its start (a run that never moved trains to its cap):
   plateau_min_entropy_drop: 0.1 # PPO, PG: the window's mean entropy this many nats below the first window's;
   plateau_min_moved: 0.05       # DQN: the greedy action changed on this share of a fixed probe set of states;
                                 # and the policy settled, by the learner's rule:
-  plateau_entropy_tol: 0.05     # PPO, PG: the 95 % interval of the entropy's fitted change within +- this [nats]
+  plateau_entropy_tol: 0.1      # PPO, PG: the 95 % interval of the entropy's fitted change within +- this [nats]
   plateau_loss_tol: 0.1         # DQN: epsilon at its floor, TD-loss slope not significant or its fitted change
                                 # within this share of its mean, and
   plateau_action_tol: 0.05      # the greedy actions an update changes (losses/greedy_change) at most this share

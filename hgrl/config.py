@@ -829,7 +829,7 @@ ADDED = {
     "ppo.lr_final_frac": 0.1,
     "wang.epsilon_updates": 10,
     "train.min_updates": 20,
-    "train.plateau_return_band": 0.5,
+    "train.plateau_return_band": 1.0,
     "train.plateau_min_entropy_drop": 0.1,
     "train.plateau_min_moved": 0.05,
 }

@@ -19,10 +19,10 @@ CFG = (  # params.yaml's train section at the tolerances these logs are built ar
         "train",
         min_updates=20,
         plateau_window=10,
-        plateau_return_band=0.5,
+        plateau_return_band=1.0,
         plateau_min_entropy_drop=0.1,
         plateau_min_moved=0.05,
-        plateau_entropy_tol=0.05,
+        plateau_entropy_tol=0.1,
         plateau_loss_tol=0.1,
         plateau_action_tol=0.02,
     )
@@ -109,8 +109,10 @@ def test_a_run_that_learned_and_settled_passes():
     assert -out["plateau/return_band"] <= out["plateau/return_change_lo"] < out["plateau/return_change_hi"]
     assert out["plateau/return_change_hi"] <= out["plateau/return_band"]
     assert out["plateau/entropy_drop"] == pytest.approx(0.64 - 0.64 * np.mean(RAMP[:10]), abs=0.01)
-    # not while it is still learning: the window must be past the ramp's end (update 20)
-    assert 29 <= first(rows) <= N
+    # not while it is still learning: the window must be (nearly) past the ramp, which ends at
+    # update 21 (at 28 two of its ten updates are the ramp's last, 0.03 apart)
+    assert 28 <= first(rows) <= N
+    assert not any(flag(rows[:n]) for n in range(20, 28))
 
 
 def test_a_run_flat_from_its_start_never_moved_and_trains_to_its_cap():
@@ -132,13 +134,15 @@ def test_a_run_flat_from_its_start_never_moved_and_trains_to_its_cap():
 
 
 def test_a_noisy_rising_return_fails():
-    """Still rising by 0.01 an update under noise 0.05: its slope is not significant in a window
-    (the old rule's "lower bound <= 0" called it flat) but its interval leaves the band."""
-    rising = LEARNED_RETURN + 0.01 * np.arange(N) + _noise(N, 0.05, seed=8)
-    out = plateau.assess(policy_log(rising, LEARNED_ENTROPY), CFG, plateau.POLICY)
+    """Still learning: the return rising by 0.01 an update under noise 0.05 for 40 updates. Its
+    slope is not significant in the last window (the old rule's "lower bound <= 0" called it
+    flat), but the interval of its change leaves the band, at every update."""
+    rising = -0.8 + 0.01 * np.arange(N) + _noise(N, 0.05, seed=4)
+    rows = policy_log(rising, LEARNED_ENTROPY)
     t = plateau.trend(rising[-10:])
     assert t.lo <= 0 < t.hi  # not significantly rising: the old rule would have stopped here
-    assert out[plateau.FLAG] == 0 and out["plateau/return_change_hi"] > out["plateau/return_band"]
+    out = plateau.assess(rows, CFG, plateau.POLICY)
+    assert out["plateau/return_change_hi"] > out["plateau/return_band"] and first(rows) is None
 
 
 def test_an_oscillating_return_fails():
@@ -158,10 +162,10 @@ def test_a_rising_entropy_is_not_settled():
 
 
 def test_a_falling_entropy_is_not_settled_and_a_slow_drift_within_tolerance_is():
-    falling = 0.75 - 0.01 * np.arange(N) + _noise(N, 0.003, seed=5)  # -0.09 over the window
+    falling = 0.75 - 0.015 * np.arange(N) + _noise(N, 0.003, seed=5)  # -0.135 over the window
     out = plateau.assess(policy_log(LEARNED_RETURN, falling), CFG, plateau.POLICY)
     assert out[plateau.FLAG] == 0 and out["plateau/entropy_change_hi"] < -CFG.plateau_entropy_tol
-    drifting = LEARNED_ENTROPY - 0.002 * np.arange(N)  # -0.018 over the window, significantly
+    drifting = LEARNED_ENTROPY - 0.005 * np.arange(N)  # -0.045 over the window, significantly
     assert plateau.trend(drifting[-10:]).hi < 0
     assert flag(policy_log(LEARNED_RETURN, drifting)) == 1
 

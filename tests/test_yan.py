@@ -44,17 +44,20 @@ def test_observation_on_a_hand_made_snapshot(env, make_state, make_snapshot):
     snap = make_snapshot(env, vehicles, {})
     obs = yan.observation(env, snap, "a")
     assert obs.shape == (4 + 4 * env.max_foes,)
-    assert obs[:4].tolist() == pytest.approx([0.02, 0.0, 0.09, 0.1])  # ego platoon: a (head) .. b (tail)
+    assert obs[:4].tolist() == pytest.approx([-0.96, -1.0, -0.82, -0.8])  # ego platoon: a (head) .. b (tail)
     foes = sorted(env.conflicts["N-S"])  # E-S, S-L, W-L, W-S
     i = 4 + 4 * foes.index("E-S")
-    assert obs[i : i + 4].tolist() == pytest.approx([0.2, 0.5, 0.2, 0.5])
+    assert obs[i : i + 4].tolist() == pytest.approx([-0.6, 0.0, -0.6, 0.0])
     j = 4 + 4 * foes.index("W-S")
-    assert obs[j : j + 4].tolist() == pytest.approx([0.05, 0.0, 0.05, 0.0])  # the HDV's own platoon
+    assert obs[j : j + 4].tolist() == pytest.approx([-0.9, -1.0, -0.9, -1.0])  # the HDV's own platoon
     k = 4 + 4 * foes.index("W-L")
-    assert obs[k : k + 4].tolist() == [1.0, 0.0, 1.0, 0.0]  # nobody on W-L
-    assert yan.observation(env, snap, "c")[:4].tolist() == pytest.approx([0.4, 1.0, 0.5, 1.0])
+    assert obs[k : k + 4].tolist() == [1.0, -1.0, 1.0, -1.0]  # nobody on W-L
+    assert yan.observation(env, snap, "c")[:4].tolist() == pytest.approx([-0.2, 1.0, 0.0, 1.0])
     # in the box: past the line, no crossing platoon
-    assert yan.observation(env, snap, "x").tolist() == pytest.approx([0, 0.5, 0, 0.5] + [1, 0, 1, 0] * env.max_foes)
+    assert yan.observation(env, snap, "x").tolist() == pytest.approx([-1, 0, -1, 0] + [1, -1, 1, -1] * env.max_foes)
+    # as the original's: each entry clipped to [0, 1] before its mapping (15.6 m/s is 1.2 of 13 m/s)
+    fast = make_snapshot(env, vehicles | {"c": on_lane("N-S", 40.0, 15.6, ns)}, {})
+    assert yan.observation(env, fast, "c")[:4].tolist() == pytest.approx([-0.2, 1.0, 0.0, 1.0])
 
 
 def test_global_reward_by_hand(env):
@@ -70,10 +73,43 @@ def test_rewards_are_normalised_and_credited_as_the_original_does(cfg):
     # two steps with 2 and 1 agents, raw rewards 2 and 0
     credited = learner.credited_returns([{"step_rewards": np.array([2.0, 0.0]), "step_agents": np.array([2, 1])}])
     # by hand (NormEnv): r1 = 2: mean 2, centred 0, running return 0, std of {0} = 0 -> 0 / 1e-8 = 0
-    # r2 = 0: mean 1, centred -1, running return 0.99 * 0 - 1 = -1, std of {0, -1} = 0.7071 -> -1.4142
+    # r2 = 0: mean 1, centred -1, running return gamma * 0 - 1 = -1, std of {0, -1} = 0.7071 -> -1.4142
     r1, r2 = 0.0, -1.0 / np.std([0.0, -1.0], ddof=1)
-    g1 = r1 + 0.99 * r2
+    g1 = r1 + cfg.yan.gamma * r2
     assert credited.tolist() == pytest.approx([g1, g1, r2], rel=1e-6)  # every agent of a step: that step's return
+
+
+def test_the_gradient_is_the_updates_and_leaves_the_learner_as_it_was(cfg):
+    """`bench pg-noise` measures the gradient an update steps along: one update from a fresh
+    learner moves every parameter by RMSprop's first step, lr / sqrt(1 - alpha) = 0.01 against the
+    sign of that gradient, whatever the batch (so a noisy batch moves the policy as far as a clear
+    one); computing it changes neither the network nor the normaliser."""
+    import torch
+
+    from hgrl.learn.reinforce import ReinforceLearner
+
+    rng = np.random.default_rng(0)
+    n = 40
+    batch = [
+        {
+            "obs": rng.uniform(-1, 1, (n, 24)).astype(np.float32),
+            "actions": rng.integers(0, 3, n),
+            "step_rewards": rng.poisson(1.0, 10).astype(float),
+            "step_agents": np.full(10, 4),
+            "decisions": n,
+        }
+    ]
+    learner = ReinforceLearner(cfg.replace("yan", minibatches=1), 24, seed=0)
+    before = torch.cat([p.detach().flatten() for p in learner.net.parameters()]).numpy().copy()
+    g = learner.gradient(batch)
+    assert learner.reward_stats.n == 0 and learner.running_return == 0.0  # the normaliser as it was
+    assert np.array_equal(before, torch.cat([p.detach().flatten() for p in learner.net.parameters()]).numpy())
+    assert np.array_equal(g, learner.gradient(batch))
+    learner.update(batch, 0)
+    after = torch.cat([p.detach().flatten() for p in learner.net.parameters()]).numpy()
+    clear = np.abs(g) > 1e-5  # RMSprop's eps (1e-8) is then at most 1 % of sqrt(v) = 0.1 |g|
+    assert clear.mean() > 0.5
+    assert (after - before)[clear] == pytest.approx(-0.01 * np.sign(g[clear]), rel=1.01e-2)
 
 
 def test_discounted_returns():

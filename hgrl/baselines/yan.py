@@ -9,12 +9,14 @@ env.py, ut.py, exp.py). Kept:
 - platoons split at CAVs (intersection.py `build_platoon`): a platoon is a CAV and the HDVs
   behind it; the observation is the distance to the stop line and the speed of the head and
   the tail of the ego's platoon and of the next platoon on each crossing movement, normalised
-  by 100 m (`max_dist`) and 13 m/s (`max_speed`);
+  by 100 m (`max_dist`) and 13 m/s (`max_speed`), clipped to [0, 1] and mapped to [-1, 1]
+  (intersection.py `observe`: `np.clip(obs, 0, 1) * (1 - low) + low`, `low = -1`);
 - the global reward of a step, arrivals - 5 x collisions (`collision_coef`), centred by its
   running mean and divided by the running std of the discounted running return (env.py
   `NormEnv`, center_reward and norm_reward on);
-- the whole-horizon discounted return of that reward (gamma 0.99) credited to every controlled
-  vehicle present at each step (intersection.py `on_rollout_end`);
+- the whole-horizon discounted return of that reward credited to every controlled vehicle
+  present at each step (intersection.py `on_rollout_end`), discounted as the original's 0.99 per
+  0.5 s step: 0.99^2 = 0.98 per our 1 s decision step (`yan.gamma`), the same 50 s horizon;
 - the learner, `PG` in ut.py: one gradient step per update on the whole batch, no critic, no
   baseline, no advantage normalisation, no entropy or KL term; RMSprop at 1e-3; the policy an
   MLP [64, 64] with tanh, orthogonal weights (last layer gain 0.01), zero biases (ut.py `FFN`).
@@ -103,9 +105,14 @@ NO_PLATOON = [1.0, 0.0, 1.0, 0.0]  # as far as the lane is long, standing
 
 def observation(env: YanEnv, snap: Snapshot, agent: str) -> np.ndarray:
     """[ego platoon head d, v, tail d, v] + [next platoon head d, v, tail d, v] per crossing
-    movement, distances to the stop line / 100 m, speeds / 13 m/s. An agent already in the box
-    has passed its line (distance 0) and, like the original's vehicle past its last junction,
-    sees no crossing platoon."""
+    movement, distances to the stop line / 100 m, speeds / 13 m/s, clipped to [0, 1] and mapped
+    to [-1, 1] as the original's. An agent already in the box has passed its line (distance 0)
+    and, like the original's vehicle past its last junction, sees no crossing platoon."""
+    return np.clip(_unit_observation(env, snap, agent), 0.0, 1.0) * 2.0 - 1.0
+
+
+def _unit_observation(env: YanEnv, snap: Snapshot, agent: str) -> np.ndarray:
+    """The observation before its mapping to [-1, 1]: each entry 0 at the line or standing."""
     by_lane: dict[str, list[tuple[float, float, str, bool]]] = {}
     for vid, st in snap.vehicles.items():
         if st.inbound:

@@ -247,6 +247,48 @@ def bench_train(
     }
 
 
+def bench_pg_noise(
+    cfg: config.Config, intersection: str, seed: int, halves: tuple[int, ...] = (1, 4), updates: int = 0
+) -> list[dict]:
+    """How much signal Yan's policy-gradient step has at a batch size: the cosine between the
+    gradients of two disjoint half-batches of episodes (each `h` episodes, the learner's own loss
+    and normaliser), at the initial policy of `seed` or after `updates` updates of the study's
+    batch. Near 0 the step is noise; the original's 128 episodes per half would be near 1 if the
+    signal were there. One row per half size: the mean cosine over its disjoint pairs."""
+    import torch  # noqa: PLC0415
+
+    from hgrl.learn.registry import METHODS, obs_dim_of  # noqa: PLC0415
+    from hgrl.learn.rollout import RolloutWorkers  # noqa: PLC0415
+    from hgrl.learn.train import training_config  # noqa: PLC0415
+    from hgrl.model import ModelDims  # noqa: PLC0415
+
+    cfg = training_config(cfg, "yan")
+    with tempfile.TemporaryDirectory() as tmp:
+        dims = ModelDims.from_config(cfg, obs_dim_of(cfg, "yan", intersection, tmp))
+    torch.set_num_threads(cfg.ppo.torch_threads)
+    learner = METHODS["yan"].learner(cfg, dims, seed)
+    workers = RolloutWorkers(cfg, "yan", dims, intersection, 1.0)
+    try:
+        for it in range(updates):
+            learner.update(workers.run(learner.net, episode_jobs(cfg, intersection, seed, it)), it)
+        n = 2 * max(halves)
+        big = cfg.replace("ppo", episodes_per_update=n)
+        results = workers.run(learner.net, episode_jobs(big, intersection, seed, updates))
+    finally:
+        workers.close()
+    rows = []
+    for h in halves:
+        cosines = []
+        for k in range(n // (2 * h)):
+            a = learner.gradient(results[2 * k * h : (2 * k + 1) * h])
+            b = learner.gradient(results[(2 * k + 1) * h : (2 * k + 2) * h])
+            cosines.append(float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b))))
+        rows.append(
+            {"episodes_per_half": h, "pairs": len(cosines), "cosine": float(np.mean(cosines)), "cosines": cosines}
+        )
+    return rows
+
+
 class _ProbeEnv(PlannerEnv):
     """The planner's environment recording, every SUMO step of the real episode, the vehicles in
     the network or waiting for insertion and the arrivals (what a lookahead predicts); with
@@ -538,6 +580,12 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--horizon-s", type=float, default=None, help="demand horizon (default episode.horizon_s)")
     q.add_argument("--state", choices=("precise", "default"), default="precise", help="SUMO's state-saving options")
     q.add_argument("--params", default="params.yaml")
+    g = sub.add_parser("pg-noise", help="Yan's policy gradient: cosine between the gradients of two half-batches")
+    g.add_argument("--intersection", default="I")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--halves", type=int, nargs="+", default=[1, 4], help="episodes per half-batch")
+    g.add_argument("--updates", type=int, default=0, help="measure after this many updates of the study's batch")
+    g.add_argument("--params", default="params.yaml")
     c = sub.add_parser("convergence", help="the committed training runs: updates to plateau, stage wall time")
     c.add_argument("--root", type=Path, default=Path("."), help="the project (its dvc.lock files and data/)")
     m = sub.add_parser("cores", help="the committed run's stage time estimated on more cores (hgrl/cli/scaleout.py)")
@@ -608,6 +656,24 @@ def _print_convergence(root: Path) -> int:
     return 0
 
 
+def _print_pg_noise(args) -> int:
+    try:
+        cfg = config.load(args.params)
+        config.check_intersection(args.intersection, "--intersection")
+        if any(h < 1 for h in args.halves) or args.updates < 0:
+            raise ConfigError("--halves must be at least 1 and --updates at least 0")
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    rows = bench_pg_noise(cfg, args.intersection, args.seed, tuple(args.halves), args.updates)
+    print(f"Yan's policy gradient on {args.intersection} p=1, seed {args.seed}, after {args.updates} updates:")
+    print(f"{'episodes per half':>18} {'pairs':>6} {'mean cosine':>12}  cosines")
+    for r in rows:
+        each = " ".join(f"{c:+.3f}" for c in r["cosines"])
+        print(f"{r['episodes_per_half']:>18} {r['pairs']:>6} {r['cosine']:>+12.3f}  {each}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.what == "convergence":
@@ -621,6 +687,8 @@ def main(argv: list[str] | None = None) -> int:
             ratio = r["dense_ms"] / r["sparse_ms"]
             print(f"{r['n']:>7} {r['edges']:>9} {r['sparse_ms']:>10.3f} {r['dense_ms']:>10.3f} {ratio:>13.1f}")
         return 0
+    if args.what == "pg-noise":
+        return _print_pg_noise(args)
     try:
         cfg = config.load(args.params)
         config.check_intersection(args.intersection, "--intersection")

@@ -99,23 +99,33 @@ class ReinforceLearner:
             returns.append(np.repeat(discounted_returns(normalised, self.cfg.yan.gamma), r["step_agents"]))
         return np.concatenate(returns)
 
-    def update(self, results: list[dict], iteration: int) -> dict[str, float]:
-        y = self.cfg.yan
+    def _batch(self, results: list[dict]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Observations, actions and credited returns of an update's decisions (the normaliser
+        advances over its episodes)."""
         credited = self.credited_returns(results)
-        if not any(r["decisions"] for r in results):  # no agent acted: nothing to learn from
-            nan = float("nan")
-            return {"losses/policy_loss": nan, "losses/entropy": nan, "charts/mean_return": nan}
         obs = torch.from_numpy(np.concatenate([r["obs"] for r in results if r["decisions"]]))
         actions = torch.from_numpy(np.concatenate([r["actions"] for r in results]))
-        ret = torch.as_tensor(credited, dtype=torch.float32)
+        return obs, actions, torch.as_tensor(credited, dtype=torch.float32)
+
+    def _loss(self, obs, actions, ret) -> tuple[torch.Tensor, torch.Tensor]:
+        """The original's PG loss (log-probability x return, no baseline) and the entropy."""
+        dist = torch.distributions.Categorical(logits=self.net(obs))
+        entropy = dist.entropy().mean()
+        return -(dist.log_prob(actions) * ret).mean() - self.cfg.yan.ent_coef * entropy, entropy
+
+    def update(self, results: list[dict], iteration: int) -> dict[str, float]:
+        y = self.cfg.yan
+        if not any(r["decisions"] for r in results):  # no agent acted: nothing to learn from
+            self.credited_returns(results)
+            nan = float("nan")
+            return {"losses/policy_loss": nan, "losses/entropy": nan, "charts/mean_return": nan}
+        obs, actions, ret = self._batch(results)
         generator = torch.Generator().manual_seed(self.seed * 1_000_003 + iteration)
         perm = torch.randperm(len(actions), generator=generator)
         losses, entropies = [], []
         self.net.train()
         for mb in torch.chunk(perm, y.minibatches):
-            dist = torch.distributions.Categorical(logits=self.net(obs[mb]))
-            entropy = dist.entropy().mean()
-            loss = -(dist.log_prob(actions[mb]) * ret[mb]).mean() - y.ent_coef * entropy
+            loss, entropy = self._loss(obs[mb], actions[mb], ret[mb])
             self.optimizer.zero_grad()
             loss.backward()
             self.optimizer.step()
@@ -128,6 +138,23 @@ class ReinforceLearner:
             "charts/reward_mean": self.reward_stats.mean,
             "charts/return_std": self.return_stats.std,
         }
+
+    def gradient(self, results: list[dict]) -> np.ndarray:
+        """The gradient an update on `results` would step along (the whole batch, flattened),
+        from a copy of the normaliser: the learner itself is left as it was (`bench pg-noise`)."""
+        saved = [
+            RunningStats(*self.reward_stats.state()),
+            RunningStats(*self.return_stats.state()),
+            self.running_return,
+        ]
+        try:
+            obs, actions, ret = self._batch(results)
+            self.net.zero_grad()
+            self._loss(obs, actions, ret)[0].backward()
+            return torch.cat([p.grad.flatten() for p in self.net.parameters()]).numpy().copy()
+        finally:
+            self.reward_stats, self.return_stats, self.running_return = saved
+            self.net.zero_grad()
 
     def state_dict(self) -> dict:
         return {
