@@ -77,6 +77,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -150,6 +151,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -226,6 +228,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -260,6 +263,79 @@ stages:
       - data/policies/${item.intersection}-p1.0-yan:
           cache: false
       - data/logs/${item.intersection}-p1.0-yan:
+          cache: false
+
+  train_yan_ppo:  # beyond the paper: Yan's formulation trained by PPO with a critic (hgrl/learn/yan_ppo.py)
+    matrix:
+      intersection: ${scenario.intersections}
+    cmd: python -m pipeline.train --method yan_ppo --intersection ${item.intersection} --penetration 1.0 --out data/policies/${item.intersection}-p1.0-yan_ppo --logs data/logs/${item.intersection}-p1.0-yan_ppo --state data/runs/train/${item.intersection}-p1.0-yan_ppo
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/plateau.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+    params:
+      - scale
+      - train
+      - smoke
+      - quick
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - ppo
+      - yan
+    outs:
+      - data/policies/${item.intersection}-p1.0-yan_ppo:
+          cache: false
+      - data/logs/${item.intersection}-p1.0-yan_ppo:
           cache: false
 
   train_ablation:
@@ -302,6 +378,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -374,6 +451,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -447,6 +525,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -521,6 +600,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -602,6 +682,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -673,6 +754,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -743,6 +825,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -768,6 +851,77 @@ stages:
       - safety
     outs:
       - data/eval/${item.intersection}-p1.0-yan.csv:
+          cache: false
+
+  evaluate_yan_ppo:  # beyond the paper: Yan (PPO)
+    matrix:
+      intersection: ${scenario.intersections}
+    cmd: python -m pipeline.evaluate --controller yan_ppo --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-yan_ppo --out data/eval/${item.intersection}-p1.0-yan_ppo.csv
+    deps:
+      - data/scenarios
+      - data/policies/${item.intersection}-p1.0-yan_ppo
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - train.seeds
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+    outs:
+      - data/eval/${item.intersection}-p1.0-yan_ppo.csv:
           cache: false
 
   evaluate_ablation:
@@ -813,6 +967,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -883,6 +1038,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -953,6 +1109,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -1024,6 +1181,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -1094,6 +1252,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -1164,6 +1323,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -1234,6 +1394,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py
@@ -1369,6 +1530,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
       - hgrl/model.py

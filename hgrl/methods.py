@@ -37,8 +37,9 @@ VARIANTS: dict[str, Variant] = {
 # the HDVs near the junction as a second node type of its graph, and taught by the lookahead
 # planner (imitation with DAgger, then PPO).
 EXTENSIONS = ("hgrl_team", "hgrl_hdv", "hgrl_planner")
-# Learned baselines (SPEC section 7), trained by the same command with their own learners.
-LEARNED_BASELINES = ("wang", "yan")
+# Learned baselines (SPEC section 7), trained by the same command with their own learners; and,
+# beyond the paper, Yan's formulation trained by PPO with a critic (`yan_ppo`).
+LEARNED_BASELINES = ("wang", "yan", "yan_ppo")
 LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
 # Controllers without a model: fixed-time signal, SUMO's unsignalized junction (priority, and
 # all-way stop), and the conflict resolver alone (every agent always Go).
@@ -48,7 +49,7 @@ RULE_BASED = ("tl", "notl", "notl_allway", "resolver")
 CLAIRVOYANT = ("planner",)
 CONTROLLERS = (*RULE_BASED, *CLAIRVOYANT, *LEARNED)
 # Methods that control every vehicle and so only run at full CAV penetration.
-FULL_PENETRATION_ONLY = frozenset({"yan"})
+FULL_PENETRATION_ONLY = frozenset({"yan", "yan_ppo"})
 
 LABELS = {
     "tl": "TL",
@@ -57,6 +58,7 @@ LABELS = {
     "resolver": "Resolver",
     "planner": "Planner",
     "yan": "Yan",
+    "yan_ppo": "Yan (PPO)",
     "wang": "Wang",
     "hgrl": "HGRL",
     "hgrl_team": "HGRL + team reward",

@@ -16,7 +16,7 @@ from hgrl.study import RUN_NAME, run_name
 
 # Rows at every penetration rate: the resolver alone (the control) and the learned controllers.
 AT_EVERY_RATE = ("resolver", "wang", "hgrl")
-AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "hgrl_team")
+AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "yan_ppo", "hgrl_team")
 # Rows at the rates their rows have, beside the rows of every rate: HGRL with HDV nodes at the
 # rates it was trained for (params.yaml `hdv`), the planner at the cells of its `evaluate_planner`
 # stages (a clairvoyant reference, methods.CLAIRVOYANT), HGRL taught by the planner at its cells
@@ -263,6 +263,7 @@ TRAINING_COLUMNS = {
     "losses/entropy": "entropy",
     "losses/greedy_change": "greedy_change",  # DQN's settling: the share of greedy actions an update changed
     "train/travel_time_s": "travel_time_s",
+    "train/n_unfinished": "unfinished",  # the training episodes' trips left unfinished (mean per episode)
     "plateau": "plateau",
 }
 

@@ -276,7 +276,8 @@ def run_ends(cell: pd.DataFrame) -> dict[int, tuple[int, bool]]:
 def _method_training_figures(folder: Path, curves: pd.DataFrame) -> list[Path]:
     """One figure per learned method, `training_<method>.png`: a row per cell it was trained at,
     its curves in the columns (mean agent reward; the policy's settling: entropy, or for DQN the
-    share of greedy actions an update changed; the training episodes' travel time), a line per
+    share of greedy actions an update changed; the training episodes' travel time; their trips
+    left unfinished, where the logs have them), a line per
     training seed, a dot where a run's plateau test first held and a cross where its cap ended it.
     A row's title gives each run's end, as the tables' `trained` column does."""
     curves = curves.assign(cell=curves["run"].str.rsplit("-", n=1).str[0])
@@ -289,7 +290,12 @@ def _method_training_figures(folder: Path, curves: pd.DataFrame) -> list[Path]:
         cells = sorted(part["cell"].unique(), key=lambda c: (c.split("-")[0], c))
         settle = ("greedy_change", "greedy actions changed") if part["entropy"].isna().all() else ("entropy", "entropy")
         columns = (("reward", "mean agent reward"), settle, ("travel_time_s", "training travel time [s]"))
-        fig, axes = plt.subplots(len(cells), 3, figsize=(11, 0.6 + 2.0 * len(cells)), dpi=72, squeeze=False)
+        if part["unfinished"].notna().any():  # logged from the verdicts issue on: a row that strands trips
+            columns += (("unfinished", "trips unfinished per episode"),)
+        width = 11 * len(columns) / 3
+        fig, axes = plt.subplots(
+            len(cells), len(columns), figsize=(width, 0.6 + 2.0 * len(cells)), dpi=72, squeeze=False
+        )
         for row, cell in zip(axes, cells, strict=True):
             of_cell = part[part["cell"] == cell]
             ends = run_ends(of_cell)

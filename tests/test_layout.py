@@ -216,6 +216,7 @@ LAYERS = [
         "hgrl.learn.dqn",
         "hgrl.learn.reinforce",
         "hgrl.learn.dagger",
+        "hgrl.learn.yan_ppo",
     ),
     ("hgrl.learn.registry",),
     ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),

@@ -53,7 +53,7 @@ def expected_stages(params: dict) -> set[str]:
     out = {"scenarios", "tables", "curves", "record"}
     for kind in ("train", "evaluate"):  # one stage per cell; its training seeds run inside it
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
-        out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
+        out |= {f"{kind}_{m}@{x}" for m in ("yan", "yan_ppo", "team") for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
         out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
         taught = params["hgrl_planner"]
@@ -79,7 +79,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")

@@ -143,6 +143,8 @@ def test_yan_needs_full_penetration(cfg, tmp_path):
 
     with pytest.raises(ConfigError, match="needs penetration 1.0"):
         check_method_penetration("yan", 0.8)
+    with pytest.raises(ConfigError, match="needs penetration 1.0"):
+        check_method_penetration("yan_ppo", 0.8)
     check_method_penetration("yan", 1.0)
     check_method_penetration("hgrl", 0.8)
 
@@ -180,3 +182,42 @@ def test_parallel_api(cfg, build, tmp_path):
         parallel_api_test(env, num_cycles=300)
     finally:
         env.close()
+
+
+def test_yan_ppo_trains_with_a_critic_on_the_centred_global_reward_and_evaluates(cfg, tmp_path):
+    """Yan (PPO): two real updates of one 40 s episode. The log carries PPO's losses (a critic:
+    value loss and explained variance) and the plateau test's columns; a second run of the seed
+    is the same run; its policy file drives an evaluation episode whose row is `yan_ppo`'s. One
+    episode's rewards, as credited, are its global step rewards centred by their mean."""
+    import torch
+
+    from hgrl.controllers import make_controller
+    from hgrl.episode import run_episode
+    from hgrl.learn import plateau, yan_ppo
+    from hgrl.learn.jobs import episode_jobs
+    from hgrl.learn.train import train, training_config
+
+    tiny = cfg.replace("ppo", workers=0, episodes_per_update=1, horizon_s=40.0, max_iterations=2)
+    tiny = tiny.replace("train", min_updates=2)
+    a = train(tiny, "I", 1.0, "yan_ppo", 1, tmp_path / "a", scenario_dir=tmp_path / "scn", log=lambda s: None)
+    b = train(tiny, "I", 1.0, "yan_ppo", 1, tmp_path / "b", scenario_dir=tmp_path / "scn", log=lambda s: None)
+    assert a["log"] == b["log"] and len(a["log"]) == 2 and a["complete"]
+    last = a["log"][-1]
+    assert np.isfinite(last["losses/value_loss"]) and np.isfinite(last["losses/entropy"])
+    assert last["losses/entropy"] < np.log(3) + 1e-6 and set(plateau.COLUMNS[plateau.POLICY]) <= set(last)
+    assert a["meta"]["obs_dim"] == 4 + 4 * 5
+    # the episode's credited rewards: its global step rewards less their mean
+    net = yan_ppo.YanActorCritic(24, tuple(cfg.yan.hidden), 3)
+    job = episode_jobs(tiny, "I", 1, 0)[0]
+    ep = yan_ppo.run_yan_ppo_episode(training_config(tiny, "yan_ppo"), net, "I", 1.0, job, tmp_path / "scn")
+    mean = np.mean(ep["rewards"])
+    assert ep["decisions"] > 0 and np.ptp(ep["rewards"]) > 0
+    for rec, r in zip(ep["steps"], ep["rewards"], strict=True):
+        assert rec.rewards.tolist() == pytest.approx([r - mean] * len(rec.agents))
+        assert rec.graph.shape == (len(rec.agents), 24) and rec.advantages is not None
+    # the policy file's actor drives an evaluation episode, its rows named yan_ppo
+    controller = make_controller(cfg, "yan_ppo", tmp_path / "a", "I", tmp_path / "scn")
+    assert controller.name == "yan_ppo" and isinstance(controller.net, yan_ppo.YanActorCritic)
+    row, _ = run_episode(cfg, controller, "I", 600, 1.0, 100, horizon_s=40, scenario_dir=tmp_path / "scn")
+    assert row["controller"] == "yan_ppo" and row["decisions"] > 0
+    assert not torch.equal(controller.net.actor.net[0].weight, net.actor.net[0].weight)  # the trained weights

@@ -46,7 +46,8 @@ def compute_gae(
 class StepRecord:
     """One decision step of one episode: the graph and, per agent (node order), what happened."""
 
-    graph: dict[str, np.ndarray]  # the step's graph in its sparse form (StepGraph.arrays)
+    graph: dict[str, np.ndarray] | np.ndarray  # the step's graph in its sparse form (StepGraph.arrays);
+    # Yan (PPO): its agents' observations
     agents: list[str]
     actions: np.ndarray
     logprobs: np.ndarray
@@ -162,6 +163,7 @@ class PPOLearner:
     cap_key = "ppo.max_iterations"
     plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
     judged_from = 0  # every update is judged by the plateau test
+    batch_of = staticmethod(collate)  # a minibatch's input from its steps' graphs (ppo_update)
 
     def __init__(self, cfg: Config, method: str, dims: ModelDims, seed: int):
         self.cfg, self.seed = cfg, seed
@@ -200,7 +202,7 @@ class PPOLearner:
         threads = torch.get_num_threads()
         torch.set_num_threads(p.torch_threads)  # compiled kernels sum in an order set by the thread count
         try:
-            stats = ppo_update(self.net, self.optimizer, steps, p, generator, forward=self.forward)
+            stats = ppo_update(self.net, self.optimizer, steps, p, generator, self.forward, self.batch_of)
         finally:
             torch.set_num_threads(threads)
         terms = np.concatenate([s.terms for s in steps]) if steps else np.zeros((0, len(REWARD_TERMS)))
@@ -230,10 +232,12 @@ def ppo_update(
     cfg: PPOConfig,
     generator: torch.Generator,
     forward=None,
+    batch_of=collate,
 ) -> dict[str, float]:
     """Clipped-surrogate PPO epochs over minibatches of decision steps (all agents of a step
     stay together, so one batched graph forward serves them). `forward` is the model or its
-    compiled form."""
+    compiled form, (batch) -> (logits, values, extras); `batch_of` makes a minibatch's input of
+    its steps' `graph` entries (a batched graph; Yan (PPO): its agents' observations stacked)."""
     forward = model if forward is None else forward
     names = ("policy_loss", "value_loss", "entropy", "approx_kl", "clipfrac", "explained_variance")
     n = len(steps)
@@ -247,7 +251,7 @@ def ppo_update(
         perm = torch.randperm(n, generator=generator).tolist()
         for mb in np.array_split(np.array(perm), mb_count):
             recs = [steps[i] for i in mb]
-            batch = collate([graphs[i] for i in mb])
+            batch = batch_of([graphs[i] for i in mb])
             actions = torch.as_tensor(np.concatenate([r.actions for r in recs]), dtype=torch.long)
             old_logp = torch.as_tensor(np.concatenate([r.logprobs for r in recs]), dtype=torch.float32)
             adv = torch.as_tensor(np.concatenate([r.advantages for r in recs]), dtype=torch.float32)

@@ -24,6 +24,7 @@ from hgrl.learn.dqn import DQNLearner, float16_if_same_actions, q_network, run_d
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.ppo import GraphPolicyController, PPOLearner, run_ppo_episode
 from hgrl.learn.reinforce import ReinforceLearner, run_reinforce_episode
+from hgrl.learn.yan_ppo import YanActorCritic, YanPPOController, YanPPOLearner, run_yan_ppo_episode
 from hgrl.methods import LEARNED, VARIANTS
 from hgrl.model import ActorCritic, ModelDims
 
@@ -147,6 +148,16 @@ METHODS: dict[str, Method] = {
         learner=lambda cfg, dims, seed: ReinforceLearner(cfg, dims.obs_dim, seed),
         episode=run_reinforce_episode,
         controller=lambda net, greedy: YanController(net),
+        obs_dim=_yan_obs_dim,
+        env_class=YanEnv,
+    ),
+    # Beyond the paper: Yan's formulation trained by PPO with a critic (hgrl.learn.yan_ppo).
+    "yan_ppo": Method(
+        name="yan_ppo",
+        network=lambda cfg, dims: YanActorCritic(dims.obs_dim, tuple(cfg.yan.hidden), len(cfg.yan.accelerations)),
+        learner=lambda cfg, dims, seed: YanPPOLearner(cfg, dims.obs_dim, seed),
+        episode=run_yan_ppo_episode,
+        controller=lambda net, greedy: YanPPOController(net),
         obs_dim=_yan_obs_dim,
         env_class=YanEnv,
     ),

@@ -160,7 +160,14 @@ def train(
                     **stats,
                     **{
                         f"train/{k}": float(np.mean([m[k] for m in episodes]))
-                        for k in ("demand_vph", "travel_time_s", "waiting_time_s", "override_rate", "hold_releases")
+                        for k in (
+                            "demand_vph",
+                            "travel_time_s",
+                            "waiting_time_s",
+                            "n_unfinished",
+                            "override_rate",
+                            "hold_releases",
+                        )
                     },
                 }
             )

@@ -53,6 +53,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -131,6 +132,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -208,6 +210,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -291,6 +294,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
@@ -365,6 +369,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
       - hgrl/methods.py
