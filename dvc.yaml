@@ -97,6 +97,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -171,6 +172,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -248,6 +250,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -325,6 +328,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -398,6 +402,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -471,6 +476,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -545,6 +551,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -619,6 +626,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -699,6 +707,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -771,6 +780,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -842,6 +852,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -913,6 +924,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -984,6 +996,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1055,6 +1068,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1126,6 +1140,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1198,6 +1213,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1268,6 +1284,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1339,6 +1356,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1410,6 +1428,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -1551,6 +1570,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph

@@ -35,6 +35,10 @@ env:
   max_hold_s: 10.0              # execution level, beyond the paper: a CAV standing this long under its own Stop
                                 # is released, its Stops executed as Go (the resolver still checks every Go)
                                 # until it enters the box; 0 = the paper's unbounded Stop
+resolver:                       # the conflict resolver's passing order among conflicting Go requests of a step
+  order: longest_wait           # longest_wait (the paper's: the lane's mean queue wait) | fcfs (entry into the
+                                # control zone) | longest_queue | largest_platoon | nearest (to the line)
+  platoon_m: 50.0               # largest_platoon: the lane's vehicles within this of its line [m]
 reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
   w_w: 1.0
   w_v: 0.3

@@ -41,6 +41,10 @@ INTERSECTIONS = ("I", "II")
 # the demand file's size.
 MAX_DEMAND_VPH = 3600.0
 CONFLICT_SOURCES = ("paper", "derived")
+# The conflict resolver's passing order among conflicting Go requests of one step (hgrl.env.resolver):
+# the paper's longest mean queue wait first, first come first served (entry into the control zone),
+# the longest queue, the largest platoon within resolver.platoon_m of the line, the nearest agent.
+RESOLVER_ORDERS = ("longest_wait", "fcfs", "longest_queue", "largest_platoon", "nearest")
 TURNS = ("R", "S", "L")
 # SUMO junction types offered for the unsignalized junction (right_before_left deadlocks at
 # high demand with --time-to-teleport -1).
@@ -175,6 +179,14 @@ class EnvConfig(_Section):
     queue_norm_veh: float = Field(gt=0)
     position_norm_m: float = Field(gt=0)
     max_hold_s: float = Field(ge=0, description="0: no bound")
+
+
+class ResolverConfig(_Section):
+    """The conflict resolver's passing order (beyond the paper; the paper's is `longest_wait`).
+    Its defaults are the checkpoint layout (module docstring)."""
+
+    order: Literal[*RESOLVER_ORDERS] = "longest_wait"
+    platoon_m: float = Field(50.0, gt=0)  # largest_platoon: vehicles of the lane within this of its line
 
 
 class RewardConfig(_Section):
@@ -592,6 +604,7 @@ class Config(_Section):
     yan: YanConfig
     team: TeamConfig
     hdv: HdvConfig = Field(default_factory=HdvConfig)
+    resolver: ResolverConfig = Field(default_factory=ResolverConfig)
     train: TrainConfig
     eval: EvalConfig
     ablation: AblationConfig

@@ -116,6 +116,8 @@ def test_a_bad_scale_budget_is_refused_at_the_default_scale_too(tmp_path, scale)
         ({"yan": {"max_iterations": 19}}, r"yan\.max_iterations: must be >= train\.min_updates \(20\)"),
         ({"wang": {"epsilon_updates": 25}}, r"wang\.epsilon_updates: must be <= train\.min_updates \(20\), got 25"),
         ({"train": {"plateau_window": 3}}, r"train\.plateau_window: must be >= 4"),
+        ({"resolver": {"order": "random"}}, r"resolver\.order: must be one of longest_wait, fcfs, .*, got 'random'"),
+        ({"resolver": {"platoon_m": 0}}, r"resolver\.platoon_m: must be > 0"),
         ({"train": {"plateau_return_band": 0}}, r"train\.plateau_return_band: must be > 0"),
         ({"train": {"plateau_min_moved": 1.5}}, r"train\.plateau_min_moved: must be in \[0, 1\], got 1.5"),
         ({"train": {"min_updates": 0}}, r"train\.min_updates: must be >= 1"),

@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from hgrl.baselines.rules import ResolverOnly
+from hgrl.config import RESOLVER_ORDERS
 from hgrl.conflicts import conflict_map, paper_relation
 from hgrl.env.core import IntersectionEnv
-from hgrl.env.resolver import BOX_OCCUPIED, COMMITTED, YIELD_PRIORITY, is_entering, resolve
+from hgrl.env.resolver import BOX_OCCUPIED, COMMITTED, YIELD_PRIORITY, is_entering, passing_order, resolve
 from hgrl.env.state import GO, STOP, Snapshot, VehicleState
 from hgrl.episode import run_episode
 
@@ -36,7 +37,9 @@ def _vehicle(rng, movement: str, in_box: bool, is_cav: bool) -> VehicleState:
     )
 
 
-def test_resolver_invariant_on_random_snapshots():
+@pytest.mark.parametrize("order", RESOLVER_ORDERS)
+def test_resolver_invariant_on_random_snapshots(order):
+    """Whatever the passing order: nothing conflicting is admitted, committed agents go on."""
     rng = np.random.default_rng(0)
     granted_total = overridden_total = 0
     for _ in range(2000):
@@ -51,8 +54,12 @@ def test_resolver_invariant_on_random_snapshots():
         entering = {v for v in inbound if v not in acting and rng.random() < 0.4}
         actions = {a: int(rng.integers(0, 2)) for a in acting}
         waits = {LANE[m]: float(rng.uniform(0, 100)) for m in MOVES}
-        snap = Snapshot(0.0, vehicles, dict.fromkeys(waits, 1), waits)
-        executed, reasons = resolve(actions, acting, snap, CMAP, LANE, committed, entering)
+        queues = {lane: int(rng.integers(0, 6)) for lane in waits}
+        snap = Snapshot(0.0, vehicles, queues, waits)
+        entries = {a: float(rng.uniform(0, 50)) for a in acting}
+        executed, reasons = resolve(
+            actions, acting, snap, CMAP, LANE, committed, entering, passing_order(order, snap, LANE, entries, 50.0)
+        )
 
         blocking = {st.movement for st in vehicles.values() if st.in_box}
         blocking |= {vehicles[v].movement for v in committed | entering}
@@ -73,6 +80,45 @@ def test_resolver_invariant_on_random_snapshots():
         granted_total += len(granted)
         overridden_total += sum(r is not None for r in reasons.values())
     assert granted_total > 1000 and overridden_total > 1000  # both outcomes were exercised
+
+
+def test_each_passing_order_by_hand():
+    """Two conflicting CAVs ask for Go at once: a (N-S) has the longer lane wait, the longer queue
+    and entered the zone first; b (E-S) is nearer its line with four vehicles of its lane within
+    50 m. Each order admits the one it ranks first and holds the other (yield_priority); the
+    paper's order is resolve's own."""
+
+    def at(movement, dist):
+        return VehicleState(movement, True, 0.0, 0.0, 5.0, 0.0, LANE[movement], dist, 0.0, False, True)
+
+    assert "E-S" in CMAP["N-S"]
+    vehicles = {"a": at("N-S", 20.0), "b": at("E-S", 5.0)}
+    vehicles |= {f"h{k}": at("E-S", 10.0 + 10 * k)._replace(is_cav=False) for k in range(3)}
+    waits = {lane: 0.0 for lane in LANE.values()} | {LANE["N-S"]: 10.0, LANE["E-S"]: 5.0}
+    queues = {lane: 0 for lane in LANE.values()} | {LANE["N-S"]: 3, LANE["E-S"]: 1}
+    snap = Snapshot(30.0, vehicles, queues, waits)
+    entries = {"a": 2.0, "b": 5.0}
+    first = {}
+    for order in RESOLVER_ORDERS:
+        executed, reasons = resolve(
+            {"a": GO, "b": GO},
+            ["a", "b"],
+            snap,
+            CMAP,
+            LANE,
+            set(),
+            set(),
+            passing_order(order, snap, LANE, entries, 50.0),
+        )
+        (admitted,) = [a for a in ("a", "b") if executed[a] == GO]
+        held = "b" if admitted == "a" else "a"
+        assert reasons[held] == YIELD_PRIORITY and reasons[admitted] is None
+        first[order] = admitted
+    assert first == {"longest_wait": "a", "fcfs": "a", "longest_queue": "a", "largest_platoon": "b", "nearest": "b"}
+    paper, _ = resolve({"a": GO, "b": GO}, ["a", "b"], snap, CMAP, LANE, set(), set())
+    assert paper["a"] == GO and paper["b"] == STOP
+    with pytest.raises(ValueError, match="unknown passing order 'random'"):
+        passing_order("random", snap, LANE, entries, 50.0)
 
 
 def test_entering_by_hand():
@@ -167,3 +213,28 @@ def test_the_share_of_decisions_that_differ_from_the_resolver_alone(cfg, scenari
     c = cfg.replace("episode", drain_max_s=30.0)
     stop, _ = run_episode(c, _AlwaysStop(), "I", 900, 1.0, 0, horizon_s=60, scenario_dir=scenario_dir)
     assert 0.0 < stop["resolver_diff_share"] < 1.0 and stop["overrides"] == 0
+
+
+def test_a_passing_order_changes_the_episode_and_the_papers_is_the_default(cfg, build, scenario_dir, tmp_path):
+    """The resolver alone at I, 1200 veh/h: the default params are the paper's order; nearest
+    first admits other agents and gives another episode; either way nothing collides and every
+    agent's entry into the control zone is kept (fcfs reads it)."""
+    assert cfg.resolver.order == "longest_wait"
+    rows = {}
+    for order in ("longest_wait", "nearest", "fcfs"):
+        c = cfg.replace("resolver", order=order)
+        rows[order], _ = run_episode(c, ResolverOnly(), "I", 1200, 1.0, 0, horizon_s=90, scenario_dir=scenario_dir)
+        assert rows[order]["collisions"] == 0 and rows[order]["decisions"] > 0
+    assert rows["nearest"]["travel_time_s"] != rows["longest_wait"]["travel_time_s"]
+    assert rows["fcfs"]["travel_time_s"] != rows["longest_wait"]["travel_time_s"]
+    env = IntersectionEnv(
+        cfg.replace("resolver", order="fcfs"), build("I", 1200, horizon_s=90), output_dir=tmp_path / "o"
+    )
+    try:
+        env.reset()
+        for _ in range(20):
+            env.step(dict.fromkeys(env.agents, GO))
+        entries = env.state.zone_entry_s
+        assert entries and all(0.0 <= t <= env.snapshot.time_s for t in entries.values())
+    finally:
+        env.close()

@@ -384,6 +384,7 @@ class IntersectionEnv(ExecutionLayer, ParallelEnv):
         vehicles = s.snapshot.vehicles
         for vid in new:
             s.agents.append(vid)
+            s.zone_entry_s[vid] = s.snapshot.time_s
             s.last_acc[vid] = vehicles[vid].acc_mps2
             self._set_speed_mode(vid, SPEED_MODE_STOP)
 

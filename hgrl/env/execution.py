@@ -7,7 +7,7 @@ from __future__ import annotations
 import functools
 import math
 
-from hgrl.env.resolver import is_committed, is_entering, resolve
+from hgrl.env.resolver import Priority, is_committed, is_entering, passing_order, resolve
 from hgrl.env.state import GO, SPEED_LIMIT_MPS, STOP, Snapshot, VehicleState
 from hgrl.sim import SPEED_MODE_DEFAULT, SPEED_MODE_GO, SPEED_MODE_STOP
 
@@ -23,7 +23,16 @@ class ExecutionLayer:
         self, actions: dict[str, int], acting: list[str], snap: Snapshot
     ) -> tuple[dict[str, int], dict[str, str | None]]:
         """Executed action and override reason per agent (`hgrl.env.resolver.resolve`)."""
-        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, *self.occupying(acting, snap))
+        committed, entering = self.occupying(acting, snap)
+        order = self.priority(snap)
+        return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering, order)
+
+    def priority(self, snap: Snapshot) -> Priority | None:
+        """The resolver's passing order at this snapshot (`resolver.order`; None: the paper's)."""
+        r = self.cfg.resolver
+        if r.order == "longest_wait":
+            return None
+        return passing_order(r.order, snap, self.movement_lane, self.state.zone_entry_s, r.platoon_m)
 
     def execute(self, actions: dict[str, int], acting: list[str], snap: Snapshot):
         """(executed, reasons) of a decision step through the hold bound and the resolver, and
@@ -31,14 +40,17 @@ class ExecutionLayer:
         chosen = actions
         committed, entering = self.occupying(acting, snap)
         actions = self._release_holds(actions, acting, snap)
-        executed, reasons = resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering)
+        order = self.priority(snap)
+        executed, reasons = resolve(
+            actions, acting, snap, self.conflicts, self.movement_lane, committed, entering, order
+        )
         for a in self.state.hold_released.intersection(acting):
             if chosen.get(a, STOP) == STOP:
                 reasons[a] = None  # a refused release is the agent's own Stop, not an override
         if all(actions.get(a, STOP) == GO for a in acting):
             return executed, reasons, 0  # everyone Go: this *is* what the resolver alone executes
         alone, _ = resolve(
-            dict.fromkeys(acting, GO), acting, snap, self.conflicts, self.movement_lane, committed, entering
+            dict.fromkeys(acting, GO), acting, snap, self.conflicts, self.movement_lane, committed, entering, order
         )
         return executed, reasons, sum(executed[a] != alone[a] for a in acting)
 

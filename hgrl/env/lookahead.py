@@ -96,6 +96,7 @@ class PlannerEnv(IntersectionEnv):
             p.waiting_m,
             holdable,
             self.state.hold_released,
+            self.priority(self.snapshot),
         )
 
     def lookahead(self, candidates: list[dict[str, int]]) -> list[Branch]:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Collection, Mapping, Sequence
 
-from hgrl.env.resolver import resolve
+from hgrl.env.resolver import Priority, resolve
 from hgrl.env.state import GO, STOP, Snapshot
 
 
@@ -21,6 +21,7 @@ def candidates(
     waiting_m: float,
     holdable: Collection[str] | None = None,
     released: Collection[str] = frozenset(),
+    priority: Priority | None = None,
 ) -> list[dict[str, int]]:
     """The joint actions the planner compares at one decision step, the resolver's own first.
 
@@ -44,7 +45,7 @@ def candidates(
         return out
 
     def executed(actions: dict[str, int]) -> tuple:
-        done, _ = resolve(actions, acting, snap, conflicts, movement_lane, committed, entering)
+        done, _ = resolve(actions, acting, snap, conflicts, movement_lane, committed, entering, priority)
         return tuple(sorted(done.items()))
 
     base = dict(executed(go))

@@ -3,8 +3,9 @@ a pure function of one snapshot (SPEC section 3)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
+from hgrl.config import RESOLVER_ORDERS
 from hgrl.env.state import GO, STOP, Snapshot, VehicleState
 
 # Override reasons.
@@ -29,6 +30,51 @@ def is_entering(st: VehicleState, decel_mps2: float, stop_gap_m: float, horizon_
     return st.speed_mps**2 / (2.0 * decel_mps2) > ahead_m - stop_gap_m
 
 
+Priority = Callable[[str], tuple]  # an agent's sort key: the smallest goes first
+
+
+def passing_order(
+    order: str,
+    snap: Snapshot,
+    movement_lane: Mapping[str, str],
+    zone_entry_s: Mapping[str, float],
+    platoon_m: float,
+) -> Priority:
+    """The sort key of `resolver.order` among the conflicting Go requests of one step (every key
+    ends in the distance to the line, then the id, so the order is total):
+
+    - `longest_wait` (the paper's): the longest mean queue wait of the agent's lane first;
+    - `fcfs`: first come first served, the earliest entry into the control zone first;
+    - `longest_queue`: the most halting vehicles on the lane first (ties: the longer wait);
+    - `largest_platoon`: the most vehicles of the lane within `platoon_m` of its line first (ties:
+      the longer wait), so that a Go lets the most vehicles through;
+    - `nearest`: the agent nearest its line first.
+    """
+    if order not in RESOLVER_ORDERS:
+        raise ValueError(f"unknown passing order {order!r} (one of {', '.join(RESOLVER_ORDERS)})")
+    vehicles, waits, queues = snap.vehicles, snap.queue_wait_s, snap.queue_veh
+
+    def lane(a: str) -> str:
+        return movement_lane[vehicles[a].movement]
+
+    def dist(a: str) -> float:
+        return vehicles[a].dist_m
+
+    if order == "longest_wait":
+        return lambda a: (-waits[lane(a)], dist(a), a)
+    if order == "fcfs":
+        return lambda a: (zone_entry_s.get(a, snap.time_s), dist(a), a)
+    if order == "longest_queue":
+        return lambda a: (-queues[lane(a)], -waits[lane(a)], dist(a), a)
+    if order == "largest_platoon":
+        near: dict[str, int] = {}
+        for st in vehicles.values():
+            if st.inbound and st.dist_m <= platoon_m:
+                near[st.lane] = near.get(st.lane, 0) + 1
+        return lambda a: (-near.get(lane(a), 0), -waits[lane(a)], dist(a), a)
+    return lambda a: (dist(a), a)
+
+
 def resolve(
     actions: Mapping[str, int],
     acting: list[str],
@@ -37,6 +83,7 @@ def resolve(
     movement_lane: Mapping[str, str],
     committed: set[str],
     entering: set[str] = frozenset(),
+    priority: Priority | None = None,
 ) -> tuple[dict[str, int], dict[str, str | None]]:
     """Executed action and override reason per agent.
 
@@ -49,9 +96,10 @@ def resolve(
     Committed agents keep their Go whatever they choose now: one that chooses Stop could only
     brake at or inside its line, so its Stop runs as Go, an override with its own reason
     (`COMMITTED`). Among agents of mutually conflicting
-    movements that choose Go in the same step, the movement with the longest mean queue wait
-    goes first (ties: the agent nearer the line, then the id); the others Stop. Same-movement
-    agents never conflict.
+    movements that choose Go in the same step, the one first by `priority` goes first (None: the
+    paper's order, the movement with the longest mean queue wait, ties: the agent nearer the
+    line, then the id; `passing_order` gives the others); the others Stop. Same-movement agents
+    never conflict. The invariant holds whatever the order.
 
     Why this cannot lock up (`IntersectionEnv` supplies the rest): CAVs enter only a box free of
     conflicting traffic; a CAV held at Stop does not claim its link, so HDVs never wait for it;
@@ -71,10 +119,12 @@ def resolve(
     granted: set[str] = set()
     candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
 
-    def wait_s(a: str) -> float:
-        return snap.queue_wait_s[movement_lane[snap.vehicles[a].movement]]
+    if priority is None:
 
-    candidates.sort(key=lambda a: (-wait_s(a), snap.vehicles[a].dist_m, a))
+        def priority(a: str) -> tuple:
+            return (-snap.queue_wait_s[movement_lane[snap.vehicles[a].movement]], snap.vehicles[a].dist_m, a)
+
+    candidates.sort(key=priority)
     for a in candidates:
         m = snap.vehicles[a].movement
         foes = conflicts[m]

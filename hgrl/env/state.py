@@ -73,6 +73,7 @@ class EpisodeState:
     last_acc: dict[str, float] = field(default_factory=dict)  # agent -> acceleration at its last reward
     released: set[str] = field(default_factory=set)  # agents handed back to car following in the box
     hold_released: set[str] = field(default_factory=set)  # past env.max_hold_s: their Stops execute as Go
+    zone_entry_s: dict[str, float] = field(default_factory=dict)  # agent -> when it entered the control zone
     standstill_s: float = 0.0  # current run of steps with a standing, occupied box
     box_mode: dict[str, int] = field(default_factory=dict)  # released CAV still in the box -> its speed mode
     # agent -> (speed mode, speed) last sent to SUMO (None: not sent), so a command is sent only when

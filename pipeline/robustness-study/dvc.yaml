@@ -72,6 +72,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -151,6 +152,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -233,6 +235,7 @@ stages:
       - scenario.junction_type
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
@@ -313,6 +316,7 @@ stages:
       - scenario
       - vehicles
       - env
+      - resolver
       - faults
       - reward
       - graph
