@@ -1369,6 +1369,152 @@ stages:
       - data/eval/${item.intersection}-p${item.penetration}-resolver.csv:
           cache: false
 
+  select_order:  # beyond the paper: the passing order of Resolver (best order), chosen on training scenario seeds
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${best_order.penetrations}
+    cmd: python -m pipeline.select_order --intersection ${item.intersection} --penetration ${item.penetration} --out data/orders/${item.intersection}-p${item.penetration}.json --scenario-dir data/runs/select/${item.intersection}-p${item.penetration}
+    deps:
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/reader.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/select_order.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - resolver
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - train.seeds
+      - best_order
+      - ablation
+      - tl
+      - safety
+    outs:
+      - data/orders/${item.intersection}-p${item.penetration}.json:
+          cache: false
+
+  evaluate_resolver_best:  # beyond the paper: the resolver alone under the order select_order chose for the cell
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${best_order.penetrations}
+    cmd: python -m pipeline.evaluate --controller resolver_best --intersection ${item.intersection} --penetration ${item.penetration} --order data/orders/${item.intersection}-p${item.penetration}.json --out data/eval/${item.intersection}-p${item.penetration}-resolver_best.csv
+    deps:
+      - data/scenarios
+      - data/orders/${item.intersection}-p${item.penetration}.json
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - resolver
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - tl
+      - safety
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-resolver_best.csv:
+          cache: false
+
   evaluate_planner:  # beyond the paper: the lookahead planner over the resolver, a clairvoyant reference row
     matrix:
       intersection: ${scenario.intersections}

@@ -39,6 +39,9 @@ resolver:                       # the conflict resolver's passing order among co
   order: longest_wait           # longest_wait (the paper's: the lane's mean queue wait) | fcfs (entry into the
                                 # control zone) | longest_queue | largest_platoon | nearest (to the line)
   platoon_m: 50.0               # largest_platoon: the lane's vehicles within this of its line [m]
+best_order:                     # beyond the paper: the row Resolver (best order), the resolver alone under the order
+  penetrations: [0.7, 1.0]      # that did best on training scenario seeds (stages select_order, evaluate_resolver_best)
+  episodes_per_seed: 2          # per order: the first this many training episodes of each of train.seeds
 reward:                         # eq. 4-7: r = w_w r_w + w_v r_v + w_j p_j + p_c
   w_w: 1.0
   w_v: 0.3

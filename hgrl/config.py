@@ -189,6 +189,16 @@ class ResolverConfig(_Section):
     platoon_m: float = Field(50.0, gt=0)  # largest_platoon: vehicles of the lane within this of its line
 
 
+class BestOrderConfig(_Section):
+    """The row Resolver (best order) (beyond the paper): at these penetrations of every
+    intersection, the resolver alone under the passing order that did best on training scenario
+    seeds (the first `episodes_per_seed` training episodes of each training seed; never an
+    evaluation seed). Its defaults are the checkpoint layout (module docstring)."""
+
+    penetrations: ListOf[Penetration] = Field((0.7, 1.0), min_length=1)
+    episodes_per_seed: int = Field(2, ge=1)
+
+
 class RewardConfig(_Section):
     w_w: float
     w_v: float
@@ -605,6 +615,7 @@ class Config(_Section):
     team: TeamConfig
     hdv: HdvConfig = Field(default_factory=HdvConfig)
     resolver: ResolverConfig = Field(default_factory=ResolverConfig)
+    best_order: BestOrderConfig = Field(default_factory=BestOrderConfig)
     train: TrainConfig
     eval: EvalConfig
     ablation: AblationConfig

@@ -42,8 +42,9 @@ EXTENSIONS = ("hgrl_team", "hgrl_hdv", "hgrl_planner")
 LEARNED_BASELINES = ("wang", "yan", "yan_ppo")
 LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
 # Controllers without a model: fixed-time signal, SUMO's unsignalized junction (priority, and
-# all-way stop), and the conflict resolver alone (every agent always Go).
-RULE_BASED = ("tl", "notl", "notl_allway", "resolver")
+# all-way stop), and the conflict resolver alone (every agent always Go), under the paper's passing
+# order or (beyond the paper) the order chosen on training seeds (`resolver_best`).
+RULE_BASED = ("tl", "notl", "notl_allway", "resolver", "resolver_best")
 # Beyond the paper: references built from the scenario itself, not controllers one could deploy
 # (the lookahead planner over the resolver knows the route file's future arrivals).
 CLAIRVOYANT = ("planner",)
@@ -56,6 +57,7 @@ LABELS = {
     "notl": "NoTL (priority)",
     "notl_allway": "NoTL (all-way stop)",
     "resolver": "Resolver",
+    "resolver_best": "Resolver (best order)",
     "planner": "Planner",
     "yan": "Yan",
     "yan_ppo": "Yan (PPO)",

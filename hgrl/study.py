@@ -3,11 +3,13 @@ cell of Tables 3, 4 and 6 (SPEC section 8), from params.yaml alone."""
 
 from __future__ import annotations
 
+import json
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 from hgrl import config
-from hgrl.config import Config, ConfigError
+from hgrl.config import RESOLVER_ORDERS, Config, ConfigError
 
 
 @dataclass(frozen=True)
@@ -67,3 +69,14 @@ def all_study_cells(cfg: Config) -> list[Cell]:
     for p in cfg.hdv.penetrations:  # the hgrl_hdv cells (at the study's rates by default)
         cells += study_cells(cfg, "hgrl_hdv", cfg.hdv.intersection, p)
     return sorted(set(cells), key=lambda c: (c.intersection, c.demand_vph, c.penetration, c.seed))
+
+
+def read_order(path: Path) -> str:
+    """The passing order a `select_order` file chose for its cell (pipeline/select_order.py), checked."""
+    try:
+        order = json.loads(Path(path).read_text())["order"]
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise ConfigError(f"--order: {path} is not a select_order file ({err})") from None
+    if order not in RESOLVER_ORDERS:
+        raise ConfigError(f"--order: {path} names the order {order!r}, not one of {', '.join(RESOLVER_ORDERS)}")
+    return order

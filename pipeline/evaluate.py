@@ -14,7 +14,7 @@ from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
 from hgrl.evaluation import Job, evaluate_jobs
 from hgrl.methods import CONTROLLERS, LEARNED
-from hgrl.study import study_cells
+from hgrl.study import read_order, study_cells
 from pipeline.common import run_stage
 
 
@@ -30,6 +30,12 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="the cell's folder of policy files (s<seed>.pt) of a learned controller",
     )
+    p.add_argument(
+        "--order",
+        type=Path,
+        default=None,
+        help="resolver_best: the select_order file of its cell (its passing order)",
+    )
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
@@ -44,12 +50,18 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--controller: unknown controller {args.controller!r}")
         if (args.controller in LEARNED) != (args.checkpoint is not None):
             raise ConfigError("--checkpoint: given for, and only for, a learned controller")
+        if (args.controller == "resolver_best") != (args.order is not None):
+            raise ConfigError("--order: given for, and only for, the controller resolver_best")
         cfg = config.load(args.params)
+        if args.order is not None:
+            cfg = cfg.replace("resolver", order=read_order(args.order))
         cells = study_cells(cfg, args.controller, args.intersection, args.penetration)
         runs = [None] if args.checkpoint is None else [args.checkpoint / f"s{s}.pt" for s in cfg.train.seeds]
         jobs = [Job(cfg, args.controller, run, cell) for run in runs for cell in cells]
         rows = evaluate_jobs(jobs, args.scenario_dir, cfg.eval.workers, log=lambda s: print(s, flush=True))
         rows["scale"] = cfg.scale
+        if args.order is not None:
+            rows["resolver_order"] = cfg.resolver.order  # the passing order chosen for the cell
         atomic_write(args.out, lambda tmp: rows.to_csv(tmp, index=False))
         print(f"wrote {args.out} ({len(rows)} episodes)")
 

@@ -49,6 +49,7 @@ FIRST_LOOK = {
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [100]},
     "train": {"seeds": [0]},
     "planner": {"horizon_s": 5.0, "penetrations": [1.0]},
+    "best_order": {"penetrations": [1.0], "episodes_per_seed": 1},
 }
 
 

@@ -84,6 +84,20 @@ def _caption(cfg: Config, title: str, rows: pd.DataFrame, logs: dict[str, pd.Dat
     )
 
 
+def order_note(rows: pd.DataFrame, intersection: str) -> str:
+    """A line under a table naming the passing order Resolver (best order) ran under at each rate
+    (chosen on training seeds by the stage `select_order`); empty without its rows."""
+    mine = rows[(rows["controller"] == "resolver_best") & (rows["intersection"] == intersection)]
+    if mine.empty or "resolver_order" not in mine:
+        return ""
+    chosen = mine.groupby("penetration")["resolver_order"].first()
+    at = "; ".join(f"p {p:g}: `{o}`" for p, o in chosen.items())
+    return (
+        f"\n**Resolver (best order)**, the passing order chosen on training scenario seeds (stage `select_order`, "
+        f"`resolver.order`): {at}.\n"
+    )
+
+
 def unfinished_note(frame: pd.DataFrame) -> str:
     """A line under a table naming the rows that leave trips unfinished (IQM per episode above 0 at
     some demand), with their counts: their travel time is read with these (a trip that never
@@ -354,6 +368,8 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
         _write_csv(out / "tables" / f"{name}.csv", frame)
         general, safety = _split_safety(frame)
         text = _caption(cfg, title, rows, runs) + tables.to_markdown(general) + unfinished_note(frame)
+        if name != "table6":
+            text += order_note(rows, "I" if name == "table3" else "II")
         if safety is not None:
             text += _safety_caption(cfg) + tables.to_markdown(safety, digits=2)
         if effect is not None and not effect.empty:

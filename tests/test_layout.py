@@ -136,7 +136,8 @@ EVALUATE_IN_TURN = """
 import json, runpy, sys
 heavy, controllers, out, common = json.loads(sys.argv[1])
 for c in controllers:
-    sys.argv = ["pipeline.evaluate", "--controller", c, "--out", f"{out}/{c}.csv", *common]
+    extra = ["--order", f"{out}/order.json"] if c == "resolver_best" else []
+    sys.argv = ["pipeline.evaluate", "--controller", c, "--out", f"{out}/{c}.csv", *extra, *common]
     try:
         runpy.run_module("pipeline.evaluate", run_name="__main__", alter_sys=True)
     except SystemExit as done:
@@ -155,6 +156,7 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
     params["eval"] = {**params["eval"], "seeds": [100], "workers": 1}
     params["planner"] = {**params["planner"], "horizon_s": 5.0}
     (tmp_path / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    (tmp_path / "order.json").write_text(json.dumps({"order": "nearest"}))  # resolver_best's select_order file
     common = ["--intersection", "I", "--penetration", "1.0", "--params", str(tmp_path / "params.yaml")]
     common += ["--scenario-dir", str(tmp_path / "scenarios")]
     controllers = [*RULE_BASED, *CLAIRVOYANT]
@@ -166,6 +168,7 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
     )
     assert done.returncode == 0, done.stdout + done.stderr
     assert all((tmp_path / f"{c}.csv").is_file() for c in controllers)
+    assert "resolver_best" in controllers and (tmp_path / "resolver_best.csv").read_text().count("nearest") == 1
     assert json.loads(done.stdout.splitlines()[-1]) == []
 
 

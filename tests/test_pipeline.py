@@ -61,7 +61,12 @@ def expected_stages(params: dict) -> set[str]:
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
     out |= {f"evaluate_planner@{x}-{p}" for x in xs for p in params["planner"]["penetrations"]}
+    out |= {f"{k}@{x}-{p}" for k in ("select_order", "evaluate_resolver_best") for x in xs for p in best_rates(params)}
     return out
+
+
+def best_rates(params: dict) -> list[float]:
+    return params.get("best_order", {}).get("penetrations", [0.7, 1.0])
 
 
 ROBUSTNESS = "pipeline/robustness-study/dvc.yaml"  # the robustness study's stage group
@@ -79,7 +84,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4 + 2 * 2 * 2
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -98,10 +103,10 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
-    assert set(kinds) == every and len(every) == 21
+    assert set(kinds) == every and len(every) == 25
     # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
-    assert len(listed) == len(every) + 2 == 23
+    assert len(listed) == len(every) + 2 == 27
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
     assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.max_iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
@@ -130,6 +135,7 @@ REDUCED = {
     "hdv": {"intersection": "II", "penetrations": [0.5]},
     "planner": {"horizon_s": 10.0, "penetrations": [1.0]},
     "hgrl_planner": {"imitation_updates": 1},  # then one PPO update (ppo.iterations)
+    "best_order": {"penetrations": [1.0], "episodes_per_seed": 1},
     "robustness": {
         "intersection": "II",
         "penetrations": [1.0],
@@ -153,8 +159,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
         "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
-        *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)"),
-        *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
+        *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)", "Resolver (best order)"),
+        *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan", "Yan (PPO)"),
         "HGRL + team reward",
     ]
     assert list(table4["penetration"])[:2] == [0.5, 1.0]
@@ -164,14 +170,19 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert (table4["d900_travel_time_s"] <= table4["d900_travel_time_s_hi"]).all()
     md = (res / "tables" / "table4.md").read_text()
     assert "Scale: default" in md and "interquartile mean" in md and "## What learning changed" in md
+    chosen = json.loads((project / "data/orders/II-p1.0.json").read_text())
+    assert chosen["order"] in chosen["orders"] and all(s >= 1_000_000 for s in chosen["seeds"])  # training seeds
+    assert f"p 1: `{chosen['order']}`" in md  # the chosen order under the table
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
     assert list(effect["model"]) == [
-        *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "Yan", "HGRL + team reward", "Planner")
+        *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "Yan", "Yan (PPO)", "HGRL + team reward"),
+        "Planner",
     ]
     at_planner = effect[effect["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
     assert at_planner.drop("Planner").notna().all() and pd.isna(at_planner["Planner"])  # paired with the planner
     share = effect.set_index("model")["d900_resolver_diff_share"]
-    assert share.drop("Yan").between(0, 1).all() and pd.isna(share["Yan"])  # Yan drives without the resolver
+    yans = ["Yan", "Yan (PPO)"]
+    assert share.drop(yans).between(0, 1).all() and share[yans].isna().all()  # Yan drives without the resolver
     # the scorecard: Table 4 at p 1.0 (the one rate here) and the lines beyond the paper; Tables 3 and 6 are
     # of Intersection I, not in this study
     card = pd.read_csv(res / "scorecard.csv")
@@ -233,7 +244,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
-    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0, 1)}
+    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team") for s in (0, 1)}
     # one update per run at this scale; hgrl_planner's imitation update and its PPO update: steps 0 and 1
     assert names <= set(curves) and curves["step"] == 1
     taught = pd.read_csv(project / "data/logs/II-p1.0-hgrl_planner/s0.csv")
@@ -247,7 +258,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     hdv = {f"II-p0.5-hgrl_hdv-s{s}" for s in (0, 1)}
-    learned = ("hgrl", "wang", "yan", "drl", "hgrl_team", "hgrl_planner")
+    learned = ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team", "hgrl_planner")
     assert runs == {f"II-p1.0-{m}-s{s}" for m in learned for s in (0, 1)} | hdv
     assert "up to date" in dvc(project, "status").stdout
 

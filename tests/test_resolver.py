@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from hgrl.baselines.rules import ResolverOnly
-from hgrl.config import RESOLVER_ORDERS
+from hgrl.config import RESOLVER_ORDERS, ConfigError
 from hgrl.conflicts import conflict_map, paper_relation
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.resolver import BOX_OCCUPIED, COMMITTED, YIELD_PRIORITY, is_entering, passing_order, resolve
@@ -238,3 +238,50 @@ def test_a_passing_order_changes_the_episode_and_the_papers_is_the_default(cfg, 
         assert entries and all(0.0 <= t <= env.snapshot.time_s for t in entries.values())
     finally:
         env.close()
+
+
+def test_the_best_order_is_chosen_on_training_seeds_only(cfg, tmp_path):
+    """select_order runs the resolver under every order on the first training episodes of each
+    training seed (never an evaluation seed) and picks the fewest unfinished trips, then the
+    lowest travel time; its file sets the order of an evaluation of resolver_best, and only of it."""
+    import json
+
+    from hgrl.learn.jobs import TRAIN_SEED_BASE
+    from hgrl.study import read_order
+    from pipeline import evaluate
+    from pipeline.select_order import select_order, selection_cells
+
+    small = cfg.replace("episode", horizon_s=60.0, drain_max_s=60.0).replace("train", seeds=(0, 1))
+    small = small.replace("best_order", episodes_per_seed=1).replace("eval", workers=1)
+    cells = selection_cells(small, "II", 1.0)
+    assert len(cells) == 2 and all(c.seed >= TRAIN_SEED_BASE and c.seed not in small.eval.seeds for c in cells)
+    chosen = select_order(small, "II", 1.0, tmp_path / "scn", log=lambda s: None)
+    assert set(chosen["orders"]) == set(RESOLVER_ORDERS) and chosen["seeds"] == sorted(c.seed for c in cells)
+    best = min(
+        RESOLVER_ORDERS, key=lambda o: (chosen["orders"][o]["n_unfinished"], chosen["orders"][o]["travel_time_s"])
+    )
+    assert chosen["order"] == best
+    path = tmp_path / "II-p1.0.json"
+    path.write_text(json.dumps(chosen))
+    assert read_order(path) == best
+    path.write_text(json.dumps({**chosen, "order": "random"}))
+    with pytest.raises(ConfigError, match="names the order 'random'"):
+        read_order(path)
+    # --order is for resolver_best alone: refused for another controller, with exit 2 and one line
+    assert (
+        evaluate.main(
+            [
+                "--controller",
+                "resolver",
+                "--intersection",
+                "II",
+                "--penetration",
+                "1.0",
+                "--order",
+                str(path),
+                "--out",
+                str(tmp_path / "x.csv"),
+            ]
+        )
+        == 2
+    )

@@ -48,6 +48,13 @@ class ResolverOnly(BaseController):
         return dict.fromkeys(env.agents, GO)
 
 
+class ResolverBestOrder(ResolverOnly):
+    """The resolver alone under the passing order chosen for its cell on training scenario seeds
+    (stage `select_order`; its params' `resolver.order`, set by `pipeline.evaluate --order`)."""
+
+    name = "resolver_best"
+
+
 RULES: dict[str, type[BaseController]] = {
-    c.name: c for c in (FixedTimeSignal, Unsignalized, UnsignalizedAllWayStop, ResolverOnly)
+    c.name: c for c in (FixedTimeSignal, Unsignalized, UnsignalizedAllWayStop, ResolverOnly, ResolverBestOrder)
 }
