@@ -18,6 +18,10 @@ import sumolib
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, check_demand, check_intersection, check_penetration
 
+# Where one-off commands (hgrl.cli.run, train, evaluate, conflicts) build their scenarios by
+# default: outside the `scenarios` stage's output (data/scenarios), so that `dvc status` stays
+# clean after them; the stages pass their own folders.
+ONE_OFF_DIR = "data/runs/scenarios"
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 JUNCTION_ID = "C"
 _TURN = {"r": "R", "s": "S", "l": "L"}

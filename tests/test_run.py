@@ -123,10 +123,15 @@ BASE = [
 
 
 def test_cli_writes_the_metrics_json(tmp_path):
-    """The one end-to-end run of `python -m hgrl.cli.run` as its own process (the module entry point)."""
+    """The one end-to-end run of `python -m hgrl.cli.run` as its own process (the module entry point).
+    Run from a project folder without --scenario-dir, it builds its scenario in data/runs/scenarios,
+    never in the `scenarios` stage's output data/scenarios (so `dvc status` stays clean after it)."""
     out = tmp_path / "runs" / "x.json"
-    done = _run_cli([*BASE, "--out", str(out), "--scenario-dir", str(tmp_path / "scn")])
+    project = tmp_path / "project"
+    project.mkdir()
+    done = _run_cli([*BASE, "--out", str(out), "--params", str(ROOT / "params.yaml")], cwd=project)
     assert done.returncode == 0, done.stderr
+    assert any((project / "data/runs/scenarios").rglob("*.rou.xml")) and not (project / "data/scenarios").exists()
     row = json.loads(out.read_text())
     assert REQUIRED <= set(row)
     assert row["controller"] == "tl" and row["seed"] == 0 and row["horizon_s"] == 120.0

@@ -19,7 +19,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--intersection", required=True)
     parser.add_argument("--params", default="params.yaml")
-    parser.add_argument("--out-dir", default="data/scenarios", help="where the network is built")
+    parser.add_argument("--out-dir", default=scenario.ONE_OFF_DIR, help="where the network is built")
     return parser
 
 

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from hgrl import config
+from hgrl import config, scenario
 from hgrl.atomic import atomic_write
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
@@ -37,7 +37,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seeds", type=int, nargs="+", required=True)
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
     p.add_argument("--params", default="params.yaml")
-    p.add_argument("--scenario-dir", default="data/scenarios")
+    p.add_argument("--scenario-dir", default=scenario.ONE_OFF_DIR)
     return p
 
 

@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from hgrl import config
+from hgrl import config, scenario
 from hgrl.cli.common import act_on_one_thread, check_output_path, free_port, start_rerun, write_json_atomic
 from hgrl.config import ConfigError
 from hgrl.controllers import make_controller
@@ -34,7 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--horizon-s", type=float, default=None, help="default: episode.horizon_s")
     p.add_argument("--out", type=Path, required=True, help="metrics JSON to write")
     p.add_argument("--params", default="params.yaml")
-    p.add_argument("--scenario-dir", default="data/scenarios")
+    p.add_argument("--scenario-dir", default=scenario.ONE_OFF_DIR)
     p.add_argument("--record", type=Path, default=None, help="rerun recording (.rrd) of the episode to write")
     p.add_argument("--trace", type=Path, default=None, help="MCAP decision trace (.mcap) of the episode to write")
     p.add_argument(

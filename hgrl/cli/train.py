@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from hgrl import config
+from hgrl import config, scenario
 from hgrl.config import ConfigError
 from hgrl.learn import plateau
 from hgrl.learn.train import train
@@ -24,7 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoint.pt, policy.pt, train_log.csv)")
     p.add_argument("--params", default="params.yaml")
-    p.add_argument("--scenario-dir", default="data/scenarios")
+    p.add_argument("--scenario-dir", default=scenario.ONE_OFF_DIR)
     return p
 
 
