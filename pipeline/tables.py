@@ -358,18 +358,24 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
             demands = cfg.scenario.demand_vph[x]
             frame = tables.main_table(rows, x, demands, cfg.scenario.penetrations, runs)
             effect = tables.vs_resolver(rows, x, demands, cfg.scenario.penetrations)
-            specs.append((name, f"Table {name[-1]}: Intersection {x}", frame, effect))
+            specs.append((name, x, f"Table {name[-1]}: Intersection {x}", frame, effect))
     if a.methods:
         frame = tables.ablation_table(rows, a.intersection, a.demand_vph, runs)
         specs.append(
-            ("table6", f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration})", frame, None)
+            (
+                "table6",
+                None,
+                f"Table 6: ablation ({a.intersection}, {a.demand_vph:g} veh/h, p {a.penetration})",
+                frame,
+                None,
+            )
         )
-    for name, title, frame, effect in specs:
+    for name, x, title, frame, effect in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
         general, safety = _split_safety(frame)
         text = _caption(cfg, title, rows, runs) + tables.to_markdown(general) + unfinished_note(frame)
-        if name != "table6":
-            text += order_note(rows, "I" if name == "table3" else "II")
+        if x is not None:
+            text += order_note(rows, x)
         if safety is not None:
             text += _safety_caption(cfg) + tables.to_markdown(safety, digits=2)
         if effect is not None and not effect.empty:

@@ -181,16 +181,9 @@ def _all_go_episode(args) -> tuple[int, float]:
         return row["decisions"], time.perf_counter() - start
 
 
-def bench_train(
-    cfg: config.Config, intersection: str, penetration: float, method: str, seed: int, updates: int = 2
-) -> dict:
-    """Training as `hgrl.learn.train` runs it (rollouts in the worker subprocesses or Ray actors of
-    `cfg.runtime.backend`, the learner's update, compiled if configured), timed over `updates`
-    updates after a warm-up update; and the same episodes with every agent Go and no policy, in as
-    many processes, for comparison."""
+def _training(cfg: config.Config, method: str, intersection: str, penetration: float, seed: int):
+    """(the run's params, its learner, its rollout workers) as `hgrl.learn.train` sets them up."""
     # Lazy for start-up cost: torch only for the learning benchmarks.
-    import multiprocessing as mp  # noqa: PLC0415
-
     import torch  # noqa: PLC0415
 
     from hgrl.learn.registry import METHODS, obs_dim_of  # noqa: PLC0415
@@ -202,8 +195,19 @@ def bench_train(
     with tempfile.TemporaryDirectory() as tmp:
         dims = ModelDims.from_config(cfg, obs_dim_of(cfg, method, intersection, tmp))
     torch.set_num_threads(cfg.ppo.torch_threads)
-    learner = METHODS[method].learner(cfg, dims, seed)
-    workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
+    return cfg, METHODS[method].learner(cfg, dims, seed), RolloutWorkers(cfg, method, dims, intersection, penetration)
+
+
+def bench_train(
+    cfg: config.Config, intersection: str, penetration: float, method: str, seed: int, updates: int = 2
+) -> dict:
+    """Training as `hgrl.learn.train` runs it (rollouts in the worker subprocesses or Ray actors of
+    `cfg.runtime.backend`, the learner's update, compiled if configured), timed over `updates`
+    updates after a warm-up update; and the same episodes with every agent Go and no policy, in as
+    many processes, for comparison."""
+    import multiprocessing as mp  # noqa: PLC0415
+
+    cfg, learner, workers = _training(cfg, method, intersection, penetration, seed)
     rollout_s = update_s = 0.0
     decisions = 0
     jobs = []
@@ -255,19 +259,7 @@ def bench_pg_noise(
     and normaliser), at the initial policy of `seed` or after `updates` updates of the study's
     batch. Near 0 the step is noise; the original's 128 episodes per half would be near 1 if the
     signal were there. One row per half size: the mean cosine over its disjoint pairs."""
-    import torch  # noqa: PLC0415
-
-    from hgrl.learn.registry import METHODS, obs_dim_of  # noqa: PLC0415
-    from hgrl.learn.rollout import RolloutWorkers  # noqa: PLC0415
-    from hgrl.learn.train import training_config  # noqa: PLC0415
-    from hgrl.model import ModelDims  # noqa: PLC0415
-
-    cfg = training_config(cfg, "yan")
-    with tempfile.TemporaryDirectory() as tmp:
-        dims = ModelDims.from_config(cfg, obs_dim_of(cfg, "yan", intersection, tmp))
-    torch.set_num_threads(cfg.ppo.torch_threads)
-    learner = METHODS["yan"].learner(cfg, dims, seed)
-    workers = RolloutWorkers(cfg, "yan", dims, intersection, 1.0)
+    cfg, learner, workers = _training(cfg, "yan", intersection, 1.0, seed)
     try:
         for it in range(updates):
             learner.update(workers.run(learner.net, episode_jobs(cfg, intersection, seed, it)), it)

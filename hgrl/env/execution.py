@@ -27,11 +27,9 @@ class ExecutionLayer:
         order = self.priority(snap)
         return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering, order)
 
-    def priority(self, snap: Snapshot) -> Priority | None:
-        """The resolver's passing order at this snapshot (`resolver.order`; None: the paper's)."""
+    def priority(self, snap: Snapshot) -> Priority:
+        """The resolver's passing order at this snapshot (`resolver.order`)."""
         r = self.cfg.resolver
-        if r.order == "longest_wait":
-            return None
         return passing_order(r.order, snap, self.movement_lane, self.state.zone_entry_s, r.platoon_m)
 
     def execute(self, actions: dict[str, int], acting: list[str], snap: Snapshot):

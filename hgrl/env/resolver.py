@@ -119,12 +119,7 @@ def resolve(
     granted: set[str] = set()
     candidates = [a for a in acting if actions.get(a, STOP) == GO and a not in committed]
 
-    if priority is None:
-
-        def priority(a: str) -> tuple:
-            return (-snap.queue_wait_s[movement_lane[snap.vehicles[a].movement]], snap.vehicles[a].dist_m, a)
-
-    candidates.sort(key=priority)
+    candidates.sort(key=priority or passing_order("longest_wait", snap, movement_lane, {}, 0.0))
     for a in candidates:
         m = snap.vehicles[a].movement
         foes = conflicts[m]

@@ -118,7 +118,8 @@ def assess(rows: list[dict], cfg: TrainConfig, kind: str, epsilon_floor: float =
     if len(rows) >= w:
         flat = _return_flat(rows, cfg, out)
         if kind == POLICY:
-            moved, steady = _policy_moved(rows, cfg, out), _policy_settled(rows, cfg, out)
+            entropy = _window(rows, "losses/entropy", w)
+            moved, steady = _policy_moved(rows, entropy, cfg, out), _policy_settled(entropy, cfg, out)
         else:
             moved, steady = _value_moved(rows, cfg, out), _value_settled(rows, cfg, epsilon_floor, out)
         out[MOVED] = int(moved)
@@ -142,23 +143,22 @@ def _return_flat(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> b
     return -band <= lo and hi <= band
 
 
-def _policy_moved(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
-    w = cfg.plateau_window
-    first = np.array([r.get("losses/entropy", math.nan) for r in rows[:w]], dtype=float)
-    last = _window(rows, "losses/entropy", w)
-    if last is None or not np.isfinite(first).all():
+def _policy_moved(rows: list[dict], entropy: np.ndarray | None, cfg: TrainConfig, out: dict[str, float]) -> bool:
+    """The window's mean entropy at least `plateau_min_entropy_drop` below the first window's."""
+    first = np.array([r.get("losses/entropy", math.nan) for r in rows[: cfg.plateau_window]], dtype=float)
+    if entropy is None or not np.isfinite(first).all():
         return False
-    drop = float(first.mean() - last.mean())
+    drop = float(first.mean() - entropy.mean())
     out["plateau/entropy_drop"] = drop
     return drop >= cfg.plateau_min_entropy_drop
 
 
-def _policy_settled(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
-    w = cfg.plateau_window
-    entropy = _window(rows, "losses/entropy", w)
+def _policy_settled(entropy: np.ndarray | None, cfg: TrainConfig, out: dict[str, float]) -> bool:
+    """The 95 % interval of the entropy's fitted change over the window within +-`plateau_entropy_tol`."""
     if entropy is None:
         return False
     t = trend(entropy)
+    w = cfg.plateau_window
     lo, hi = t.lo * (w - 1), t.hi * (w - 1)
     out["plateau/entropy_change_lo"], out["plateau/entropy_change_hi"] = lo, hi
     return -cfg.plateau_entropy_tol <= lo and hi <= cfg.plateau_entropy_tol
@@ -188,7 +188,7 @@ def _value_settled(rows: list[dict], cfg: TrainConfig, epsilon_floor: float, out
 
 def ever_moved(rows) -> bool:
     """Whether the policy left its start at any update of a log (its `plateau/moved` column)."""
-    return any(int(r.get(MOVED, 0) or 0) == 1 for r in rows if np.isfinite(r.get(MOVED, math.nan)))
+    return any(r.get(MOVED) == 1 for r in rows)
 
 
 def first_plateau(rows) -> int | None:

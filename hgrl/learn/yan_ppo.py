@@ -36,16 +36,8 @@ class YanActorCritic(nn.Module):
     def __init__(self, obs_dim: int, hidden: tuple[int, ...], n_actions: int):
         super().__init__()
         self.actor = PolicyMLP(obs_dim, hidden, n_actions)
-        layers, last = [], obs_dim
-        for h in hidden:
-            layers += [nn.Linear(last, h), nn.Tanh()]
-            last = h
-        layers.append(nn.Linear(last, 1))
-        self.critic = nn.Sequential(*layers)
-        for m in self.critic:
-            if isinstance(m, nn.Linear):
-                nn.init.orthogonal_(m.weight, gain=1.0)
-                nn.init.zeros_(m.bias)
+        self.critic = PolicyMLP(obs_dim, hidden, 1)
+        nn.init.orthogonal_(self.critic.net[-1].weight, gain=1.0)  # a value head: not the policy's small last gain
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         return self.actor(obs)
