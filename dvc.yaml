@@ -63,6 +63,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -138,6 +139,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -216,6 +218,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -294,6 +297,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -368,6 +372,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -442,6 +447,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -517,6 +523,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -593,6 +600,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -660,6 +668,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -675,6 +684,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -733,6 +743,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -748,6 +759,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -805,6 +817,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -820,6 +833,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -877,6 +891,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -892,6 +907,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -949,6 +965,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -964,6 +981,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1021,6 +1039,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1036,6 +1055,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1093,6 +1113,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1108,6 +1129,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1166,6 +1188,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1181,6 +1204,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1238,6 +1262,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1253,6 +1278,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1310,6 +1336,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1325,6 +1352,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1378,6 +1406,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1392,6 +1421,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/reader.py
       - hgrl/env/resolver.py
@@ -1456,6 +1486,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1471,6 +1502,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1528,6 +1560,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -1543,6 +1576,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -1588,6 +1622,81 @@ stages:
       - planner.movements
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-planner.csv:
+          cache: false
+
+  evaluate_order_planner:  # beyond the paper: the order planner over the cell's best order rule, a clairvoyant reference row
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${order_planner.penetrations}
+    cmd: python -m pipeline.evaluate --controller order_planner --intersection ${item.intersection} --penetration ${item.penetration} --order data/orders/${item.intersection}-p${item.penetration}.json --out data/eval/${item.intersection}-p${item.penetration}-order_planner.csv
+    deps:
+      - data/scenarios
+      - data/orders/${item.intersection}-p${item.penetration}.json
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/reader.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - resolver
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+      - order_planner
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-order_planner.csv:
           cache: false
 
   tables:
@@ -1664,6 +1773,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/cli/__init__.py
@@ -1681,6 +1791,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py

@@ -218,6 +218,20 @@ planner:                        # beyond the paper: the lookahead planner over t
   waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
   movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
   penetrations: [1.0, 0.7]      # its evaluate_planner stages: these rates on every intersection of `scenario`
+order_planner:                  # beyond the paper: the order planner (controller order_planner, row Planner (order)), a
+                                # clairvoyant reference: it searches the passing order of the platoons in view by
+                                # branch and bound over a crossing-time model and checks the best orders in the lookahead
+  horizon_s: 60.0               # each candidate order simulated this far ahead [s], executed until its platoons passed
+  top_k: 3                      # the model's best orders checked in the lookahead, beside the plan being executed and
+                                # no plan (the resolver under the cell's best order rule); 0: that rule alone
+  max_platoons: 6               # the branching limit: the platoons ordered (the first to arrive); the rest pass after
+  platoon_gap_s: 3.0            # a lane's next vehicle arriving this much later than the last starts a new platoon [s]
+  headway_s: 2.0                # the crossing-time model: a lane's vehicles cross its line at least this far apart [s]
+  clearance_s: 2.0              # and a conflicting platoon starts this long after the last crossing [s]
+  replan_s: 2.0                 # re-planned when the plan has passed or a new platoon is in view, at most this often [s]
+  replan_max_s: 10.0            # and at the latest this long after the last plan [s]
+  penetrations: [1.0, 0.7]      # its evaluate_order_planner stages: these rates (of best_order.penetrations) on every
+                                # intersection of `scenario`, under the passing order select_order chose for the cell
 hgrl_planner:                   # beyond the paper: HGRL's network taught by the planner (DAgger), then PPO from there
   intersections: [II]           # its cells (stages train_hgrl_planner, evaluate_hgrl_planner): these intersections of
   penetrations: [1.0]           # `scenario` at these rates of planner.penetrations (II: where the planner beats the resolver)

@@ -18,7 +18,7 @@ train.plateau_action_tol, eval.seeds, planner.penetrations).
 What the code does hold is the checkpoint layout, which is not the user's to choose. A run's
 config as written in its checkpoint (`Config.to_dict`) leaves out `runtime`, and each key beyond
 the paper while it is at the paper's setting (`faults` off, `graph.hdv_nodes` off, the `hdv`
-cells, `planner`, `hgrl_planner`), so that the checkpoints of the paper's setting keep their
+cells, `planner`, `order_planner`, `hgrl_planner`), so that the checkpoints of the paper's setting keep their
 bytes. Those keys carry that setting as their model default: it is what their absence means (a
 checkpoint, or a params file written from one, reads back to the same Config) and what
 `to_dict` compares with. It is fixed by the checkpoints already written, not by params.yaml,
@@ -425,6 +425,36 @@ class PlannerConfig(_Section):
     penetrations: ListOf[Penetration] = Field((1.0,), min_length=1)
 
 
+class OrderPlannerConfig(_Section):
+    """The order planner (`order_planner`, beyond the paper; a clairvoyant reference): it searches
+    the passing order of the platoons in view by branch and bound over a crossing-time model and
+    checks the best orders, and the cell's best order rule, in the lookahead (hgrl.env.order_plan,
+    hgrl.baselines.order_planner). Its defaults are the checkpoint layout (module docstring)."""
+
+    # each candidate order simulated this far ahead [s]: long enough to see the order's cost
+    horizon_s: float = Field(60.0, ge=10, allow_inf_nan=False, description="an order's cost shows over tens of s")
+    # orders of the crossing-time model checked in the lookahead besides the rule's own; 0: the rule alone
+    top_k: int = Field(3, ge=0, le=24)
+    # the branching limit: platoons ordered (the first to arrive); the rest pass after them
+    max_platoons: int = Field(6, ge=1, le=10, description="10! orders bound the search")
+    platoon_gap_s: float = Field(3.0, gt=0)  # a lane's next arrival later than this starts a new platoon [s]
+    headway_s: float = Field(2.0, gt=0)  # the model's saturation headway at the line [s]
+    clearance_s: float = Field(2.0, ge=0)  # the model's time between conflicting platoons [s]
+    # re-plan at a decision step when the plan has passed or a platoon in view is not in it, at
+    # most this often [s]; and at the latest after replan_max_s
+    replan_s: float = Field(2.0, ge=0)
+    replan_max_s: float = Field(10.0, gt=0)
+    # its evaluate_order_planner stages: these rates on every intersection of `scenario`, on the order
+    # select_order chose for the cell (they must be rates of best_order.penetrations)
+    penetrations: ListOf[Penetration] = Field((1.0, 0.7), min_length=1)
+
+    @model_validator(mode="after")
+    def _replan_within(self):
+        if self.replan_s > self.replan_max_s:
+            raise _Invalid("replan_s", f"must be <= replan_max_s ({self.replan_max_s:g}), got {self.replan_s:g}")
+        return self
+
+
 class HgrlPlannerConfig(_Section):
     """The `hgrl_planner` method (beyond the paper): HGRL's network taught by the lookahead planner
     (`planner`) with DAgger for `imitation_updates` updates, then trained by PPO (`ppo`) from
@@ -624,6 +654,7 @@ class Config(_Section):
     runtime: RuntimeConfig = Field(default_factory=RuntimeConfig)
     faults: FaultsConfig = Field(default_factory=FaultsConfig)
     planner: PlannerConfig = Field(default_factory=PlannerConfig)
+    order_planner: OrderPlannerConfig = Field(default_factory=OrderPlannerConfig)
     hgrl_planner: HgrlPlannerConfig = Field(default_factory=HgrlPlannerConfig)
     # default | quick | smoke (params.yaml's section of that name applied by `load`); unset: default
     scale: Literal[*SCALES] = "default"
@@ -646,6 +677,24 @@ class Config(_Section):
             if pen not in self.scenario.penetrations:
                 raise _Invalid(
                     "planner.penetrations",
+                    f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
+                )
+        o = self.order_planner
+        if o.horizon_s > episode_s:
+            raise _Invalid(
+                "order_planner.horizon_s",
+                f"must not exceed the episode (episode.horizon_s + episode.drain_max_s = {episode_s:g} s), "
+                f"got {o.horizon_s:g}",
+            )
+        for pen in o.penetrations:  # its stages run on the order select_order chose for the cell
+            if pen not in self.best_order.penetrations:
+                raise _Invalid(
+                    "order_planner.penetrations",
+                    f"{pen:g} is not one of best_order.penetrations {list(self.best_order.penetrations)}",
+                )
+            if pen not in self.scenario.penetrations:
+                raise _Invalid(
+                    "order_planner.penetrations",
                     f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
                 )
         taught = self.hgrl_planner
@@ -702,6 +751,8 @@ class Config(_Section):
             d.pop("hdv")
         if self.planner == PlannerConfig():
             d.pop("planner")
+        if self.order_planner == OrderPlannerConfig():
+            d.pop("order_planner")
         if self.hgrl_planner == HgrlPlannerConfig():
             d.pop("hgrl_planner")
         return d

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from hgrl.baselines.order_planner import OrderPlanner
 from hgrl.baselines.planner import Planner
 from hgrl.baselines.rules import RULES
 from hgrl.config import Config, ConfigError
@@ -13,7 +14,7 @@ from hgrl.methods import CONTROLLERS, LEARNED
 
 # The references built from the scenario (methods.CLAIRVOYANT), by name: made from the params and
 # checked against the intersection they run on.
-CLAIRVOYANT_CONTROLLERS = {c.name: c for c in (Planner,)}
+CLAIRVOYANT_CONTROLLERS = {c.name: c for c in (Planner, OrderPlanner)}
 
 
 def make_controller(

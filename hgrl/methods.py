@@ -46,8 +46,9 @@ LEARNED = (*VARIANTS, *EXTENSIONS, *LEARNED_BASELINES)
 # order or (beyond the paper) the order chosen on training seeds (`resolver_best`).
 RULE_BASED = ("tl", "notl", "notl_allway", "resolver", "resolver_best")
 # Beyond the paper: references built from the scenario itself, not controllers one could deploy
-# (the lookahead planner over the resolver knows the route file's future arrivals).
-CLAIRVOYANT = ("planner",)
+# (their lookaheads know the route file's future arrivals): the planner that holds a movement the
+# resolver grants, and the order planner that chooses the passing order of the platoons in view.
+CLAIRVOYANT = ("planner", "order_planner")
 CONTROLLERS = (*RULE_BASED, *CLAIRVOYANT, *LEARNED)
 # Methods that control every vehicle and so only run at full CAV penetration.
 FULL_PENETRATION_ONLY = frozenset({"yan", "yan_ppo"})
@@ -59,6 +60,7 @@ LABELS = {
     "resolver": "Resolver",
     "resolver_best": "Resolver (best order)",
     "planner": "Planner",
+    "order_planner": "Planner (order)",
     "yan": "Yan",
     "yan_ppo": "Yan (PPO)",
     "wang": "Wang",

@@ -21,7 +21,9 @@ the correction asks of it). Lines beyond the paper (no paper figure): HGRL below
 alone and below NoTL on the other junction type, in every cell
 the paper prints HGRL in; and in every cell our rows have the planner in (a clairvoyant
 reference), the planner below the resolver alone, HGRL below the planner, and HGRL taught by the
-planner (`hgrl_planner`) below the resolver alone and below the planner where its rows exist.
+planner (`hgrl_planner`) below the resolver alone and below the planner where its rows exist;
+the order planner below the resolver alone, below the resolver under the best order rule and below
+the planner, and HGRL below the order planner, where both rows exist.
 """
 
 from __future__ import annotations
@@ -76,6 +78,10 @@ PLANNER_LINES = (
     ("hgrl", "planner"),
     ("hgrl_planner", "resolver"),
     ("hgrl_planner", "planner"),
+    ("order_planner", "resolver"),
+    ("order_planner", "resolver_best"),
+    ("order_planner", "planner"),
+    ("hgrl", "order_planner"),
 )
 NOT_COMPARABLE = "not comparable"
 VERDICTS = ("holds", "does not hold", "undecided", NOT_COMPARABLE)
@@ -463,8 +469,9 @@ SECTIONS = {
     "table4": "Table 4: HGRL against each model the paper prints, Intersection II, 900 veh/h",
     "table6": "Table 6: the ablation ranking per metric as adjacent pairs, Intersection I, 900 veh/h, p 1.0",
     "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction; the "
-    "planner (a clairvoyant reference) against the resolver alone, HGRL against the planner, and HGRL taught by "
-    "the planner against both",
+    "planner (a clairvoyant reference) against the resolver alone, HGRL against the planner, HGRL taught by "
+    "the planner against both; the order planner against the resolver, the best order rule and the planner, "
+    "HGRL against the order planner",
 }
 
 
@@ -508,8 +515,10 @@ METHOD = (
     "and 4 the planner was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that "
     "knows the future arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone "
     "(Planner < Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the planner (imitation "
-    "of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, where both rows "
-    "exist. Note: why a row is not comparable.\n"
+    "of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, and the order "
+    "planner (its search over the passing order of the platoons in view, also clairvoyant) against the resolver "
+    "alone, the resolver under the best order rule (Planner (order) < Resolver (best order)) and the planner, "
+    "and HGRL against it, where both rows exist. Note: why a row is not comparable.\n"
 )
 
 

@@ -17,6 +17,9 @@ from hgrl.methods import CONTROLLERS, LEARNED
 from hgrl.study import read_order, study_cells
 from pipeline.common import run_stage
 
+# The controllers run under the passing order select_order chose for their cell.
+ORDERED = ("resolver_best", "order_planner")
+
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser of `python -m pipeline.evaluate` (tests/test_docs.py checks the documented commands with it)."""
@@ -34,7 +37,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--order",
         type=Path,
         default=None,
-        help="resolver_best: the select_order file of its cell (its passing order)",
+        help="resolver_best, order_planner: the select_order file of its cell (its passing order)",
     )
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
     p.add_argument("--params", default="params.yaml")
@@ -50,8 +53,8 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--controller: unknown controller {args.controller!r}")
         if (args.controller in LEARNED) != (args.checkpoint is not None):
             raise ConfigError("--checkpoint: given for, and only for, a learned controller")
-        if (args.controller == "resolver_best") != (args.order is not None):
-            raise ConfigError("--order: given for, and only for, the controller resolver_best")
+        if (args.controller in ORDERED) != (args.order is not None):
+            raise ConfigError(f"--order: given for, and only for, the controllers {', '.join(ORDERED)}")
         cfg = config.load(args.params)
         if args.order is not None:
             cfg = cfg.replace("resolver", order=read_order(args.order))

@@ -50,6 +50,7 @@ FIRST_LOOK = {
     "train": {"seeds": [0]},
     "planner": {"horizon_s": 5.0, "penetrations": [1.0]},
     "best_order": {"penetrations": [1.0], "episodes_per_seed": 1},
+    "order_planner": {"horizon_s": 10.0, "penetrations": [1.0]},
 }
 
 

@@ -136,7 +136,7 @@ EVALUATE_IN_TURN = """
 import json, runpy, sys
 heavy, controllers, out, common = json.loads(sys.argv[1])
 for c in controllers:
-    extra = ["--order", f"{out}/order.json"] if c == "resolver_best" else []
+    extra = ["--order", f"{out}/order.json"] if c in ("resolver_best", "order_planner") else []
     sys.argv = ["pipeline.evaluate", "--controller", c, "--out", f"{out}/{c}.csv", *extra, *common]
     try:
         runpy.run_module("pipeline.evaluate", run_name="__main__", alter_sys=True)
@@ -155,6 +155,7 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
     params["episode"] = {**params["episode"], "horizon_s": 40.0, "warmup_s": 10.0, "drain_max_s": 40.0}
     params["eval"] = {**params["eval"], "seeds": [100], "workers": 1}
     params["planner"] = {**params["planner"], "horizon_s": 5.0}
+    params["order_planner"] = {**params["order_planner"], "horizon_s": 10.0}
     (tmp_path / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     (tmp_path / "order.json").write_text(json.dumps({"order": "nearest"}))  # resolver_best's select_order file
     common = ["--intersection", "I", "--penetration", "1.0", "--params", str(tmp_path / "params.yaml")]
@@ -168,7 +169,8 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
     )
     assert done.returncode == 0, done.stdout + done.stderr
     assert all((tmp_path / f"{c}.csv").is_file() for c in controllers)
-    assert "resolver_best" in controllers and (tmp_path / "resolver_best.csv").read_text().count("nearest") == 1
+    for c in ("resolver_best", "order_planner"):
+        assert c in controllers and (tmp_path / f"{c}.csv").read_text().count("nearest") == 1
     assert json.loads(done.stdout.splitlines()[-1]) == []
 
 
@@ -204,13 +206,21 @@ LAYERS = [
         "hgrl.env.features",
         "hgrl.env.faults",
         "hgrl.env.planning",
+        "hgrl.env.order_plan",
         "hgrl.env.reader",
         "hgrl.env.execution",
     ),
     ("hgrl.env.core", "hgrl.env.lookahead"),
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
     ("hgrl.episode",),
-    ("hgrl.baselines", "hgrl.baselines.rules", "hgrl.baselines.wang", "hgrl.baselines.yan", "hgrl.baselines.planner"),
+    (
+        "hgrl.baselines",
+        "hgrl.baselines.rules",
+        "hgrl.baselines.wang",
+        "hgrl.baselines.yan",
+        "hgrl.baselines.planner",
+        "hgrl.baselines.order_planner",
+    ),
     (
         "hgrl.learn",
         "hgrl.learn.jobs",

@@ -154,10 +154,10 @@ def test_planner_never_worse_than_the_resolver_in_its_lookahead_and_deterministi
     assert again == row
 
 
-class _CorruptEnv(PlannerEnv):
-    """Saves a state SUMO cannot read back (the file cut short)."""
+class CorruptEnv(PlannerEnv):
+    """Saves a state SUMO cannot read back (the file cut short): each planner's lookahead fails."""
 
-    def lookahead(self, candidates):
+    def _simulate(self, candidates, horizon_s):
         save = self.sim.save_state
 
         def cut(path):
@@ -166,12 +166,12 @@ class _CorruptEnv(PlannerEnv):
             path.write_text(text[: len(text) // 2])
 
         self.sim.save_state = cut
-        return super().lookahead(candidates)
+        return super()._simulate(candidates, horizon_s)
 
 
 def test_failed_lookahead_ends_the_episode_with_a_clear_error(cfg, scenario_dir):
     planner = Planner(cfg, "I", scenario_dir)
-    planner.env_class = _CorruptEnv
+    planner.env_class = CorruptEnv
     with pytest.raises(LookaheadFailed, match="cannot load the saved state"):
         _episode(cfg, planner, scenario_dir)
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import functools
 import math
 
+from hgrl.env.order_plan import plan_actions, plan_priority
 from hgrl.env.resolver import Priority, is_committed, is_entering, passing_order, resolve
 from hgrl.env.state import GO, SPEED_LIMIT_MPS, STOP, Snapshot, VehicleState
 from hgrl.sim import SPEED_MODE_DEFAULT, SPEED_MODE_GO, SPEED_MODE_STOP
@@ -28,9 +29,16 @@ class ExecutionLayer:
         return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering, order)
 
     def priority(self, snap: Snapshot) -> Priority:
-        """The resolver's passing order at this snapshot (`resolver.order`)."""
+        """The resolver's passing order at this snapshot: `resolver.order`, under the order
+        planner's plan while one is executed (`hgrl.env.order_plan.plan_priority`)."""
         r = self.cfg.resolver
-        return passing_order(r.order, snap, self.movement_lane, self.state.zone_entry_s, r.platoon_m)
+        base = passing_order(r.order, snap, self.movement_lane, self.state.zone_entry_s, r.platoon_m)
+        return plan_priority(self.state.order_plan, base)
+
+    def plan_actions(self) -> dict[str, int]:
+        """The current agents' actions that execute the order planner's plan (every agent Go
+        without one; `hgrl.env.order_plan.plan_actions`)."""
+        return plan_actions(self.state.order_plan, list(self.state.agents), self.state.snapshot, self.conflicts)
 
     def execute(self, actions: dict[str, int], acting: list[str], snap: Snapshot):
         """(executed, reasons) of a decision step through the hold bound and the resolver, and

@@ -22,7 +22,8 @@ from hgrl import scenario
 from hgrl.config import Config, ConfigError
 from hgrl.env import planning
 from hgrl.env.core import IntersectionEnv
-from hgrl.env.state import GO, EpisodeState, StepCounters
+from hgrl.env.order_plan import Plan
+from hgrl.env.state import EpisodeState, StepCounters
 from hgrl.sim import LOAD_ARGS, SPEED_MODE_STOP, STATE_ARGS
 
 
@@ -102,15 +103,22 @@ class PlannerEnv(IntersectionEnv):
     def lookahead(self, candidates: list[dict[str, int]]) -> list[Branch]:
         """Each candidate simulated `planner.horizon_s` ahead from the current state, the resolver
         alone after its first decision step."""
+        return self._simulate([(c, ()) for c in candidates], self.cfg.planner.horizon_s)
+
+    def lookahead_plans(self, plans: list[Plan], horizon_s: float) -> list[Branch]:
+        """Each passing order of platoons simulated `horizon_s` ahead from the current state,
+        executed through the resolver as the real episode would execute it (`plan_actions`) until
+        its platoons have passed, the resolver alone after that (the order planner's lookahead)."""
+        return self._simulate([(None, p) for p in plans], horizon_s)
+
+    def _simulate(self, candidates: list[tuple[dict[str, int] | None, Plan]], horizon_s: float) -> list[Branch]:
         if self.sim is None or self.done:
             raise RuntimeError("lookahead: no running episode")
         if self._worker is None:
             self._worker = _Worker(self.cfg, self.scn, self.ssm)
         path = self._worker.dir / "state.xml"
         self.sim.save_state(path)
-        branches = self._worker.run(
-            path, self.state.copy(), candidates, self.cfg.planner.horizon_s, self.snapshot.time_s
-        )
+        branches = self._worker.run(path, self.state.copy(), candidates, horizon_s, self.snapshot.time_s)
         self.planner_counters.branches += 1
         self.planner_counters.lookahead_sim_s += sum(b.sim_s for b in branches)
         return branches
@@ -149,7 +157,11 @@ class BranchEnv(IntersectionEnv):
         if not self._starting:  # starting: the saved state replaces whatever would be simulated
             super()._advance_until_agents()
 
-    def branch(self, state_file: Path, state: EpisodeState, actions: dict[str, int], horizon_s: float) -> Branch:
+    def branch(
+        self, state_file: Path, state: EpisodeState, actions: dict[str, int] | None, plan: Plan, horizon_s: float
+    ) -> Branch:
+        """One candidate from the saved state: `actions` at the first step (None: those of `plan`),
+        then `plan` executed through the resolver (() : the resolver alone)."""
         # A fresh SUMO per branch: loading a state into a simulation that has run past its time
         # inserts route-file vehicles twice (measured: 55 vehicles against the real 50 after 20 s);
         # a start costs about as much as a load.
@@ -159,12 +171,13 @@ class BranchEnv(IntersectionEnv):
         self.sim.load_state(state_file)
         self.reader.subscribe(self.sim.vehicle_ids())  # SUMO drops subscriptions on loading
         self._restore(state)
+        self.state.order_plan = plan
         t0 = self.sim.time_s()
         self.state.end_s = min(state.end_s, t0 + horizon_s)
         self._total_s, self._arrived = 0.0, 0
-        self.step(actions)
+        self.step(self.plan_actions() if actions is None else actions)
         while not self.done:
-            self.step(dict.fromkeys(self.agents, GO))
+            self.step(self.plan_actions())
         return Branch(self._total_s, self._arrived, self.sim.time_s() - t0, self.counters.locked_up)
 
     def _restore(self, state: EpisodeState) -> None:
@@ -200,7 +213,8 @@ def _serve(conn, cfg: Config, scn: scenario.Scenario, ssm: bool, out_dir: str) -
             break
         state_file, state, candidates, horizon_s = msg
         try:
-            conn.send(("ok", [env.branch(Path(state_file), state, c, horizon_s) for c in candidates]))
+            branches = [env.branch(Path(state_file), state, actions, plan, horizon_s) for actions, plan in candidates]
+            conn.send(("ok", branches))
         except Exception as err:
             conn.send(("error", f"{type(err).__name__}: {err}"))
     env.close()
@@ -220,7 +234,12 @@ class _Worker:
         self._receive("start")
 
     def run(
-        self, state_file: Path, state: EpisodeState, candidates: list[dict[str, int]], horizon_s: float, time_s: float
+        self,
+        state_file: Path,
+        state: EpisodeState,
+        candidates: list[tuple[dict[str, int] | None, Plan]],
+        horizon_s: float,
+        time_s: float,
     ) -> list[Branch]:
         self.conn.send((str(state_file), state, candidates, horizon_s))
         return self._receive(f"t = {time_s:g} s")

@@ -20,6 +20,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -37,6 +38,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -100,6 +102,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -117,6 +120,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -179,6 +183,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -196,6 +201,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -264,6 +270,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -281,6 +288,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
@@ -340,6 +348,7 @@ stages:
       - hgrl/__init__.py
       - hgrl/atomic.py
       - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
       - hgrl/baselines/planner.py
       - hgrl/baselines/rules.py
       - hgrl/baselines/wang.py
@@ -357,6 +366,7 @@ stages:
       - hgrl/env/faults.py
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
       - hgrl/env/planning.py
       - hgrl/env/resolver.py
       - hgrl/env/reward.py
