@@ -59,6 +59,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -74,6 +75,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -135,6 +137,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -150,6 +153,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -214,6 +218,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -229,6 +234,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -293,6 +299,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -308,6 +315,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -368,6 +376,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -383,6 +392,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -443,6 +453,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -458,6 +469,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -519,6 +531,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -534,6 +547,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -596,6 +610,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -611,6 +626,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -654,6 +670,85 @@ stages:
       - data/logs/${item.intersection}-p${item.penetration}-hgrl_planner:
           cache: false
 
+  train_hgrl_order:  # beyond the paper: HGRL's network choosing each agent's priority level in the resolver's order
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${hgrl_order.penetrations}
+    cmd: python -m pipeline.train --method hgrl_order --intersection ${item.intersection} --penetration ${item.penetration} --out data/policies/${item.intersection}-p${item.penetration}-hgrl_order --logs data/logs/${item.intersection}-p${item.penetration}-hgrl_order --state data/runs/train/${item.intersection}-p${item.penetration}-hgrl_order
+    deps:
+      - scenarios
+      - pipeline/__init__.py
+      - pipeline/train.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/ordering.py
+      - hgrl/env/reader.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
+      - hgrl/learn/plateau.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+    params:
+      - scale
+      - train
+      - smoke
+      - sumo
+      - scenario.demand_vph
+      - scenario.turning_ratios
+      - scenario.junction_type
+      - vehicles
+      - env
+      - resolver
+      - faults
+      - reward
+      - graph
+      - episode.warmup_s
+      - episode.drain_max_s
+      - model
+      - ppo
+      - team
+      - hgrl_order
+    outs:
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl_order:
+          cache: false
+      - data/logs/${item.intersection}-p${item.penetration}-hgrl_order:
+          cache: false
+
   evaluate_hgrl:
     matrix:
       intersection: ${scenario.intersections}
@@ -680,6 +775,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -696,6 +792,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -755,6 +852,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -771,6 +869,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -829,6 +928,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -845,6 +945,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -903,6 +1004,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -919,6 +1021,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -977,6 +1080,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -993,6 +1097,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1051,6 +1156,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1067,6 +1173,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1125,6 +1232,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1141,6 +1249,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1200,6 +1309,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1216,6 +1326,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1249,6 +1360,84 @@ stages:
       - data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv:
           cache: false
 
+  evaluate_hgrl_order:  # beyond the paper: HGRL (order), at its cells
+    matrix:
+      intersection: ${scenario.intersections}
+      penetration: ${hgrl_order.penetrations}
+    cmd: python -m pipeline.evaluate --controller hgrl_order --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_order --out data/eval/${item.intersection}-p${item.penetration}-hgrl_order.csv
+    deps:
+      - data/scenarios
+      - data/policies/${item.intersection}-p${item.penetration}-hgrl_order
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/ordering.py
+      - hgrl/env/reader.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
+      - hgrl/env/planning.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/evaluation.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/ray_pool.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - hgrl/study.py
+    params:
+      - train.seeds
+      - scale
+      - smoke
+      - sumo
+      - scenario
+      - vehicles
+      - env
+      - resolver
+      - faults
+      - reward
+      - graph
+      - episode
+      - eval
+      - ablation
+      - safety
+      - hgrl_order
+    outs:
+      - data/eval/${item.intersection}-p${item.penetration}-hgrl_order.csv:
+          cache: false
+
   evaluate_baseline:
     matrix:
       intersection: ${scenario.intersections}
@@ -1274,6 +1463,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1290,6 +1480,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1348,6 +1539,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1364,6 +1556,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1422,6 +1615,7 @@ stages:
       - hgrl/env/features.py
       - hgrl/env/lookahead.py
       - hgrl/env/order_plan.py
+      - hgrl/env/ordering.py
       - hgrl/env/planning.py
       - hgrl/env/reader.py
       - hgrl/env/resolver.py
@@ -1434,6 +1628,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1498,6 +1693,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1514,6 +1710,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1572,6 +1769,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1588,6 +1786,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1650,6 +1849,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1666,6 +1866,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
@@ -1787,6 +1988,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -1802,6 +2004,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py

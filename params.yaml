@@ -222,8 +222,10 @@ order_planner:                  # beyond the paper: the order planner (controlle
                                 # clairvoyant reference: it searches the passing order of the platoons in view by
                                 # branch and bound over a crossing-time model and checks the best orders in the lookahead
   horizon_s: 60.0               # each candidate order simulated this far ahead [s], executed until its platoons passed
-  top_k: 3                      # the model's best orders checked in the lookahead, beside the plan being executed and
-                                # no plan (the resolver under the cell's best order rule); 0: that rule alone
+  top_k: 3                      # the model's best orders checked in the lookahead, beside the choice being executed and
+                                # no plan (the resolver under the cell's best order rule); 0 and rules off: that rule alone
+  rules: true                   # the resolver under each other order rule of resolver.order checked too (a rollout
+                                # over several base policies: in its lookahead never worse than the best of them)
   max_platoons: 6               # the branching limit: the platoons ordered (the first to arrive); the rest pass after
   platoon_gap_s: 3.0            # a lane's next vehicle arriving this much later than the last starts a new platoon [s]
   headway_s: 2.0                # the crossing-time model: a lane's vehicles cross its line at least this far apart [s]
@@ -232,6 +234,11 @@ order_planner:                  # beyond the paper: the order planner (controlle
   replan_max_s: 10.0            # and at the latest this long after the last plan [s]
   penetrations: [1.0, 0.7]      # its evaluate_order_planner stages: these rates (of best_order.penetrations) on every
                                 # intersection of `scenario`, under the passing order select_order chose for the cell
+hgrl_order:                     # beyond the paper: HGRL (order), HGRL's network choosing each agent's priority level in
+                                # place of Stop/Go; every agent asks Go, the resolver admits the highest level first
+  levels: 3                     # priority levels per agent (the resolver's own order among equal levels)
+  team_reward: true             # trained with reward.w_team = team.w_team (alone, every agent would want to go first)
+  penetrations: [1.0, 0.7]      # its stages train_hgrl_order, evaluate_hgrl_order: these rates on every intersection
 hgrl_planner:                   # beyond the paper: HGRL's network taught by the planner (DAgger), then PPO from there
   intersections: [II]           # its cells (stages train_hgrl_planner, evaluate_hgrl_planner): these intersections of
   penetrations: [1.0]           # `scenario` at these rates of planner.penetrations (II: where the planner beats the resolver)

@@ -18,9 +18,9 @@ train.plateau_action_tol, eval.seeds, planner.penetrations).
 What the code does hold is the checkpoint layout, which is not the user's to choose. A run's
 config as written in its checkpoint (`Config.to_dict`) leaves out `runtime`, and each key beyond
 the paper while it is at the paper's setting (`faults` off, `graph.hdv_nodes` off, the `hdv`
-cells, `planner`, `order_planner`, `hgrl_planner`), so that the checkpoints of the paper's setting keep their
-bytes. Those keys carry that setting as their model default: it is what their absence means (a
-checkpoint, or a params file written from one, reads back to the same Config) and what
+cells, `planner`, `order_planner`, `hgrl_order`, `hgrl_planner`), so that the checkpoints of the
+paper's setting keep their bytes. Those keys carry that setting as their model default: it is
+what their absence means (a checkpoint, or a params file written from one, reads back to the same Config) and what
 `to_dict` compares with. It is fixed by the checkpoints already written, not by params.yaml,
 which may set these keys to anything (its planner.penetrations is not the layout's). The keys
 that an earlier layout lacked are filled by `from_dict` from ADDED, next to RENAMED and RETIRED.
@@ -435,6 +435,8 @@ class OrderPlannerConfig(_Section):
     horizon_s: float = Field(60.0, ge=10, allow_inf_nan=False, description="an order's cost shows over tens of s")
     # orders of the crossing-time model checked in the lookahead besides the rule's own; 0: the rule alone
     top_k: int = Field(3, ge=0, le=24)
+    # each other passing order rule (resolver.order's) checked in the lookahead too
+    rules: bool = True
     # the branching limit: platoons ordered (the first to arrive); the rest pass after them
     max_platoons: int = Field(6, ge=1, le=10, description="10! orders bound the search")
     platoon_gap_s: float = Field(3.0, gt=0)  # a lane's next arrival later than this starts a new platoon [s]
@@ -453,6 +455,18 @@ class OrderPlannerConfig(_Section):
         if self.replan_s > self.replan_max_s:
             raise _Invalid("replan_s", f"must be <= replan_max_s ({self.replan_max_s:g}), got {self.replan_s:g}")
         return self
+
+
+class HgrlOrderConfig(_Section):
+    """The `hgrl_order` method (beyond the paper): HGRL's network with a head that gives each agent
+    a priority level in place of Stop/Go; every agent asks Go and the resolver admits the requests
+    in the order of the levels, its own order among equal ones (hgrl.env.ordering). Trained by PPO
+    (`ppo`) at these penetrations of every intersection. Its defaults are the checkpoint layout
+    (module docstring)."""
+
+    levels: int = Field(3, ge=2, le=8, description="a level per rank of a step's few conflicting requests")
+    team_reward: bool = True  # trained with reward.w_team = team.w_team (the cost it puts on the others)
+    penetrations: ListOf[Penetration] = Field((1.0, 0.7), min_length=1)
 
 
 class HgrlPlannerConfig(_Section):
@@ -655,6 +669,7 @@ class Config(_Section):
     faults: FaultsConfig = Field(default_factory=FaultsConfig)
     planner: PlannerConfig = Field(default_factory=PlannerConfig)
     order_planner: OrderPlannerConfig = Field(default_factory=OrderPlannerConfig)
+    hgrl_order: HgrlOrderConfig = Field(default_factory=HgrlOrderConfig)
     hgrl_planner: HgrlPlannerConfig = Field(default_factory=HgrlPlannerConfig)
     # default | quick | smoke (params.yaml's section of that name applied by `load`); unset: default
     scale: Literal[*SCALES] = "default"
@@ -695,6 +710,12 @@ class Config(_Section):
             if pen not in self.scenario.penetrations:
                 raise _Invalid(
                     "order_planner.penetrations",
+                    f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
+                )
+        for pen in self.hgrl_order.penetrations:  # its stages train and evaluate on the scenarios stage's files
+            if pen not in self.scenario.penetrations:
+                raise _Invalid(
+                    "hgrl_order.penetrations",
                     f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
                 )
         taught = self.hgrl_planner
@@ -753,6 +774,8 @@ class Config(_Section):
             d.pop("planner")
         if self.order_planner == OrderPlannerConfig():
             d.pop("order_planner")
+        if self.hgrl_order == HgrlOrderConfig():
+            d.pop("hgrl_order")
         if self.hgrl_planner == HgrlPlannerConfig():
             d.pop("hgrl_planner")
         return d

@@ -34,9 +34,10 @@ VARIANTS: dict[str, Variant] = {
     "hgrl": Variant("heterogeneous", "gat", True),
 }
 # Beyond the paper (SPEC section 9): HGRL's network trained with the cooperative reward term, with
-# the HDVs near the junction as a second node type of its graph, and taught by the lookahead
-# planner (imitation with DAgger, then PPO).
-EXTENSIONS = ("hgrl_team", "hgrl_hdv", "hgrl_planner")
+# the HDVs near the junction as a second node type of its graph, taught by the lookahead
+# planner (imitation with DAgger, then PPO), and choosing each agent's priority level in the
+# resolver's passing order in place of Stop/Go (HGRL (order)).
+EXTENSIONS = ("hgrl_team", "hgrl_hdv", "hgrl_planner", "hgrl_order")
 # Learned baselines (SPEC section 7), trained by the same command with their own learners; and,
 # beyond the paper, Yan's formulation trained by PPO with a critic (`yan_ppo`).
 LEARNED_BASELINES = ("wang", "yan", "yan_ppo")
@@ -68,6 +69,7 @@ LABELS = {
     "hgrl_team": "HGRL + team reward",
     "hgrl_hdv": "HGRL + HDV nodes",
     "hgrl_planner": "HGRL (planner-taught)",
+    "hgrl_order": "HGRL (order)",
     "drl": "DRL",
     "gnn": "GNN",
     "grl": "GRL",

@@ -126,6 +126,7 @@ class ModelDims:
     top_k: int = 4
     gat_heads: int = 1
     hdv_nodes: bool = False  # the graph holds the HDVs near the junction as nodes (graph.hdv_nodes)
+    actions: int = 2  # the actor's outputs per agent: Stop/Go; HGRL (order): its priority levels
 
     @classmethod
     def from_config(cls, cfg: Config, obs_dim: int) -> ModelDims:
@@ -175,7 +176,9 @@ class ActorCritic(nn.Module):
             self.project = nn.Linear(h, dims.attention_dim)  # "a fully connected layer instead"
         # FC 64 then the heads; actor and critic each have their own FC layer so the value
         # regression does not swamp the policy gradient in the shared layers below
-        self.actor = nn.Sequential(nn.Linear(2 * dims.attention_dim, dims.fc_dim), nn.Tanh(), nn.Linear(dims.fc_dim, 2))
+        self.actor = nn.Sequential(
+            nn.Linear(2 * dims.attention_dim, dims.fc_dim), nn.Tanh(), nn.Linear(dims.fc_dim, dims.actions)
+        )
         self.critic = nn.Sequential(
             nn.Linear(2 * dims.attention_dim, dims.fc_dim), nn.Tanh(), nn.Linear(dims.fc_dim, 1)
         )
@@ -243,7 +246,7 @@ class ActorCritic(nn.Module):
         return h, extras
 
     def forward(self, g: GraphBatch | StepGraph) -> tuple[torch.Tensor, torch.Tensor, dict]:
-        """Logits (A, 2) and values (A,) of the agent nodes, in node order."""
+        """Logits (A, dims.actions) and values (A,) of the agent nodes, in node order."""
         if isinstance(g, StepGraph):
             h, extras = self.encode_dense(g)
             n = h.size(0)

@@ -23,7 +23,8 @@ the paper prints HGRL in; and in every cell our rows have the planner in (a clai
 reference), the planner below the resolver alone, HGRL below the planner, and HGRL taught by the
 planner (`hgrl_planner`) below the resolver alone and below the planner where its rows exist;
 the order planner below the resolver alone, below the resolver under the best order rule and below
-the planner, and HGRL below the order planner, where both rows exist.
+the planner, and HGRL below the order planner; HGRL (order) below the resolver alone, the best order
+rule and both planners; where both rows exist.
 """
 
 from __future__ import annotations
@@ -82,6 +83,10 @@ PLANNER_LINES = (
     ("order_planner", "resolver_best"),
     ("order_planner", "planner"),
     ("hgrl", "order_planner"),
+    ("hgrl_order", "resolver"),
+    ("hgrl_order", "resolver_best"),
+    ("hgrl_order", "planner"),
+    ("hgrl_order", "order_planner"),
 )
 NOT_COMPARABLE = "not comparable"
 VERDICTS = ("holds", "does not hold", "undecided", NOT_COMPARABLE)
@@ -471,7 +476,7 @@ SECTIONS = {
     "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction; the "
     "planner (a clairvoyant reference) against the resolver alone, HGRL against the planner, HGRL taught by "
     "the planner against both; the order planner against the resolver, the best order rule and the planner, "
-    "HGRL against the order planner",
+    "HGRL against the order planner, HGRL (order) against the resolver, the best order rule and both planners",
 }
 
 
@@ -518,7 +523,9 @@ METHOD = (
     "of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, and the order "
     "planner (its search over the passing order of the platoons in view, also clairvoyant) against the resolver "
     "alone, the resolver under the best order rule (Planner (order) < Resolver (best order)) and the planner, "
-    "and HGRL against it, where both rows exist. Note: why a row is not comparable.\n"
+    "and HGRL against it, and HGRL (order) (HGRL's network choosing each agent's priority level in the resolver's "
+    "order) against the resolver alone, the best order rule and both planners, where both rows exist. "
+    "Note: why a row is not comparable.\n"
 )
 
 

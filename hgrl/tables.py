@@ -21,8 +21,8 @@ AT_FULL_PENETRATION = ("tl", "notl", "notl_allway", "yan", "yan_ppo", "hgrl_team
 # rates it was trained for (params.yaml `hdv`), the planner at the cells of its `evaluate_planner`
 # stages (a clairvoyant reference, methods.CLAIRVOYANT), HGRL taught by the planner at its cells
 # (params.yaml `hgrl_planner`), the resolver under its best passing order at `best_order.penetrations`,
-# the order planner at `order_planner.penetrations`.
-AT_SOME_RATES = ("hgrl_hdv", "planner", "hgrl_planner", "resolver_best", "order_planner")
+# the order planner at `order_planner.penetrations`, HGRL (order) at `hgrl_order.penetrations`.
+AT_SOME_RATES = ("hgrl_hdv", "planner", "hgrl_planner", "resolver_best", "order_planner", "hgrl_order")
 AT_A_RATE = (*AT_EVERY_RATE, *AT_SOME_RATES)
 ABLATION = tuple(VARIANTS)  # paper Table 6 order: DRL, GNN, GRL, GRL_A, GRL_SAT, HGRL
 # Rows of Tables 3 and 4, and the rows that belong to Table 6 only; any other controller with

@@ -51,6 +51,7 @@ FIRST_LOOK = {
     "planner": {"horizon_s": 5.0, "penetrations": [1.0]},
     "best_order": {"penetrations": [1.0], "episodes_per_seed": 1},
     "order_planner": {"horizon_s": 10.0, "penetrations": [1.0]},
+    "hgrl_order": {"penetrations": [1.0]},
 }
 
 

@@ -185,7 +185,7 @@ def test_a_field_added_to_the_episode_state_travels_through_the_lookahead(cfg, b
 
     branch = BranchEnv(cfg, scn, tmp_path / "branch")
     try:
-        branch.branch(state_file, exported, dict.fromkeys(exported.agents, GO), (), horizon_s=2.0)
+        branch.branch(state_file, exported, dict.fromkeys(exported.agents, GO), (None, ()), horizon_s=2.0)
         restored = branch.state
         assert isinstance(restored, _ExtendedState) and restored.probe == ["travels"]
         assert restored.finished >= exported.finished and restored.end_s <= exported.end_s

@@ -210,7 +210,7 @@ LAYERS = [
         "hgrl.env.reader",
         "hgrl.env.execution",
     ),
-    ("hgrl.env.core", "hgrl.env.lookahead"),
+    ("hgrl.env.core", "hgrl.env.lookahead", "hgrl.env.ordering"),
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
     ("hgrl.episode",),
     (
@@ -230,6 +230,7 @@ LAYERS = [
         "hgrl.learn.reinforce",
         "hgrl.learn.dagger",
         "hgrl.learn.yan_ppo",
+        "hgrl.learn.order",
     ),
     ("hgrl.learn.registry",),
     ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),

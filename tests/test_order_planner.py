@@ -13,11 +13,11 @@ import pytest
 
 from hgrl.baselines.order_planner import OrderPlanner, crossing_model
 from hgrl.baselines.rules import ResolverOnly
-from hgrl.config import ConfigError
+from hgrl.config import RESOLVER_ORDERS, ConfigError
 from hgrl.controllers import make_controller
 from hgrl.env import order_plan, planning
 from hgrl.env.lookahead import LookaheadFailed, branch_score
-from hgrl.env.order_plan import CrossingModel, PlannedPlatoon
+from hgrl.env.order_plan import NO_PLAN, CrossingModel, PlannedPlatoon
 from hgrl.env.resolver import passing_order, resolve
 from hgrl.env.state import GO, STOP, Snapshot, VehicleState
 from hgrl.episode import run_episode
@@ -219,8 +219,9 @@ def _episode(cfg, controller, scenario_dir, ssm=False):
 
 
 def test_rule_alone_reproduces_the_resolver_row(cfg, scenario_dir):
-    """top_k 0: no order but the rule's, so no lookahead, and the resolver's row under that rule."""
-    alone = cfg.replace("order_planner", top_k=0).replace("resolver", order="longest_queue")
+    """top_k 0 and no other rule: no choice but the rule's, so no lookahead, and the resolver's row
+    under that rule."""
+    alone = cfg.replace("order_planner", top_k=0, rules=False).replace("resolver", order="longest_queue")
     row = _episode(alone, OrderPlanner(alone, "I", scenario_dir), scenario_dir, ssm=True)
     ref = _episode(alone, ResolverOnly(), scenario_dir, ssm=True)
     assert {k: v for k, v in row.items() if k not in (*PLANNER_METRICS, "controller")} == {
@@ -234,14 +235,14 @@ class _Scored(OrderPlanner):
 
     def plan(self, env):
         self.choices = getattr(self, "choices", [])
-        plans = self.candidates(env)
-        if len(plans) == 1:
-            return plans[0]
-        scores = [branch_score(b) for b in env.lookahead_plans(plans, env.cfg.order_planner.horizon_s)]
+        choices = self.candidates(env)
+        if len(choices) == 1:
+            return choices[0]
+        scores = [branch_score(b) for b in env.lookahead_plans(choices, env.cfg.order_planner.horizon_s)]
         k = planning.best(scores)
         env.record_choice(k)
-        self.choices.append((plans, scores, k))
-        return plans[k]
+        self.choices.append((choices, scores, k))
+        return choices[k]
 
 
 def test_order_planner_never_worse_than_the_rule_in_its_lookahead_and_deterministic(cfg, scenario_dir):
@@ -249,8 +250,12 @@ def test_order_planner_never_worse_than_the_rule_in_its_lookahead_and_determinis
     planner = _Scored(short, "I", scenario_dir)
     row = _episode(short, planner, scenario_dir)
     assert planner.choices and row["planner_branches"] == len(planner.choices)
-    for plans, scores, k in planner.choices:
-        assert plans[0] == () and all(plans[1:]) and scores[k] <= scores[0]
+    rules = [r for r in RESOLVER_ORDERS if r != short.resolver.order]
+    for choices, scores, k in planner.choices:
+        assert choices[0] == NO_PLAN and scores[k] == min(scores) <= scores[0]
+        assert choices[1 : 1 + len(rules)] == [(r, ()) for r in rules]  # each other rule alone
+        assert all(plan for _, plan in choices[1 + len(rules) :])  # then plans
+        assert len(set(choices)) == len(choices)
     assert row["planner_changed"] == sum(k != 0 for _, _, k in planner.choices) > 0
     assert row["collisions"] == 0 and row["locked_up"] == 0
     again = _episode(short, OrderPlanner(short, "I", scenario_dir), scenario_dir)

@@ -63,6 +63,12 @@ def expected_stages(params: dict) -> set[str]:
     out |= {f"evaluate_planner@{x}-{p}" for x in xs for p in params["planner"]["penetrations"]}
     out |= {f"{k}@{x}-{p}" for k in ("select_order", "evaluate_resolver_best") for x in xs for p in best_rates(params)}
     out |= {f"evaluate_order_planner@{x}-{p}" for x in xs for p in params["order_planner"]["penetrations"]}
+    out |= {
+        f"{k}_hgrl_order@{x}-{p}"
+        for k in ("train", "evaluate")
+        for x in xs
+        for p in params["hgrl_order"]["penetrations"]
+    }
     return out
 
 
@@ -85,7 +91,11 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2
+    assert (
+        len(listed)
+        == len(set(listed))
+        == 4 + 2 * (2 * 12 + 2 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2 + 2 * 2 * 2
+    )
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -104,10 +114,10 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
-    assert set(kinds) == every and len(every) == 26
+    assert set(kinds) == every and len(every) == 28
     # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
-    assert len(listed) == len(every) + 2 == 28
+    assert len(listed) == len(every) + 2 == 30
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
     assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.max_iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
@@ -138,6 +148,7 @@ REDUCED = {
     "hgrl_planner": {"imitation_updates": 1},  # then one PPO update (ppo.iterations)
     "best_order": {"penetrations": [1.0], "episodes_per_seed": 1},
     "order_planner": {"horizon_s": 10.0, "penetrations": [1.0]},
+    "hgrl_order": {"penetrations": [1.0]},
     "robustness": {
         "intersection": "II",
         "penetrations": [1.0],

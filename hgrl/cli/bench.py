@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from hgrl import config, scenario
+from hgrl.baselines.order_planner import OrderPlanner
 from hgrl.baselines.planner import Planner
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.cli.common import act_on_one_thread
@@ -301,9 +302,9 @@ class _ProbeEnv(PlannerEnv):
             (self.sim.time_s(), self.sim.vehicle_count() + self.sim.pending_count(), self.sim.arrived_number())
         )
 
-    def lookahead(self, candidates):
+    def _simulate(self, candidates, horizon_s):
         start = time.perf_counter()
-        branches = super().lookahead(candidates)
+        branches = super()._simulate(candidates, horizon_s)
         self.timings.append((len(candidates), time.perf_counter() - start))
         self.probes.append((self.snapshot.time_s, branches))
         return branches
@@ -324,6 +325,24 @@ class _Probe(Planner):
         return candidates[0]
 
 
+class _OrderProbe(OrderPlanner):
+    """Plans where the order planner would and simulates every candidate order ahead, but
+    executes no plan: the real episode is the resolver's, the truth of its lookahead of no plan."""
+
+    name = "resolver"
+    env_class = _ProbeEnv
+
+    def plan(self, env):
+        self.env = env
+        plans = self.candidates(env)
+        if len(plans) > 1:
+            env.lookahead_plans(plans, env.cfg.order_planner.horizon_s)
+        return ()
+
+
+PROBES = {"planner": _Probe, "order_planner": _OrderProbe}
+
+
 def bench_planner(
     cfg: config.Config,
     intersection: str,
@@ -332,12 +351,14 @@ def bench_planner(
     seed: int,
     horizon_s: float | None,
     state_args: tuple[str, ...] | None = None,
+    controller: str = "planner",
 ) -> dict:
-    """The lookahead of the resolver's own action against the real continuation of the same
-    (resolver) episode, over the same window: total vehicle-seconds and arrivals; the spread of
-    the candidates' scores it has to tell apart; and what a lookahead costs."""
+    """The lookahead of the resolver's own action (the planner's first candidate, or the order
+    planner's: no plan) against the real continuation of the same (resolver) episode, over the
+    same window: total vehicle-seconds and arrivals; the spread of the candidates' scores it has
+    to tell apart; and what a lookahead costs."""
     with tempfile.TemporaryDirectory() as tmp:
-        probe = _Probe(cfg, intersection, Path(tmp) / "scn")
+        probe = PROBES[controller](cfg, intersection, Path(tmp) / "scn")
         if state_args is not None:
             probe.env_class = type("ProbeEnv", (_ProbeEnv,), {"state_args": state_args})
         start = time.perf_counter()
@@ -385,7 +406,8 @@ def bench_planner(
         "resolver_decisions_per_s": ref["decisions"] / resolver_wall,
         "ms_per_candidate": 1e3 * look_wall / cands if cands else math.nan,
         "ms_per_lookahead_s": 1e3 * look_wall / row["lookahead_sim_s"] if cands else math.nan,
-        "horizon_s": cfg.planner.horizon_s,
+        "horizon_s": cfg.order_planner.horizon_s if controller == "order_planner" else cfg.planner.horizon_s,
+        "controller": controller,
     }
 
 
@@ -571,6 +593,7 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--seed", type=int, default=100)
     q.add_argument("--horizon-s", type=float, default=None, help="demand horizon (default episode.horizon_s)")
     q.add_argument("--state", choices=("precise", "default"), default="precise", help="SUMO's state-saving options")
+    q.add_argument("--controller", choices=tuple(PROBES), default="planner", help="whose lookahead")
     q.add_argument("--params", default="params.yaml")
     g = sub.add_parser("pg-noise", help="Yan's policy gradient: cosine between the gradients of two half-batches")
     g.add_argument("--intersection", default="I")
@@ -709,11 +732,12 @@ def main(argv: list[str] | None = None) -> int:
                 args.seed,
                 args.horizon_s,
                 None if args.state == "precise" else (),
+                args.controller,
             )
         except ConfigError as err:
             print(f"error: {err}", file=sys.stderr)
             return 2
-        print(f"planner lookahead on {r['scenario']}, horizon {r['horizon_s']:g} s, state {args.state}")
+        print(f"{r['controller']} lookahead on {r['scenario']}, horizon {r['horizon_s']:g} s, state {args.state}")
         print(
             f"  {r['lookaheads']} lookaheads, {r['candidates']} candidates simulated; "
             f"real run unchanged: {r['real_unchanged']}"

@@ -29,11 +29,12 @@ class ExecutionLayer:
         return resolve(actions, acting, snap, self.conflicts, self.movement_lane, committed, entering, order)
 
     def priority(self, snap: Snapshot) -> Priority:
-        """The resolver's passing order at this snapshot: `resolver.order`, under the order
-        planner's plan while one is executed (`hgrl.env.order_plan.plan_priority`)."""
-        r = self.cfg.resolver
-        base = passing_order(r.order, snap, self.movement_lane, self.state.zone_entry_s, r.platoon_m)
-        return plan_priority(self.state.order_plan, base)
+        """The resolver's passing order at this snapshot: `resolver.order` (or the rule the order
+        planner chose), under the order planner's plan while one is executed
+        (`hgrl.env.order_plan.plan_priority`)."""
+        r, s = self.cfg.resolver, self.state
+        base = passing_order(s.order_rule or r.order, snap, self.movement_lane, s.zone_entry_s, r.platoon_m)
+        return plan_priority(s.order_plan, base)
 
     def plan_actions(self) -> dict[str, int]:
         """The current agents' actions that execute the order planner's plan (every agent Go

@@ -22,7 +22,7 @@ from hgrl import scenario
 from hgrl.config import Config, ConfigError
 from hgrl.env import planning
 from hgrl.env.core import IntersectionEnv
-from hgrl.env.order_plan import Plan
+from hgrl.env.order_plan import NO_PLAN, Choice
 from hgrl.env.state import EpisodeState, StepCounters
 from hgrl.sim import LOAD_ARGS, SPEED_MODE_STOP, STATE_ARGS
 
@@ -103,15 +103,16 @@ class PlannerEnv(IntersectionEnv):
     def lookahead(self, candidates: list[dict[str, int]]) -> list[Branch]:
         """Each candidate simulated `planner.horizon_s` ahead from the current state, the resolver
         alone after its first decision step."""
-        return self._simulate([(c, ()) for c in candidates], self.cfg.planner.horizon_s)
+        return self._simulate([(c, NO_PLAN) for c in candidates], self.cfg.planner.horizon_s)
 
-    def lookahead_plans(self, plans: list[Plan], horizon_s: float) -> list[Branch]:
-        """Each passing order of platoons simulated `horizon_s` ahead from the current state,
-        executed through the resolver as the real episode would execute it (`plan_actions`) until
-        its platoons have passed, the resolver alone after that (the order planner's lookahead)."""
-        return self._simulate([(None, p) for p in plans], horizon_s)
+    def lookahead_plans(self, choices: list[Choice], horizon_s: float) -> list[Branch]:
+        """Each of the order planner's choices (a passing order of platoons under an order rule)
+        simulated `horizon_s` ahead from the current state, executed through the resolver as the
+        real episode would execute it (`plan_actions`): the plan until its platoons have passed,
+        the resolver alone under the rule after that (the order planner's lookahead)."""
+        return self._simulate([(None, c) for c in choices], horizon_s)
 
-    def _simulate(self, candidates: list[tuple[dict[str, int] | None, Plan]], horizon_s: float) -> list[Branch]:
+    def _simulate(self, candidates: list[tuple[dict[str, int] | None, Choice]], horizon_s: float) -> list[Branch]:
         if self.sim is None or self.done:
             raise RuntimeError("lookahead: no running episode")
         if self._worker is None:
@@ -158,10 +159,10 @@ class BranchEnv(IntersectionEnv):
             super()._advance_until_agents()
 
     def branch(
-        self, state_file: Path, state: EpisodeState, actions: dict[str, int] | None, plan: Plan, horizon_s: float
+        self, state_file: Path, state: EpisodeState, actions: dict[str, int] | None, choice: Choice, horizon_s: float
     ) -> Branch:
-        """One candidate from the saved state: `actions` at the first step (None: those of `plan`),
-        then `plan` executed through the resolver (() : the resolver alone)."""
+        """One candidate from the saved state: `actions` at the first step (None: those of
+        `choice`), then `choice` executed through the resolver (NO_PLAN: the resolver alone)."""
         # A fresh SUMO per branch: loading a state into a simulation that has run past its time
         # inserts route-file vehicles twice (measured: 55 vehicles against the real 50 after 20 s);
         # a start costs about as much as a load.
@@ -171,7 +172,7 @@ class BranchEnv(IntersectionEnv):
         self.sim.load_state(state_file)
         self.reader.subscribe(self.sim.vehicle_ids())  # SUMO drops subscriptions on loading
         self._restore(state)
-        self.state.order_plan = plan
+        self.state.order_rule, self.state.order_plan = choice
         t0 = self.sim.time_s()
         self.state.end_s = min(state.end_s, t0 + horizon_s)
         self._total_s, self._arrived = 0.0, 0
@@ -213,7 +214,7 @@ def _serve(conn, cfg: Config, scn: scenario.Scenario, ssm: bool, out_dir: str) -
             break
         state_file, state, candidates, horizon_s = msg
         try:
-            branches = [env.branch(Path(state_file), state, actions, plan, horizon_s) for actions, plan in candidates]
+            branches = [env.branch(Path(state_file), state, a, choice, horizon_s) for a, choice in candidates]
             conn.send(("ok", branches))
         except Exception as err:
             conn.send(("error", f"{type(err).__name__}: {err}"))
@@ -237,7 +238,7 @@ class _Worker:
         self,
         state_file: Path,
         state: EpisodeState,
-        candidates: list[tuple[dict[str, int] | None, Plan]],
+        candidates: list[tuple[dict[str, int] | None, Choice]],
         horizon_s: float,
         time_s: float,
     ) -> list[Branch]:

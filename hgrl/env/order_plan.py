@@ -23,6 +23,10 @@ from hgrl.env.state import GO, SPEED_LIMIT_MPS, STOP, Snapshot
 # tuple of them, the first to pass first; () is no plan (the resolver's own order).
 Platoon = tuple[str, tuple[str, ...]]
 Plan = tuple[Platoon, ...]
+# What the order planner executes: a plan under a passing order rule of `resolver.order` (None: the
+# cell's own). (None, ()) is the resolver alone under its own order.
+Choice = tuple[str | None, Plan]
+NO_PLAN: Choice = (None, ())
 
 
 @dataclass(frozen=True)

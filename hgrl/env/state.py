@@ -79,8 +79,10 @@ class EpisodeState:
     # agent -> (speed mode, speed) last sent to SUMO (None: not sent), so a command is sent only when
     # it changes; SUMO keeps both until changed (its state files do not: a restored episode resends)
     commanded: dict[str, tuple[int | None, float | None]] = field(default_factory=dict)
-    # the order planner's passing order of platoons being executed (hgrl.env.order_plan; () none)
+    # the order planner's choice being executed (hgrl.env.order_plan): a passing order of platoons
+    # (() none) under a passing order rule (None: resolver.order)
     order_plan: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    order_rule: str | None = None
 
     def copy(self) -> EpisodeState:
         return copy.deepcopy(self)

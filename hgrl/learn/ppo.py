@@ -140,10 +140,17 @@ class GraphPolicyController(BaseController):
 
 
 def run_ppo_episode(
-    cfg: Config, model: ActorCritic, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
+    cfg: Config,
+    model: ActorCritic,
+    intersection: str,
+    penetration: float,
+    job: EpisodeJob,
+    scenario_dir: Path,
+    collector_class: type[RolloutCollector] = RolloutCollector,
 ) -> dict:
-    """One training episode sampled from the policy, with per-agent advantages."""
-    collector = RolloutCollector(model, torch.Generator().manual_seed(job.sample_seed))
+    """One training episode sampled from the policy, with per-agent advantages (`collector_class`:
+    the collector, and through it the environment, of the method)."""
+    collector = collector_class(model, torch.Generator().manual_seed(job.sample_seed))
     row = play(cfg, collector, intersection, penetration, job, scenario_dir)
     returns = add_advantages(
         collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda, cfg.ppo.reward_scale

@@ -18,10 +18,12 @@ from hgrl.baselines.yan import PolicyMLP, YanController, YanEnv
 from hgrl.config import Config
 from hgrl.env.core import IntersectionEnv
 from hgrl.env.features import obs_dim
+from hgrl.env.ordering import OrderEnv
 from hgrl.episode import Controller
 from hgrl.learn.dagger import DaggerLearner, run_dagger_episode
 from hgrl.learn.dqn import DQNLearner, float16_if_same_actions, q_network, run_dqn_episode
 from hgrl.learn.jobs import EpisodeJob
+from hgrl.learn.order import OrderController, order_dims, order_params, run_order_episode
 from hgrl.learn.ppo import GraphPolicyController, PPOLearner, run_ppo_episode
 from hgrl.learn.reinforce import ReinforceLearner, run_reinforce_episode
 from hgrl.learn.yan_ppo import YanActorCritic, YanPPOController, YanPPOLearner, run_yan_ppo_episode
@@ -131,6 +133,17 @@ METHODS: dict[str, Method] = {
         obs_dim=_graph_obs_dim,
         env_class=IntersectionEnv,
         configure=lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team) if cfg.hgrl_planner.team_reward else cfg,
+    ),
+    # HGRL's network choosing each agent's priority level in the resolver's order (hgrl.learn.order).
+    "hgrl_order": Method(
+        name="hgrl_order",
+        network=lambda cfg, dims: ActorCritic("hgrl", order_dims(cfg, dims)),
+        learner=lambda cfg, dims, seed: PPOLearner(cfg, "hgrl", order_dims(cfg, dims), seed),
+        episode=run_order_episode,
+        controller=lambda net, greedy: OrderController(net, greedy, name="hgrl_order"),
+        obs_dim=_graph_obs_dim,
+        env_class=OrderEnv,
+        configure=order_params,
     ),
     "wang": Method(
         name="wang",

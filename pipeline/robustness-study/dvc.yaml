@@ -34,6 +34,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -50,6 +51,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
@@ -116,6 +118,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -132,6 +135,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
@@ -197,6 +201,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -213,6 +218,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
@@ -284,6 +290,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -300,6 +307,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py
@@ -362,6 +370,7 @@ stages:
       - hgrl/env/__init__.py
       - hgrl/env/core.py
       - hgrl/env/execution.py
+      - hgrl/env/ordering.py
       - hgrl/env/reader.py
       - hgrl/env/faults.py
       - hgrl/env/features.py
@@ -378,6 +387,7 @@ stages:
       - hgrl/learn/dagger.py
       - hgrl/learn/dqn.py
       - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
       - hgrl/learn/plateau.py
       - hgrl/learn/policy.py
       - hgrl/learn/ppo.py

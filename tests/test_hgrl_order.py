@@ -1,0 +1,158 @@
+"""HGRL (order) (`hgrl.learn.order`, `hgrl.env.ordering`): the admitted set under any priority
+levels satisfies the resolver's invariant on random snapshots and the highest level goes first;
+equal levels reproduce the resolver's row; a short real training run is deterministic, its
+policy file drives the ordering environment; bad params and actions are refused."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from hgrl import checkpoint
+from hgrl.baselines.rules import ResolverOnly
+from hgrl.config import ConfigError
+from hgrl.controllers import make_controller
+from hgrl.env.ordering import OrderEnv, level_priority
+from hgrl.env.resolver import YIELD_PRIORITY, passing_order, resolve
+from hgrl.env.state import GO, Snapshot, VehicleState
+from hgrl.episode import BaseController, run_episode
+from hgrl.learn.order import OrderController
+from hgrl.learn.train import train
+from hgrl.methods import LABELS
+from tests.test_resolver import CMAP, LANE, MOVES, _vehicle
+
+pytestmark = pytest.mark.xdist_group("hgrl_order")  # one worker: the module's training, once
+
+HORIZON_S = 40.0  # demand of the short episodes [s]
+
+
+def test_levels_keep_the_resolver_invariant_on_random_snapshots():
+    rng = np.random.default_rng(7)
+    granted_total = 0
+    for _ in range(1500):
+        n = int(rng.integers(2, 14))
+        vehicles = {
+            f"v{k}": _vehicle(rng, str(rng.choice(MOVES)), bool(rng.random() < 0.2), bool(rng.random() < 0.8))
+            for k in range(n)
+        }
+        inbound = [v for v, st in vehicles.items() if st.inbound]
+        acting = [v for v in inbound if vehicles[v].is_cav]
+        committed = {a for a in acting if rng.random() < 0.2}
+        entering = {v for v in inbound if v not in acting and rng.random() < 0.3}
+        waits = {LANE[m]: float(rng.uniform(0, 60)) for m in MOVES}
+        snap = Snapshot(0.0, vehicles, dict.fromkeys(waits, 1), waits)
+        levels = {a: int(rng.integers(0, 3)) for a in acting}
+        base = passing_order("longest_wait", snap, LANE, {}, 50.0)
+        go = dict.fromkeys(acting, GO)
+        executed, reasons = resolve(go, acting, snap, CMAP, LANE, committed, entering, level_priority(levels, base))
+        blocking = {st.movement for st in vehicles.values() if st.in_box} | {
+            vehicles[v].movement for v in committed | entering
+        }
+        granted = [a for a in acting if executed[a] == GO and a not in committed]
+        for a in granted:
+            assert not CMAP[vehicles[a].movement] & blocking
+        for a, b in itertools.combinations(granted, 2):
+            assert vehicles[b].movement not in CMAP[vehicles[a].movement]
+        for a in acting:  # a request that yielded did so to a conflicting Go of at least its level
+            if reasons[a] == YIELD_PRIORITY:
+                assert any(
+                    vehicles[g].movement in CMAP[vehicles[a].movement] and levels[g] >= levels[a] for g in granted
+                )
+        granted_total += len(granted)
+    assert granted_total > 1000
+
+
+def test_the_higher_level_goes_first_and_equal_levels_keep_the_resolver_order():
+    def at(movement, dist, wait_lane):
+        return VehicleState(movement, True, 0.0, 0.0, 5.0, 0.0, LANE[movement], dist, 0.0, False, True)
+
+    vehicles = {"a": at("N-S", 20.0, 10.0), "b": at("E-S", 5.0, 0.0)}
+    waits = {lane: 0.0 for lane in LANE.values()} | {LANE["N-S"]: 10.0}
+    snap = Snapshot(0.0, vehicles, dict.fromkeys(waits, 0), waits)
+    base = passing_order("longest_wait", snap, LANE, {}, 50.0)
+    go = {"a": GO, "b": GO}
+
+    def admitted(levels):
+        executed, _ = resolve(go, ["a", "b"], snap, CMAP, LANE, set(), set(), level_priority(levels, base))
+        return {v for v, x in executed.items() if x == GO}
+
+    assert admitted({"a": 1, "b": 1}) == {"a"} == admitted({}) == admitted({"a": 0, "b": 0})  # the longer wait
+    assert admitted({"a": 0, "b": 2}) == {"b"}
+
+
+class _Level(BaseController):
+    """Every agent at one priority level."""
+
+    name = "level"
+    env_class = OrderEnv
+
+    def __init__(self, level: int):
+        self.level = level
+
+    def act(self, env):
+        return dict.fromkeys(env.agents, self.level)
+
+
+def _episode(cfg, controller, scenario_dir):
+    return run_episode(cfg, controller, "I", 1200, 1.0, 0, HORIZON_S, scenario_dir, ssm=False)[0]
+
+
+def test_equal_levels_reproduce_the_resolver_row(cfg, scenario_dir):
+    ref = _episode(cfg, ResolverOnly(), scenario_dir)
+    for level in (0, 2):
+        row = _episode(cfg, _Level(level), scenario_dir)
+        assert {k: v for k, v in row.items() if k != "controller"} == {
+            k: v for k, v in ref.items() if k != "controller"
+        }
+        assert row["resolver_diff_share"] == 0.0
+    with pytest.raises(ValueError, match=r"priority level of .* must be in \[0, 3\), got 3"):
+        _episode(cfg, _Level(3), scenario_dir)
+
+
+@pytest.mark.parametrize(
+    "changes, key",
+    [
+        ({"levels": 1}, "hgrl_order.levels"),
+        ({"levels": 9}, "hgrl_order.levels"),
+        ({"penetrations": [0.55]}, "hgrl_order.penetrations"),
+    ],
+)
+def test_bad_hgrl_order_params_name_the_key(cfg, changes, key):
+    with pytest.raises(ConfigError, match=rf"^{key}"):
+        cfg.replace("hgrl_order", **changes)
+
+
+@pytest.fixture(scope="module")
+def tiny(cfg):
+    """Two PPO updates of one 40 s episode each, in this process."""
+    tiny = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0).replace("train", min_updates=1)
+    return tiny.replace(
+        "ppo",
+        max_iterations=2,
+        workers=0,
+        episodes_per_update=1,
+        horizon_s=HORIZON_S,
+        update_epochs=2,
+        minibatches=2,
+        compile=False,
+    )
+
+
+def test_a_short_run_is_deterministic_and_its_policy_orders_the_resolver(tiny, tmp_path, scenario_dir):
+    scn = tmp_path / "scn"
+    a, b = tmp_path / "a", tmp_path / "b"
+    train(tiny, "I", 1.0, "hgrl_order", 0, a, scn, log=lambda s: None)
+    train(tiny, "I", 1.0, "hgrl_order", 0, b, scn, log=lambda s: None)
+    assert (a / checkpoint.LOG_FILE).read_bytes() == (b / checkpoint.LOG_FILE).read_bytes()
+    done = checkpoint.load(a)
+    assert done["complete"] and done["meta"]["config"]["reward"]["w_team"] == tiny.team.w_team  # the team reward
+    ctl = make_controller(tiny, "hgrl_order", a, "I", scenario_dir)
+    assert isinstance(ctl, OrderController) and ctl.env_class is OrderEnv
+    assert ctl.model.actor[2].out_features == tiny.hgrl_order.levels
+    row = _episode(tiny, ctl, scenario_dir)
+    assert row["controller"] == "hgrl_order" and 0.0 <= row["resolver_diff_share"] <= 1.0
+    assert row["collisions"] == 0 and row["locked_up"] == 0
+    assert _episode(tiny, make_controller(tiny, "hgrl_order", a, "I", scenario_dir), scenario_dir) == row
+    assert LABELS["hgrl_order"] == "HGRL (order)"
