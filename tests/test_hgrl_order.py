@@ -5,8 +5,6 @@ policy file drives the ordering environment; bad params and actions are refused.
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 import pytest
 
@@ -21,7 +19,7 @@ from hgrl.episode import BaseController, run_episode
 from hgrl.learn.order import OrderController
 from hgrl.learn.train import train
 from hgrl.methods import LABELS
-from tests.test_resolver import CMAP, LANE, MOVES, _vehicle
+from tests.test_resolver import CMAP, LANE, granted_safely, random_step
 
 pytestmark = pytest.mark.xdist_group("hgrl_order")  # one worker: the module's training, once
 
@@ -32,29 +30,13 @@ def test_levels_keep_the_resolver_invariant_on_random_snapshots():
     rng = np.random.default_rng(7)
     granted_total = 0
     for _ in range(1500):
-        n = int(rng.integers(2, 14))
-        vehicles = {
-            f"v{k}": _vehicle(rng, str(rng.choice(MOVES)), bool(rng.random() < 0.2), bool(rng.random() < 0.8))
-            for k in range(n)
-        }
-        inbound = [v for v, st in vehicles.items() if st.inbound]
-        acting = [v for v in inbound if vehicles[v].is_cav]
-        committed = {a for a in acting if rng.random() < 0.2}
-        entering = {v for v in inbound if v not in acting and rng.random() < 0.3}
-        waits = {LANE[m]: float(rng.uniform(0, 60)) for m in MOVES}
-        snap = Snapshot(0.0, vehicles, dict.fromkeys(waits, 1), waits)
+        snap, acting, committed, entering = random_step(rng)
         levels = {a: int(rng.integers(0, 3)) for a in acting}
         base = passing_order("longest_wait", snap, LANE, {}, 50.0)
         go = dict.fromkeys(acting, GO)
         executed, reasons = resolve(go, acting, snap, CMAP, LANE, committed, entering, level_priority(levels, base))
-        blocking = {st.movement for st in vehicles.values() if st.in_box} | {
-            vehicles[v].movement for v in committed | entering
-        }
-        granted = [a for a in acting if executed[a] == GO and a not in committed]
-        for a in granted:
-            assert not CMAP[vehicles[a].movement] & blocking
-        for a, b in itertools.combinations(granted, 2):
-            assert vehicles[b].movement not in CMAP[vehicles[a].movement]
+        granted = granted_safely(executed, snap, acting, committed, entering)
+        vehicles = snap.vehicles
         for a in acting:  # a request that yielded did so to a conflicting Go of at least its level
             if reasons[a] == YIELD_PRIORITY:
                 assert any(

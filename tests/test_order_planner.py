@@ -24,7 +24,7 @@ from hgrl.episode import run_episode
 from hgrl.metrics import PLANNER_METRICS
 from pipeline import evaluate
 from tests.test_planner import CorruptEnv
-from tests.test_resolver import CMAP, LANE, MOVES, _vehicle
+from tests.test_resolver import CMAP, LANE, MOVES, granted_safely, random_step
 
 HORIZON_S = 60.0  # demand of the short episodes [s]
 MODEL = CrossingModel(accel_mps2=2.6, headway_s=2.0, clearance_s=2.0, platoon_gap_s=3.0)
@@ -130,16 +130,8 @@ def test_plan_execution_keeps_the_resolver_invariant_on_random_snapshots():
     rng = np.random.default_rng(5)
     held_total = granted_total = 0
     for _ in range(1500):
-        n = int(rng.integers(2, 14))
-        vehicles = {
-            f"v{k}": _vehicle(rng, str(rng.choice(MOVES)), bool(rng.random() < 0.2), bool(rng.random() < 0.8))
-            for k in range(n)
-        }
-        inbound = [v for v, st in vehicles.items() if st.inbound]
-        acting = [v for v in inbound if vehicles[v].is_cav]
-        committed = {a for a in acting if rng.random() < 0.2}
-        entering = {v for v in inbound if v not in acting and rng.random() < 0.3}
-        snap = Snapshot(0.0, vehicles, {LANE[m]: 1 for m in MOVES}, {LANE[m]: float(rng.uniform(0, 60)) for m in MOVES})
+        snap, acting, committed, entering = random_step(rng)
+        vehicles = snap.vehicles
         planned = [v for v in vehicles if rng.random() < 0.7]
         rng.shuffle(planned)
         plan = tuple((vehicles[v].movement, (v,)) for v in planned)
@@ -156,15 +148,8 @@ def test_plan_execution_keeps_the_resolver_invariant_on_random_snapshots():
         executed, _ = resolve(
             actions, acting, snap, CMAP, LANE, committed, entering, order_plan.plan_priority(plan, base)
         )
-        blocking = {st.movement for st in vehicles.values() if st.in_box}
-        blocking |= {vehicles[v].movement for v in committed | entering}
-        granted = [a for a in acting if executed[a] == GO and a not in committed]
-        for a in granted:
-            assert not CMAP[vehicles[a].movement] & blocking
-            assert actions[a] == GO
-        for a, b in itertools.combinations(granted, 2):
-            assert vehicles[b].movement not in CMAP[vehicles[a].movement]
-        assert all(executed[a] == GO for a in committed)
+        granted = granted_safely(executed, snap, acting, committed, entering)
+        assert all(actions[a] == GO for a in granted)
         held_total += sum(actions[a] == STOP for a in acting)
         granted_total += len(granted)
     assert held_total > 500 and granted_total > 500

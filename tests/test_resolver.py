@@ -37,6 +37,38 @@ def _vehicle(rng, movement: str, in_box: bool, is_cav: bool) -> VehicleState:
     )
 
 
+def random_step(rng, box_share: float = 0.2, cav_share: float = 0.8):
+    """A random decision step: (snapshot, acting agents, committed agents, entering vehicles)."""
+    n = int(rng.integers(2, 14))
+    vehicles = {
+        f"v{k}": _vehicle(rng, str(rng.choice(MOVES)), bool(rng.random() < box_share), bool(rng.random() < cav_share))
+        for k in range(n)
+    }
+    inbound = [v for v, st in vehicles.items() if st.inbound]
+    acting = [v for v in inbound if vehicles[v].is_cav]
+    committed = {a for a in acting if rng.random() < 0.2}
+    entering = {v for v in inbound if v not in acting and rng.random() < 0.3}
+    waits = {LANE[m]: float(rng.uniform(0, 60)) for m in MOVES}
+    return Snapshot(0.0, vehicles, dict.fromkeys(waits, 1), waits), acting, committed, entering
+
+
+def granted_safely(executed, snap, acting, committed, entering) -> list[str]:
+    """The agents admitted beyond the committed ones, asserted to satisfy the resolver's invariant:
+    nothing conflicting in, committed to or entering the box, no two conflicting together, every
+    committed agent on. Returned for the caller's own checks."""
+    vehicles = snap.vehicles
+    blocking = {st.movement for st in vehicles.values() if st.in_box} | {
+        vehicles[v].movement for v in committed | entering
+    }
+    granted = [a for a in acting if executed[a] == GO and a not in committed]
+    for a in granted:
+        assert not CMAP[vehicles[a].movement] & blocking
+    for a, b in itertools.combinations(granted, 2):
+        assert vehicles[b].movement not in CMAP[vehicles[a].movement]
+    assert all(executed[a] == GO for a in committed)
+    return granted
+
+
 @pytest.mark.parametrize("order", RESOLVER_ORDERS)
 def test_resolver_invariant_on_random_snapshots(order):
     """Whatever the passing order: nothing conflicting is admitted, committed agents go on."""
