@@ -6,10 +6,13 @@ own lookahead, and a failed lookahead."""
 from __future__ import annotations
 
 import itertools
+import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from hgrl.baselines.order_planner import OrderPlanner, crossing_model
 from hgrl.baselines.rules import ResolverOnly
@@ -26,6 +29,7 @@ from pipeline import evaluate
 from tests.test_planner import CorruptEnv
 from tests.test_resolver import CMAP, LANE, MOVES, granted_safely, random_step
 
+ROOT = Path(__file__).resolve().parent.parent
 HORIZON_S = 60.0  # demand of the short episodes [s]
 MODEL = CrossingModel(accel_mps2=2.6, headway_s=2.0, clearance_s=2.0, platoon_gap_s=3.0)
 
@@ -257,3 +261,26 @@ def test_failed_order_lookahead_ends_the_episode_with_a_clear_error(cfg, scenari
 def test_crossing_model_reads_its_params(cfg):
     m = crossing_model(cfg.replace("order_planner", headway_s=1.7, clearance_s=0.5, platoon_gap_s=4.0))
     assert m == CrossingModel(cfg.vehicles.accel_mps2, 1.7, 0.5, 4.0)
+
+
+@pytest.mark.parametrize(
+    "section, changes, key",
+    [
+        ("order_planner", {"max_platoons": 0}, "order_planner.max_platoons"),
+        ("order_planner", {"horizon_s": 5.0}, "order_planner.horizon_s"),
+        ("resolver", {"order": "shortest_first"}, "resolver.order"),
+        ("faults", {"loss_prob": 0.2}, "faults"),
+    ],
+)
+def test_evaluate_stage_exits_2_with_one_line_naming_the_key(tmp_path, capsys, section, changes, key):
+    params = yaml.safe_load((ROOT / "params.yaml").read_text())
+    params[section] = {**params[section], **changes}
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    (tmp_path / "order.json").write_text(json.dumps({"order": "nearest"}))
+    args = ["--controller", "order_planner", "--intersection", "I", "--penetration", "1.0"]
+    args += ["--order", str(tmp_path / "order.json"), "--params", str(tmp_path / "params.yaml")]
+    args += ["--scenario-dir", str(tmp_path / "scn"), "--out", str(tmp_path / "x.csv")]
+    assert evaluate.main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and key in err[0] and err[0].startswith("error: stage evaluate:")
+    assert not (tmp_path / "x.csv").exists()
