@@ -221,7 +221,8 @@ planner:                        # beyond the paper: the lookahead planner over t
 order_planner:                  # beyond the paper: the order planner (controller order_planner, row Planner (order)), a
                                 # clairvoyant reference: it searches the passing order of the platoons in view by
                                 # branch and bound over a crossing-time model and checks the best orders in the lookahead
-  horizon_s: 60.0               # each candidate order simulated this far ahead [s], executed until its platoons passed
+  horizon_s: 120.0              # each candidate simulated this far ahead [s] (I 1200 veh/h p 1.0, seeds 100-102: at
+                                # 60 s it lost to the best rule on one seed, at 120 s it beat every rule on all three)
   top_k: 3                      # the model's best orders checked in the lookahead, beside the choice being executed and
                                 # no plan (the resolver under the cell's best order rule); 0 and rules off: that rule alone
   rules: true                   # the resolver under each other order rule of resolver.order checked too (a rollout

@@ -432,7 +432,7 @@ class OrderPlannerConfig(_Section):
     hgrl.baselines.order_planner). Its defaults are the checkpoint layout (module docstring)."""
 
     # each candidate order simulated this far ahead [s]: long enough to see the order's cost
-    horizon_s: float = Field(60.0, ge=10, allow_inf_nan=False, description="an order's cost shows over tens of s")
+    horizon_s: float = Field(120.0, ge=10, allow_inf_nan=False, description="an order's cost shows over tens of s")
     # orders of the crossing-time model checked in the lookahead besides the rule's own; 0: the rule alone
     top_k: int = Field(3, ge=0, le=24)
     # each other passing order rule (resolver.order's) checked in the lookahead too
