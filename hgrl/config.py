@@ -694,13 +694,7 @@ class Config(_Section):
                     "planner.penetrations",
                     f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
                 )
-        o = self.order_planner
-        if o.horizon_s > episode_s:
-            raise _Invalid(
-                "order_planner.horizon_s",
-                f"must not exceed the episode (episode.horizon_s + episode.drain_max_s = {episode_s:g} s), "
-                f"got {o.horizon_s:g}",
-            )
+        o = self.order_planner  # its horizon against the episode: where it runs (hgrl.baselines.order_planner)
         for pen in o.penetrations:  # its stages run on the order select_order chose for the cell
             if pen not in self.best_order.penetrations:
                 raise _Invalid(

@@ -166,7 +166,6 @@ def test_plan_execution_keeps_the_resolver_invariant_on_random_snapshots():
         ({"top_k": -1}, "order_planner.top_k"),
         ({"max_platoons": 11}, "order_planner.max_platoons"),
         ({"horizon_s": 5.0}, "order_planner.horizon_s"),
-        ({"horizon_s": 5000.0}, "order_planner.horizon_s"),
         ({"replan_s": 20.0}, "order_planner.replan_s"),
         ({"penetrations": [0.5]}, "order_planner.penetrations"),
         ({"orders": 3}, "order_planner.orders"),
@@ -175,6 +174,12 @@ def test_plan_execution_keeps_the_resolver_invariant_on_random_snapshots():
 def test_bad_order_planner_params_name_the_key(cfg, changes, key):
     with pytest.raises(ConfigError, match=rf"^{key}"):
         cfg.replace("order_planner", **changes)
+
+
+def test_order_planner_refuses_a_horizon_longer_than_the_episode(cfg, scenario_dir):
+    long = cfg.replace("order_planner", horizon_s=5000.0)  # valid params: the episode decides
+    with pytest.raises(ConfigError, match=r"^order_planner.horizon_s: must not exceed the episode"):
+        make_controller(long, "order_planner", None, "I", scenario_dir)
 
 
 def test_order_planner_refuses_faults(cfg, scenario_dir):

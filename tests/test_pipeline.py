@@ -173,6 +173,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert list(table4["model"]) == [
         "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
         *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)", "Resolver (best order)"),
+        *("Planner (order)", "HGRL (order)"),
         *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan", "Yan (PPO)"),
         "HGRL + team reward",
     ]
@@ -188,8 +189,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert f"p 1: `{chosen['order']}`" in md  # the chosen order under the table
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
     assert list(effect["model"]) == [
-        *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "Yan", "Yan (PPO)", "HGRL + team reward"),
-        "Planner",
+        *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "HGRL (order)"),
+        *("Yan", "Yan (PPO)", "HGRL + team reward", "Planner", "Planner (order)"),
     ]
     at_planner = effect[effect["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
     assert at_planner.drop("Planner").notna().all() and pd.isna(at_planner["Planner"])  # paired with the planner
@@ -271,7 +272,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     hdv = {f"II-p0.5-hgrl_hdv-s{s}" for s in (0, 1)}
-    learned = ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team", "hgrl_planner")
+    learned = ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team", "hgrl_planner", "hgrl_order")
     assert runs == {f"II-p1.0-{m}-s{s}" for m in learned for s in (0, 1)} | hdv
     assert "up to date" in dvc(project, "status").stdout
 

@@ -46,6 +46,12 @@ class OrderPlanner(BaseController):
     def __init__(self, cfg: Config, intersection: str, scenario_dir: str | Path):
         if cfg.faults.observation_faults or cfg.faults.hdv_variability:
             raise ConfigError("faults: the order planner runs on the true state only; turn every fault off")
+        episode_s = cfg.episode.horizon_s + cfg.episode.drain_max_s
+        if cfg.order_planner.horizon_s > episode_s:
+            raise ConfigError(
+                f"order_planner.horizon_s: must not exceed the episode (episode.horizon_s + episode.drain_max_s = "
+                f"{episode_s:g} s), got {cfg.order_planner.horizon_s:g}"
+            )
         self.model = crossing_model(cfg)
         self._episode: object | None = None  # the EpisodeState of the episode being planned
         self._planned_s = -math.inf
