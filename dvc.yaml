@@ -2040,11 +2040,14 @@ stages:
       - safety
     outs:
       # The traces (.mcap) only: .dvcignore leaves the recordings (.rrd) out, their bytes differ
-      # from run to run. persist: DVC neither deletes the folder before the stage (the stage
-      # clears it itself) nor restores it from its run cache, which would bring back the traces
-      # without their recordings.
+      # from run to run. In git, not in DVC's cache (cache: false): a trace's bytes hold the
+      # network's probabilities to their last bit, which depend on the CPU's kernels, so a clone
+      # must not rebuild it; `python -m pipeline.record --rrd-only` writes the recordings beside
+      # the committed traces. persist: DVC does not delete the folder before the stage (the stage
+      # clears it itself).
       - data/recordings:
           persist: true
+          cache: false
 
 plots:
   # one long-format file per figure; the templates draw one panel per demand, every model a colour

@@ -77,7 +77,9 @@ model:                          # SPEC section 5; the variant (hgrl, drl, gnn, g
   top_k: 4                      # conflict neighbours kept per node by the sparse attention
   gat_heads: 1
 ppo:                            # SPEC section 6
-  max_iterations: 80            # the cap: a run ends at its plateau (train) or after this many PPO updates
+  max_iterations: 60            # the cap: a run ends at its plateau (train) or after this many PPO updates
+                                # (HGRL at I p 0.5, trained past it, first held its plateau at update 54;
+                                # the 6 h budget of the default graph leaves no room for 80: docs/method.md)
   workers: 2                    # rollout subprocesses or Ray actors (one libsumo each; on Ray, more than the cores)
   episodes_per_update: 2        # episodes per update (the algorithm's batch); the workers share them, so more workers
                                 # run them sooner and change no result (a worker beyond this many idles)

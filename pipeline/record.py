@@ -4,7 +4,12 @@ metrics must equal its row from the evaluate stage: recording never changes an e
 
 DVC keeps the output folder while the stage runs (`persist` in dvc.yaml), so the stage first
 removes the recordings and traces already in it: the folder then holds the selected episodes'
-files only."""
+files only.
+
+The traces are committed in git (their bytes hold the network's probabilities to the last bit,
+which depend on the CPU's kernels); the recordings are not. `--rrd-only` replays the same
+episodes into recordings beside the committed traces and leaves the traces as they are: what a
+fresh clone runs to open a recording."""
 
 from __future__ import annotations
 
@@ -30,11 +35,12 @@ def _same(a: float, b: float) -> bool:
     return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-6)
 
 
-def clear_recordings(out: Path) -> None:
-    """Remove the recordings, traces and unfinished files of an earlier run from `out`."""
+def clear_recordings(out: Path, suffixes: tuple[str, ...] = (".rrd", ".mcap")) -> None:
+    """Remove the recordings and traces (files of `suffixes`) and unfinished files of an earlier
+    run from `out`."""
     if out.is_dir():
         for f in out.iterdir():
-            if f.is_file() and (f.suffix in (".rrd", ".mcap") or f.name.endswith(".partial")):
+            if f.is_file() and (f.suffix in suffixes or f.name.endswith(".partial")):
                 f.unlink()
 
 
@@ -46,6 +52,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=Path("data/recordings"))
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
+    p.add_argument(
+        "--rrd-only",
+        action="store_true",
+        help="write the rerun recordings only, beside the committed traces (which stay as they are)",
+    )
     return p
 
 
@@ -67,13 +78,14 @@ def main(argv: list[str] | None = None) -> int:
         checkpoint = args.policies / cell / f"s{r.train_seed}.pt"
         controller = make_controller(cfg, r.controller, checkpoint, r.intersection, args.scenario_dir)
         act_on_one_thread()
-        clear_recordings(args.out)
+        clear_recordings(args.out, (".rrd",) if args.rrd_only else (".rrd", ".mcap"))
         for seed in r.seeds:
             ref = rows[(rows["seed"] == seed) & (rows["demand_vph"] == r.demand_vph)]
             if len(ref) != 1:
                 raise ConfigError(f"record.seeds: seed {seed} at {r.demand_vph:g} veh/h is not in {rows_file}")
             rrd, mcap = (args.out / f"{key}-d{r.demand_vph:g}-s{seed}.{ext}" for ext in ("rrd", "mcap"))
-            recorder = EpisodeRecorder(cfg, rrd=rrd, mcap=mcap, overwrite=True, checkpoint=checkpoint)
+            trace = None if args.rrd_only else mcap
+            recorder = EpisodeRecorder(cfg, rrd=rrd, mcap=trace, overwrite=True, checkpoint=checkpoint)
             seed_episode(controller, seed)  # the draws of its evaluation episode, if it samples
             row, _ = run_episode(
                 cfg,
@@ -89,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
                 want = float(ref.iloc[0][m])
                 if not _same(float(row[m]), want):
                     raise RuntimeError(f"recorded episode differs from its evaluation: {m} {row[m]} != {want}")
-            sizes = ", ".join(f"{f.name} {f.stat().st_size / 1e6:.1f} MB" for f in (rrd, mcap))
+            sizes = ", ".join(f"{f.name} {f.stat().st_size / 1e6:.1f} MB" for f in (rrd, trace) if f is not None)
             print(f"seed {seed}: travel {row['travel_time_s']:.1f} s, same metrics as evaluated; {sizes}", flush=True)
 
     return run_stage("record", body)

@@ -83,7 +83,7 @@ def test_load_applies_the_section_of_its_scale(tmp_path, scale):
 def test_the_scales_budgets():
     base = config.load(ROOT / "params.yaml")
     assert base.train.stop_at_plateau and base.train.min_updates == 20 and base.train.plateau_window == 10
-    assert base.caps() == {"ppo.max_iterations": 80, "wang.max_iterations": 50, "yan.max_iterations": 60}
+    assert base.caps() == {"ppo.max_iterations": 60, "wang.max_iterations": 50, "yan.max_iterations": 60}
     raw = yaml.safe_load((ROOT / "params.yaml").read_text())
     quick = config.from_dict(apply_scale({**raw, "scale": "quick"}))
     assert set(quick.caps().values()) == {10} and not quick.train.stop_at_plateau  # today's short budget

@@ -269,6 +269,14 @@ def dvc_outputs() -> tuple[str, ...]:
 
 
 @functools.cache
+def stage_written() -> tuple[str, ...]:
+    """The files a stage writes beside its output that neither git nor DVC keeps: .dvcignore's
+    patterns (the recordings, which `python -m pipeline.record --rrd-only` writes in a clone)."""
+    lines = (ROOT / ".dvcignore").read_text().splitlines()
+    return tuple(line.strip().lstrip("/") for line in lines if line.strip() and not line.startswith("#"))
+
+
+@functools.cache
 def dvc_parser():
     return get_main_parser()
 
@@ -326,6 +334,7 @@ def check_paths(cmd: Command, written: set[str]) -> list[str]:
             continue
         exists = any(ROOT.glob(path)) if any(c in path for c in "*?[") else (ROOT / path).exists()
         under_output = any(fnmatch.fnmatch(path, o) or fnmatch.fnmatch(path, o + "/*") for o in dvc_outputs())
+        under_output |= any(fnmatch.fnmatch(path, w) for w in stage_written())
         if not (exists or under_output or _written(path, written)):
             errors.append(f"{cmd.where()}: {path} does not exist in the repository")
     written |= writes

@@ -276,18 +276,23 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert runs == {f"II-p1.0-{m}-s{s}" for m in learned for s in (0, 1)} | hdv
     assert "up to date" in dvc(project, "status").stdout
 
-    # A fresh clone (no DVC cache, no training state) re-runs only the recording, the one output
-    # not in git.
+    # A fresh clone (no DVC cache, no training state) re-runs nothing: every output is in git, the
+    # traces too (their bytes depend on the CPU's kernels), the recordings (.rrd) are not.
+    name = "data/recordings/II-p1.0-hgrl-s0-d900-s101"
     run(project, "git", "add", "-A")
     run(project, "git", "commit", "-qm", "results")
+    assert run(project, "git", "ls-files", "data/recordings").stdout.split() == [f"{name}.mcap"]
     fresh = project.parent / "fresh"
     run(project.parent, "git", "clone", "-q", str(project), str(fresh))
-    assert stages_run(dvc(fresh, "repro", "--dry").stdout) == ["record"]
+    assert stages_run(dvc(fresh, "repro", "--dry").stdout) == []
     assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS).stdout) == []
-    assert stages_run(dvc(fresh, "repro").stdout) == ["record"]
-    assert (fresh / "data/recordings/II-p1.0-hgrl-s0-d900-s101.rrd").stat().st_size > 10_000
+    assert stages_run(dvc(fresh, "repro").stdout) == []
+    # the recordings beside the committed traces, which stay as they are
+    committed = (fresh / f"{name}.mcap").read_bytes()
+    run(fresh, sys.executable, "-m", "pipeline.record", "--rrd-only")
+    assert (fresh / f"{name}.rrd").stat().st_size > 10_000 and (fresh / f"{name}.mcap").read_bytes() == committed
     assert "up to date" in dvc(fresh, "status").stdout
-    assert run(fresh, "git", "status", "--porcelain").stdout == ""  # the lock entry it wrote is the committed one
+    assert run(fresh, "git", "status", "--porcelain").stdout == ""
     trace = trace_reader.read_trace(project / "data" / "recordings" / "II-p1.0-hgrl-s0-d900-s101.mcap")
     recorded = rows[(rows["seed"] == 101) & (rows["train_seed"] == 0)]
     assert len(trace) == int(recorded["decisions"].iloc[0])

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import jsonschema
 import numpy as np
+import pandas as pd
 import pytest
 import rerun.chunk as rc
 import yaml
@@ -114,6 +115,35 @@ def test_two_replays_of_an_episode_write_the_same_record_lock_entry(setup, tmp_p
     done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(b)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "a" / f"{name}.mcap").read_bytes() == (tmp_path / "b" / f"{name}.mcap").read_bytes()
+
+
+def _cli_episode(setup, out: Path, **env: str) -> tuple[dict, Path]:
+    """The module's episode by `hgrl.cli.run` in a process of its own (environment `env` added):
+    its row and its trace."""
+    _, params, model, scn = setup
+    cmd = [sys.executable, "-m", "hgrl.cli.run", "--controller", "hgrl", "--checkpoint", str(model)]
+    cmd += ["--intersection", "I", "--demand", "900", "--penetration", "1.0", "--seed", "100", "--out", "row.json"]
+    cmd += ["--params", str(params), "--scenario-dir", str(scn), "--trace", "x.mcap"]
+    out.mkdir()
+    done = subprocess.run(cmd, cwd=out, env={**os.environ, **env}, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return json.loads((out / "row.json").read_text()), out / "x.mcap"
+
+
+def test_another_cpus_kernels_give_the_same_decisions_and_metrics(setup, tmp_path):
+    """What docs/recordings.md promises across machines: torch's CPU kernels (here the portable
+    `default` against AVX2) change a trace's probabilities in their last bits, never an action
+    or a metric; on one machine and one kernel set the bytes repeat. That is why the record
+    stage's traces are committed, not rebuilt by a clone."""
+    runs = {cap: _cli_episode(setup, tmp_path / cap, ATEN_CPU_CAPABILITY=cap) for cap in ("default", "avx2")}
+    again = _cli_episode(setup, tmp_path / "default-again", ATEN_CPU_CAPABILITY="default")
+    assert again[1].read_bytes() == runs["default"][1].read_bytes()
+    (row_a, mcap_a), (row_b, mcap_b) = runs.values()
+    assert row_a == row_b and row_a["decisions"] > 20
+    a, b = trace_reader.read_trace(mcap_a), trace_reader.read_trace(mcap_b)
+    decided = ["time_s", "vehicle", "action", "executed", "override", "reward"]
+    pd.testing.assert_frame_equal(a[decided], b[decided])
+    np.testing.assert_allclose(a["go_prob"], b["go_prob"], rtol=0, atol=1e-5)
 
 
 def test_trace_messages_follow_their_schemas_and_metadata(setup, recorded):
