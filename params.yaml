@@ -12,6 +12,11 @@ scenario:
   turning_ratios: null          # null: demand split equally over an entrance's movements;
                                 # else e.g. {R: 0.2, S: 0.6, L: 0.2} (renormalised per entrance)
   junction_type: priority        # SUMO type of the unsignalized junction: priority | allway_stop
+  networks:                     # beyond the paper: networks of unsignalized Intersection-I junctions, each a grid
+                                # of rows x cols junctions link_m apart (centre to centre), or layout: file with
+                                # net_file, junctions and entrances; the same penetrations (pipeline/network-study)
+    corridor: {layout: grid, rows: 1, cols: 3, link_m: 200.0, demand_vph: [600, 900], turning_ratios: {R: 0.2, S: 0.6, L: 0.2}}
+    grid: {layout: grid, rows: 3, cols: 3, link_m: 200.0, demand_vph: [600, 900], turning_ratios: {R: 0.2, S: 0.6, L: 0.2}}
 vehicles:
   accel_mps2: 2.6               # a_max, IDM maximum acceleration
   decel_mps2: 4.5               # IDM comfortable / normal maximum deceleration

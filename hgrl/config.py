@@ -27,6 +27,7 @@ that an earlier layout lacked are filled by `from_dict` from ADDED, next to RENA
 """
 
 import math
+import re
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
@@ -62,6 +63,7 @@ PLANNER_CANDIDATES = ("resolver", "hold_each")
 # The faults of `faults` a robustness study may set to levels, and the switch of HDV variability.
 ROBUSTNESS_FAULTS = ("position_noise_m", "speed_noise_mps", "delay_steps", "loss_prob")
 HDV_VARIABILITY = "hdv_variability"
+NETWORK_NAME = re.compile(r"[A-Za-z0-9_-]+")
 
 
 class ConfigError(ValueError):
@@ -133,12 +135,62 @@ class SumoConfig(_Section):
     emergency_brake_threshold: float = Field(gt=0, le=1)
 
 
+def _network_name(name: str) -> str:
+    if not NETWORK_NAME.fullmatch(name):
+        raise ValueError(f"a network's name is letters, digits, '_' and '-' (it names its files), got {name!r}")
+    return name
+
+
+TurningRatios = dict[Literal[*TURNS], Annotated[float, Field(ge=0)]]
+
+
+class NetworkConfig(_Section):
+    """One network of unsignalized junctions (beyond the paper: pipeline/network-study, hgrl.network).
+
+    `layout: grid` builds `rows` x `cols` Intersection-I junctions `link_m` apart (a corridor is
+    one row), with a boundary entrance on every side that has no neighbour; `layout: file` reads
+    a user's SUMO network, its controlled `junctions` and its `entrances` listed. Each boundary
+    entrance carries each of `demand_vph` in turn; a vehicle turns at every junction it meets by
+    `turning_ratios` (renormalised over the turns that do not lead back to a junction it passed).
+    The keys of the other layout are absent (None)."""
+
+    layout: Literal["grid", "file"]
+    demand_vph: Annotated[ListOf[Demand], Field(min_length=1), AfterValidator(_no_repeats)]
+    turning_ratios: TurningRatios
+    rows: Annotated[int, Field(ge=1, le=9)] | None = None
+    cols: Annotated[int, Field(ge=1, le=26)] | None = None  # columns are lettered A-Z
+    link_m: Annotated[float, Field(gt=0)] | None = None  # between junction centres
+    net_file: str | None = None
+    junctions: Annotated[ListOf[str], Field(min_length=1), AfterValidator(_no_repeats)] | None = None
+    entrances: Annotated[ListOf[str], Field(min_length=1), AfterValidator(_no_repeats)] | None = None
+
+    @model_validator(mode="after")
+    def _keys_of_its_layout(self):
+        own = ("rows", "cols", "link_m") if self.layout == "grid" else ("net_file", "junctions", "entrances")
+        other = ("net_file", "junctions", "entrances") if self.layout == "grid" else ("rows", "cols", "link_m")
+        for key in own:
+            if getattr(self, key) is None:
+                raise _Invalid(key, f"missing key (layout {self.layout})")
+        for key in other:
+            if getattr(self, key) is not None:
+                raise _Invalid(key, f"not a key of layout {self.layout} (its keys: {', '.join(own)})")
+        if not sum(self.turning_ratios.values()) > 0:
+            raise _Invalid("turning_ratios", "sum is 0")
+        return self
+
+    @property
+    def n_junctions(self) -> int:
+        return self.rows * self.cols if self.layout == "grid" else len(self.junctions)
+
+
 class ScenarioConfig(_Section):
     intersections: ListOf[Intersection]
     demand_vph: dict[Intersection, Annotated[ListOf[Demand], Field(min_length=1)]]
     penetrations: ListOf[Penetration]
     turning_ratios: dict[Literal[*TURNS], Annotated[float, Field(ge=0)]] | None
     junction_type: Literal[*JUNCTION_TYPES]
+    # beyond the paper: no network (its absence), else name -> network (hgrl.network)
+    networks: dict[Annotated[str, AfterValidator(_network_name)], NetworkConfig] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _every_intersection_has_demand(self):
@@ -758,6 +810,7 @@ class Config(_Section):
         `hgrl_planner`): the checkpoints of the paper's setting keep their bytes."""
         d = _plain(self.model_dump())
         d.pop("runtime")
+        d["scenario"].pop("networks")  # a network's run writes its network in its own meta (hgrl.network)
         if self.faults == FaultsConfig():
             d.pop("faults")
         if not self.graph.hdv_nodes:
