@@ -46,9 +46,8 @@ def main(argv: list[str] | None = None) -> int:
         )
     routes = network_scenario.route_file_routes(scn.route_file)
     crossed = [len(r) - 1 for r in routes.values()]
-    print(
-        f"Demand: {scn.route_file} ({len(routes)} vehicles; junctions crossed per trip: mean {sum(crossed) / max(len(crossed), 1):.2f}, max {max(crossed, default=0)})"
-    )
+    mean = sum(crossed) / max(len(crossed), 1)
+    print(f"Demand: {scn.route_file} ({len(routes)} vehicles; junctions per trip: mean {mean:.2f}, max {max(crossed)})")
     return 0
 
 
