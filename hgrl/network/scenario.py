@@ -243,7 +243,7 @@ def check(cfg: Config, name: str, net_file: Path, junctions: tuple[str, ...]) ->
     not on the network's boundary."""
     s = spec(cfg, name)
     key = f"scenario.networks.{name}"
-    net = _read(str(net_file))
+    net = read_net(str(net_file))
     node_ids = {n.getID() for n in net.getNodes()}
     moves = {}
     for j in junctions:
@@ -277,7 +277,7 @@ def check(cfg: Config, name: str, net_file: Path, junctions: tuple[str, ...]) ->
 
 
 @cache
-def _read(net_file: str):
+def read_net(net_file: str):
     return sumolib.net.readNet(net_file, withFoes=True, withPrograms=True)
 
 
@@ -331,7 +331,7 @@ def junction_movements(net, junction: str, key: str = "junction") -> tuple[Movem
 
 def walk(network: Network, ratios: dict[str, float], entrance: str, rng: np.random.Generator) -> tuple[str, ...]:
     """One vehicle's route from `entrance` (module docstring): the edges it drives."""
-    net = _read(str(network.net_file))
+    net = read_net(str(network.net_file))
     listed = set(network.junctions)
     edges = [entrance]
     passed: set[str] = set()
@@ -472,7 +472,7 @@ def conflict_maps(cfg: Config, network: Network) -> dict[str, dict[str, frozense
     """junction -> (movement -> the movements it conflicts with), by env.conflict_source: the
     paper's table (every grid junction is Intersection I), or derived from the junction's foes
     in the network as `hgrl.conflicts.derived_relation` derives them at one intersection."""
-    net = _read(str(network.net_file))
+    net = read_net(str(network.net_file))
     out = {}
     for j in network.junctions:
         moves = network.movements[j]
