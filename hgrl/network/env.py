@@ -327,7 +327,7 @@ class NetworkEnv(ParallelEnv):
                     c.overrides += 1
                     c.overrides_by_reason[why[a]] = c.overrides_by_reason.get(why[a], 0) + 1
             executed[v.id], reasons[v.id] = ex, why
-        for k in range(self._n_sub):
+        for _ in range(self._n_sub):
             for v in self.views:
                 if v.id in executed:
                     v._command(executed[v.id])
