@@ -780,6 +780,20 @@ class Config(_Section):
                 )
         return self
 
+    def demand_levels(self, site: str) -> tuple[float, ...]:
+        """The demand levels [veh/h per entrance] of an intersection or of a network of
+        scenario.networks (a training run's site, hgrl.learn.jobs)."""
+        if site in self.scenario.networks:
+            return self.scenario.networks[site].demand_vph
+        return self.scenario.demand_vph[site]
+
+    def for_site(self, site: str) -> "Config":
+        """The params of a run on `site`: scenario.networks narrowed to the site's own network
+        (none for an intersection), so that a run's config (its checkpoint's) holds what it ran
+        on and nothing else (an intersection's run keeps the paper layout's bytes)."""
+        nets = self.scenario.networks
+        return self.replace("scenario", networks={site: nets[site]} if site in nets else {})
+
     def caps(self) -> dict[str, int]:
         """Every learner's cap on its updates, by its params key."""
         return {f"{s}.max_iterations": getattr(self, s).max_iterations for s in ("ppo", "wang", "yan")}
@@ -810,7 +824,8 @@ class Config(_Section):
         `hgrl_planner`): the checkpoints of the paper's setting keep their bytes."""
         d = _plain(self.model_dump())
         d.pop("runtime")
-        d["scenario"].pop("networks")  # a network's run writes its network in its own meta (hgrl.network)
+        if not self.scenario.networks:
+            d["scenario"].pop("networks")
         if self.faults == FaultsConfig():
             d.pop("faults")
         if not self.graph.hdv_nodes:

@@ -26,9 +26,9 @@ class EpisodeJob:
 def episode_jobs(cfg: Config, intersection: str, seed: int, iteration: int, epsilon: float = 0.0) -> list[EpisodeJob]:
     """The episodes of one update: a pure function of (seed, iteration), so a resumed run
     replays exactly what an uninterrupted one would. The demand level of each episode is drawn
-    from the intersection's demand set (SPEC section 6)."""
+    from the intersection's demand set (SPEC section 6), or the network's (hgrl.network)."""
     n = cfg.ppo.episodes_per_update  # not the worker count: adding workers changes no result
-    levels = cfg.scenario.demand_vph[intersection]
+    levels = cfg.demand_levels(intersection)
     jobs = []
     for k in range(n):
         rng = np.random.default_rng([seed, iteration, k])

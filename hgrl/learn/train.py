@@ -64,13 +64,14 @@ def _policy(payload: dict, cfg: Config, method: str, dims: ModelDims) -> dict:
     return checkpoint.policy_of(payload, weights)
 
 
-def training_config(cfg: Config, method: str) -> Config:
+def training_config(cfg: Config, method: str, site: str | None = None) -> Config:
     """The params a run of `method` trains with: its registry entry's (`Method.configure`), the
     training drain (`ppo.drain_s`: an episode whose policy holds vehicles would otherwise run
     the whole evaluation drain), and without the hold bound unless `train.hold_bound` (the
     bound is then a shield of evaluation: trained with it, a policy learns to Stop and be
-    released, see params.yaml)."""
+    released, see params.yaml); with `site`, the params narrowed to it (`Config.for_site`)."""
     cfg = METHODS[method].configure(cfg).replace("episode", drain_max_s=cfg.ppo.drain_s)
+    cfg = cfg.for_site(site) if site is not None else cfg
     return cfg if cfg.train.hold_bound else cfg.replace("env", max_hold_s=0.0)
 
 
@@ -85,7 +86,7 @@ def train(
     log=print,
 ) -> dict:
     """Train (or resume) into `out`; returns the final checkpoint payload."""
-    cfg = training_config(cfg, method)
+    cfg = training_config(cfg, method, intersection)
     out.mkdir(parents=True, exist_ok=True)
     ckpt_path = out / checkpoint.FILE
     obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir)
