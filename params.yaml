@@ -198,6 +198,13 @@ robustness:                     # beyond the paper: the models trained without f
     loss_prob: [0.2, 0.5]
   train_fault: loss_prob        # HGRL also trained under this fault (train.seeds), and evaluated at its levels
   train_level: 0.5
+network_study:                  # beyond the paper: the networks of scenario.networks, a stage group of its own
+                                # (pipeline/network-study/dvc.yaml, docs/network.md); eval.seeds, train.seeds
+  networks: [corridor, grid]
+  penetrations: [1.0]           # the rows' CAV penetration (of scenario.penetrations)
+  rows: [tl, tl_wave, notl, resolver, wang_zero_shot, hgrl_zero_shot, hgrl]   # hgrl: trained on the network
+  zero_shot_from: I             # the zero-shot rows: the policies trained on this intersection (stage train_*)
+  recording: corridor           # one HGRL episode of this network recorded (its first demand, eval seed)
 runtime:                        # where training and evaluation episodes run; never what they compute
   backend: local                # local: subprocesses of this machine | ray: one Ray actor per libsumo simulation
   ray_address: null             # ray: null starts a local instance (a CPU per worker); else a cluster's address

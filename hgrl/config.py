@@ -605,6 +605,23 @@ class RobustnessConfig(_Section):
         return self
 
 
+# The rows of the network study (hgrl.network.episode): TL without and with a green wave, NoTL, the
+# resolver alone, Wang and HGRL trained on Intersection I used unchanged at every junction, HGRL
+# trained on the network.
+NETWORK_ROWS = ("tl", "tl_wave", "notl", "resolver", "wang_zero_shot", "hgrl_zero_shot", "hgrl")
+
+
+class NetworkStudyConfig(_Section):
+    """The network study (beyond the paper; pipeline/network-study, docs/network.md). Its
+    absence is no study; a run's config never holds it (`Config.to_dict`)."""
+
+    networks: ListOf[str] = ()  # names of scenario.networks
+    penetrations: ListOf[Penetration] = ()  # of scenario.penetrations: the rows' CAV penetration rates
+    rows: ListOf[Literal[*NETWORK_ROWS]] = ()
+    zero_shot_from: Intersection = "I"  # the policies the zero-shot rows take (their penetration's)
+    recording: str | None = None  # the network whose first cell's HGRL episode is recorded
+
+
 class RecordConfig(_Section):
     """The evaluation episodes written as rerun recordings and MCAP traces (stage `record`)."""
 
@@ -723,6 +740,7 @@ class Config(_Section):
     order_planner: OrderPlannerConfig = Field(default_factory=OrderPlannerConfig)
     hgrl_order: HgrlOrderConfig = Field(default_factory=HgrlOrderConfig)
     hgrl_planner: HgrlPlannerConfig = Field(default_factory=HgrlPlannerConfig)
+    network_study: NetworkStudyConfig = Field(default_factory=NetworkStudyConfig)
     # default | quick | smoke (params.yaml's section of that name applied by `load`); unset: default
     scale: Literal[*SCALES] = "default"
 
@@ -764,6 +782,19 @@ class Config(_Section):
                     "hgrl_order.penetrations",
                     f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
                 )
+        study = self.network_study
+        for name in study.networks:
+            if name not in self.scenario.networks:
+                known = ", ".join(self.scenario.networks) or "none"
+                raise _Invalid("network_study.networks", f"{name!r} is not one of scenario.networks ({known})")
+        for pen in study.penetrations:
+            if pen not in self.scenario.penetrations:
+                raise _Invalid(
+                    "network_study.penetrations",
+                    f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
+                )
+        if study.recording is not None and study.recording not in study.networks:
+            raise _Invalid("network_study.recording", f"{study.recording!r} is not one of network_study.networks")
         taught = self.hgrl_planner
         for name in taught.intersections:
             if name not in self.scenario.intersections:
@@ -824,6 +855,7 @@ class Config(_Section):
         `hgrl_planner`): the checkpoints of the paper's setting keep their bytes."""
         d = _plain(self.model_dump())
         d.pop("runtime")
+        d.pop("network_study")  # what the network study compares changes nothing a run computes
         if not self.scenario.networks:
             d["scenario"].pop("networks")
         if self.faults == FaultsConfig():
