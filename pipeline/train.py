@@ -90,11 +90,15 @@ def _subprocess(argv: list[str], prefix: str) -> int:
             proc.wait()
 
 
+def _site(args: argparse.Namespace) -> tuple[str, str]:
+    return ("--intersection", args.intersection) if args.intersection is not None else ("--network", args.network)
+
+
 def _train_seed(args: argparse.Namespace, seed: int, scenario_dir: Path, separate: bool) -> int:
     run = args.state / f"s{seed}"
     _fresh_or_resumable(run)
     argv = [
-        *("--method", args.method, "--intersection", args.intersection, "--penetration", args.penetration),
+        *("--method", args.method, *_site(args), "--penetration", args.penetration),
         *("--seed", str(seed), "--out", str(run), "--params", args.params, "--scenario-dir", str(scenario_dir)),
     ]
     train = (lambda: _subprocess(argv, f"s{seed}: ")) if separate else (lambda: _in_process(argv))
@@ -113,7 +117,9 @@ def build_parser() -> argparse.ArgumentParser:
     """The parser of `python -m pipeline.train` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.train", description=__doc__)
     p.add_argument("--method", required=True)
-    p.add_argument("--intersection", required=True)
+    site = p.add_mutually_exclusive_group(required=True)
+    site.add_argument("--intersection")
+    site.add_argument("--network", help="a network of scenario.networks (the network study)")
     p.add_argument("--penetration", required=True)
     p.add_argument("--out", type=Path, required=True, help="the cell's folder of policy files")
     p.add_argument("--logs", type=Path, required=True, help="the cell's folder of training logs")
