@@ -823,7 +823,8 @@ class Config(_Section):
         (none for an intersection), so that a run's config (its checkpoint's) holds what it ran
         on and nothing else (an intersection's run keeps the paper layout's bytes)."""
         nets = self.scenario.networks
-        return self.replace("scenario", networks={site: nets[site]} if site in nets else {})
+        narrowed = _validated({**dict(self), "network_study": NetworkStudyConfig()})  # no run holds a study
+        return narrowed.replace("scenario", networks={site: nets[site]} if site in nets else {})
 
     def caps(self) -> dict[str, int]:
         """Every learner's cap on its updates, by its params key."""

@@ -69,10 +69,10 @@ def _in_process(argv: list[str]) -> int:
     return train.main(argv)
 
 
-def _subprocess(argv: list[str], prefix: str) -> int:
-    """`python -m hgrl.cli.train argv`, its output lines printed with `prefix`."""
+def _subprocess(argv: list[str], prefix: str, module: str = "hgrl.cli.train") -> int:
+    """`python -m <module> argv`, its output lines printed with `prefix`."""
     proc = subprocess.Popen(
-        [sys.executable, "-m", "hgrl.cli.train", *argv],
+        [sys.executable, "-m", module, *argv],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
@@ -90,18 +90,20 @@ def _subprocess(argv: list[str], prefix: str) -> int:
             proc.wait()
 
 
-def _site(args: argparse.Namespace) -> tuple[str, str]:
-    return ("--intersection", args.intersection) if args.intersection is not None else ("--network", args.network)
-
-
 def _train_seed(args: argparse.Namespace, seed: int, scenario_dir: Path, separate: bool) -> int:
+    """One seed's run. A network's trains in a subprocess of `hgrl.cli.network train`, always:
+    this module never imports the network's code, so the default study's training stages do not
+    depend on it."""
     run = args.state / f"s{seed}"
     _fresh_or_resumable(run)
-    argv = [
-        *("--method", args.method, *_site(args), "--penetration", args.penetration),
-        *("--seed", str(seed), "--out", str(run), "--params", args.params, "--scenario-dir", str(scenario_dir)),
-    ]
-    train = (lambda: _subprocess(argv, f"s{seed}: ")) if separate else (lambda: _in_process(argv))
+    common = ["--penetration", args.penetration, "--seed", str(seed), "--out", str(run), "--params", args.params]
+    common += ["--scenario-dir", str(scenario_dir)]
+    if args.network is not None:
+        argv = ["train", "--network", args.network, *common]
+        train = lambda: _subprocess(argv, f"s{seed}: ", "hgrl.cli.network")  # noqa: E731
+    else:
+        argv = ["--method", args.method, "--intersection", args.intersection, *common]
+        train = (lambda: _subprocess(argv, f"s{seed}: ")) if separate else (lambda: _in_process(argv))
     code = train()
     if code == 2 and run.exists():  # an unfinished run of other params: start this one afresh
         print(f"{run}: an unfinished run of other params; training from the start", flush=True)
@@ -140,6 +142,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.jobs is not None and args.jobs < 1:
         print(f"error: stage train: --jobs must be >= 1, got {args.jobs}", file=sys.stderr)
+        return 2
+    if args.network is not None and args.method != "hgrl":
+        print(f"error: stage train: --method: on a network only hgrl trains, got {args.method!r}", file=sys.stderr)
         return 2
     seeds = cfg.train.seeds
     jobs = min(args.jobs or default_jobs(cfg, args.method), len(seeds))

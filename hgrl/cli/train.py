@@ -1,6 +1,5 @@
-"""Train one shared policy of a learned method for one intersection (or HGRL for one network of
-scenario.networks) and CAV penetration rate, until its plateau or its learner's cap (params.yaml
-`train`, `ppo.max_iterations` and the like)."""
+"""Train one shared policy of a learned method for one intersection and CAV penetration rate,
+until its plateau or its learner's cap (params.yaml `train`, `ppo.max_iterations` and the like)."""
 
 from __future__ import annotations
 
@@ -14,15 +13,12 @@ from hgrl.config import ConfigError
 from hgrl.learn import plateau
 from hgrl.learn.train import train
 from hgrl.methods import LEARNED
-from hgrl.network import scenario as network_scenario
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser of `python -m hgrl.cli.train` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m hgrl.cli.train", description=__doc__)
-    site = p.add_mutually_exclusive_group(required=True)
-    site.add_argument("--intersection")
-    site.add_argument("--network", help="a network of scenario.networks (method hgrl: one policy at every junction)")
+    p.add_argument("--intersection", required=True)
     p.add_argument("--penetration", type=float, required=True)
     p.add_argument("--method", required=True, help=f"one of {', '.join(LEARNED)}")
     p.add_argument("--seed", type=int, required=True)
@@ -35,8 +31,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        if args.intersection is not None:
-            config.check_intersection(args.intersection, "--intersection")
+        config.check_intersection(args.intersection, "--intersection")
         config.check_penetration(args.penetration, "--penetration")
         if args.method not in LEARNED:
             raise ConfigError(f"--method: unknown method {args.method!r} (one of {', '.join(LEARNED)})")
@@ -46,14 +41,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.out.exists() and not args.out.is_dir():
             raise ConfigError(f"--out: {args.out} exists and is not a folder")
         cfg = config.load(args.params)
-        if args.network is not None:
-            network_scenario.spec(cfg, args.network)  # a name of scenario.networks, or ConfigError
-            if args.method != "hgrl":
-                raise ConfigError(f"--method: on a network only hgrl trains, got {args.method!r}")
         start = time.perf_counter()
         payload = train(
             cfg,
-            args.intersection or args.network,
+            args.intersection,
             args.penetration,
             args.method,
             args.seed,

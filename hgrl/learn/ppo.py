@@ -149,12 +149,7 @@ def run_ppo_episode(
     collector_class: type[RolloutCollector] = RolloutCollector,
 ) -> dict:
     """One training episode sampled from the policy, with per-agent advantages (`collector_class`:
-    the collector, and through it the environment, of the method); on a network of
-    scenario.networks, the network's (hgrl.network.learn)."""
-    if intersection in cfg.scenario.networks:
-        from hgrl.network.learn import run_network_ppo_episode  # noqa: PLC0415
-
-        return run_network_ppo_episode(cfg, model, intersection, penetration, job, scenario_dir)
+    the collector, and through it the environment, of the method)."""
     collector = collector_class(model, torch.Generator().manual_seed(job.sample_seed))
     row = play(cfg, collector, intersection, penetration, job, scenario_dir)
     returns = add_advantages(

@@ -179,10 +179,7 @@ assert tuple(METHODS) == LEARNED, "hgrl.methods.LEARNED and the registry must li
 
 
 def obs_dim_of(cfg: Config, method: str, intersection: str, scenario_dir: str | Path) -> int:
-    """Observation features of a method on an intersection (builds the network if needed), or on
-    a network of scenario.networks: every junction's is Intersection I's (hgrl.network.env)."""
-    if intersection in cfg.scenario.networks:
-        intersection = "I"
+    """Observation features of a method on an intersection (builds the network if needed)."""
     net = scenario.build_network(cfg, intersection, signalized=False, out_dir=Path(scenario_dir))
     entry = METHODS[method]
     return entry.obs_dim(entry.configure(cfg), net)

@@ -13,7 +13,7 @@ from torch import nn
 from hgrl import config as config_mod
 from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob
-from hgrl.learn.registry import METHODS
+from hgrl.learn.registry import METHODS, TrainingEpisode
 from hgrl.model import ModelDims
 from hgrl.ray_pool import ActorPool
 from hgrl.sim import worker_context
@@ -25,11 +25,11 @@ def _network(cfg: Config, method: str, dims: ModelDims) -> nn.Module:
     return net
 
 
-def _worker(conn, cfg_dict: dict, method: str, dims: ModelDims, intersection: str, penetration: float) -> None:
+def _worker(conn, cfg_dict: dict, method: str, dims: ModelDims, intersection: str, penetration: float, episode) -> None:
     torch.set_num_threads(1)
     cfg = config_mod.from_dict(cfg_dict)
     net = _network(cfg, method, dims)
-    episode = METHODS[method].episode
+    episode = episode or METHODS[method].episode
     with tempfile.TemporaryDirectory() as tmp:
         while True:
             msg = conn.recv()
@@ -42,10 +42,11 @@ def _worker(conn, cfg_dict: dict, method: str, dims: ModelDims, intersection: st
 
 # The Ray actor's side of `_worker`: its state is (cfg, network, episode, ...) built once, and each
 # call loads the weights and runs its share of the jobs.
-def _actor_setup(cfg_dict: dict, method: str, dims: ModelDims, intersection: str, penetration: float) -> tuple:
+def _actor_setup(cfg_dict: dict, method: str, dims: ModelDims, intersection: str, penetration: float, episode) -> tuple:
     torch.set_num_threads(1)
     cfg = config_mod.from_dict(cfg_dict)
-    return cfg, _network(cfg, method, dims), METHODS[method].episode, intersection, penetration, tempfile.mkdtemp()
+    episode = episode or METHODS[method].episode
+    return cfg, _network(cfg, method, dims), episode, intersection, penetration, tempfile.mkdtemp()
 
 
 def _actor_run(state: tuple, weights: dict, jobs: list[EpisodeJob]) -> list[dict]:
@@ -61,17 +62,27 @@ def _actor_teardown(state: tuple) -> None:
 class RolloutWorkers:
     """Episodes in worker subprocesses or Ray actors (libsumo holds one simulation per process),
     or in this process with `workers=0`. Worker w runs `jobs[w::workers]` on either backend;
-    results come back in job order, whatever finishes first."""
+    results come back in job order, whatever finishes first. `episode`: the training episode of
+    another site than an intersection (None: the method's, `Method.episode`)."""
 
-    def __init__(self, cfg: Config, method: str, dims: ModelDims, intersection: str, penetration: float):
+    def __init__(
+        self,
+        cfg: Config,
+        method: str,
+        dims: ModelDims,
+        intersection: str,
+        penetration: float,
+        episode: TrainingEpisode | None = None,
+    ):
         self.cfg, self.method, self.dims = cfg, method, dims
         self.intersection, self.penetration = intersection, penetration
+        self.episode = episode or METHODS[method].episode
         self.n = cfg.ppo.workers
         self.conns, self.procs = [], []
         self._tmp = tempfile.TemporaryDirectory()
         self.pool = None
         if cfg.runtime.backend == "ray" and self.n > 0:
-            args = (cfg.to_dict(), method, dims, intersection, penetration)
+            args = (cfg.to_dict(), method, dims, intersection, penetration, episode)
             self.pool = ActorPool(cfg.runtime, self.n, _actor_setup, args)
             return
         ctx = worker_context()
@@ -81,7 +92,7 @@ class RolloutWorkers:
             # hgrl_planner's imitation episodes); `close` ends the workers.
             p = ctx.Process(
                 target=_worker,
-                args=(child, cfg.to_dict(), method, dims, intersection, penetration),
+                args=(child, cfg.to_dict(), method, dims, intersection, penetration, episode),
                 daemon=False,
             )
             p.start()
@@ -92,7 +103,7 @@ class RolloutWorkers:
         if self.n == 0:
             local = _network(self.cfg, self.method, self.dims)
             local.load_state_dict(model.state_dict())
-            episode = METHODS[self.method].episode
+            episode = self.episode
             tmp = Path(self._tmp.name)
             return [episode(self.cfg, local, self.intersection, self.penetration, j, tmp) for j in jobs]
         state = {k: v.detach().clone() for k, v in model.state_dict().items()}

@@ -17,7 +17,7 @@ from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.learn import plateau
 from hgrl.learn.jobs import episode_jobs
-from hgrl.learn.registry import METHODS, obs_dim_of
+from hgrl.learn.registry import METHODS, TrainingEpisode, obs_dim_of
 from hgrl.learn.rollout import RolloutWorkers
 from hgrl.model import ModelDims
 
@@ -84,12 +84,16 @@ def train(
     out: Path,
     scenario_dir: str | Path = "data/scenarios",
     log=print,
+    episode: TrainingEpisode | None = None,
+    obs_dim: int | None = None,
 ) -> dict:
-    """Train (or resume) into `out`; returns the final checkpoint payload."""
+    """Train (or resume) into `out`; returns the final checkpoint payload. `intersection` is the
+    run's site; another site than an intersection (a network, hgrl.network.learn) brings its
+    training `episode` and its `obs_dim` (default: the method's on the intersection)."""
     cfg = training_config(cfg, method, intersection)
     out.mkdir(parents=True, exist_ok=True)
     ckpt_path = out / checkpoint.FILE
-    obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir)
+    obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir) if obs_dim is None else obs_dim
     dims = ModelDims.from_config(cfg, obs_dim)
     torch.set_num_threads(cfg.ppo.torch_threads)
     learner = METHODS[method].learner(cfg, dims, seed)
@@ -137,7 +141,7 @@ def train(
         learner.load_state_dict(payload["learner"])
         log(f"{out}: resuming after update {start_it} of at most {cap}")
 
-    workers = RolloutWorkers(cfg, method, dims, intersection, penetration)
+    workers = RolloutWorkers(cfg, method, dims, intersection, penetration, episode)
     payload, session_s = {}, 0.0
     total_decisions = int(rows[-1]["global_step"]) if rows else 0
     total_episodes = int(rows[-1]["episodes"]) if rows else 0

@@ -166,8 +166,12 @@ def episode_row(cfg: Config, scn, env: NetworkEnv, controller: str) -> tuple[dic
         delay_s=row["time_loss_s"],
         stops_per_vehicle=float(w.loc[w["inserted"], "stops"].mean()) if w["inserted"].any() else math.nan,
         # trips completed while the demand runs (after the warm-up), per hour: what the network passes
-        throughput_vph=float(vehicles["arrival_s"].between(warmup, horizon, inclusive="left").sum())
-        / ((horizon - warmup) / 3600.0),
+        throughput_vph=(
+            float(vehicles["arrival_s"].between(warmup, horizon, inclusive="left").sum())
+            / ((horizon - warmup) / 3600.0)
+            if horizon > warmup
+            else math.nan
+        ),
         collisions=sum(collisions.values()),
         emergency_brakes=stats["emergency_brakes"],
         teleports=stats["teleports"],

@@ -10,11 +10,14 @@ import numpy as np
 import torch
 
 from hgrl.config import Config
+from hgrl.env import features
 from hgrl.env.reward import REWARD_TERMS
 from hgrl.graph import build_graph, collate
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.ppo import StepRecord, add_advantages
+from hgrl.learn.train import train
 from hgrl.model import ActorCritic
+from hgrl.network import scenario as network_scenario
 from hgrl.network.env import NetworkEnv, agent_id, split_agent
 from hgrl.network.episode import NetworkController, StepResult, run_network_episode
 
@@ -111,3 +114,29 @@ def run_network_ppo_episode(
         "decisions": sum(len(s.agents) for s in collector.steps),
         "rewards": [x for s in collector.steps for x in s.rewards],
     }
+
+
+def junction_obs_dim(cfg: Config, network: str, scenario_dir: Path) -> int:
+    """The node features of a network's graphs: a junction's observation (its inbound lanes; the
+    same at every junction, `hgrl.network.scenario.check`), and the node-type column with HDV nodes."""
+    net = network_scenario.build_network(cfg, network, scenario_dir)
+    lanes = len(net.movements[net.junctions[0]])
+    return features.obs_dim(lanes) + (1 if cfg.graph.hdv_nodes else 0)
+
+
+def train_network(
+    cfg: Config, network: str, penetration: float, seed: int, out: Path, scenario_dir: Path, log=print
+) -> dict:
+    """Train (or resume) HGRL on a network into `out` (`hgrl.learn.train.train`, its site the network)."""
+    return train(
+        cfg,
+        network,
+        penetration,
+        "hgrl",
+        seed,
+        out,
+        scenario_dir,
+        log,
+        episode=run_network_ppo_episode,
+        obs_dim=junction_obs_dim(cfg.for_site(network), network, Path(scenario_dir)),
+    )

@@ -253,6 +253,12 @@ def check(cfg: Config, name: str, net_file: Path, junctions: tuple[str, ...]) ->
         node = net.getNode(j)
         if not any(node.areFoes(a.link_index, b.link_index) for a in moves[j] for b in moves[j] if a != b):
             raise ConfigError(f"{key}.junctions: junction {j!r} has no conflicting movements (nothing to control)")
+    widths = {j: len(moves[j]) for j in junctions}
+    if len(set(widths.values())) > 1:
+        raise ConfigError(
+            f"{key}.junctions: one policy acts at every junction, so each needs as many movements; got "
+            + ", ".join(f"{j} {n}" for j, n in widths.items())
+        )
     listed = set(junctions)
     zone = cfg.env.control_zone_m
     for j in junctions:
