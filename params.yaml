@@ -202,8 +202,9 @@ network_study:                  # beyond the paper: the networks of scenario.net
                                 # (pipeline/network-study/dvc.yaml, docs/network.md); eval.seeds, train.seeds
   networks: [corridor, grid]
   penetrations: [1.0]           # the rows' CAV penetration (of scenario.penetrations)
-  rows: [tl, tl_wave, notl, resolver, wang_zero_shot, hgrl_zero_shot, hgrl]   # hgrl: trained on the network
-  zero_shot_from: I             # the zero-shot rows: the policies trained on this intersection (stage train_*)
+  rules: [tl, tl_wave, notl, resolver]   # tl_wave: each junction's plan offset by a link's travel time along W-E
+  zero_shot: [hgrl, wang]       # rows <method>_zero_shot: the policies trained on zero_shot_from (stages train_*),
+  zero_shot_from: I             # used unchanged at every junction; HGRL trained on the network is always a row
   recording: corridor           # one HGRL episode of this network recorded (its first demand, eval seed)
 runtime:                        # where training and evaluation episodes run; never what they compute
   backend: local                # local: subprocesses of this machine | ray: one Ray actor per libsumo simulation

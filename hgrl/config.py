@@ -605,10 +605,11 @@ class RobustnessConfig(_Section):
         return self
 
 
-# The rows of the network study (hgrl.network.episode): TL without and with a green wave, NoTL, the
-# resolver alone, Wang and HGRL trained on Intersection I used unchanged at every junction, HGRL
-# trained on the network.
-NETWORK_ROWS = ("tl", "tl_wave", "notl", "resolver", "wang_zero_shot", "hgrl_zero_shot", "hgrl")
+# The rules of the network study (hgrl.network.episode): TL without and with a green wave, NoTL, the
+# resolver alone; and the learned methods it may use unchanged at every junction of a network
+# (trained on network_study.zero_shot_from). HGRL trained on the network is a row of every study.
+NETWORK_RULES = ("tl", "tl_wave", "notl", "resolver")
+ZERO_SHOT = ("hgrl", "wang")
 
 
 class NetworkStudyConfig(_Section):
@@ -617,7 +618,8 @@ class NetworkStudyConfig(_Section):
 
     networks: ListOf[str] = ()  # names of scenario.networks
     penetrations: ListOf[Penetration] = ()  # of scenario.penetrations: the rows' CAV penetration rates
-    rows: ListOf[Literal[*NETWORK_ROWS]] = ()
+    rules: ListOf[Literal[*NETWORK_RULES]] = ()
+    zero_shot: ListOf[Literal[*ZERO_SHOT]] = ()  # rows `<method>_zero_shot`
     zero_shot_from: Intersection = "I"  # the policies the zero-shot rows take (their penetration's)
     recording: str | None = None  # the network whose first cell's HGRL episode is recorded
 

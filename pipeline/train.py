@@ -22,6 +22,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -69,7 +70,7 @@ def _in_process(argv: list[str]) -> int:
     return train.main(argv)
 
 
-def _subprocess(argv: list[str], prefix: str, module: str = "hgrl.cli.train") -> int:
+def run_module(argv: list[str], prefix: str, module: str = "hgrl.cli.train") -> int:
     """`python -m <module> argv`, its output lines printed with `prefix`."""
     proc = subprocess.Popen(
         [sys.executable, "-m", module, *argv],
@@ -91,19 +92,21 @@ def _subprocess(argv: list[str], prefix: str, module: str = "hgrl.cli.train") ->
 
 
 def _train_seed(args: argparse.Namespace, seed: int, scenario_dir: Path, separate: bool) -> int:
-    """One seed's run. A network's trains in a subprocess of `hgrl.cli.network train`, always:
-    this module never imports the network's code, so the default study's training stages do not
-    depend on it."""
+    argv = [
+        *("--method", args.method, "--intersection", args.intersection, "--penetration", args.penetration),
+        *("--seed", str(seed), "--params", args.params, "--scenario-dir", str(scenario_dir)),
+    ]
+    return train_seed(args, seed, argv, (lambda a: run_module(a, f"s{seed}: ")) if separate else _in_process)
+
+
+def train_seed(args: argparse.Namespace, seed: int, argv: list[str], run_cli: Callable[[list[str]], int]) -> int:
+    """One seed's run into <args.state>/s<seed> by `run_cli(argv + ["--out", run])` (a training
+    command line's main, in this process or a subprocess), fresh or resumed; its policy file and
+    log copied to <args.out> and <args.logs>."""
     run = args.state / f"s{seed}"
     _fresh_or_resumable(run)
-    common = ["--penetration", args.penetration, "--seed", str(seed), "--out", str(run), "--params", args.params]
-    common += ["--scenario-dir", str(scenario_dir)]
-    if args.network is not None:
-        argv = ["train", "--network", args.network, *common]
-        train = lambda: _subprocess(argv, f"s{seed}: ", "hgrl.cli.network")  # noqa: E731
-    else:
-        argv = ["--method", args.method, "--intersection", args.intersection, *common]
-        train = (lambda: _subprocess(argv, f"s{seed}: ")) if separate else (lambda: _in_process(argv))
+    argv = [*argv, "--out", str(run)]
+    train = lambda: run_cli(argv)  # noqa: E731
     code = train()
     if code == 2 and run.exists():  # an unfinished run of other params: start this one afresh
         print(f"{run}: an unfinished run of other params; training from the start", flush=True)
@@ -119,9 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The parser of `python -m pipeline.train` (tests/test_docs.py checks the documented commands with it)."""
     p = argparse.ArgumentParser(prog="python -m pipeline.train", description=__doc__)
     p.add_argument("--method", required=True)
-    site = p.add_mutually_exclusive_group(required=True)
-    site.add_argument("--intersection")
-    site.add_argument("--network", help="a network of scenario.networks (the network study)")
+    p.add_argument("--intersection", required=True)
     p.add_argument("--penetration", required=True)
     p.add_argument("--out", type=Path, required=True, help="the cell's folder of policy files")
     p.add_argument("--logs", type=Path, required=True, help="the cell's folder of training logs")
@@ -143,19 +144,22 @@ def main(argv: list[str] | None = None) -> int:
     if args.jobs is not None and args.jobs < 1:
         print(f"error: stage train: --jobs must be >= 1, got {args.jobs}", file=sys.stderr)
         return 2
-    if args.network is not None and args.method != "hgrl":
-        print(f"error: stage train: --method: on a network only hgrl trains, got {args.method!r}", file=sys.stderr)
-        return 2
     seeds = cfg.train.seeds
     jobs = min(args.jobs or default_jobs(cfg, args.method), len(seeds))
+    return train_seeds(seeds, jobs, lambda s, scenario_dir, separate: _train_seed(args, s, scenario_dir, separate))
+
+
+def train_seeds(seeds, jobs: int, train_one: Callable[[int, Path, bool], int]) -> int:
+    """`train_one(seed, scenario_dir, separate)` for every seed: one after another in this process
+    (`jobs` 1), else `jobs` at once, each in its own process and scenario folder; the first failure's code."""
     with tempfile.TemporaryDirectory(prefix="hgrl-train-") as tmp:
         if jobs == 1:
             for seed in seeds:
-                if code := _train_seed(args, seed, Path(tmp), separate=False):
+                if code := train_one(seed, Path(tmp), False):
                     return code
             return 0
-        with ThreadPoolExecutor(jobs) as pool:  # each seed's run in its own process and scenario folder
-            codes = list(pool.map(lambda s: _train_seed(args, s, Path(tmp) / f"s{s}", separate=True), seeds))
+        with ThreadPoolExecutor(jobs) as pool:
+            codes = list(pool.map(lambda s: train_one(s, Path(tmp) / f"s{s}", True), seeds))
     return next((c for c in codes if c), 0)
 
 

@@ -71,13 +71,22 @@ def policy_dir(
     return zero_shot_policies / f"{site}-p{p}-{method}", site
 
 
-def jobs_of(cfg: Config, network: str, row: str, network_policies: Path, zero_shot_policies: Path) -> list[NetworkJob]:
-    """Every episode of a row on a network: its demand levels x network_study.penetrations x
-    eval.seeds, and for a learned row each of train.seeds."""
+def study_rows(cfg: Config) -> list[str]:
+    """The rows of the network study, in the table's order: its rules, its zero-shot rows, HGRL
+    trained on the network."""
+    s = cfg.network_study
+    return [*s.rules, *(f"{m}_zero_shot" for m in s.zero_shot), "hgrl"]
+
+
+def jobs_of(
+    cfg: Config, network: str, row: str, network_policies: Path, zero_shot_policies: Path, penetrations
+) -> list[NetworkJob]:
+    """Every episode of a row on a network: its demand levels x `penetrations` x eval.seeds, and
+    for a learned row each of train.seeds."""
     spec = cfg.scenario.networks[network]
     jobs = []
     for d in spec.demand_vph:
-        for p in cfg.network_study.penetrations:
+        for p in penetrations:
             for s in cfg.eval.seeds:
                 if row not in LEARNED_ROWS:
                     jobs.append(NetworkJob(cfg, row, network, d, p, s))
@@ -197,11 +206,16 @@ def evaluate(jobs: list[NetworkJob], scenario_dir: Path, workers: int, log=print
     return pd.DataFrame(rows)
 
 
-def network_table(rows: pd.DataFrame) -> pd.DataFrame:
-    """One line per (network, demand, penetration, row): IQM and 95 % interval of every system
-    metric over training runs x evaluation seeds (`hgrl.stats.cell_stats`), and the travel time
-    and delay minus the resolver alone's, paired by evaluation seed (the same scenario)."""
+def network_table(rows: pd.DataFrame, order: list[str] | None = None) -> pd.DataFrame:
+    """One line per (network, demand, penetration, row), rows in `order` (default: as they come):
+    IQM and 95 % interval of every system metric over training runs x evaluation seeds
+    (`hgrl.stats.cell_stats`), and the travel time and delay minus the resolver alone's, paired
+    by evaluation seed (the same scenario)."""
     keys = ["network", "demand_vph", "penetration", "controller"]
+    if order is not None:
+        rank = {name: k for k, name in enumerate(order)}
+        rows = rows.assign(_rank=rows["controller"].map(rank).fillna(len(rank)))
+        rows = rows.sort_values(["network", "demand_vph", "penetration", "_rank"], kind="stable").drop(columns="_rank")
     cells = cell_stats(rows, keys, list(NETWORK_METRICS), sort=False)
     for metric in ("travel_time_s", "delay_s"):
         name = f"{metric}_vs_resolver"
