@@ -825,8 +825,12 @@ class Config(_Section):
         (none for an intersection), so that a run's config (its checkpoint's) holds what it ran
         on and nothing else (an intersection's run keeps the paper layout's bytes)."""
         nets = self.scenario.networks
-        narrowed = _validated({**dict(self), "network_study": NetworkStudyConfig()})  # no run holds a study
-        return narrowed.replace("scenario", networks={site: nets[site]} if site in nets else {})
+        return self.with_networks({site: nets[site]} if site in nets else {})
+
+    def with_networks(self, networks: dict[str, "NetworkConfig"]) -> "Config":
+        """A copy with these scenario.networks and no network study (a run holds none)."""
+        data = {**dict(self), "network_study": NetworkStudyConfig()}
+        return _validated({**data, "scenario": {**dict(self.scenario), "networks": networks}})
 
     def caps(self) -> dict[str, int]:
         """Every learner's cap on its updates, by its params key."""

@@ -176,7 +176,8 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
 
 def test_every_stage_lists_exactly_the_code_it_imports():
     graph = import_graph()
-    files = (ROOT / "dvc.yaml", ROOT / "pipeline/robustness-study/dvc.yaml")  # the study, its robustness group
+    # the study, its robustness group, its network group
+    files = (ROOT / "dvc.yaml", ROOT / "pipeline/robustness-study/dvc.yaml", ROOT / "pipeline/network-study/dvc.yaml")
     stages = {name: st for f in files for name, st in yaml.safe_load(f.read_text())["stages"].items()}
     assert any(name.startswith("robustness_") for name in stages) and "record" in stages
     for name, st in stages.items():
@@ -197,7 +198,7 @@ def test_every_stage_lists_exactly_the_code_it_imports():
 LAYERS = [
     ("hgrl", "hgrl.methods", "hgrl.atomic", "hgrl.config"),
     ("hgrl.metrics", "hgrl.stats", "hgrl.study"),
-    ("hgrl.scenario", "hgrl.conflicts", "hgrl.sim", "hgrl.ray_pool"),
+    ("hgrl.scenario", "hgrl.conflicts", "hgrl.sim", "hgrl.ray_pool", "hgrl.network", "hgrl.network.scenario"),
     (
         "hgrl.env",
         "hgrl.env.state",
@@ -210,9 +211,9 @@ LAYERS = [
         "hgrl.env.reader",
         "hgrl.env.execution",
     ),
-    ("hgrl.env.core", "hgrl.env.lookahead", "hgrl.env.ordering"),
+    ("hgrl.env.core", "hgrl.env.lookahead", "hgrl.env.ordering", "hgrl.network.env"),
     ("hgrl.graph", "hgrl.model", "hgrl.checkpoint"),
-    ("hgrl.episode",),
+    ("hgrl.episode", "hgrl.network.episode"),
     (
         "hgrl.baselines",
         "hgrl.baselines.rules",
@@ -233,8 +234,8 @@ LAYERS = [
         "hgrl.learn.order",
     ),
     ("hgrl.learn.registry",),
-    ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train"),
-    ("hgrl.controllers", "hgrl.evaluation", "hgrl.tables", "hgrl.scorecard"),
+    ("hgrl.learn.rollout", "hgrl.learn.policy", "hgrl.learn.train", "hgrl.network.learn"),
+    ("hgrl.controllers", "hgrl.evaluation", "hgrl.tables", "hgrl.scorecard", "hgrl.network.study"),
     (
         "hgrl.recording",
         "hgrl.recording.recorder",
@@ -254,6 +255,7 @@ LAYERS = [
         "hgrl.cli.bench",
         "hgrl.cli.shots",
         "hgrl.cli.scaleout",
+        "hgrl.cli.network",
     ),
 ]
 

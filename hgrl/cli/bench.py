@@ -1,5 +1,5 @@
 """Benchmarks that print figures:
-`python -m hgrl.cli.bench env|train|attention|record|planner|convergence|cores`."""
+`python -m hgrl.cli.bench env|train|attention|record|planner|network|convergence|cores`."""
 
 from __future__ import annotations
 
@@ -535,6 +535,86 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
     return rows
 
 
+def _network_run(args: tuple) -> dict:
+    """One measurement of `bench_network` in a fresh process (its peak memory its own): SUMO
+    driving every vehicle itself (raw libsumo), or the network environment with every agent Go."""
+    cfg_dict, name, demand, seed, horizon_s, kind = args
+    from hgrl.network import scenario as ns  # noqa: PLC0415  (the network code only where it is measured)
+    from hgrl.network.env import NetworkEnv  # noqa: PLC0415
+
+    cfg = config.from_dict(cfg_dict)
+    with tempfile.TemporaryDirectory() as tmp:
+        scn, net = ns.build(cfg, name, demand, 1.0, seed, horizon_s=horizon_s, out_dir=Path(tmp) / "scn")
+        decisions = 0
+        if kind == "raw":  # SUMO alone: its own junction rules, nothing read
+            out = SumoOutputs(*(Path(tmp) / n for n in ("trip.xml", "coll.xml", "stat.xml")))
+            sim = Simulation(sumo_args(scn, cfg.sumo.step_length_s, cfg.sumo.emergency_brake_threshold, out))
+            start = time.perf_counter()
+            end_s = horizon_s + cfg.episode.drain_max_s
+            while True:
+                sim.fast.step(0.0)
+                sim_s = sim.fast.time()
+                if sim_s >= end_s or (sim_s >= horizon_s and sim.min_expected() == 0):
+                    break
+            wall = time.perf_counter() - start
+            sim.close()
+        else:
+            env = NetworkEnv(cfg, scn, net, Path(tmp) / "sumo")
+            start = time.perf_counter()
+            env.reset()
+            while not env.done:
+                decisions += len(env.agents)
+                env.step(dict.fromkeys(env.agents, GO))
+            wall = time.perf_counter() - start
+            sim_s = env.time_s
+            env.close()
+        vehicles = scn.route_file.read_text().count("<vehicle ")
+    rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return {
+        "wall_s": wall,
+        "sim_s": sim_s,
+        "decisions": decisions,
+        "rss_mb": rss_mb,
+        "vehicles": vehicles,
+    }
+
+
+def bench_network(
+    cfg: config.Config, grids: list[tuple[int, int]], demand: float, seed: int, horizon_s: float
+) -> list[dict]:
+    """Simulated seconds per wall second, decisions per second and peak memory against the number
+    of junctions: grids of Intersection-I junctions (`scenario.networks`' generator, 200 m links),
+    each entrance at `demand`, all CAVs, SUMO alone (its priority junctions) and the environment
+    (every junction's resolver, every agent Go). Each run in a fresh process."""
+    from hgrl.sim import worker_context  # noqa: PLC0415
+
+    out = []
+    for rows, cols in grids:
+        name = f"bench-{rows}x{cols}"
+        spec = config.NetworkConfig(
+            layout="grid",
+            rows=rows,
+            cols=cols,
+            link_m=200.0,
+            demand_vph=(demand,),
+            turning_ratios={"R": 0.2, "S": 0.6, "L": 0.2},
+        )
+        grid_cfg = cfg.with_networks({name: spec})
+        rec = {"junctions": rows * cols, "grid": f"{rows}x{cols}"}
+        for kind in ("raw", "env"):
+            with worker_context().Pool(1) as pool:
+                r = pool.apply(_network_run, ((grid_cfg.to_dict(), name, demand, seed, horizon_s, kind),))
+            rec[f"{kind}_sim_s_per_s"] = r["sim_s"] / r["wall_s"]
+            rec[f"{kind}_rss_mb"] = r["rss_mb"]
+            rec["vehicles"] = r["vehicles"]
+            if kind == "env":
+                rec["decisions_per_s"] = r["decisions"] / r["wall_s"]
+                rec["decisions"] = r["decisions"]
+        rec["env_to_raw"] = rec["env_sim_s_per_s"] / rec["raw_sim_s_per_s"]
+        out.append(rec)
+    return out
+
+
 def _wall_and_cpu(fn) -> tuple[float, float]:
     """Wall and CPU seconds of `fn()`; CPU counts this process and the children it waited for."""
 
@@ -601,6 +681,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--halves", type=int, nargs="+", default=[1, 4], help="episodes per half-batch")
     g.add_argument("--updates", type=int, default=0, help="measure after this many updates of the study's batch")
     g.add_argument("--params", default="params.yaml")
+    n = sub.add_parser("network", help="a network's cost against its junctions: simulated s per s, decisions/s, memory")
+    n.add_argument("--grids", nargs="+", default=["1x1", "1x3", "3x3", "5x5"], help="rows x columns of junctions")
+    n.add_argument("--demand", type=float, default=600.0, help="veh/h per boundary entrance")
+    n.add_argument("--horizon-s", type=float, default=300.0, help="demand horizon of each run")
+    n.add_argument("--seed", type=int, default=0)
+    n.add_argument("--params", default="params.yaml")
     c = sub.add_parser("convergence", help="the committed training runs: updates to plateau, stage wall time")
     c.add_argument("--root", type=Path, default=Path("."), help="the project (its dvc.lock files and data/)")
     m = sub.add_parser("cores", help="the committed run's stage time estimated on more cores (hgrl/cli/scaleout.py)")
@@ -643,6 +729,35 @@ def _print_cores(root: Path, cores: list[int], start_s: float) -> int:
             print(f"{title:<18} {kind:<9} {len(of):>6} {here:>10.2f}" + "".join(f" {e:>11.2f}" for e in est))
             title = ""
         print(f"{'':<18} a training update with one run left, s: {groups or 'none timed'}")
+    return 0
+
+
+def _print_network(args) -> int:
+    try:
+        cfg = config.load(args.params)
+        config.check_demand(args.demand, "--demand")
+        grids = []
+        for g in args.grids:
+            rows, _, cols = g.partition("x")
+            if not (rows.isdigit() and cols.isdigit() and 1 <= int(rows) <= 9 and 1 <= int(cols) <= 26):
+                raise ConfigError(f"--grids: {g!r} is not rows x columns (1-9 x 1-26), e.g. 3x3")
+            grids.append((int(rows), int(cols)))
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(
+        f"grids of Intersection-I junctions, 200 m links, {args.demand:g} veh/h per entrance, all CAVs, "
+        f"{args.horizon_s:g} s of demand, seed {args.seed}; each run in a fresh process"
+    )
+    head = f"{'grid':>5} {'junctions':>9} {'vehicles':>8} {'SUMO sim s/s':>12} {'env sim s/s':>11} {'env/SUMO':>8}"
+    print(head + f" {'decisions/s':>11} {'SUMO MB':>8} {'env MB':>7}")
+    for r in bench_network(cfg, grids, args.demand, args.seed, args.horizon_s):
+        print(
+            f"{r['grid']:>5} {r['junctions']:>9} {r['vehicles']:>8} {r['raw_sim_s_per_s']:>12.1f} "
+            f"{r['env_sim_s_per_s']:>11.1f} {r['env_to_raw']:>8.2f} {r['decisions_per_s']:>11.0f} "
+            f"{r['raw_rss_mb']:>8.0f} {r['env_rss_mb']:>7.0f}",
+            flush=True,
+        )
     return 0
 
 
@@ -704,6 +819,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.what == "pg-noise":
         return _print_pg_noise(args)
+    if args.what == "network":
+        return _print_network(args)
     try:
         cfg = config.load(args.params)
         config.check_intersection(args.intersection, "--intersection")
