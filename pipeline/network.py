@@ -6,6 +6,8 @@
 - `train`: HGRL trained on one network at one penetration, one run per training seed (as the
   default study's `pipeline.train`: resumable states in --state, policy files in --out, logs in --logs);
 - `evaluate`: one row of the study on one network, every cell, as per-episode rows (CSV);
+- `record`: one HGRL episode of network_study.recording as a rerun recording (every junction's
+  graph on the network map);
 - `table`: data/results/network/network.md (IQM, intervals, paired differences to the resolver),
   the figure and the tracked metrics.
 """
@@ -89,6 +91,30 @@ def evaluate(cfg: config.Config, args: argparse.Namespace) -> None:
     print(f"wrote {args.out} ({len(frame)} episodes)")
 
 
+def record(cfg: config.Config, args: argparse.Namespace) -> None:
+    """One HGRL episode of network_study.recording (its first demand and penetration, the first
+    evaluation seed, the policy of record.train_seed) as a rerun recording."""
+    from hgrl.controllers import seed_episode  # noqa: PLC0415
+    from hgrl.network import study  # noqa: PLC0415
+    from hgrl.network.episode import run_network_episode  # noqa: PLC0415
+    from hgrl.recording.network_log import NetworkRecorder  # noqa: PLC0415
+
+    name = cfg.network_study.recording
+    if name is None:
+        raise ConfigError("network_study.recording: no network to record (null)")
+    d, p, s = cfg.scenario.networks[name].demand_vph[0], cfg.network_study.penetrations[0], cfg.eval.seeds[0]
+    t = cfg.record.train_seed
+    job = study.NetworkJob(cfg, "hgrl", name, d, p, s, args.policies / f"{name}-p{p}-hgrl" / f"s{t}.pt", name, t)
+    controller = study.controller_of(job, args.scenarios)
+    seed_episode(controller, s)
+    out = args.out / f"{name}-hgrl-d{d:g}-p{p:g}-s{s}.rrd"
+    meta = {"controller": "hgrl", "network": name, "demand_vph": f"{d:g}", "penetration": f"{p:g}", "seed": str(s)}
+    row, _ = run_network_episode(
+        cfg, controller, name, d, p, s, scenario_dir=args.scenarios, observer=NetworkRecorder(out, meta)
+    )
+    print(f"wrote {out} (travel {row['travel_time_s']:.1f} s, {row['decisions']} decisions)")
+
+
 def table(cfg: config.Config, args: argparse.Namespace) -> None:
     from hgrl.network import study  # noqa: PLC0415
 
@@ -159,6 +185,10 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--policies", type=Path, default=Path("data/network/policies"), help="the networks' own")
     e.add_argument("--zero-shot-policies", type=Path, default=Path("data/policies"), help="the default study's")
     e.add_argument("--out", type=Path, required=True)
+    c = sub.add_parser("record")
+    c.add_argument("--scenarios", type=Path, default=Path("data/network/scenarios"))
+    c.add_argument("--policies", type=Path, default=Path("data/network/policies"))
+    c.add_argument("--out", type=Path, default=Path("data/network/recordings"))
     t = sub.add_parser("table")
     t.add_argument("--rows", type=Path, default=ROWS_DIR)
     t.add_argument("--out", type=Path, default=Path("data/results/network/network.md"))
@@ -181,6 +211,8 @@ def main(argv: list[str] | None = None) -> int:
             code = train(cfg, args)
         elif args.command == "evaluate":
             evaluate(cfg, args)
+        elif args.command == "record":
+            record(cfg, args)
         else:
             table(cfg, args)
 

@@ -244,6 +244,7 @@ LAYERS = [
         "hgrl.recording.trace_writer",
         "hgrl.recording.writer",
         "hgrl.recording.trace_reader",
+        "hgrl.recording.network_log",
     ),
     (
         "hgrl.cli",

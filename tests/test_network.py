@@ -12,7 +12,6 @@ import sys
 import time
 from pathlib import Path
 
-import libsumo
 import numpy as np
 import pandas as pd
 import pytest
@@ -30,6 +29,8 @@ from hgrl.network import study
 from hgrl.network.env import NetworkEnv, split_agent
 from hgrl.network.episode import NetworkPolicy, NetworkResolver, run_network_episode
 from hgrl.network.learn import junction_obs_dim, train_network
+from hgrl.scenario import sumo_binary
+from hgrl.sim import Simulation
 
 pytestmark = pytest.mark.xdist_group("network")
 
@@ -202,20 +203,20 @@ def test_one_policy_acts_at_both_junctions_batched_as_each_alone(pair_cfg, pair,
 
 def test_the_green_wave_offsets_each_junction_by_a_link(pair_cfg, tmp_path):
     scn, net = ns.build(pair_cfg, "pair", 600.0, 1.0, 0, signalized=True, green_wave=True, out_dir=tmp_path)
-    libsumo.start(["sumo", "-n", str(net.net_file), "--no-step-log", "true", "--end", "300"])
+    sim = Simulation([sumo_binary("sumo"), "-n", str(net.net_file), "--no-step-log", "true", "--end", "300"])
     try:
         starts: dict[str, list[float]] = {"A0": [], "B0": []}
         last = {}
         for _ in range(600):
-            libsumo.simulationStep()
-            t = libsumo.simulation.getTime()
+            sim.step()
+            t = sim.time_s()
             for j in starts:
-                phase = libsumo.trafficlight.getPhase(j)
+                phase = sim.trafficlight.getPhase(j)
                 if j in last and last[j] != phase and phase == 6:  # the W approach's green begins
                     starts[j].append(t)
                 last[j] = phase
     finally:
-        libsumo.close()
+        sim.close()
     assert starts["A0"] and starts["B0"]
     cycle = 4 * (pair_cfg.tl.green_s + pair_cfg.tl.yellow_s)
     lag = (starts["B0"][0] - starts["A0"][0]) % cycle
@@ -300,3 +301,46 @@ def test_a_killed_network_training_resumes_identically(pair_cfg, tmp_path):
     resumed, uninterrupted = checkpoint.load(out)["learner"]["model"], checkpoint.load(reference)["learner"]["model"]
     assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
     assert checkpoint.load(out)["meta"]["intersection"] == "pair"
+
+
+def test_a_recorded_network_episode_verifies_and_a_failed_one_leaves_nothing(pair_cfg, tmp_path):
+    from hgrl.recording.network_log import NetworkRecorder
+
+    torch.manual_seed(0)
+    model = ActorCritic("hgrl", ModelDims.from_config(pair_cfg, junction_obs_dim(pair_cfg, "pair", tmp_path)))
+    cfg = pair_cfg.replace("episode", horizon_s=40.0, drain_max_s=40.0)
+    out = tmp_path / "rec" / "pair.rrd"
+    row, _ = run_network_episode(
+        cfg,
+        NetworkPolicy(model, "hgrl"),
+        "pair",
+        900.0,
+        1.0,
+        0,
+        scenario_dir=tmp_path,
+        observer=NetworkRecorder(out, {"controller": "hgrl"}),
+    )
+    assert out.stat().st_size > 10_000 and row["decisions"] > 0
+    done = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(out)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert list(out.parent.iterdir()) == [out]  # no partial file left
+
+    class Failing(NetworkPolicy):
+        def act(self, env):
+            if env.time_s > 20:
+                raise RuntimeError("controller failed")
+            return super().act(env)
+
+    failed = tmp_path / "rec2" / "pair.rrd"
+    with pytest.raises(RuntimeError, match="controller failed"):
+        run_network_episode(
+            cfg,
+            Failing(model, "hgrl"),
+            "pair",
+            900.0,
+            1.0,
+            0,
+            scenario_dir=tmp_path,
+            observer=NetworkRecorder(failed, {}),
+        )
+    assert not failed.exists() and list(failed.parent.iterdir()) == []

@@ -12,15 +12,22 @@ from hgrl.model import ModelDims
 
 
 def load_controller(
-    cfg: Config, directory: str | Path, method: str, intersection: str, scenario_dir: str | Path
+    cfg: Config,
+    directory: str | Path,
+    method: str,
+    intersection: str,
+    scenario_dir: str | Path,
+    obs_dim: int | None = None,
 ) -> Controller:
     """The controller of the policy file `directory` (or a run folder's policy.pt) for the
     scenarios of `cfg`; a CheckpointError if the file is missing, corrupted, unfinished, or was
-    trained for another method, intersection or feature size. The network is built from the
-    run's own params."""
+    trained for another method, intersection (a run's site) or feature size (`obs_dim`; default
+    the method's on the intersection). The network is built from the run's own params."""
     payload = checkpoint.load_policy(directory)
     meta = payload["meta"]
-    checkpoint.check_matches(payload, method, intersection, obs_dim_of(cfg, method, intersection, scenario_dir))
+    if obs_dim is None:
+        obs_dim = obs_dim_of(cfg, method, intersection, scenario_dir)
+    checkpoint.check_matches(payload, method, intersection, obs_dim)
     try:
         trained = config.from_dict(meta["config"])
     except ConfigError as err:

@@ -125,8 +125,10 @@ def run_network_episode(
     scenario_dir: str | Path = network_scenario.ONE_OFF_DIR,
     sumo_dir: str | Path | None = None,
     ssm: bool = True,
+    observer=None,
 ) -> tuple[dict, pd.DataFrame]:
-    """One episode; returns (result row, per-vehicle table)."""
+    """One episode; returns (result row, per-vehicle table). `observer`: as `hgrl.episode.Observer`
+    (begin, step, end, abort) on the network environment (hgrl.recording.network_log)."""
     scn, net = network_scenario.build(
         cfg,
         network,
@@ -138,17 +140,29 @@ def run_network_episode(
         horizon_s=horizon_s,
         out_dir=scenario_dir,
     )
-    with tempfile.TemporaryDirectory() as tmp:
-        out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
-        env = NetworkEnv(cfg, scn, net, out_dir, control=controller.controls_cavs, ssm=ssm)
-        try:
-            env.reset()
-            while not env.done:
-                result = env.step(controller.act(env))
-                controller.observe(env, result)
-        finally:
-            env.close()
-        return episode_row(cfg, scn, env, controller.name)
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
+            env = NetworkEnv(cfg, scn, net, out_dir, control=controller.controls_cavs, ssm=ssm)
+            try:
+                env.reset()
+                if observer is not None:
+                    observer.begin(env, controller, scn)
+                while not env.done:
+                    result = env.step(controller.act(env))
+                    controller.observe(env, result)
+                    if observer is not None:
+                        observer.step(env, result, controller)
+            finally:
+                env.close()
+            row, vehicles = episode_row(cfg, scn, env, controller.name)
+        if observer is not None:
+            observer.end(row)
+    except BaseException:
+        if observer is not None:
+            observer.abort()
+        raise
+    return row, vehicles
 
 
 def episode_row(cfg: Config, scn, env: NetworkEnv, controller: str) -> tuple[dict, pd.DataFrame]:

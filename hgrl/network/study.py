@@ -129,8 +129,13 @@ def controller_of(job: NetworkJob, scenario_dir: Path) -> NetworkController:
         return NETWORK_RULES[job.row]()
     from hgrl.learn.policy import load_controller  # noqa: PLC0415
 
-    method, _ = LEARNED_ROWS[job.row]
-    loaded = load_controller(job.cfg, job.policy, method, job.trained_on, scenario_dir)
+    method, whose = LEARNED_ROWS[job.row]
+    width = None
+    if whose == "network":  # its own network's junctions (an intersection's: the method's on it)
+        from hgrl.network.learn import junction_obs_dim  # noqa: PLC0415
+
+        width = junction_obs_dim(job.cfg.for_site(job.trained_on), job.trained_on, scenario_dir)
+    loaded = load_controller(job.cfg, job.policy, method, job.trained_on, scenario_dir, width)
     if method == "wang":
         return NetworkWang(loaded.net, job.row)
     return NetworkPolicy(loaded.model, job.row, greedy=job.cfg.eval.greedy)

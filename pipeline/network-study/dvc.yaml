@@ -66,6 +66,9 @@ stages:
       - hgrl/network/scenario.py
       - hgrl/network/study.py
       - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -148,6 +151,9 @@ stages:
       - hgrl/network/scenario.py
       - hgrl/network/study.py
       - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -241,6 +247,9 @@ stages:
       - hgrl/network/scenario.py
       - hgrl/network/study.py
       - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -333,6 +342,9 @@ stages:
       - hgrl/network/scenario.py
       - hgrl/network/study.py
       - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -425,6 +437,9 @@ stages:
       - hgrl/network/scenario.py
       - hgrl/network/study.py
       - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -512,6 +527,9 @@ stages:
       - hgrl/network/scenario.py
       - hgrl/network/study.py
       - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
       - hgrl/scenario.py
       - hgrl/sim.py
       - hgrl/stats.py
@@ -529,3 +547,89 @@ stages:
     metrics:
       - data/results/network/metrics.json:
           cache: false
+
+  network_record:  # one HGRL episode of network_study.recording, every junction's graph on the map
+    wdir: ../..
+    cmd: python -m pipeline.network record --scenarios data/network/scenarios --policies data/network/policies --out data/network/recordings
+    deps:
+      - data/network/scenarios
+      - data/network/policies
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/network.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
+      - hgrl/env/ordering.py
+      - hgrl/env/planning.py
+      - hgrl/env/reader.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
+      - hgrl/learn/plateau.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/network/__init__.py
+      - hgrl/network/env.py
+      - hgrl/network/episode.py
+      - hgrl/network/learn.py
+      - hgrl/network/scenario.py
+      - hgrl/network/study.py
+      - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/network.py
+      - pipeline/train.py
+    params:
+      - scale
+      - sumo
+      - scenario.networks
+      - scenario.junction_type
+      - vehicles
+      - env
+      - resolver
+      - graph
+      - episode
+      - safety
+      - eval
+      - record.train_seed
+      - network_study
+    outs:
+      - data/network/recordings  # the .rrd (not byte-reproducible): in DVC's cache, not in git
