@@ -614,7 +614,7 @@ ZERO_SHOT = ("hgrl", "wang")
 
 class NetworkStudyConfig(_Section):
     """The network study (beyond the paper; pipeline/network-study, docs/network.md). Its
-    absence is no study; a run's config never holds it (`Config.to_dict`)."""
+    absence is no study; a run's config never holds it (`Config.for_site`)."""
 
     networks: ListOf[str] = ()  # names of scenario.networks
     penetrations: ListOf[Penetration] = ()  # of scenario.penetrations: the rows' CAV penetration rates
@@ -859,10 +859,13 @@ class Config(_Section):
         the episodes ran changes nothing they compute, so a run trained on Ray resumes locally and
         its checkpoint is the same bytes; less what was added beyond the paper while it is at
         its default (`faults` all off, `graph.hdv_nodes` off, the `hdv` cells, `planner` and
-        `hgrl_planner`): the checkpoints of the paper's setting keep their bytes."""
+        `hgrl_planner`, no `scenario.networks`, no `network_study`): the checkpoints of the
+        paper's setting keep their bytes (a training run's params are narrowed to its site first,
+        `for_site`, so an intersection's run holds no network and no study)."""
         d = _plain(self.model_dump())
         d.pop("runtime")
-        d.pop("network_study")  # what the network study compares changes nothing a run computes
+        if self.network_study == NetworkStudyConfig():
+            d.pop("network_study")
         if not self.scenario.networks:
             d["scenario"].pop("networks")
         if self.faults == FaultsConfig():

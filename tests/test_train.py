@@ -98,7 +98,9 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert cfg.env.max_hold_s == 10.0 and not cfg.train.hold_bound
     # and with the training drain (ppo.drain_s) in place of the evaluation's
     trained_with = cfg.replace("env", max_hold_s=0.0).replace("episode", drain_max_s=cfg.ppo.drain_s)
-    assert payload["meta"]["config"] == trained_with.to_dict()
+    # and narrowed to its site: no network, no network study (the paper layout's bytes)
+    assert payload["meta"]["config"] == trained_with.for_site("I").to_dict()
+    assert "networks" not in payload["meta"]["config"]["scenario"] and "network_study" not in payload["meta"]["config"]
     assert payload["meta"]["versions"]["sumo"] == "1.28.0" and "torch" in payload["meta"]["versions"]
     assert payload["meta"]["obs_dim"] == 28
 
