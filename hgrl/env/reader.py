@@ -164,15 +164,19 @@ class SnapshotReader:
         return self._with_queues(Snapshot(snap.time_s, vehicles, None, None))
 
     def _with_queues(self, snap: Snapshot) -> Snapshot:
-        """Halting vehicles per inbound lane and their mean waiting time."""
-        queue = dict.fromkeys(self.inbound_lanes, 0)
-        wait = dict.fromkeys(self.inbound_lanes, 0.0)
-        for st in snap.vehicles.values():
-            if st.inbound and st.speed_mps < HALTING_SPEED_MPS:
-                queue[st.lane] += 1
-                wait[st.lane] += st.waiting_s
-        for lane, n in queue.items():
-            if n:
-                wait[lane] /= n
-        snap.queue_veh, snap.queue_wait_s = queue, wait
-        return snap
+        return with_queues(snap, self.inbound_lanes)
+
+
+def with_queues(snap: Snapshot, inbound_lanes: list[str]) -> Snapshot:
+    """The snapshot with the halting vehicles per inbound lane and their mean waiting time."""
+    queue = dict.fromkeys(inbound_lanes, 0)
+    wait = dict.fromkeys(inbound_lanes, 0.0)
+    for st in snap.vehicles.values():
+        if st.inbound and st.speed_mps < HALTING_SPEED_MPS:
+            queue[st.lane] += 1
+            wait[st.lane] += st.waiting_s
+    for lane, n in queue.items():
+        if n:
+            wait[lane] /= n
+    snap.queue_veh, snap.queue_wait_s = queue, wait
+    return snap

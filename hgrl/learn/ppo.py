@@ -151,7 +151,12 @@ def run_ppo_episode(
     """One training episode sampled from the policy, with per-agent advantages (`collector_class`:
     the collector, and through it the environment, of the method)."""
     collector = collector_class(model, torch.Generator().manual_seed(job.sample_seed))
-    row = play(cfg, collector, intersection, penetration, job, scenario_dir)
+    return episode_result(cfg, collector, play(cfg, collector, intersection, penetration, job, scenario_dir))
+
+
+def episode_result(cfg: Config, collector, row: dict) -> dict:
+    """A training episode's result for the PPO update from its collector's steps (per-agent
+    advantages added) and its metrics row."""
     returns = add_advantages(
         collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda, cfg.ppo.reward_scale
     )

@@ -30,6 +30,7 @@ from hgrl.config import Config
 from hgrl.env import features
 from hgrl.env.execution import ExecutionLayer
 from hgrl.env.features import GraphInput
+from hgrl.env.reader import with_queues
 from hgrl.env.reward import CrossingLanes, agent_reward
 from hgrl.env.state import HALTING_SPEED_MPS, STOP, EpisodeState, Snapshot, VehicleState
 from hgrl.network.scenario import Network, NetworkScenario, conflict_maps, read_net, route_file_vehicles
@@ -162,7 +163,7 @@ class NetworkReader:
                     is_cav, moves = self.static[a]
                     vehicles[a] = self._state(view, moves[view.id], is_cav, d, False, False, 1.0)
         snaps = [
-            self._with_queues(Snapshot(time_s, v, None, None), view)
+            with_queues(Snapshot(time_s, v, None, None), view.inbound_lanes)
             for v, view in zip(per_view, self.views, strict=True)
         ]
         return snaps, [a and not m for a, m in zip(box_any, box_moving, strict=True)], results
@@ -188,20 +189,6 @@ class NetworkReader:
             min(pos / length, 1.0) if in_box else 0.0,
             d[_ANGLE],
         )
-
-    @staticmethod
-    def _with_queues(snap: Snapshot, view: JunctionView) -> Snapshot:
-        queue = dict.fromkeys(view.inbound_lanes, 0)
-        wait = dict.fromkeys(view.inbound_lanes, 0.0)
-        for st in snap.vehicles.values():
-            if st.inbound and st.speed_mps < HALTING_SPEED_MPS and st.lane in queue:
-                queue[st.lane] += 1
-                wait[st.lane] += st.waiting_s
-        for lane, n in queue.items():
-            if n:
-                wait[lane] /= n
-        snap.queue_veh, snap.queue_wait_s = queue, wait
-        return snap
 
 
 class NetworkEnv(ParallelEnv):

@@ -14,7 +14,7 @@ from hgrl.env import features
 from hgrl.env.reward import REWARD_TERMS
 from hgrl.graph import build_graph, collate
 from hgrl.learn.jobs import EpisodeJob
-from hgrl.learn.ppo import StepRecord, add_advantages
+from hgrl.learn.ppo import StepRecord, episode_result
 from hgrl.learn.train import train
 from hgrl.model import ActorCritic
 from hgrl.network import scenario as network_scenario
@@ -104,16 +104,7 @@ def run_network_ppo_episode(
         scenario_dir=scenario_dir,
         ssm=False,
     )
-    returns = add_advantages(
-        collector.steps, collector.bootstrap, cfg.ppo.gamma, cfg.ppo.gae_lambda, cfg.ppo.reward_scale
-    )
-    return {
-        "steps": collector.steps,
-        "agent_returns": returns,
-        "metrics": row,
-        "decisions": sum(len(s.agents) for s in collector.steps),
-        "rewards": [x for s in collector.steps for x in s.rewards],
-    }
+    return episode_result(cfg, collector, row)
 
 
 def junction_obs_dim(cfg: Config, network: str, scenario_dir: Path) -> int:
