@@ -344,3 +344,24 @@ def test_a_recorded_network_episode_verifies_and_a_failed_one_leaves_nothing(pai
             observer=NetworkRecorder(failed, {}),
         )
     assert not failed.exists() and list(failed.parent.iterdir()) == []
+
+
+@pytest.mark.filterwarnings("error")  # the API test reports most mistakes as warnings
+def test_the_network_env_keeps_the_pettingzoo_api(pair_cfg, tmp_path):
+    from pettingzoo.test import parallel_api_test
+
+    scn, net = ns.build(pair_cfg, "pair", 600.0, 0.5, 1, out_dir=tmp_path)
+    env = NetworkEnv(pair_cfg, scn, net, tmp_path / "sumo")
+    env.action_space("any").seed(0)
+    parallel_api_test(env, num_cycles=300)
+    env.close()
+
+
+def test_bench_network_measures_each_grid(pair_cfg):
+    from hgrl.cli.bench import bench_network
+
+    rows = bench_network(pair_cfg, [(1, 1), (1, 2)], 600.0, 0, 30.0)
+    assert [r["junctions"] for r in rows] == [1, 2]
+    assert rows[1]["vehicles"] > rows[0]["vehicles"] > 0
+    for r in rows:
+        assert r["raw_sim_s_per_s"] > 0 and r["env_sim_s_per_s"] > 0 and r["decisions"] > 0 and r["env_rss_mb"] > 0

@@ -33,6 +33,7 @@ from hgrl.env.features import GraphInput
 from hgrl.env.reader import with_queues
 from hgrl.env.reward import CrossingLanes, agent_reward
 from hgrl.env.state import HALTING_SPEED_MPS, STOP, EpisodeState, Snapshot, VehicleState
+from hgrl.network import scenario as network_scenario
 from hgrl.network.scenario import Network, NetworkScenario, conflict_maps, read_net, route_file_vehicles
 from hgrl.scenario import Movement
 from hgrl.sim import (
@@ -220,18 +221,7 @@ class NetworkEnv(ParallelEnv):
         centres = _centres(network)
         self.views = [JunctionView(cfg, j, network.movements[j], maps[j], centres[j]) for j in network.junctions]
         self.view = {v.id: v for v in self.views}
-        self._static = route_file_vehicles(network, scn.route_file)
-        self.possible_agents = (
-            [
-                agent_id(vid, j)
-                for vid, (is_cav, moves) in self._static.items()
-                if is_cav
-                for j, m in moves.items()
-                if m in self.view[j].agent_movements
-            ]
-            if control
-            else []
-        )
+        self._read_route_file()
         width = features.obs_dim(len(self.views[0].inbound_lanes))
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(width,), dtype=np.float32)
         self._act_space = spaces.Discrete(2)
@@ -258,8 +248,20 @@ class NetworkEnv(ParallelEnv):
         return [agent_id(a, v.id) for v in self.views for a in v.state.agents]
 
     def reset(self, seed: int | None = None, options: dict | None = None):
-        if seed is not None and seed != self.scn.seed:
-            raise ValueError("NetworkEnv.reset: the seed is the scenario's (build another NetworkScenario)")
+        if seed is not None and seed != self.scn.seed:  # the same cell with another seed's demand
+            s = self.scn
+            self.scn, _ = network_scenario.build(
+                self.cfg,
+                s.network,
+                s.demand_vph,
+                s.penetration,
+                seed,
+                signalized=s.signalized,
+                green_wave=s.green_wave,
+                horizon_s=s.horizon_s,
+                out_dir=s.route_file.parent.parent,
+            )
+            self._read_route_file()
         self.close()
         self.output_dir.mkdir(parents=True, exist_ok=True)
         self.outputs = SumoOutputs(
@@ -388,6 +390,21 @@ class NetworkEnv(ParallelEnv):
         if self.sim is not None:
             self.sim.close()
             self.sim = None
+
+    def _read_route_file(self) -> None:
+        """Each vehicle's type and movement at each junction (they never change), and the possible agents."""
+        self._static = route_file_vehicles(self.network, self.scn.route_file)
+        self.possible_agents = (
+            [
+                agent_id(vid, j)
+                for vid, (is_cav, moves) in self._static.items()
+                if is_cav
+                for j, m in moves.items()
+                if m in self.view[j].agent_movements
+            ]
+            if self.control
+            else []
+        )
 
     # -- what controllers read ----------------------------------------------------------------
 
