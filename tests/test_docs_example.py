@@ -32,6 +32,16 @@ def run_example(names: list[str], tmp_path: Path, monkeypatch) -> dict:
     return namespace
 
 
+def test_network_loop_example(tmp_path, monkeypatch, capsys):
+    ns = run_example(["network-loop"], tmp_path, monkeypatch)
+    env, seen, row = ns["env"], ns["junctions_seen"], ns["row"]
+    assert env.done and env.agents == []
+    assert seen == {"A0", "B0", "C0"}  # agents at every junction of the corridor
+    assert row["decisions"] == sum(row[f"{j}.decisions"] for j in seen) > 0
+    assert math.isfinite(row["travel_time_s"]) and row["n_unfinished"] == 0
+    assert "A0" in capsys.readouterr().out
+
+
 def test_environment_loop_example(tmp_path, monkeypatch, capsys):
     ns = run_example(["env-loop"], tmp_path, monkeypatch)
     env, seen, first, entered, returns, row = (ns[k] for k in ("env", "seen", "first", "entered", "returns", "row"))
