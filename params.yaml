@@ -12,6 +12,11 @@ scenario:
   turning_ratios: null          # null: demand split equally over an entrance's movements;
                                 # else e.g. {R: 0.2, S: 0.6, L: 0.2} (renormalised per entrance)
   junction_type: priority        # SUMO type of the unsignalized junction: priority | allway_stop
+  networks:                     # beyond the paper: networks of unsignalized Intersection-I junctions, each a grid
+                                # of rows x cols junctions link_m apart (centre to centre), or layout: file with
+                                # net_file, junctions and entrances; the same penetrations (pipeline/network-study)
+    corridor: {layout: grid, rows: 1, cols: 3, link_m: 200.0, demand_vph: [600, 900], turning_ratios: {R: 0.2, S: 0.6, L: 0.2}}
+    grid: {layout: grid, rows: 3, cols: 3, link_m: 200.0, demand_vph: [600, 900], turning_ratios: {R: 0.2, S: 0.6, L: 0.2}}
 vehicles:
   accel_mps2: 2.6               # a_max, IDM maximum acceleration
   decel_mps2: 4.5               # IDM comfortable / normal maximum deceleration
@@ -193,6 +198,14 @@ robustness:                     # beyond the paper: the models trained without f
     loss_prob: [0.2, 0.5]
   train_fault: loss_prob        # HGRL also trained under this fault (train.seeds), and evaluated at its levels
   train_level: 0.5
+network_study:                  # beyond the paper: the networks of scenario.networks, a stage group of its own
+                                # (pipeline/network-study/dvc.yaml, docs/network.md); eval.seeds, train.seeds
+  networks: [corridor, grid]
+  penetrations: [1.0]           # the rows' CAV penetration (of scenario.penetrations)
+  rules: [tl, tl_wave, notl, resolver]   # tl_wave: each junction's plan offset by a link's travel time along W-E
+  zero_shot: [hgrl, wang]       # rows <method>_zero_shot: the policies trained on zero_shot_from (stages train_*),
+  zero_shot_from: I             # used unchanged at every junction; HGRL trained on the network is always a row
+  recording: corridor           # one HGRL episode of this network recorded (its first demand, eval seed)
 runtime:                        # where training and evaluation episodes run; never what they compute
   backend: local                # local: subprocesses of this machine | ray: one Ray actor per libsumo simulation
   ray_address: null             # ray: null starts a local instance (a CPU per worker); else a cluster's address

@@ -27,6 +27,7 @@ that an earlier layout lacked are filled by `from_dict` from ADDED, next to RENA
 """
 
 import math
+import re
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
@@ -62,6 +63,7 @@ PLANNER_CANDIDATES = ("resolver", "hold_each")
 # The faults of `faults` a robustness study may set to levels, and the switch of HDV variability.
 ROBUSTNESS_FAULTS = ("position_noise_m", "speed_noise_mps", "delay_steps", "loss_prob")
 HDV_VARIABILITY = "hdv_variability"
+NETWORK_NAME = re.compile(r"[A-Za-z0-9_-]+")
 
 
 class ConfigError(ValueError):
@@ -133,12 +135,62 @@ class SumoConfig(_Section):
     emergency_brake_threshold: float = Field(gt=0, le=1)
 
 
+def _network_name(name: str) -> str:
+    if not NETWORK_NAME.fullmatch(name):
+        raise ValueError(f"a network's name is letters, digits, '_' and '-' (it names its files), got {name!r}")
+    return name
+
+
+TurningRatios = dict[Literal[*TURNS], Annotated[float, Field(ge=0)]]
+
+
+class NetworkConfig(_Section):
+    """One network of unsignalized junctions (beyond the paper: pipeline/network-study, hgrl.network).
+
+    `layout: grid` builds `rows` x `cols` Intersection-I junctions `link_m` apart (a corridor is
+    one row), with a boundary entrance on every side that has no neighbour; `layout: file` reads
+    a user's SUMO network, its controlled `junctions` and its `entrances` listed. Each boundary
+    entrance carries each of `demand_vph` in turn; a vehicle turns at every junction it meets by
+    `turning_ratios` (renormalised over the turns that do not lead back to a junction it passed).
+    The keys of the other layout are absent (None)."""
+
+    layout: Literal["grid", "file"]
+    demand_vph: Annotated[ListOf[Demand], Field(min_length=1), AfterValidator(_no_repeats)]
+    turning_ratios: TurningRatios
+    rows: Annotated[int, Field(ge=1, le=9)] | None = None
+    cols: Annotated[int, Field(ge=1, le=26)] | None = None  # columns are lettered A-Z
+    link_m: Annotated[float, Field(gt=0)] | None = None  # between junction centres
+    net_file: str | None = None
+    junctions: Annotated[ListOf[str], Field(min_length=1), AfterValidator(_no_repeats)] | None = None
+    entrances: Annotated[ListOf[str], Field(min_length=1), AfterValidator(_no_repeats)] | None = None
+
+    @model_validator(mode="after")
+    def _keys_of_its_layout(self):
+        own = ("rows", "cols", "link_m") if self.layout == "grid" else ("net_file", "junctions", "entrances")
+        other = ("net_file", "junctions", "entrances") if self.layout == "grid" else ("rows", "cols", "link_m")
+        for key in own:
+            if getattr(self, key) is None:
+                raise _Invalid(key, f"missing key (layout {self.layout})")
+        for key in other:
+            if getattr(self, key) is not None:
+                raise _Invalid(key, f"not a key of layout {self.layout} (its keys: {', '.join(own)})")
+        if not sum(self.turning_ratios.values()) > 0:
+            raise _Invalid("turning_ratios", "sum is 0")
+        return self
+
+    @property
+    def n_junctions(self) -> int:
+        return self.rows * self.cols if self.layout == "grid" else len(self.junctions)
+
+
 class ScenarioConfig(_Section):
     intersections: ListOf[Intersection]
     demand_vph: dict[Intersection, Annotated[ListOf[Demand], Field(min_length=1)]]
     penetrations: ListOf[Penetration]
     turning_ratios: dict[Literal[*TURNS], Annotated[float, Field(ge=0)]] | None
     junction_type: Literal[*JUNCTION_TYPES]
+    # beyond the paper: no network (its absence), else name -> network (hgrl.network)
+    networks: dict[Annotated[str, AfterValidator(_network_name)], NetworkConfig] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _every_intersection_has_demand(self):
@@ -553,6 +605,25 @@ class RobustnessConfig(_Section):
         return self
 
 
+# The rules of the network study (hgrl.network.episode): TL without and with a green wave, NoTL, the
+# resolver alone; and the learned methods it may use unchanged at every junction of a network
+# (trained on network_study.zero_shot_from). HGRL trained on the network is a row of every study.
+NETWORK_RULES = ("tl", "tl_wave", "notl", "resolver")
+ZERO_SHOT = ("hgrl", "wang")
+
+
+class NetworkStudyConfig(_Section):
+    """The network study (beyond the paper; pipeline/network-study, docs/network.md). Its
+    absence is no study; a run's config never holds it (`Config.for_site`)."""
+
+    networks: ListOf[str] = ()  # names of scenario.networks
+    penetrations: ListOf[Penetration] = ()  # of scenario.penetrations: the rows' CAV penetration rates
+    rules: ListOf[Literal[*NETWORK_RULES]] = ()
+    zero_shot: ListOf[Literal[*ZERO_SHOT]] = ()  # rows `<method>_zero_shot`
+    zero_shot_from: Intersection = "I"  # the policies the zero-shot rows take (their penetration's)
+    recording: str | None = None  # the network whose first cell's HGRL episode is recorded
+
+
 class RecordConfig(_Section):
     """The evaluation episodes written as rerun recordings and MCAP traces (stage `record`)."""
 
@@ -671,6 +742,7 @@ class Config(_Section):
     order_planner: OrderPlannerConfig = Field(default_factory=OrderPlannerConfig)
     hgrl_order: HgrlOrderConfig = Field(default_factory=HgrlOrderConfig)
     hgrl_planner: HgrlPlannerConfig = Field(default_factory=HgrlPlannerConfig)
+    network_study: NetworkStudyConfig = Field(default_factory=NetworkStudyConfig)
     # default | quick | smoke (params.yaml's section of that name applied by `load`); unset: default
     scale: Literal[*SCALES] = "default"
 
@@ -712,6 +784,19 @@ class Config(_Section):
                     "hgrl_order.penetrations",
                     f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
                 )
+        study = self.network_study
+        for name in study.networks:
+            if name not in self.scenario.networks:
+                known = ", ".join(self.scenario.networks) or "none"
+                raise _Invalid("network_study.networks", f"{name!r} is not one of scenario.networks ({known})")
+        for pen in study.penetrations:
+            if pen not in self.scenario.penetrations:
+                raise _Invalid(
+                    "network_study.penetrations",
+                    f"{pen:g} is not one of scenario.penetrations {list(self.scenario.penetrations)}",
+                )
+        if study.recording is not None and study.recording not in study.networks:
+            raise _Invalid("network_study.recording", f"{study.recording!r} is not one of network_study.networks")
         taught = self.hgrl_planner
         for name in taught.intersections:
             if name not in self.scenario.intersections:
@@ -727,6 +812,25 @@ class Config(_Section):
                     "(its rows are paired with the planner's)",
                 )
         return self
+
+    def demand_levels(self, site: str) -> tuple[float, ...]:
+        """The demand levels [veh/h per entrance] of an intersection or of a network of
+        scenario.networks (a training run's site, hgrl.learn.jobs)."""
+        if site in self.scenario.networks:
+            return self.scenario.networks[site].demand_vph
+        return self.scenario.demand_vph[site]
+
+    def for_site(self, site: str) -> "Config":
+        """The params of a run on `site`: scenario.networks narrowed to the site's own network
+        (none for an intersection), so that a run's config (its checkpoint's) holds what it ran
+        on and nothing else (an intersection's run keeps the paper layout's bytes)."""
+        nets = self.scenario.networks
+        return self.with_networks({site: nets[site]} if site in nets else {})
+
+    def with_networks(self, networks: dict[str, "NetworkConfig"]) -> "Config":
+        """A copy with these scenario.networks and no network study (a run holds none)."""
+        data = {**dict(self), "network_study": NetworkStudyConfig()}
+        return _validated({**data, "scenario": {**dict(self.scenario), "networks": networks}})
 
     def caps(self) -> dict[str, int]:
         """Every learner's cap on its updates, by its params key."""
@@ -755,9 +859,15 @@ class Config(_Section):
         the episodes ran changes nothing they compute, so a run trained on Ray resumes locally and
         its checkpoint is the same bytes; less what was added beyond the paper while it is at
         its default (`faults` all off, `graph.hdv_nodes` off, the `hdv` cells, `planner` and
-        `hgrl_planner`): the checkpoints of the paper's setting keep their bytes."""
+        `hgrl_planner`, no `scenario.networks`, no `network_study`): the checkpoints of the
+        paper's setting keep their bytes (a training run's params are narrowed to its site first,
+        `for_site`, so an intersection's run holds no network and no study)."""
         d = _plain(self.model_dump())
         d.pop("runtime")
+        if self.network_study == NetworkStudyConfig():
+            d.pop("network_study")
+        if not self.scenario.networks:
+            d["scenario"].pop("networks")
         if self.faults == FaultsConfig():
             d.pop("faults")
         if not self.graph.hdv_nodes:

@@ -22,6 +22,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -69,10 +70,10 @@ def _in_process(argv: list[str]) -> int:
     return train.main(argv)
 
 
-def _subprocess(argv: list[str], prefix: str) -> int:
-    """`python -m hgrl.cli.train argv`, its output lines printed with `prefix`."""
+def run_module(argv: list[str], prefix: str, module: str = "hgrl.cli.train") -> int:
+    """`python -m <module> argv`, its output lines printed with `prefix`."""
     proc = subprocess.Popen(
-        [sys.executable, "-m", "hgrl.cli.train", *argv],
+        [sys.executable, "-m", module, *argv],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
@@ -91,13 +92,21 @@ def _subprocess(argv: list[str], prefix: str) -> int:
 
 
 def _train_seed(args: argparse.Namespace, seed: int, scenario_dir: Path, separate: bool) -> int:
-    run = args.state / f"s{seed}"
-    _fresh_or_resumable(run)
     argv = [
         *("--method", args.method, "--intersection", args.intersection, "--penetration", args.penetration),
-        *("--seed", str(seed), "--out", str(run), "--params", args.params, "--scenario-dir", str(scenario_dir)),
+        *("--seed", str(seed), "--params", args.params, "--scenario-dir", str(scenario_dir)),
     ]
-    train = (lambda: _subprocess(argv, f"s{seed}: ")) if separate else (lambda: _in_process(argv))
+    return train_seed(args, seed, argv, (lambda a: run_module(a, f"s{seed}: ")) if separate else _in_process)
+
+
+def train_seed(args: argparse.Namespace, seed: int, argv: list[str], run_cli: Callable[[list[str]], int]) -> int:
+    """One seed's run into <args.state>/s<seed> by `run_cli(argv + ["--out", run])` (a training
+    command line's main, in this process or a subprocess), fresh or resumed; its policy file and
+    log copied to <args.out> and <args.logs>."""
+    run = args.state / f"s{seed}"
+    _fresh_or_resumable(run)
+    argv = [*argv, "--out", str(run)]
+    train = lambda: run_cli(argv)  # noqa: E731
     code = train()
     if code == 2 and run.exists():  # an unfinished run of other params: start this one afresh
         print(f"{run}: an unfinished run of other params; training from the start", flush=True)
@@ -137,14 +146,20 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     seeds = cfg.train.seeds
     jobs = min(args.jobs or default_jobs(cfg, args.method), len(seeds))
+    return train_seeds(seeds, jobs, lambda s, scenario_dir, separate: _train_seed(args, s, scenario_dir, separate))
+
+
+def train_seeds(seeds, jobs: int, train_one: Callable[[int, Path, bool], int]) -> int:
+    """`train_one(seed, scenario_dir, separate)` for every seed: one after another in this process
+    (`jobs` 1), else `jobs` at once, each in its own process and scenario folder; the first failure's code."""
     with tempfile.TemporaryDirectory(prefix="hgrl-train-") as tmp:
         if jobs == 1:
             for seed in seeds:
-                if code := _train_seed(args, seed, Path(tmp), separate=False):
+                if code := train_one(seed, Path(tmp), False):
                     return code
             return 0
-        with ThreadPoolExecutor(jobs) as pool:  # each seed's run in its own process and scenario folder
-            codes = list(pool.map(lambda s: _train_seed(args, s, Path(tmp) / f"s{s}", separate=True), seeds))
+        with ThreadPoolExecutor(jobs) as pool:
+            codes = list(pool.map(lambda s: train_one(s, Path(tmp) / f"s{s}", True), seeds))
     return next((c for c in codes if c), 0)
 
 
