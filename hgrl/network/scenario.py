@@ -419,13 +419,14 @@ def build_routes(
     root.append(single._vtype(cfg, "cav", "cyan"))
     first_lane = {m.in_edge + ">" + m.out_edge: m.in_lane for ms in network.movements.values() for m in ms}
     trips = demand(cfg, network, demand_vph, penetration, seed, horizon_s)
+    ids = [route_id(network, edges) for _, _, edges, _ in trips]  # once per trip
     routes: dict[str, tuple[str, ...]] = {}
-    for _, _, edges, _ in trips:
-        routes.setdefault(route_id(network, edges), edges)
+    for rid, (_, _, edges, _) in zip(ids, trips, strict=True):
+        routes.setdefault(rid, edges)
     for rid in sorted(routes):
         root.append(ET.Element("route", {"id": rid, "edges": " ".join(routes[rid])}))
     counts: dict[str, int] = {}
-    for depart_s, entrance, edges, vtype in trips:
+    for rid, (depart_s, entrance, edges, vtype) in zip(ids, trips, strict=True):
         k = counts.get(entrance, 0)
         counts[entrance] = k + 1
         lane = first_lane.get(f"{edges[0]}>{edges[1]}", 0) if len(edges) > 1 else 0
@@ -435,7 +436,7 @@ def build_routes(
                 {
                     "id": f"{entrance}.{k}",
                     "type": vtype,
-                    "route": route_id(network, edges),
+                    "route": rid,
                     "depart": f"{depart_s:.2f}",
                     "departLane": str(lane),
                     "departPos": "base",
