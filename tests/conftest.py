@@ -166,6 +166,23 @@ class Interrupted(Exception):
     """Raised by a training's log callback: the run stops as a killed one does, its checkpoint on disk."""
 
 
+def kill_after_first_update(proc, out: Path, timeout_s: float = 300) -> None:
+    """SIGKILLs a training process group (started with `start_new_session`) as soon as its first
+    update is on disk: the policy file, written right after the checkpoint."""
+    import os
+    import signal
+
+    from hgrl import checkpoint
+
+    deadline = time.time() + timeout_s
+    while not (out / checkpoint.POLICY_FILE).exists():
+        assert proc.poll() is None, proc.communicate()
+        assert time.time() < deadline, f"no update on disk in {out} after {timeout_s} s"
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+
+
 @pytest.fixture
 def train_resumed(tmp_path):
     """Trains `tiny` (a cap of 2 updates in `section`) twice: straight through, and interrupted

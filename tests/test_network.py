@@ -5,11 +5,8 @@ junction alone), the green wave, the result row, and a network training killed a
 from __future__ import annotations
 
 import itertools
-import os
-import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +28,7 @@ from hgrl.network.episode import NetworkPolicy, NetworkResolver, run_network_epi
 from hgrl.network.learn import junction_obs_dim, train_network
 from hgrl.scenario import sumo_binary
 from hgrl.sim import Simulation
+from tests.conftest import kill_after_first_update
 
 pytestmark = pytest.mark.xdist_group("network")
 
@@ -105,6 +103,19 @@ def test_demand_is_seeded_and_penetration_keeps_the_routes(pair_cfg, pair, tmp_p
     assert other.route_file.read_bytes() != scn.route_file.read_bytes()
 
 
+def test_netconvert_runs_once_per_process_and_inputs(pair_cfg, tmp_path):
+    net_file = ns.build_network(pair_cfg, "pair", tmp_path).net_file
+    built = net_file.read_bytes(), net_file.stat().st_mtime_ns
+    ns.build_network(pair_cfg, "pair", tmp_path)  # the same inputs: the file is not rewritten
+    assert (net_file.read_bytes(), net_file.stat().st_mtime_ns) == built
+    net_file.write_text("spoilt")  # touched since: built again, to the same bytes
+    ns.build_network(pair_cfg, "pair", tmp_path)
+    assert net_file.read_bytes() == built[0]
+    longer = pair_cfg.replace("scenario", networks={"pair": config.NetworkConfig(**{**PAIR, "link_m": 250.0})})
+    ns.build_network(longer, "pair", tmp_path)  # other inputs, the same file: built again
+    assert sumolib.net.readNet(str(net_file)).getEdge("A0-B0").getLength() == pytest.approx(220.0, abs=0.05)
+
+
 @pytest.mark.parametrize(
     ("change", "message"),
     [
@@ -173,6 +184,40 @@ def test_the_resolver_keeps_each_junction_apart_when_everyone_goes(pair_cfg, pai
     assert min(agents_at.values()) > 100  # both junctions had agents throughout
     assert overrides == env.counters()["overrides"] > 0  # and their resolvers acted
     assert env.counters()["locked_up"] == 0
+
+
+def test_a_decision_reads_what_a_subscription_of_every_variable_reads(pair_cfg, pair, tmp_path, monkeypatch):
+    """The reader subscribes the step variables and reads the rest at decision steps only; here
+    every vehicle is subscribed to every variable as well, and each decision step's snapshot of
+    every junction must hold exactly what those subscriptions returned."""
+    import hgrl.network.env as network_env
+    from hgrl.sim import DECISION_VARS, STEP_VARS
+
+    monkeypatch.setattr(network_env, "STEP_VARS", STEP_VARS + DECISION_VARS)
+    acc, xy, angle, wait, acc_wait = DECISION_VARS
+    scn, net, _ = pair
+    env = NetworkEnv(pair_cfg, scn, net, tmp_path / "sumo")
+    env.reset()
+    checked = 0
+    while not env.done:
+        results = env.sim.fast.results()
+        for v in env.views:
+            snap = v.state.snapshot
+            assert snap.queue_veh is not None  # a decision is made on it: complete
+            cx, cy = v.centre
+            for vid, st in snap.vehicles.items():
+                d = results[vid]
+                assert (st.x_m, st.y_m) == (d[xy][0] - cx, d[xy][1] - cy)
+                assert (st.acc_mps2, st.waiting_s, st.accumulated_waiting_s, st.heading_deg) == (
+                    d[acc],
+                    d[wait],
+                    d[acc_wait],
+                    d[angle],
+                )
+                checked += 1
+        env.step(dict.fromkeys(env.agents, GO))
+    env.close()
+    assert checked > 1000
 
 
 def test_one_policy_acts_at_both_junctions_batched_as_each_alone(pair_cfg, pair, tmp_path):
@@ -285,13 +330,7 @@ def test_a_killed_network_training_resumes_identically(pair_cfg, tmp_path):
     proc = subprocess.Popen(
         cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
     )
-    deadline = time.time() + 300
-    while not (out / checkpoint.POLICY_FILE).exists():
-        assert proc.poll() is None, proc.communicate()
-        assert time.time() < deadline
-        time.sleep(0.2)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
+    kill_after_first_update(proc, out)
     partial = checkpoint.load(out)
     assert partial["iteration"] == 1 and not partial["complete"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)

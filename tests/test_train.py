@@ -3,11 +3,8 @@
 from __future__ import annotations
 
 import json
-import os
-import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -19,6 +16,7 @@ from hgrl import checkpoint, config
 from hgrl.cli import run as run_cli
 from hgrl.learn import plateau
 from hgrl.learn.train import train
+from tests.conftest import kill_after_first_update
 
 pytestmark = pytest.mark.xdist_group("train")  # one worker: the module's training run, once
 
@@ -111,13 +109,7 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     # kill a second run of the same seed as soon as its first update is on disk
     out = tmp_path / "killed"
     proc = _train_cli(params, out, tmp_path / "scn", start_new_session=True)
-    deadline = time.time() + 300
-    while not (out / checkpoint.POLICY_FILE).exists():  # written right after the checkpoint
-        assert proc.poll() is None, proc.communicate()
-        assert time.time() < deadline
-        time.sleep(0.2)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
+    kill_after_first_update(proc, out)
     partial = checkpoint.load(out)
     assert partial["iteration"] == 1 and not partial["complete"]
     assert pd.read_csv(out / checkpoint.LOG_FILE).equals(reference.iloc[:1])

@@ -6,7 +6,10 @@ and an `EpisodeState` of its own, on which the execution level of one intersecti
 (`hgrl.env.execution.ExecutionLayer`: resolver, hold bound, speed commands, the box) runs
 unchanged. One SUMO simulation holds them all; `NetworkReader` reads it once a step and hands
 every junction the snapshot of its own neighbourhood (its inbound lanes and box, and its agents),
-positions relative to its centre, each vehicle's movement the one it makes there. So a junction's
+positions relative to its centre, each vehicle's movement the one it makes there. As at one
+intersection (`hgrl.env.reader`), every step reads lane, position on the lane and speed (what the
+watchdog, the speed commands and the box's right of way use), and only a decision step reads the
+rest (acceleration, x/y, angle, waiting times) and the lane queues. So a junction's
 observation, graph and reward are those of Intersection I, and one policy acts at every junction.
 
 Decision: the global (lane) features are the junction's own twelve inbound lanes, as at one
@@ -20,6 +23,7 @@ vehicle enter a full link).
 from __future__ import annotations
 
 import functools
+import math
 from pathlib import Path
 
 import numpy as np
@@ -37,7 +41,6 @@ from hgrl.network import scenario as network_scenario
 from hgrl.network.scenario import Network, NetworkScenario, conflict_maps, read_net, route_file_vehicles
 from hgrl.scenario import Movement
 from hgrl.sim import (
-    DECISION_VARS,
     SPEED_MODE_DEFAULT,
     SPEED_MODE_STOP,
     STEP_VARS,
@@ -47,9 +50,8 @@ from hgrl.sim import (
     sumo_args,
 )
 
-_VARS = STEP_VARS + DECISION_VARS
 _LANE, _POS, _SPEED = STEP_VARS
-_ACC, _XY, _ANGLE, _WAIT, _ACC_WAIT = DECISION_VARS
+_UNREAD = math.nan  # a decision variable of a step that is not a decision step
 
 
 def agent_id(vehicle: str, junction: str) -> str:
@@ -107,7 +109,9 @@ class JunctionView(ExecutionLayer):
 
 class NetworkReader:
     """One SUMO step of the whole network turned into one snapshot per junction (module docstring).
-    Every vehicle is subscribed from its departure to every variable a decision reads."""
+    Every vehicle is subscribed from its departure to the step variables, for its whole trip (the
+    env's `alive`: a released CAV gets SUMO's speed mode back wherever it is); `complete` reads the
+    decision variables of the vehicles in the snapshots."""
 
     def __init__(self, sim: Simulation, views: list[JunctionView], static: dict[str, tuple[bool, dict[str, str]]]):
         self.sim = sim
@@ -117,6 +121,8 @@ class NetworkReader:
             str, tuple[int, bool, bool, float]
         ] = {}  # lane -> (view index or -1, inbound, box, length)
         self._inbound = {lane: i for i, v in enumerate(views) for lane in v.inbound_lanes}
+        f = sim.fast
+        self._decision = (f.acceleration, f.position, f.angle, f.waiting, f.accumulated_waiting)
 
     def _kind(self, lane: str) -> tuple[int, bool, bool, float]:
         kind = self._lane_kinds.get(lane)
@@ -134,11 +140,11 @@ class NetworkReader:
         return kind
 
     def read(self, time_s: float) -> tuple[list[Snapshot], list[bool], dict[str, dict]]:
-        """Each junction's snapshot (with its lane queues), whether its box holds vehicles none of
-        which moves, and every vehicle's raw subscription result."""
+        """Each junction's snapshot without its decision variables (until `complete`), whether its
+        box holds vehicles none of which moves, and every vehicle's raw subscription result."""
         f = self.sim.fast
         for vid in f.departed():
-            f.subscribe(vid, _VARS)
+            f.subscribe(vid, STEP_VARS)
         results = f.results()
         per_view: list[dict[str, VehicleState]] = [{} for _ in self.views]
         box_any = [False] * len(self.views)
@@ -163,32 +169,56 @@ class NetworkReader:
                     d = results[a]
                     is_cav, moves = self.static[a]
                     vehicles[a] = self._state(view, moves[view.id], is_cav, d, False, False, 1.0)
-        snaps = [
-            with_queues(Snapshot(time_s, v, None, None), view.inbound_lanes)
-            for v, view in zip(per_view, self.views, strict=True)
-        ]
+        snaps = [Snapshot(time_s, v, None, None) for v in per_view]
         return snaps, [a and not m for a, m in zip(box_any, box_moving, strict=True)], results
+
+    def complete(self, snaps: list[Snapshot]) -> list[Snapshot]:
+        """The junctions' snapshots with their decision variables and lane queues (new objects:
+        snapshots already handed out keep what they had); a vehicle seen by two junctions (an
+        agent that left one onto the next one's inbound lane) is read once."""
+        acceleration, position, angle, waiting, accumulated = self._decision
+        read: dict[str, tuple] = {}
+        out = []
+        for snap, view in zip(snaps, self.views, strict=True):
+            if snap.queue_veh is not None:
+                out.append(snap)
+                continue
+            cx, cy = view.centre
+            vehicles = {}
+            for vid, st in snap.vehicles.items():
+                got = read.get(vid)
+                if got is None:
+                    got = read[vid] = (position(vid), acceleration(vid), waiting(vid), accumulated(vid), angle(vid))
+                (x, y), acc, wait, acc_wait, heading = got
+                vehicles[vid] = st._replace(
+                    x_m=x - cx,
+                    y_m=y - cy,
+                    acc_mps2=acc,
+                    waiting_s=wait,
+                    accumulated_waiting_s=acc_wait,
+                    heading_deg=heading,
+                )
+            out.append(with_queues(Snapshot(snap.time_s, vehicles, None, None), view.inbound_lanes))
+        return out
 
     @staticmethod
     def _state(view, movement, is_cav, d, inbound, in_box, length) -> VehicleState:
-        x, y = d[_XY]
-        cx, cy = view.centre
         pos = d[_POS]
         return VehicleState(
             movement,
             is_cav,
-            x - cx,
-            y - cy,
+            _UNREAD,
+            _UNREAD,
             d[_SPEED],
-            d[_ACC],
+            _UNREAD,
             d[_LANE],
             length - pos if inbound else 0.0,
-            d[_WAIT],
+            _UNREAD,
             in_box,
             inbound,
-            d[_ACC_WAIT],
+            _UNREAD,
             min(pos / length, 1.0) if in_box else 0.0,
-            d[_ANGLE],
+            _UNREAD,
         )
 
 
@@ -316,11 +346,11 @@ class NetworkEnv(ParallelEnv):
                     c.overrides += 1
                     c.overrides_by_reason[why[a]] = c.overrides_by_reason.get(why[a], 0) + 1
             executed[v.id], reasons[v.id] = ex, why
-        for _ in range(self._n_sub):
+        for k in range(self._n_sub):
             for v in self.views:
                 if v.id in executed:
                     v._command(executed[v.id])
-            self._sim_step()
+            self._sim_step(decision=k == self._n_sub - 1)
             for v in self.views:
                 v._release_entered(acting[v.id])
         rewards, terms, infos = {}, {}, {}
@@ -427,11 +457,14 @@ class NetworkEnv(ParallelEnv):
 
     # -- simulation ---------------------------------------------------------------------------
 
-    def _sim_step(self) -> None:
+    def _sim_step(self, decision: bool = False) -> None:
+        """One SUMO step, every junction's snapshot (whole if `decision`) and the watchdogs."""
         fast = self.sim.fast
         fast.step(0.0)
         self.time_s = fast.time()
         snaps, standing, results = self.reader.read(self.time_s)
+        if decision:
+            snaps = self.reader.complete(snaps)
         dt = self.cfg.sumo.step_length_s
         for v, snap, stands in zip(self.views, snaps, standing, strict=True):
             v.state.snapshot = snap
@@ -445,6 +478,12 @@ class NetworkEnv(ParallelEnv):
             else:
                 v.standstill_s = 0.0
 
+    def _complete_snapshots(self) -> None:
+        """Every junction's current snapshot with its decision variables (a decision is made on
+        it, or an observer reads it)."""
+        for v, snap in zip(self.views, self.reader.complete([v.state.snapshot for v in self.views]), strict=True):
+            v.state.snapshot = snap
+
     def _episode_over(self) -> bool:
         t = self.time_s
         return t >= self.end_s or self.locked_up or (t >= self.scn.horizon_s and self.sim.min_expected() == 0)
@@ -455,6 +494,7 @@ class NetworkEnv(ParallelEnv):
         for v in self.views:
             v.state.done = True
             v.state.counters.drain_limit_hit = hit
+        self._complete_snapshots()  # the last state an observer sees
 
     def _advance_until_agents(self) -> None:
         while True:
@@ -472,18 +512,24 @@ class NetworkEnv(ParallelEnv):
     def _add_new_agents(self, v: JunctionView) -> None:
         s = v.state
         current = set(s.agents)
-        for vid, st in s.snapshot.vehicles.items():
-            if (
-                st.is_cav
-                and vid not in current
-                and vid not in s.finished
-                and st.movement in v.agent_movements
-                and v._in_zone(st)
-            ):
-                s.agents.append(vid)
-                s.zone_entry_s[vid] = s.snapshot.time_s
-                s.last_acc[vid] = st.acc_mps2
-                v._set_speed_mode(vid, SPEED_MODE_STOP)
+        new = [
+            vid
+            for vid, st in s.snapshot.vehicles.items()
+            if st.is_cav
+            and vid not in current
+            and vid not in s.finished
+            and st.movement in v.agent_movements
+            and v._in_zone(st)
+        ]
+        if not new:
+            return
+        self._complete_snapshots()  # a decision follows: every junction's observations and graphs
+        vehicles = s.snapshot.vehicles
+        for vid in new:
+            s.agents.append(vid)
+            s.zone_entry_s[vid] = s.snapshot.time_s
+            s.last_acc[vid] = vehicles[vid].acc_mps2
+            v._set_speed_mode(vid, SPEED_MODE_STOP)
 
     def _observations(self, agents: list[str] | None = None) -> dict[str, np.ndarray]:
         names = self.agents if agents is None else agents

@@ -231,7 +231,14 @@ def build_network(
                 text = Path(path).read_text()
                 Path(path).write_text(single._GENERATED_HEADER.sub("", text, count=1))
 
-            atomic_write(net_file, run)
+            # netconvert once per process and inputs (every episode and policy load builds its
+            # network), unless the file was touched since; the key holds the plain files' bytes,
+            # not their temporary paths, which differ on every call
+            plain = [f for f in args if f.startswith(tmp)]
+            inputs = (*(a.replace(tmp, "") for a in args), *(Path(f).read_bytes() for f in plain))
+            if single._BUILT.get(net_file) != (inputs, single._stamp(net_file)):
+                atomic_write(net_file, run)
+                single._BUILT[net_file] = (inputs, single._stamp(net_file))
         junctions = tuple(junction_name(c, r) for r in range(s.rows) for c in range(s.cols))
     return check(cfg, name, net_file, junctions)
 
