@@ -177,6 +177,7 @@ class NetworkReader:
         snapshots already handed out keep what they had); a vehicle seen by two junctions (an
         agent that left one onto the next one's inbound lane) is read once."""
         acceleration, position, angle, waiting, accumulated = self._decision
+        new = tuple.__new__
         read: dict[str, tuple] = {}
         out = []
         for snap, view in zip(snaps, self.views, strict=True):
@@ -190,13 +191,25 @@ class NetworkReader:
                 if got is None:
                     got = read[vid] = (position(vid), acceleration(vid), waiting(vid), accumulated(vid), angle(vid))
                 (x, y), acc, wait, acc_wait, heading = got
-                vehicles[vid] = st._replace(
-                    x_m=x - cx,
-                    y_m=y - cy,
-                    acc_mps2=acc,
-                    waiting_s=wait,
-                    accumulated_waiting_s=acc_wait,
-                    heading_deg=heading,
+                movement, is_cav, _, _, speed, _, lane, dist, _, in_box, inbound, _, progress, _ = st
+                vehicles[vid] = new(  # as `SnapshotReader.complete`: without the NamedTuple's frames
+                    VehicleState,
+                    (
+                        movement,
+                        is_cav,
+                        x - cx,
+                        y - cy,
+                        speed,
+                        acc,
+                        lane,
+                        dist,
+                        wait,
+                        in_box,
+                        inbound,
+                        acc_wait,
+                        progress,
+                        heading,
+                    ),
                 )
             out.append(with_queues(Snapshot(snap.time_s, vehicles, None, None), view.inbound_lanes))
         return out
