@@ -59,7 +59,8 @@ def _stamp() -> str:
 
 
 def _commit(stage: str) -> None:
-    paths = [p for p in ("data", "dvc.lock", "pipeline/robustness-study/dvc.lock") if Path(p).exists()]
+    locks = sorted(str(p) for p in Path("pipeline").glob("*/dvc.lock"))  # every stage group's lock file
+    paths = [p for p in ("data", "dvc.lock", *locks) if Path(p).exists()]
     subprocess.run(["git", "add", "-A", *paths], check=True)
     staged = subprocess.run(["git", "diff", "--cached", "--quiet"])
     if staged.returncode != 0:
