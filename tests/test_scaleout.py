@@ -72,3 +72,26 @@ def test_the_committed_run_is_read_stage_by_stage():
     assert resolver.kind == "evaluate" and resolver.episodes == 9  # three demands x three evaluation seeds
     for s in stages.values():  # more cores never take longer
         assert scaleout.estimate(s, 64, {}, 15.0) <= scaleout.estimate(s, 16, {}, 15.0) <= s.seconds + 1e-9
+
+
+def test_the_network_study_is_read_with_its_stage_file_prefix():
+    lock = yaml.safe_load((ROOT / "pipeline/network-study/dvc.lock").read_text())
+    times = scaleout.read_times(ROOT / "data/stage_times.tsv")
+    prefix = "pipeline/network-study/dvc.yaml:"
+    stages = {s.stage: s for s in scaleout.stage_times(ROOT, lock, times, prefix)}
+    train = stages[prefix + "network_train@grid-1.0"]
+    assert train.kind == "train" and train.group == "hgrl grid" and len(train.updates) == 3
+    rule = stages[prefix + "network_rule@grid-resolver"]
+    assert rule.kind == "evaluate" and rule.episodes == 6  # two demands x three evaluation seeds
+    assert stages[prefix + "network_table"].kind == "other"
+
+
+def test_the_convergence_benchmark_times_the_stage_groups_trainings():
+    from hgrl.cli.bench import bench_convergence
+
+    lock = ROOT / "pipeline/network-study/dvc.lock"
+    rows = {r["stage"]: r for r in bench_convergence(ROOT, [lock], ROOT / "data/stage_times.tsv")}
+    assert set(rows) == {"network_train@corridor-1.0", "network_train@grid-1.0"}
+    times = scaleout.read_times(ROOT / "data/stage_times.tsv")
+    for stage, r in rows.items():  # the seconds of its own line in data/stage_times.tsv
+        assert r["seconds"] == int(times["pipeline/network-study/dvc.yaml:" + stage])

@@ -62,6 +62,7 @@ class _LoggedEnv(IntersectionEnv):
 
 
 _COMMANDS = ("set_speed", "set_speed_mode")
+STAGE_GROUPS = ("robustness-study", "network-study")  # pipeline/<group>/dvc.yaml: the stage groups beside dvc.yaml
 
 
 def _replay(scn: scenario.Scenario, cfg: config.Config, log: list, out_dir: Path, reading: bool) -> float:
@@ -505,6 +506,8 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
             seconds[r.stage] = int(r.seconds)
     rows = []
     for lock in locks:
+        group = lock.parent.relative_to(root).as_posix()
+        prefix = "" if group == "." else f"{group}/dvc.yaml:"  # how data/stage_times.tsv names its stages
         for stage, entry in (yaml.safe_load(lock.read_text()) or {}).get("stages", {}).items():
             logs = [o["path"] for o in entry.get("outs", []) if "/logs/" in o["path"]]
             if not stage.split("@")[0].endswith("_train") and not stage.startswith("train_") or not logs:
@@ -529,7 +532,7 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
                     "plateau": ended,
                     "last": last,
                     "moved": moved,
-                    "seconds": seconds.get(stage),
+                    "seconds": seconds.get(prefix + stage),
                 }
             )
     return rows
@@ -709,9 +712,9 @@ def _print_cores(root: Path, cores: list[int], start_s: float) -> int:
         print(f"error: no {tsv}", file=sys.stderr)
         return 2
     times = scaleout.read_times(tsv)
-    files = {
-        "default run": ("dvc.lock", ""),
-        "robustness study": ("pipeline/robustness-study/dvc.lock", "pipeline/robustness-study/dvc.yaml:"),
+    files = {"default run": ("dvc.lock", "")} | {
+        f"{group.replace('-', ' ')}": (f"pipeline/{group}/dvc.lock", f"pipeline/{group}/dvc.yaml:")
+        for group in STAGE_GROUPS
     }
     print(f"{'':<18} {'kind':<9} {'stages':>6} {'here (2) h':>10}" + "".join(f" {f'{n} cores h':>11}" for n in cores))
     for title, (lock, prefix) in files.items():
@@ -762,8 +765,8 @@ def _print_network(args) -> int:
 
 
 def _print_convergence(root: Path) -> int:
-    locks = [f for f in (root / "dvc.lock", root / "pipeline/robustness-study/dvc.lock") if f.exists()]
-    rows = bench_convergence(root, locks, root / "data/stage_times.tsv")
+    locks = [root / "dvc.lock", *(root / f"pipeline/{group}/dvc.lock" for group in STAGE_GROUPS)]
+    rows = bench_convergence(root, [f for f in locks if f.exists()], root / "data/stage_times.tsv")
     if not rows:
         print(f"error: no training stage in the dvc.lock files of {root}", file=sys.stderr)
         return 2

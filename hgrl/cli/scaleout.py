@@ -75,7 +75,7 @@ def stage_times(root: Path, lock: dict, times: dict[str, float], prefix: str = "
             continue
         cmd = entry.get("cmd", "")
         paths = [o["path"] for o in entry.get("outs", [])]
-        if " -m pipeline.train " in cmd or " -m pipeline.robustness train " in cmd:
+        if re.search(r" -m pipeline\.(train|robustness train|network train) ", cmd):
             logs = [root / p for p in paths if "/logs/" in p]
             runs = sorted(logs[0].glob("s*.csv"), key=lambda f: int(f.stem[1:])) if logs else []
             updates = tuple(int(pd.read_csv(f)["iteration"].iloc[-1]) for f in runs)
@@ -84,7 +84,7 @@ def stage_times(root: Path, lock: dict, times: dict[str, float], prefix: str = "
             cell = _CELL.search(logs[0].name) if logs else None
             group = f"{cell.group(2)} {cell.group(1)}" if cell else stage
             out.append(StageTime(stage, "train", times[stage], group, updates, first, lone))
-        elif " -m pipeline.evaluate " in cmd or re.search(r" -m pipeline\.robustness (evaluate|trained) ", cmd):
+        elif re.search(r" -m pipeline\.(evaluate|robustness evaluate|robustness trained|network evaluate) ", cmd):
             rows = [root / p for p in paths if p.endswith(".csv")]
             episodes = sum(len(pd.read_csv(f)) for f in rows if f.exists())
             out.append(StageTime(stage, "evaluate", times[stage], episodes=episodes))
