@@ -7,7 +7,7 @@
   default study's `pipeline.train`: resumable states in --state, policy files in --out, logs in --logs);
 - `evaluate`: one row of the study on one network, every cell, as per-episode rows (CSV);
 - `record`: one HGRL episode of network_study.recording as a rerun recording (every junction's
-  graph on the network map);
+  graph on the network map) and its metrics beside it (`.json`, the part in git and the lock entry);
 - `table`: data/results/network/network.md (IQM, intervals, paired differences to the resolver),
   the figure and the tracked metrics.
 """
@@ -93,7 +93,8 @@ def evaluate(cfg: config.Config, args: argparse.Namespace) -> None:
 
 def record(cfg: config.Config, args: argparse.Namespace) -> None:
     """One HGRL episode of network_study.recording (its first demand and penetration, the first
-    evaluation seed, the policy of record.train_seed) as a rerun recording."""
+    evaluation seed, the policy of record.train_seed) as a rerun recording, and the episode's
+    metadata and row as JSON beside it (the part a clone finds in git: its bytes repeat)."""
     from hgrl.controllers import seed_episode  # noqa: PLC0415
     from hgrl.network import study  # noqa: PLC0415
     from hgrl.network.episode import run_network_episode  # noqa: PLC0415
@@ -107,12 +108,18 @@ def record(cfg: config.Config, args: argparse.Namespace) -> None:
     job = study.NetworkJob(cfg, "hgrl", name, d, p, s, args.policies / f"{name}-p{p}-hgrl" / f"s{t}.pt", name, t)
     controller = study.controller_of(job, args.scenarios)
     seed_episode(controller, s)
+    for f in args.out.glob("*") if args.out.is_dir() else ():  # persist: an earlier run's files go
+        if f.suffix in (".rrd", ".json"):
+            f.unlink()
     out = args.out / f"{name}-hgrl-d{d:g}-p{p:g}-s{s}.rrd"
     meta = {"controller": "hgrl", "network": name, "demand_vph": f"{d:g}", "penetration": f"{p:g}", "seed": str(s)}
     row, _ = run_network_episode(
         cfg, controller, name, d, p, s, scenario_dir=args.scenarios, observer=NetworkRecorder(out, meta)
     )
-    print(f"wrote {out} (travel {row['travel_time_s']:.1f} s, {row['decisions']} decisions)")
+    summary = out.with_suffix(".json")  # what the lock entry covers (the .rrd's bytes differ from run to run)
+    text = json.dumps({**meta, "row": row}, indent=1, sort_keys=True, default=float) + "\n"
+    atomic_write(summary, lambda tmp: Path(tmp).write_text(text))
+    print(f"wrote {out} and {summary} (travel {row['travel_time_s']:.1f} s, {row['decisions']} decisions)")
 
 
 def table(cfg: config.Config, args: argparse.Namespace) -> None:

@@ -5,6 +5,7 @@ junction alone), the green wave, the result row, and a network training killed a
 from __future__ import annotations
 
 import itertools
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -404,3 +405,23 @@ def test_bench_network_measures_each_grid(pair_cfg):
     assert rows[1]["vehicles"] > rows[0]["vehicles"] > 0
     for r in rows:
         assert r["raw_sim_s_per_s"] > 0 and r["env_sim_s_per_s"] > 0 and r["decisions"] > 0 and r["env_rss_mb"] > 0
+
+
+def test_the_record_stage_reproduces_its_committed_episode(tmp_path):
+    """The network_record stage's command on the committed policies: the episode's JSON is the
+    committed one (so a clone need not rebuild it), the recording verifies, an earlier run's files go."""
+    committed = sorted((ROOT / "data/network/recordings").glob("*.json"))
+    assert len(committed) == 1
+    out = tmp_path / "recordings"
+    out.mkdir()
+    (out / "stale.rrd").write_text("an earlier run's")
+    cmd = [sys.executable, "-m", "pipeline.network", "record", "--scenarios", "data/network/scenarios"]
+    cmd += ["--policies", "data/network/policies", "--out", str(out)]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    written = out / committed[0].name
+    assert sorted(f.name for f in out.iterdir()) == sorted([written.name, written.with_suffix(".rrd").name])
+    assert written.read_text() == committed[0].read_text()
+    assert json.loads(written.read_text())["row"]["decisions"] > 0
+    verify = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(written.with_suffix(".rrd"))])
+    assert verify.returncode == 0

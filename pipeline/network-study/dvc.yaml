@@ -632,4 +632,9 @@ stages:
       - record.train_seed
       - network_study
     outs:
-      - data/network/recordings  # the .rrd (not byte-reproducible): in DVC's cache, not in git
+      # The episode's metrics (.json) only, in git (cache: false): .dvcignore leaves the recording
+      # (.rrd) out, its bytes differ from run to run, so a fresh clone does not rebuild it (the
+      # default `record` stage's way). persist: the stage clears the folder itself.
+      - data/network/recordings:
+          persist: true
+          cache: false
