@@ -66,11 +66,11 @@ def train(cfg: config.Config, args: argparse.Namespace) -> int:
 
     def one(seed: int, scenario_dir: Path, separate: bool) -> int:
         argv = ["train", "--network", args.network, "--penetration", str(args.penetration), "--seed", str(seed)]
-        argv += ["--params", args.params, "--scenario-dir", str(scenario_dir)]
+        argv += ["--method", args.method, "--params", args.params, "--scenario-dir", str(scenario_dir)]
         cli = (lambda a: trainer.run_module(a, f"s{seed}: ", "hgrl.cli.network")) if separate else _network_cli
         return trainer.train_seed(args, seed, argv, cli)
 
-    jobs = trainer.default_jobs(cfg, "hgrl")
+    jobs = trainer.default_jobs(cfg, args.method)
     return trainer.train_seeds(cfg.train.seeds, min(jobs, len(cfg.train.seeds)), one)
 
 
@@ -181,6 +181,7 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("train")
     r.add_argument("--network", required=True)
     r.add_argument("--penetration", type=float, required=True)
+    r.add_argument("--method", default="hgrl", choices=("hgrl", "wang"), help="what trains on the network")
     r.add_argument("--out", type=Path, required=True, help="the cell's folder of policy files")
     r.add_argument("--logs", type=Path, required=True, help="the cell's folder of training logs")
     r.add_argument("--state", type=Path, required=True, help="the cell's folder of resumable training states")

@@ -425,3 +425,33 @@ def test_the_record_stage_reproduces_its_committed_episode(tmp_path):
     assert json.loads(written.read_text())["row"]["decisions"] > 0
     verify = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(written.with_suffix(".rrd"))])
     assert verify.returncode == 0
+
+
+def test_wang_trains_on_the_network_one_q_network_at_both_junctions(pair_cfg, tmp_path):
+    from hgrl.network.learn import TRAINED, NetworkWangCollector
+
+    cfg = _tiny(pair_cfg, tmp_path)[0].replace("wang", max_iterations=2)
+    with pytest.raises(ConfigError, match="--method: 'yan' is not trained on a network"):
+        train_network(cfg, "pair", 1.0, 0, tmp_path / "yan", tmp_path / "scn", log=lambda s: None, method="yan")
+    out = tmp_path / "wang"
+    payload = train_network(cfg, "pair", 1.0, 0, out, tmp_path / "scn", log=lambda s: None, method="wang")
+    assert set(TRAINED) == {"hgrl", "wang"}
+    assert (
+        payload["iteration"] == 2 and payload["meta"]["method"] == "wang" and payload["meta"]["intersection"] == "pair"
+    )
+    assert all(r["global_step"] > 0 for r in payload["log"])
+    # the trained Q-network as the row "Wang (trained on the network)": one network at both junctions
+    job = study.NetworkJob(cfg, "wang", "pair", 900.0, 1.0, 0, out / checkpoint.POLICY_FILE, "pair", 0)
+    controller = study.controller_of(job, tmp_path / "scn")
+    assert isinstance(controller, study.NetworkWang)
+    row, _ = run_network_episode(cfg, controller, "pair", 900.0, 1.0, 0, scenario_dir=tmp_path / "scn")
+    assert row["A0.decisions"] > 0 and row["B0.decisions"] > 0 and row["collisions"] == 0
+    # its collector: one transition per agent and step at every junction, seeded
+    runs = []
+    for _ in range(2):
+        collector = NetworkWangCollector(controller.net, 0.5, 7)
+        again, _ = run_network_episode(cfg, collector, "pair", 900.0, 1.0, 0, scenario_dir=tmp_path / "scn")
+        runs.append(collector)
+    assert len(runs[0].transitions) == again["decisions"] == again["A0.decisions"] + again["B0.decisions"]
+    assert [t[1] for t in runs[0].transitions] == [t[1] for t in runs[1].transitions]
+    assert {t[1] for t in runs[0].transitions} == {0, 1}  # epsilon 0.5 explores both actions

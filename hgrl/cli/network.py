@@ -24,7 +24,10 @@ def build_parser() -> argparse.ArgumentParser:
     show.add_argument("--seed", type=int, default=0)
     show.add_argument("--params", default="params.yaml")
     show.add_argument("--out-dir", default=network_scenario.ONE_OFF_DIR, help="where the network is built")
-    train = sub.add_parser("train", help="train HGRL on a network (resumable, as python -m hgrl.cli.train)")
+    train = sub.add_parser("train", help="train HGRL or Wang on a network (resumable, as python -m hgrl.cli.train)")
+    train.add_argument(
+        "--method", default="hgrl", choices=("hgrl", "wang"), help="what trains (one policy at every junction)"
+    )
     train.add_argument("--network", required=True, help="a name of scenario.networks")
     train.add_argument("--penetration", type=float, required=True)
     train.add_argument("--seed", type=int, required=True)
@@ -80,6 +83,7 @@ def _train(cfg: config.Config, args: argparse.Namespace) -> int:
         args.out,
         Path(args.scenario_dir),
         log=lambda s: print(s, flush=True),
+        method=args.method,
     )
     reached = plateau.first_plateau(payload["log"])
     ended = f"plateau at update {reached}" if reached is not None else "no plateau: ended at its cap"

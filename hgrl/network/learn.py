@@ -1,6 +1,8 @@
 """HGRL trained on a network: one shared policy sampled at every junction, its graphs batched per
 step; each junction's graph of a step is one sample of the PPO update (`StepRecord`), so the
-update, its minibatches and the plateau rule are the intersection's (hgrl.learn.ppo, train)."""
+update, its minibatches and the plateau rule are the intersection's (hgrl.learn.ppo, train).
+Wang's DQN likewise: one Q-network at every junction, one transition per agent and step, each
+junction's observation and reward as at one intersection (hgrl.baselines.wang)."""
 
 from __future__ import annotations
 
@@ -9,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from hgrl.config import Config
+from hgrl.baselines import wang
+from hgrl.config import Config, ConfigError
 from hgrl.env import features
 from hgrl.env.reward import REWARD_TERMS
 from hgrl.graph import build_graph, collate
@@ -107,27 +110,116 @@ def run_network_ppo_episode(
     return episode_result(cfg, collector, row)
 
 
-def junction_obs_dim(cfg: Config, network: str, scenario_dir: Path) -> int:
-    """The node features of a network's graphs: a junction's observation (its inbound lanes; the
-    same at every junction, `hgrl.network.scenario.check`), and the node-type column with HDV nodes."""
+class NetworkWangCollector(NetworkController):
+    """Wang's epsilon-greedy collector at every junction (`hgrl.baselines.wang.WangCollector` on
+    a network): the exploration draws are made once per step over the agents of every junction,
+    and a transition's next observation is its junction's after the step."""
+
+    name = "wang"
+
+    def __init__(self, net: wang.DuelingQNetwork, epsilon: float, seed: int):
+        self.net = net
+        self.epsilon = epsilon
+        self.rng = np.random.default_rng(seed)
+        self.transitions: list[tuple[np.ndarray, int, float, np.ndarray, float]] = []
+        self.rewards: list[float] = []
+        self._pending: list[tuple[object, object, dict[str, tuple[np.ndarray, int]]]] = []
+
+    def act(self, env: NetworkEnv) -> dict[str, int]:
+        views = [v for v in env.views if v.state.agents]
+        if not views:
+            self._pending = []
+            return {}
+        obs = [wang.observations(v, v.state.snapshot, list(v.state.agents)) for v in views]
+        stacked = np.concatenate(obs)
+        with torch.no_grad():
+            greedy = self.net(torch.from_numpy(stacked)).argmax(-1).numpy()
+        explore = self.rng.random(len(stacked)) < self.epsilon
+        actions = np.where(explore, self.rng.integers(0, 2, len(stacked)), greedy)
+        self._pending, out, start = [], {}, 0
+        for v, o in zip(views, obs, strict=True):
+            agents = list(v.state.agents)
+            mine = actions[start : start + len(agents)]
+            self._pending.append((v, v.state.snapshot, {a: (o[i], int(mine[i])) for i, a in enumerate(agents)}))
+            out.update({agent_id(a, v.id): int(mine[i]) for i, a in enumerate(agents)})
+            start += len(agents)
+        return out
+
+    def observe(self, env: NetworkEnv, result: StepResult) -> None:
+        _, _, terminated, _, infos = result
+        for v, before, pending in self._pending:
+            seen = v.state.snapshot
+            was, now = wang.movement_view(v, before), wang.movement_view(v, seen)
+            for a, (obs, action) in pending.items():
+                info = infos[agent_id(a, v.id)]
+                r = wang.reward(v, before, a, info["executed"], info["override"] is not None, was)
+                self.rewards.append(r)
+                next_obs = wang.observation(v, seen, a, now) if a in seen.vehicles else np.zeros_like(obs)
+                self.transitions.append((obs, action, r, next_obs, 1.0 if terminated[agent_id(a, v.id)] else 0.0))
+        self._pending = []
+
+
+def run_network_dqn_episode(
+    cfg: Config, net: wang.DuelingQNetwork, network: str, penetration: float, job: EpisodeJob, scenario_dir: Path
+) -> dict:
+    """One training episode of Wang's DQN on a network (`hgrl.learn.dqn.run_dqn_episode`'s result)."""
+    collector = NetworkWangCollector(net, job.epsilon, job.sample_seed)
+    row, _ = run_network_episode(
+        cfg,
+        collector,
+        network,
+        job.demand_vph,
+        penetration,
+        job.seed,
+        horizon_s=cfg.ppo.horizon_s,
+        scenario_dir=scenario_dir,
+        ssm=False,
+    )
+    return {
+        "transitions": collector.transitions,
+        "metrics": row,
+        "decisions": len(collector.transitions),
+        "rewards": collector.rewards,
+    }
+
+
+TRAINED = {"hgrl": run_network_ppo_episode, "wang": run_network_dqn_episode}  # methods trained on a network
+
+
+def junction_obs_dim(cfg: Config, network: str, scenario_dir: Path, method: str = "hgrl") -> int:
+    """A junction's observation (the same at every junction, `hgrl.network.scenario.check`):
+    HGRL's node features (its inbound lanes, and the node-type column with HDV nodes), or Wang's
+    (a queue, a wait and a box occupancy map per agent movement)."""
     net = network_scenario.build_network(cfg, network, scenario_dir)
-    lanes = len(net.movements[net.junctions[0]])
-    return features.obs_dim(lanes) + (1 if cfg.graph.hdv_nodes else 0)
+    moves = net.movements[net.junctions[0]]
+    if method == "wang":
+        return wang.obs_dim(sum(1 for m in moves if m.turn != "R" or cfg.env.right_turn_agents))
+    return features.obs_dim(len(moves)) + (1 if cfg.graph.hdv_nodes else 0)
 
 
 def train_network(
-    cfg: Config, network: str, penetration: float, seed: int, out: Path, scenario_dir: Path, log=print
+    cfg: Config,
+    network: str,
+    penetration: float,
+    seed: int,
+    out: Path,
+    scenario_dir: Path,
+    log=print,
+    method: str = "hgrl",
 ) -> dict:
-    """Train (or resume) HGRL on a network into `out` (`hgrl.learn.train.train`, its site the network)."""
+    """Train (or resume) `method` (of TRAINED) on a network into `out` (`hgrl.learn.train.train`,
+    its site the network)."""
+    if method not in TRAINED:
+        raise ConfigError(f"--method: {method!r} is not trained on a network (one of {', '.join(TRAINED)})")
     return train(
         cfg,
         network,
         penetration,
-        "hgrl",
+        method,
         seed,
         out,
         scenario_dir,
         log,
-        episode=run_network_ppo_episode,
-        obs_dim=junction_obs_dim(cfg.for_site(network), network, Path(scenario_dir)),
+        episode=TRAINED[method],
+        obs_dim=junction_obs_dim(cfg.for_site(network), network, Path(scenario_dir), method),
     )

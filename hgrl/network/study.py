@@ -35,11 +35,13 @@ LABELS = {
     "resolver": "Resolver",
     "wang_zero_shot": "Wang (trained on I)",
     "hgrl_zero_shot": "HGRL (trained on I)",
+    "wang": "Wang (trained on the network)",
     "hgrl": "HGRL (trained on the network)",
 }
 # The learned rows: (method, whose policies: the network's own or zero_shot_from's)
 LEARNED_ROWS = {
     "hgrl": ("hgrl", "network"),
+    "wang": ("wang", "network"),
     "hgrl_zero_shot": ("hgrl", "zero_shot"),
     "wang_zero_shot": ("wang", "zero_shot"),
 }
@@ -134,7 +136,7 @@ def controller_of(job: NetworkJob, scenario_dir: Path) -> NetworkController:
     if whose == "network":  # its own network's junctions (an intersection's: the method's on it)
         from hgrl.network.learn import junction_obs_dim  # noqa: PLC0415
 
-        width = junction_obs_dim(job.cfg.for_site(job.trained_on), job.trained_on, scenario_dir)
+        width = junction_obs_dim(job.cfg.for_site(job.trained_on), job.trained_on, scenario_dir, method)
     loaded = load_controller(job.cfg, job.policy, method, job.trained_on, scenario_dir, width)
     if method == "wang":
         return NetworkWang(loaded.net, job.row)
