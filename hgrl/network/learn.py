@@ -91,11 +91,11 @@ class NetworkCollector(NetworkController):
         self._pending = []
 
 
-def run_network_ppo_episode(
-    cfg: Config, model: ActorCritic, network: str, penetration: float, job: EpisodeJob, scenario_dir: Path
+def _play(
+    cfg: Config, collector: NetworkController, network: str, penetration: float, job: EpisodeJob, scenario_dir: Path
 ) -> dict:
-    """One training episode on a network (`hgrl.learn.ppo.run_ppo_episode`'s result)."""
-    collector = NetworkCollector(model, torch.Generator().manual_seed(job.sample_seed))
+    """One training episode on a network with a recording controller (`hgrl.learn.jobs.play` on a
+    network); its metrics row."""
     row, _ = run_network_episode(
         cfg,
         collector,
@@ -105,8 +105,17 @@ def run_network_ppo_episode(
         job.seed,
         horizon_s=cfg.ppo.horizon_s,
         scenario_dir=scenario_dir,
-        ssm=False,
+        ssm=False,  # the safety measures are for evaluation; training needs its speed
     )
+    return row
+
+
+def run_network_ppo_episode(
+    cfg: Config, model: ActorCritic, network: str, penetration: float, job: EpisodeJob, scenario_dir: Path
+) -> dict:
+    """One training episode on a network (`hgrl.learn.ppo.run_ppo_episode`'s result)."""
+    collector = NetworkCollector(model, torch.Generator().manual_seed(job.sample_seed))
+    row = _play(cfg, collector, network, penetration, job, scenario_dir)
     return episode_result(cfg, collector, row)
 
 
@@ -164,17 +173,7 @@ def run_network_dqn_episode(
 ) -> dict:
     """One training episode of Wang's DQN on a network (`hgrl.learn.dqn.run_dqn_episode`'s result)."""
     collector = NetworkWangCollector(net, job.epsilon, job.sample_seed)
-    row, _ = run_network_episode(
-        cfg,
-        collector,
-        network,
-        job.demand_vph,
-        penetration,
-        job.seed,
-        horizon_s=cfg.ppo.horizon_s,
-        scenario_dir=scenario_dir,
-        ssm=False,
-    )
+    row = _play(cfg, collector, network, penetration, job, scenario_dir)
     return {
         "transitions": collector.transitions,
         "metrics": row,
