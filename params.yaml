@@ -204,7 +204,7 @@ network_study:                  # beyond the paper: the networks of scenario.net
   penetrations: [1.0]           # the rows' CAV penetration (of scenario.penetrations)
   rules: [tl, tl_wave, notl, resolver]   # tl_wave: each junction's plan offset by a link's travel time along W-E
   zero_shot: [hgrl, wang]       # rows <method>_zero_shot: the policies trained on zero_shot_from (stages train_*),
-  zero_shot_from: I             # used unchanged at every junction; HGRL trained on the network is always a row
+  zero_shot_from: I             # used unchanged at every junction; HGRL and Wang trained on the network: always rows
   recording: corridor           # one HGRL episode of this network recorded (its first demand, eval seed)
 runtime:                        # where training and evaluation episodes run; never what they compute
   backend: local                # local: subprocesses of this machine | ray: one Ray actor per libsumo simulation

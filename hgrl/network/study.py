@@ -74,10 +74,10 @@ def policy_dir(
 
 
 def study_rows(cfg: Config) -> list[str]:
-    """The rows of the network study, in the table's order: its rules, its zero-shot rows, HGRL
-    trained on the network."""
+    """The rows of the network study, in the table's order: its rules, its zero-shot rows, Wang
+    and HGRL trained on the network."""
     s = cfg.network_study
-    return [*s.rules, *(f"{m}_zero_shot" for m in s.zero_shot), "hgrl"]
+    return [*s.rules, *(f"{m}_zero_shot" for m in s.zero_shot), "wang", "hgrl"]
 
 
 def jobs_of(

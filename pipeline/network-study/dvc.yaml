@@ -3,7 +3,7 @@
 #   uv run dvc repro pipeline/network-study/dvc.yaml
 # A corridor and a grid of Intersection-I junctions (params.yaml scenario.networks), the rules on
 # them, HGRL and Wang trained on Intersection I used unchanged at every junction (the root
-# dvc.yaml's data/policies), and HGRL trained on each network (network_study). Every stage runs
+# dvc.yaml's data/policies), and HGRL and Wang trained on each network (network_study). Every stage runs
 # from the repository root (wdir), so paths and params.yaml are the root's.
 vars:
   - ../../params.yaml
@@ -467,6 +467,200 @@ stages:
       - eval
     outs:
       - data/network/rows/${item.network}-hgrl-p${item.penetration}.csv:
+          cache: false
+
+  network_train_wang:  # Wang trained on the network: one Q-network acting at every junction
+    wdir: ../..
+    matrix:
+      network: ${network_study.networks}
+      penetration: ${network_study.penetrations}
+    cmd: python -m pipeline.network train --network ${item.network} --penetration ${item.penetration} --out data/network/policies/${item.network}-p${item.penetration}-wang --method wang --logs data/network/logs/${item.network}-p${item.penetration}-wang --state data/runs/train/${item.network}-p${item.penetration}-wang
+    deps:
+      - scenarios
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/network.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
+      - hgrl/env/ordering.py
+      - hgrl/env/planning.py
+      - hgrl/env/reader.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
+      - hgrl/learn/plateau.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/network/__init__.py
+      - hgrl/network/env.py
+      - hgrl/network/episode.py
+      - hgrl/network/learn.py
+      - hgrl/network/scenario.py
+      - hgrl/network/study.py
+      - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/network.py
+      - pipeline/train.py
+    params:
+      - scale
+      - train
+      - smoke
+      - quick
+      - sumo
+      - scenario.networks
+      - scenario.junction_type
+      - vehicles
+      - env
+      - resolver
+      - reward
+      - graph
+      - tl
+      - episode
+      - safety
+      - network_study
+      - ppo.workers
+      - ppo.episodes_per_update
+      - ppo.horizon_s
+      - ppo.drain_s
+      - ppo.torch_threads
+      - wang
+    outs:
+      - data/network/policies/${item.network}-p${item.penetration}-wang:
+          cache: false
+      - data/network/logs/${item.network}-p${item.penetration}-wang:
+          cache: false
+
+  network_wang:  # Wang trained on the network, on every cell of it
+    wdir: ../..
+    matrix:
+      network: ${network_study.networks}
+      penetration: ${network_study.penetrations}
+    cmd: python -m pipeline.network evaluate --network ${item.network} --row wang --penetration ${item.penetration} --out data/network/rows/${item.network}-wang-p${item.penetration}.csv
+    deps:
+      - data/network/scenarios
+      - data/network/policies/${item.network}-p${item.penetration}-wang
+      - hgrl/__init__.py
+      - hgrl/atomic.py
+      - hgrl/baselines/__init__.py
+      - hgrl/baselines/order_planner.py
+      - hgrl/baselines/planner.py
+      - hgrl/baselines/rules.py
+      - hgrl/baselines/wang.py
+      - hgrl/baselines/yan.py
+      - hgrl/checkpoint.py
+      - hgrl/cli/__init__.py
+      - hgrl/cli/network.py
+      - hgrl/cli/train.py
+      - hgrl/config.py
+      - hgrl/conflicts.py
+      - hgrl/controllers.py
+      - hgrl/env/__init__.py
+      - hgrl/env/core.py
+      - hgrl/env/execution.py
+      - hgrl/env/faults.py
+      - hgrl/env/features.py
+      - hgrl/env/lookahead.py
+      - hgrl/env/order_plan.py
+      - hgrl/env/ordering.py
+      - hgrl/env/planning.py
+      - hgrl/env/reader.py
+      - hgrl/env/resolver.py
+      - hgrl/env/reward.py
+      - hgrl/env/state.py
+      - hgrl/episode.py
+      - hgrl/graph.py
+      - hgrl/learn/__init__.py
+      - hgrl/learn/dagger.py
+      - hgrl/learn/dqn.py
+      - hgrl/learn/jobs.py
+      - hgrl/learn/order.py
+      - hgrl/learn/plateau.py
+      - hgrl/learn/policy.py
+      - hgrl/learn/ppo.py
+      - hgrl/learn/registry.py
+      - hgrl/learn/reinforce.py
+      - hgrl/learn/rollout.py
+      - hgrl/learn/train.py
+      - hgrl/learn/yan_ppo.py
+      - hgrl/methods.py
+      - hgrl/metrics.py
+      - hgrl/model.py
+      - hgrl/network/__init__.py
+      - hgrl/network/env.py
+      - hgrl/network/episode.py
+      - hgrl/network/learn.py
+      - hgrl/network/scenario.py
+      - hgrl/network/study.py
+      - hgrl/ray_pool.py
+      - hgrl/recording/__init__.py
+      - hgrl/recording/network_log.py
+      - hgrl/recording/rerun_log.py
+      - hgrl/scenario.py
+      - hgrl/sim.py
+      - hgrl/stats.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/network.py
+      - pipeline/train.py
+    params:
+      - scale
+      - train
+      - smoke
+      - quick
+      - sumo
+      - scenario.networks
+      - scenario.junction_type
+      - vehicles
+      - env
+      - resolver
+      - reward
+      - graph
+      - tl
+      - episode
+      - safety
+      - network_study
+      - eval
+    outs:
+      - data/network/rows/${item.network}-wang-p${item.penetration}.csv:
           cache: false
 
   network_table:  # IQM, intervals and paired differences to the resolver; the figure
