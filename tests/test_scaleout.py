@@ -91,7 +91,7 @@ def test_the_convergence_benchmark_times_the_stage_groups_trainings():
 
     lock = ROOT / "pipeline/network-study/dvc.lock"
     rows = {r["stage"]: r for r in bench_convergence(ROOT, [lock], ROOT / "data/stage_times.tsv")}
-    assert set(rows) == {"network_train@corridor-1.0", "network_train@grid-1.0"}
+    assert set(rows) == {f"network_train{m}@{n}-1.0" for m in ("", "_wang") for n in ("corridor", "grid")}
     times = scaleout.read_times(ROOT / "data/stage_times.tsv")
     for stage, r in rows.items():  # the seconds of its own line in data/stage_times.tsv
         assert r["seconds"] == int(times["pipeline/network-study/dvc.yaml:" + stage])

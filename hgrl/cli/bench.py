@@ -510,7 +510,8 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
         prefix = "" if group == "." else f"{group}/dvc.yaml:"  # how data/stage_times.tsv names its stages
         for stage, entry in (yaml.safe_load(lock.read_text()) or {}).get("stages", {}).items():
             logs = [o["path"] for o in entry.get("outs", []) if "/logs/" in o["path"]]
-            if not stage.split("@")[0].endswith("_train") and not stage.startswith("train_") or not logs:
+            words = stage.split("@")[0].split("_")
+            if "train" not in words or not logs:  # train_<method>, network_train, network_train_<method>
                 continue
             runs = sorted((root / logs[0]).glob("s*.csv"), key=lambda f: int(f.stem[1:]))
             updates, ended, last, moved = [], [], [], []
