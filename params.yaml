@@ -255,6 +255,10 @@ hgrl_order:                     # beyond the paper: HGRL (order), HGRL's network
   levels: 3                     # priority levels per agent (the resolver's own order among equal levels)
   team_reward: true             # trained with reward.w_team = team.w_team (alone, every agent would want to go first)
   penetrations: [1.0, 0.7]      # its stages train_hgrl_order, evaluate_hgrl_order: these rates on every intersection
+  greedy_by: score              # evaluated greedily (eval.greedy), an agent's priority is its expected level under the
+                                # policy (score: agents tie only where the policy cannot tell them apart) or its most
+                                # probable level (level: the same for every agent in every committed run until 2026-12-24,
+                                # so the resolver's own order)
 hgrl_planner:                   # beyond the paper: HGRL's network taught by the planner (DAgger), then PPO from there
   intersections: [II]           # its cells (stages train_hgrl_planner, evaluate_hgrl_planner): these intersections of
   penetrations: [1.0]           # `scenario` at these rates of planner.penetrations (II: where the planner beats the resolver)

@@ -519,6 +519,7 @@ class HgrlOrderConfig(_Section):
     levels: int = Field(3, ge=2, le=8, description="a level per rank of a step's few conflicting requests")
     team_reward: bool = True  # trained with reward.w_team = team.w_team (the cost it puts on the others)
     penetrations: ListOf[Penetration] = Field((1.0, 0.7), min_length=1)
+    greedy_by: Literal["score", "level"] = "score"  # evaluation (eval.greedy): the expected level or the most probable
 
 
 class HgrlPlannerConfig(_Section):

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import torch
 
 from hgrl import checkpoint
 from hgrl.baselines.rules import ResolverOnly
@@ -16,6 +17,7 @@ from hgrl.env.ordering import OrderEnv, level_priority
 from hgrl.env.resolver import YIELD_PRIORITY, passing_order, resolve
 from hgrl.env.state import GO, Snapshot, VehicleState
 from hgrl.episode import BaseController, run_episode
+from hgrl.graph import input_and_graph_of
 from hgrl.learn.order import OrderController
 from hgrl.learn.train import train
 from hgrl.methods import LABELS
@@ -31,7 +33,8 @@ def test_levels_keep_the_resolver_invariant_on_random_snapshots():
     granted_total = 0
     for _ in range(1500):
         snap, acting, committed, entering = random_step(rng)
-        levels = {a: int(rng.integers(0, 3)) for a in acting}
+        # levels as a training episode samples them, or a greedy policy's expected levels (reals)
+        levels = {a: int(rng.integers(0, 3)) if rng.random() < 0.5 else 2.0 * rng.random() for a in acting}
         base = passing_order("longest_wait", snap, LANE, {}, 50.0)
         go = dict.fromkeys(acting, GO)
         executed, reasons = resolve(go, acting, snap, CMAP, LANE, committed, entering, level_priority(levels, base))
@@ -89,7 +92,7 @@ def test_equal_levels_reproduce_the_resolver_row(cfg, scenario_dir):
             k: v for k, v in ref.items() if k != "controller"
         }
         assert row["resolver_diff_share"] == 0.0
-    with pytest.raises(ValueError, match=r"priority level of .* must be in \[0, 3\), got 3"):
+    with pytest.raises(ValueError, match=r"priority level of .* must be in \[0, 2\], got 3"):
         _episode(cfg, _Level(3), scenario_dir)
 
 
@@ -137,4 +140,43 @@ def test_a_short_run_is_deterministic_and_its_policy_orders_the_resolver(tiny, t
     assert row["controller"] == "hgrl_order" and 0.0 <= row["resolver_diff_share"] <= 1.0
     assert row["collisions"] == 0 and row["locked_up"] == 0
     assert _episode(tiny, make_controller(tiny, "hgrl_order", a, "I", scenario_dir), scenario_dir) == row
+    by_level = make_controller(tiny.replace("hgrl_order", greedy_by="level"), "hgrl_order", a, "I", scenario_dir)
+    assert by_level.greedy_by == "level" and ctl.greedy_by == tiny.hgrl_order.greedy_by == "score"
+
+
+class _Seen(OrderController):
+    """OrderController keeping each step's priorities and the policy's level probabilities."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.seen = []
+
+    def act(self, env):
+        _, data = input_and_graph_of(env, True, hdv_nodes=self.model.dims.hdv_nodes)
+        with torch.no_grad():
+            probs = self.model.get_action_and_value(data, greedy=True)[4]
+        out = super().act(env)
+        self.seen.append((probs, [out[a] for a in env.agents]))
+        return out
+
+
+def test_a_greedy_order_policy_ranks_the_agents_by_their_expected_level(tiny, tmp_path, scenario_dir):
+    train(tiny, "I", 1.0, "hgrl_order", 0, tmp_path / "a", tmp_path / "scn", log=lambda s: None)
+    model = make_controller(tiny, "hgrl_order", tmp_path / "a", "I", scenario_dir).model
+    rows = {}
+    for greedy_by in ("score", "level"):
+        ctl = _Seen(model, True, name="hgrl_order", greedy_by=greedy_by)
+        rows[greedy_by] = _episode(tiny, ctl, scenario_dir)
+        many = [(p, x) for p, x in ctl.seen if len(x) >= 2]
+        assert many  # steps with two or more agents to order
+        for probs, x in ctl.seen:
+            if greedy_by == "score":  # the expected level, a real number in [0, levels - 1]
+                expected = probs @ torch.arange(tiny.hgrl_order.levels, dtype=probs.dtype)
+                assert x == pytest.approx(expected.tolist()) and all(0.0 <= v <= 2.0 for v in x)
+            else:  # the most probable level
+                assert x == probs.argmax(dim=1).tolist()
+        if greedy_by == "score":  # the policy tells agents apart: no step of two or more has all equal
+            assert all(len(set(x)) > 1 for _, x in many)
+    for row in rows.values():
+        assert row["collisions"] == 0 and 0.0 <= row["resolver_diff_share"] <= 1.0
     assert LABELS["hgrl_order"] == "HGRL (order)"

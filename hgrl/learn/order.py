@@ -15,6 +15,8 @@ from __future__ import annotations
 import dataclasses
 import functools
 
+import torch
+
 from hgrl.config import Config
 from hgrl.env.ordering import OrderEnv
 from hgrl.learn.ppo import GraphPolicyController, RolloutCollector, run_ppo_episode
@@ -38,14 +40,25 @@ class OrderCollector(RolloutCollector):
 
 
 class OrderController(GraphPolicyController):
-    """The trained network choosing each agent's priority level (the most probable, greedy)."""
+    """The trained network giving each agent its priority: greedy, by `hgrl_order.greedy_by`,
+    the agent's expected level under the policy (`score`: a real number, so two agents tie only
+    where the policy cannot tell them apart) or its most probable level (`level`); else a level
+    sampled from the policy."""
 
     env_class = OrderEnv
 
-    def act(self, env: OrderEnv) -> dict[str, int]:
+    def __init__(self, *args, greedy_by: str = "score", **kwargs):
+        super().__init__(*args, **kwargs)
+        self.greedy_by = greedy_by
+
+    def act(self, env: OrderEnv) -> dict[str, float]:
         actions = super().act(env)
-        self.last["go_prob"] = None  # every agent asks Go: its level is the action
-        return actions
+        probs = self.last.pop("probs")
+        self.last["go_prob"] = None  # every agent asks Go: its priority is the action
+        if not (self.greedy and self.greedy_by == "score"):
+            return actions
+        score = probs @ torch.arange(probs.shape[1], dtype=probs.dtype)
+        return dict(zip(env.agents, score.tolist(), strict=True))
 
 
 run_order_episode = functools.partial(run_ppo_episode, collector_class=OrderCollector)

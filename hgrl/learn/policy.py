@@ -41,4 +41,4 @@ def load_controller(
     except RuntimeError as err:
         raise checkpoint.CheckpointError(f"--checkpoint: weights do not fit the model ({err})") from None
     net.eval()
-    return entry.controller(net, cfg.eval.greedy)
+    return entry.controller(net, cfg)

@@ -135,7 +135,14 @@ class GraphPolicyController(BaseController):
             action, _, _, value, probs, extras = self.model.get_action_and_value(
                 data, generator=self.generator, greedy=self.greedy
             )
-        self.last = {"input": inp, "graph": data.arrays(), "go_prob": probs[:, 1], "value": value, **extras}
+        self.last = {
+            "input": inp,
+            "graph": data.arrays(),
+            "probs": probs,
+            "go_prob": probs[:, 1],
+            "value": value,
+            **extras,
+        }
         return dict(zip(env.agents, action.tolist(), strict=True))
 
 

@@ -67,7 +67,7 @@ class Method:
     network: Callable[[Config, ModelDims], nn.Module]
     learner: Callable[[Config, ModelDims, int], Learner]  # (cfg, dims, seed)
     episode: TrainingEpisode
-    controller: Callable[[nn.Module, bool], Controller]  # (trained net, greedy)
+    controller: Callable[[nn.Module, Config], Controller]  # (trained net, the evaluation's params)
     obs_dim: Callable[[Config, Path], int]  # (cfg, unsignalized net file)
     env_class: type[IntersectionEnv]
     configure: Callable[[Config], Config] = lambda cfg: cfg  # the params the method trains with
@@ -97,7 +97,7 @@ def _variant(name: str) -> Method:
         network=lambda cfg, dims: ActorCritic(name, dims),
         learner=lambda cfg, dims, seed: PPOLearner(cfg, name, dims, seed),
         episode=run_ppo_episode,
-        controller=lambda net, greedy: GraphPolicyController(net, greedy),
+        controller=lambda net, cfg: GraphPolicyController(net, cfg.eval.greedy),
         obs_dim=_graph_obs_dim,
         env_class=IntersectionEnv,
     )
@@ -110,7 +110,7 @@ def _extension(name: str, configure: Callable[[Config], Config]) -> Method:
         network=lambda cfg, dims: ActorCritic("hgrl", dims),
         learner=lambda cfg, dims, seed: PPOLearner(cfg, "hgrl", dims, seed),
         episode=run_ppo_episode,
-        controller=lambda net, greedy: GraphPolicyController(net, greedy, name=name),
+        controller=lambda net, cfg: GraphPolicyController(net, cfg.eval.greedy, name=name),
         obs_dim=_graph_obs_dim,
         env_class=IntersectionEnv,
         configure=configure,
@@ -129,7 +129,7 @@ METHODS: dict[str, Method] = {
         network=lambda cfg, dims: ActorCritic("hgrl", dims),
         learner=lambda cfg, dims, seed: DaggerLearner(cfg, dims, seed),
         episode=run_dagger_episode,
-        controller=lambda net, greedy: GraphPolicyController(net, greedy, name="hgrl_planner"),
+        controller=lambda net, cfg: GraphPolicyController(net, cfg.eval.greedy, name="hgrl_planner"),
         obs_dim=_graph_obs_dim,
         env_class=IntersectionEnv,
         configure=lambda cfg: cfg.replace("reward", w_team=cfg.team.w_team) if cfg.hgrl_planner.team_reward else cfg,
@@ -140,7 +140,9 @@ METHODS: dict[str, Method] = {
         network=lambda cfg, dims: ActorCritic("hgrl", order_dims(cfg, dims)),
         learner=lambda cfg, dims, seed: PPOLearner(cfg, "hgrl", order_dims(cfg, dims), seed),
         episode=run_order_episode,
-        controller=lambda net, greedy: OrderController(net, greedy, name="hgrl_order"),
+        controller=lambda net, cfg: OrderController(
+            net, cfg.eval.greedy, name="hgrl_order", greedy_by=cfg.hgrl_order.greedy_by
+        ),
         obs_dim=_graph_obs_dim,
         env_class=OrderEnv,
         configure=order_params,
@@ -150,7 +152,7 @@ METHODS: dict[str, Method] = {
         network=lambda cfg, dims: q_network(cfg, dims.obs_dim),
         learner=lambda cfg, dims, seed: DQNLearner(cfg, dims.obs_dim, seed),
         episode=run_dqn_episode,
-        controller=lambda net, greedy: WangController(net),  # greedy in Q by construction
+        controller=lambda net, cfg: WangController(net),  # greedy in Q by construction
         ship=lambda cfg, dims, state: float16_if_same_actions(q_network(cfg, dims.obs_dim), state),
         obs_dim=_wang_obs_dim,
         env_class=IntersectionEnv,
@@ -160,7 +162,7 @@ METHODS: dict[str, Method] = {
         network=lambda cfg, dims: PolicyMLP(dims.obs_dim, tuple(cfg.yan.hidden), len(cfg.yan.accelerations)),
         learner=lambda cfg, dims, seed: ReinforceLearner(cfg, dims.obs_dim, seed),
         episode=run_reinforce_episode,
-        controller=lambda net, greedy: YanController(net),
+        controller=lambda net, cfg: YanController(net),
         obs_dim=_yan_obs_dim,
         env_class=YanEnv,
     ),
@@ -170,7 +172,7 @@ METHODS: dict[str, Method] = {
         network=lambda cfg, dims: YanActorCritic(dims.obs_dim, tuple(cfg.yan.hidden), len(cfg.yan.accelerations)),
         learner=lambda cfg, dims, seed: YanPPOLearner(cfg, dims.obs_dim, seed),
         episode=run_yan_ppo_episode,
-        controller=lambda net, greedy: YanPPOController(net),
+        controller=lambda net, cfg: YanPPOController(net),
         obs_dim=_yan_obs_dim,
         env_class=YanEnv,
     ),
