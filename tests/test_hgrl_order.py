@@ -102,6 +102,7 @@ def test_equal_levels_reproduce_the_resolver_row(cfg, scenario_dir):
         ({"levels": 1}, "hgrl_order.levels"),
         ({"levels": 9}, "hgrl_order.levels"),
         ({"penetrations": [0.55]}, "hgrl_order.penetrations"),
+        ({"greedy_by": "best"}, "hgrl_order.greedy_by"),
     ],
 )
 def test_bad_hgrl_order_params_name_the_key(cfg, changes, key):
