@@ -161,7 +161,9 @@ def build_network(cfg: Config, intersection: str, signalized: bool, out_dir: Pat
             text = Path(path).read_text()
             Path(path).write_text(_GENERATED_HEADER.sub("", text, count=1))
 
-        inputs = (tuple(args), *(Path(f).read_bytes() for f in args if f.startswith(tmp)))
+        # The temporary files by name and content (their folder is new on every call).
+        named = tuple(os.path.relpath(a, tmp) if a.startswith(tmp) else a for a in args)
+        inputs = (named, *(Path(f).read_bytes() for f in args if f.startswith(tmp)))
         key = (inputs, *(_stamp(src / f"{intersection}.{ext}.xml") for ext in ("edg", "con")))
         if _BUILT.get(net_file) == (key, _stamp(net_file)):
             return net_file  # built by this process from the same inputs, untouched since

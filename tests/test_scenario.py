@@ -141,3 +141,17 @@ def test_junction_type_of_the_unsignalized_network(cfg, scenario_dir, junction_t
     assert _net(net_file).getNode(scenario.JUNCTION_ID).getType() == junction_type
     tl_file = scenario.build_network(cfg, "I", True, scenario_dir / junction_type)
     assert _net(tl_file).getNode(scenario.JUNCTION_ID).getType() == "traffic_light"
+
+
+def test_netconvert_runs_once_per_process_and_inputs(cfg, tmp_path):
+    net_file = scenario.build_network(cfg, "I", True, tmp_path)
+    built = net_file.read_bytes(), net_file.stat().st_mtime_ns
+    scenario.build_network(cfg, "I", True, tmp_path)  # the same inputs: the file is not rewritten
+    assert (net_file.read_bytes(), net_file.stat().st_mtime_ns) == built
+    net_file.write_text("spoilt")  # touched since: built again, to the same bytes
+    scenario.build_network(cfg, "I", True, tmp_path)
+    assert net_file.read_bytes() == built[0]
+    longer = cfg.replace("tl", green_s=cfg.tl.green_s + 5.0)  # another signal plan, the same file: built again
+    scenario.build_network(longer, "I", True, tmp_path)
+    phases = _net(net_file).getTLSSecure(scenario.JUNCTION_ID).getPrograms()["0"].getPhases()
+    assert max(p.duration for p in phases) == cfg.tl.green_s + 5.0
