@@ -161,7 +161,12 @@ def run_dqn_episode(
     cfg: Config, net: DuelingQNetwork, intersection: str, penetration: float, job: EpisodeJob, scenario_dir: Path
 ) -> dict:
     collector = WangCollector(net, job.epsilon, job.sample_seed)
-    row = play(cfg, collector, intersection, penetration, job, scenario_dir)
+    return episode_result(collector, play(cfg, collector, intersection, penetration, job, scenario_dir))
+
+
+def episode_result(collector, row: dict) -> dict:
+    """A training episode's result for the DQN learner: its collector's transitions (one per
+    agent and decision step) and rewards, and its metrics row."""
     return {
         "transitions": collector.transitions,
         "metrics": row,

@@ -16,6 +16,7 @@ from hgrl.config import Config, ConfigError
 from hgrl.env import features
 from hgrl.env.reward import REWARD_TERMS
 from hgrl.graph import build_graph, collate
+from hgrl.learn import dqn
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.ppo import StepRecord, episode_result
 from hgrl.learn.train import train
@@ -173,13 +174,7 @@ def run_network_dqn_episode(
 ) -> dict:
     """One training episode of Wang's DQN on a network (`hgrl.learn.dqn.run_dqn_episode`'s result)."""
     collector = NetworkWangCollector(net, job.epsilon, job.sample_seed)
-    row = _play(cfg, collector, network, penetration, job, scenario_dir)
-    return {
-        "transitions": collector.transitions,
-        "metrics": row,
-        "decisions": len(collector.transitions),
-        "rewards": collector.rewards,
-    }
+    return dqn.episode_result(collector, _play(cfg, collector, network, penetration, job, scenario_dir))
 
 
 TRAINED = {"hgrl": run_network_ppo_episode, "wang": run_network_dqn_episode}  # methods trained on a network
