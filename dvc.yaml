@@ -80,6 +80,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -158,6 +159,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -239,6 +241,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -320,6 +323,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -397,6 +401,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -474,6 +479,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -552,6 +558,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -631,6 +638,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -714,6 +722,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -797,6 +806,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -874,6 +884,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -950,6 +961,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1026,6 +1038,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1102,6 +1115,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1178,6 +1192,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1254,6 +1269,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1331,6 +1347,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1408,6 +1425,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1485,6 +1503,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1561,6 +1580,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1633,6 +1653,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1715,6 +1736,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1791,6 +1813,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -1871,6 +1894,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py
@@ -2009,6 +2033,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
       - hgrl/metrics.py

@@ -90,8 +90,10 @@ def build_graph(
     xy = np.asarray(inp.xy_m, dtype=np.float64).reshape(n, 2)
     dist = np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1))
     off_diag = ~np.eye(n, dtype=bool)
-    moves = list(inp.movements)
-    conf = np.array([[mj in conflicts.get(mi, ()) for mj in moves] for mi in moves], dtype=bool).reshape(n, n)
+    # the relation between the step's distinct movements (at most a dozen), then looked up per pair
+    names, of_node = np.unique(np.asarray(inp.movements, dtype=str), return_inverse=True)
+    between = np.array([[b in conflicts.get(a, ()) for b in names] for a in names], dtype=bool)
+    conf = between.reshape(len(names), len(names))[of_node.reshape(-1, 1), of_node.reshape(1, -1)].reshape(n, n)
     return StepGraph(
         x=np.ascontiguousarray(inp.features, dtype=np.float32).reshape(n, -1),
         agent=np.asarray(inp.agent, dtype=bool).reshape(n),

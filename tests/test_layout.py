@@ -225,6 +225,7 @@ LAYERS = [
     (
         "hgrl.learn",
         "hgrl.learn.jobs",
+        "hgrl.learn.split",
         "hgrl.learn.plateau",
         "hgrl.learn.ppo",
         "hgrl.learn.dqn",

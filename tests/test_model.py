@@ -159,3 +159,85 @@ def test_the_dense_single_graph_path_equals_the_batched_sparse_one(method, heads
             if VARIANTS[method].sparse_attention:
                 assert torch.equal(dense_extras["attention_edges"], sparse_extras["attention_edges"])
                 assert torch.allclose(dense_extras["attention"], sparse_extras["attention"], atol=1e-6)
+
+
+def _pyg_encoder_sum(model: ActorCritic, batch) -> torch.Tensor:
+    """The encoder's output as PyG's own layers compute it: the reference of the batched path."""
+    x, v = batch.x, model.variant
+    if v.graph == "homogeneous":
+        return model.encoder(x, batch.edges["interacts"][0])
+    if v.encoder == "gat":
+        return sum(conv(x, *batch.edges[rel]) for rel, conv in model.encoder.items())
+    return sum(conv(x, batch.edges[rel][0]) for rel, conv in model.encoder.items())
+
+
+@pytest.mark.parametrize("method", [m for m, v in sorted(VARIANTS.items()) if v.encoder != "mlp"])
+@pytest.mark.parametrize("heads", [1, 2])
+def test_the_batched_path_computes_pyg_s_layers(method, heads, random_graphs):
+    """The update's batched path computes GATv2Conv and GCNConv itself (no PyG call, no shape that
+    depends on the data, so that it compiles to one graph): the same outputs as PyG's forward of
+    the same layers, self loops and their mean-filled values included, on a batch of graphs."""
+    from hgrl.model import _sparse_gatv2, _sparse_gcn, batch_inputs
+
+    torch.manual_seed(1)
+    model = ActorCritic(method, ModelDims(28, gat_heads=heads))
+    heterogeneous = VARIANTS[method].graph != "homogeneous"
+    batch = collate([g.arrays() for g in random_graphs([1, 3, 8, 21, 30], heterogeneous, seed=7)])
+    t = batch_inputs(batch, model.variant)
+    with torch.no_grad():
+        reference = _pyg_encoder_sum(model, batch)
+        if VARIANTS[method].graph == "homogeneous":
+            ours = _sparse_gcn(model.encoder, t["x"], t["interacts.src"], t["interacts.dst"], t["interacts.norm"])
+        elif VARIANTS[method].encoder == "gat":
+            ours = sum(
+                _sparse_gatv2(conv, t["x"], t[f"{r}.src"], t[f"{r}.dst"], t[f"{r}.attr"], t.get(f"{r}.attr_index"))
+                for r, conv in model.encoder.items()
+            )
+        else:
+            ours = sum(
+                _sparse_gcn(conv, t["x"], t[f"{r}.src"], t[f"{r}.dst"], t[f"{r}.norm"])
+                for r, conv in model.encoder.items()
+            )
+    assert reference.abs().max() > 0.1  # a real signal to compare
+    assert torch.allclose(ours, reference, atol=1e-5), float((ours - reference).abs().max())
+
+
+def test_acting_draws_what_the_categorical_distribution_draws(random_graphs):
+    """The rollout's `act` (no Categorical, no extras) gives the actions, log-probabilities and
+    values of `get_action_and_value` bit for bit, draw for draw from the same generator."""
+    torch.manual_seed(2)
+    model = ActorCritic("hgrl", ModelDims(28)).eval()
+    graphs = random_graphs([1, 2, 5, 13, 26], True, seed=11)
+    mine, theirs = torch.Generator().manual_seed(5), torch.Generator().manual_seed(5)
+    for g in graphs:
+        action, logp, value = model.act(g, mine)
+        with torch.no_grad():
+            ref_action, ref_logp, _, ref_value, _, _ = model.get_action_and_value(g, generator=theirs)
+        assert torch.equal(action, ref_action) and torch.equal(logp, ref_logp) and torch.equal(value, ref_value)
+        assert torch.equal(model.values(g), ref_value)
+
+
+def test_the_compiled_acting_path_matches_the_eager_one_and_repeats(random_graphs):
+    """Compiled (`ActorCritic.compile`), acting gives the eager path's values to float tolerance,
+    the same greedy actions, and the same numbers again in a second compiled model."""
+    from hgrl.model import _agent_index, _dense_tensors
+
+    torch.manual_seed(3)
+    eager = ActorCritic("hgrl", ModelDims(28)).eval()
+    graphs = random_graphs([1, 2, 3, 6, 17, 31], True, seed=12)
+    runs = []
+    for _ in range(2):
+        compiled = ActorCritic("hgrl", ModelDims(28)).eval()
+        compiled.load_state_dict(eager.state_dict())
+        compiled.compile()
+        gen = torch.Generator().manual_seed(9)
+        runs.append([compiled.act(g, gen) for g in graphs])
+    gen = torch.Generator().manual_seed(9)
+    for g, (a, logp, value), (a2, logp2, value2) in zip(graphs, runs[0], runs[1], strict=True):
+        ref_a, ref_logp, ref_value = eager.act(g, gen)
+        assert torch.allclose(value, ref_value, atol=1e-5) and torch.allclose(logp, ref_logp, atol=1e-5)
+        assert torch.equal(a, a2) and torch.equal(logp, logp2) and torch.equal(value, value2)  # bit for bit
+    inputs = [(*_dense_tensors(g), _agent_index(g)) for g in graphs]
+    with torch.no_grad():
+        greedy = [compiled._act_compiled(*i)[0].argmax(-1) for i in inputs]
+        assert all(torch.equal(a, eager(g)[0].argmax(-1)) for a, g in zip(greedy, graphs, strict=True))

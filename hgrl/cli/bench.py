@@ -200,36 +200,144 @@ def _training(cfg: config.Config, method: str, intersection: str, penetration: f
     return cfg, METHODS[method].learner(cfg, dims, seed), RolloutWorkers(cfg, method, dims, intersection, penetration)
 
 
+# The functions timed in an in-process training episode, by section: (module or class, attribute).
+# A section's nested calls (`observations` calling `observation`) count once.
+def _acting_sections(method: str) -> dict[str, list[tuple[object, str]]]:
+    # Lazy for start-up cost: torch only for the learning benchmarks.
+    from hgrl.baselines import wang  # noqa: PLC0415
+    from hgrl.graph import StepGraph  # noqa: PLC0415
+    from hgrl.learn import ppo  # noqa: PLC0415
+    from hgrl.methods import VARIANTS  # noqa: PLC0415
+    from hgrl.model import ActorCritic  # noqa: PLC0415
+
+    if method == "wang":
+        return {
+            "observations": [(wang, "observations"), (wang, "observation")],
+            "policy forward": [(wang.DuelingQNetwork, "forward")],
+        }
+    if method in VARIANTS:
+        return {
+            "graph building": [(ppo, "graph_of"), (StepGraph, "arrays")],
+            "policy forward": [(ActorCritic, "act"), (ActorCritic, "values")],
+        }
+    return {}
+
+
+class _Timers:
+    """Wraps the section functions for the duration of a `with` block, adding their wall time."""
+
+    def __init__(self, sections: dict[str, list[tuple[object, str]]]):
+        self.sections = sections
+        self.seconds = dict.fromkeys(sections, 0.0)
+        self._depth = dict.fromkeys(sections, 0)
+        self._saved: list[tuple[object, str, object]] = []
+
+    def _wrap(self, section: str, fn):
+        def timed(*args, **kwargs):
+            self._depth[section] += 1
+            start = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                self._depth[section] -= 1
+                if self._depth[section] == 0:
+                    self.seconds[section] += time.perf_counter() - start
+
+        return timed
+
+    def __enter__(self) -> _Timers:
+        for section, targets in self.sections.items():
+            for owner, name in targets:
+                fn = owner.__dict__[name] if isinstance(owner, type) else getattr(owner, name)
+                self._saved.append((owner, name, fn))
+                setattr(owner, name, self._wrap(section, fn))
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for owner, name, fn in reversed(self._saved):
+            setattr(owner, name, fn)
+        self._saved = []
+
+
+def _rollout_split(
+    cfg: config.Config, method: str, net, dims, intersection: str, penetration: float, jobs: list
+) -> dict:
+    """One update's episodes played in this process on one thread, as a worker plays them, with
+    the method's acting sections timed: seconds per section, the environment the rest."""
+    import torch  # noqa: PLC0415
+
+    from hgrl.learn.registry import METHODS  # noqa: PLC0415
+    from hgrl.learn.rollout import _network  # noqa: PLC0415
+
+    local = _network(cfg, method, dims)
+    local.load_state_dict(net.state_dict())
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            for job in jobs:  # warm-up: compilation of the acting path, SUMO's start
+                METHODS[method].episode(cfg, local, intersection, penetration, job, Path(tmp))
+            with _Timers(_acting_sections(method)) as timers:
+                start = time.perf_counter()
+                for job in jobs:
+                    METHODS[method].episode(cfg, local, intersection, penetration, job, Path(tmp))
+                total = time.perf_counter() - start
+    finally:
+        torch.set_num_threads(threads)
+    split = dict(timers.seconds)
+    split["environment (the rest)"] = total - sum(split.values())
+    return split
+
+
 def bench_train(
-    cfg: config.Config, intersection: str, penetration: float, method: str, seed: int, updates: int = 2
+    cfg: config.Config,
+    intersection: str,
+    penetration: float,
+    method: str,
+    seed: int,
+    updates: int = 2,
+    warmup: int = 1,
+    split: bool = True,
 ) -> dict:
     """Training as `hgrl.learn.train` runs it (rollouts in the worker subprocesses or Ray actors of
     `cfg.runtime.backend`, the learner's update, compiled if configured), timed over `updates`
-    updates after a warm-up update; and the same episodes with every agent Go and no policy, in as
-    many processes, for comparison."""
+    updates after `warmup` updates (worker start-up, compilation); and the same episodes with
+    every agent Go and no policy, in as many processes, for comparison. With `split`, the timed
+    updates' sections (`Split`) and one update's episodes replayed in this process with the
+    acting sections timed (`_rollout_split`)."""
     import multiprocessing as mp  # noqa: PLC0415
 
+    from hgrl.learn.split import Split  # noqa: PLC0415
+
     cfg, learner, workers = _training(cfg, method, intersection, penetration, seed)
-    rollout_s = update_s = 0.0
+    rollout_s = update_s = warmup_s = 0.0
     decisions = 0
     jobs = []
+    update_split: dict[str, float] = {}
     try:
-        for it in range(updates + 1):
+        for it in range(warmup + updates):
             its_jobs = episode_jobs(cfg, intersection, seed, it, learner.epsilon(it))
+            learner.split = Split() if it >= warmup else None
             t0 = time.perf_counter()
             results = workers.run(learner.net, its_jobs)
             t1 = time.perf_counter()
             learner.update(results, it)
             t2 = time.perf_counter()
-            if it == 0:  # warm-up: worker start-up, compilation
-                warmup_s = t2 - t0
+            if it < warmup:
+                warmup_s += t2 - t0
                 continue
             jobs += its_jobs
             rollout_s += t1 - t0
             update_s += t2 - t1
             decisions += sum(r["decisions"] for r in results)
+            for section, seconds in learner.split.seconds.items():
+                update_split[section] = update_split.get(section, 0.0) + seconds
     finally:
         workers.close()
+    learner.split = None
+    rollout_split = {}
+    if split:
+        rollout_split = _rollout_split(cfg, method, learner.net, workers.dims, intersection, penetration, its_jobs)
     processes = max(cfg.ppo.workers, 1)
     with mp.get_context("spawn").Pool(processes) as pool:
         args = [(cfg.to_dict(), intersection, penetration, j) for j in jobs]
@@ -239,6 +347,7 @@ def bench_train(
         env_s = time.perf_counter() - start
     return {
         "updates": updates,
+        "warmup": warmup,
         "episodes": len(jobs),
         "workers": cfg.ppo.workers,
         "decisions": decisions,
@@ -250,6 +359,8 @@ def bench_train(
         "end_to_end_per_s": decisions / (rollout_s + update_s),
         "env_per_s": sum(d for d, _ in go) / env_s,
         "update_ms_per_sample_epoch": 1000 * update_s / (decisions * cfg.ppo.update_epochs),
+        "update_split_s": {k: v / updates for k, v in update_split.items()},  # per update
+        "rollout_split_s": rollout_split,  # one update's episodes, in one process
     }
 
 
@@ -653,7 +764,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--penetration", type=float, default=1.0)
     t.add_argument("--method", default="hgrl")
     t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--updates", type=int, default=2, help="timed updates after the warm-up one")
+    t.add_argument("--updates", type=int, default=2, help="timed updates after the warm-up ones")
+    t.add_argument("--warmup", type=int, default=1, help="updates before the timed ones (start-up, compilation)")
     t.add_argument("--params", default="params.yaml")
     t.add_argument(
         "--backend", choices=config.BACKENDS, default="local", help="rollout workers: subprocesses or Ray actors"
@@ -879,10 +991,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.what == "train":
         cfg = cfg.replace("runtime", backend=args.backend)
-        r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed, args.updates)
+        r = bench_train(cfg, args.intersection, args.penetration, args.method, args.seed, args.updates, args.warmup)
         print(
-            f"{args.method} on {args.intersection} p={args.penetration:g}: {r['updates']} updates after a "
-            f"warm-up update ({r['warmup_s']:.1f} s), {r['episodes']} episodes on {r['workers']} workers "
+            f"{args.method} on {args.intersection} p={args.penetration:g}: {r['updates']} updates after "
+            f"{r['warmup']} warm-up ({r['warmup_s']:.1f} s), {r['episodes']} episodes on {r['workers']} workers "
             f"({args.backend}), "
             f"{r['decisions']} decisions"
         )
@@ -896,6 +1008,15 @@ def main(argv: list[str] | None = None) -> int:
             f"  all-Go environment alone, same episodes and processes {r['env_per_s']:8.0f} decisions/s "
             f"(rollout / that = {r['rollout_per_s'] / r['env_per_s']:.2f})"
         )
+        per_update = r["update_s"] / r["updates"]
+        if r["update_split_s"]:
+            rest = per_update - sum(r["update_split_s"].values())
+            parts = ", ".join(f"{k} {v:.2f}" for k, v in r["update_split_s"].items())
+            print(f"  split of an update ({per_update:.2f} s): {parts}, other {rest:.2f} s")
+        if r["rollout_split_s"]:
+            total = sum(r["rollout_split_s"].values())
+            parts = ", ".join(f"{k} {v:.2f}" for k, v in r["rollout_split_s"].items())
+            print(f"  split of an update's episodes in one process ({total:.2f} s): {parts} s")
         return 0
     r = bench_env(cfg, args.intersection, args.demand, args.penetration, args.seed, args.repeats)
     print(

@@ -14,6 +14,7 @@ from torch import nn
 from hgrl.baselines.wang import DuelingQNetwork, WangCollector, categorical_target, double_q_target
 from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob, play
+from hgrl.learn.split import Split, untimed
 
 PROBE_STATES = 4096  # at most this many of the first update's observations probe whether the policy moved
 
@@ -87,13 +88,15 @@ class PrioritizedReplay(ReplayBuffer):
         if len(idx) == 0:
             return
         node = idx + self.leaves
-        self.tree[node] = values
-        node = np.unique(node // 2)
+        self.tree[node] = values  # a repeated index: its last value, as numpy assigns
+        # the ancestors, level by level (every leaf is at the same depth); a repeated node gets the
+        # same sum twice, so no np.unique is needed
+        node = node // 2
         while node[0] >= 1:
             self.tree[node] = self.tree[2 * node] + self.tree[2 * node + 1]
             if node[0] == 1:
                 break
-            node = np.unique(node // 2)
+            node //= 2
 
     def sample(self, batch: int, generator: torch.Generator) -> tuple[np.ndarray, tuple[torch.Tensor, ...]]:
         """Indices drawn in proportion to priority, and the transitions."""
@@ -190,7 +193,7 @@ class DQNLearner:
         self.net = q_network(cfg, obs_dim)
         self.target = q_network(cfg, obs_dim)
         self.target.load_state_dict(self.net.state_dict())
-        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=w.learning_rate)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=w.learning_rate, fused=True)
         if w.prioritized_replay_alpha > 0:
             a, b, e = w.prioritized_replay_alpha, w.prioritized_replay_beta, w.prioritized_replay_eps
             self.replay: ReplayBuffer = PrioritizedReplay(w.buffer_size, obs_dim, a, b, e)
@@ -198,6 +201,7 @@ class DQNLearner:
             self.replay = ReplayBuffer(w.buffer_size, obs_dim)
         self.updates = 0
         self.max_iterations = w.max_iterations
+        self.split: Split | None = None  # `bench train` times the update's sections with one
         # the plateau test's probe of whether the policy moved: the first update's observations
         # and the initial network's greedy actions on them (hgrl.learn.plateau)
         self.probe: torch.Tensor | None = None
@@ -231,25 +235,34 @@ class DQNLearner:
             self.probe, self.probe_start = probe[:PROBE_STATES], greedy_before[:PROBE_STATES]
         self.net.train()
         prioritized = isinstance(self.replay, PrioritizedReplay)
+        timed = self.split or untimed
         for _ in range(n_updates):
-            idx, (obs, action, reward, next_obs, done) = self.replay.sample(w.batch_size, generator)
-            if w.num_atoms > 1:  # cross-entropy to the projected target distribution
-                target = categorical_target(self.net, self.target, reward, next_obs, done, w.gamma)
-                logp = torch.log_softmax(self.net.logits(obs), -1)[torch.arange(len(action)), action]
-                per_sample = -(target * logp).sum(-1)
-                q = (logp.exp() * self.net.support).sum(-1)
-            else:
-                target = double_q_target(self.net, self.target, reward, next_obs, done, w.gamma)
-                q = self.net(obs).gather(-1, action.unsqueeze(-1)).squeeze(-1)
-                per_sample = nn.functional.smooth_l1_loss(q, target, reduction="none")
-            weight = self.replay.weights(idx) if prioritized else torch.ones_like(per_sample)
-            loss = (weight * per_sample).mean()
-            if prioritized:  # the sample's loss is its new priority (RLlib's td_error for C51)
-                self.replay.update_priorities(idx, per_sample.detach().numpy().astype(np.float64))
-            self.optimizer.zero_grad()
-            loss.backward()
-            nn.utils.clip_grad_norm_(self.net.parameters(), w.max_grad_norm)
-            self.optimizer.step()
+            with timed("replay sample"):
+                idx, (obs, action, reward, next_obs, done) = self.replay.sample(w.batch_size, generator)
+            with timed("target"):
+                if w.num_atoms > 1:
+                    target = categorical_target(self.net, self.target, reward, next_obs, done, w.gamma)
+                else:
+                    target = double_q_target(self.net, self.target, reward, next_obs, done, w.gamma)
+            with timed("forward"):
+                if w.num_atoms > 1:  # cross-entropy to the projected target distribution
+                    logp = torch.log_softmax(self.net.logits(obs), -1)[torch.arange(len(action)), action]
+                    per_sample = -(target * logp).sum(-1)
+                    q = (logp.exp() * self.net.support).sum(-1)
+                else:
+                    q = self.net(obs).gather(-1, action.unsqueeze(-1)).squeeze(-1)
+                    per_sample = nn.functional.smooth_l1_loss(q, target, reduction="none")
+            with timed("replay sample"):
+                weight = self.replay.weights(idx) if prioritized else torch.ones_like(per_sample)
+                loss = (weight * per_sample).mean()
+                if prioritized:  # the sample's loss is its new priority (RLlib's td_error for C51)
+                    self.replay.update_priorities(idx, per_sample.detach().numpy().astype(np.float64))
+            with timed("backward"):
+                self.optimizer.zero_grad()
+                loss.backward()
+                nn.utils.clip_grad_norm_(self.net.parameters(), w.max_grad_norm)
+            with timed("optimizer step"):
+                self.optimizer.step()
             self.updates += 1
             if self.updates % w.target_update == 0:
                 self.target.load_state_dict(self.net.state_dict())

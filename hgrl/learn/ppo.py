@@ -14,6 +14,7 @@ from hgrl.env.reward import REWARD_TERMS
 from hgrl.episode import BaseController, StepResult
 from hgrl.graph import collate, graph_of, input_and_graph_of
 from hgrl.learn.jobs import EpisodeJob, play
+from hgrl.learn.split import Split, untimed
 from hgrl.model import ActorCritic, ModelDims
 
 
@@ -72,8 +73,7 @@ class RolloutCollector(BaseController):
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         data = graph_of(env, self.model.variant.heterogeneous, hdv_nodes=self.model.dims.hdv_nodes)
-        with torch.no_grad():
-            action, logp, _, value, _, _ = self.model.get_action_and_value(data, generator=self.generator)
+        action, logp, value = self.model.act(data, self.generator)
         agents = list(env.agents)  # node order: the agents come first, in env.agents order
         self._pending = StepRecord(data.arrays(), agents, action.numpy(), logp.numpy(), value.numpy())
         return dict(zip(agents, action.tolist(), strict=True))
@@ -88,8 +88,7 @@ class RolloutCollector(BaseController):
         cut = [a for a in rec.agents if truncated[a]]
         if cut:
             data = graph_of(env, self.model.variant.heterogeneous, agents=cut, hdv_nodes=self.model.dims.hdv_nodes)
-            with torch.no_grad():
-                _, values, _ = self.model(data)
+            values = self.model.values(data)
             self.bootstrap.update(zip(cut, values.tolist(), strict=True))
 
 
@@ -188,15 +187,14 @@ class PPOLearner:
         self.cfg, self.seed = cfg, seed
         torch.manual_seed(seed)
         self.net = ActorCritic(method, dims)
-        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5, fused=True)
         self.max_iterations = cfg.ppo.max_iterations
-        # compiled once per run; the first update pays the compilation (inductor caches it on disk).
-        # Past dynamo's recompile limit a function would silently run eagerly, with other float
-        # sums: fail instead, so a run's numbers never depend on how often it recompiled.
+        self.split: Split | None = None  # `bench train` times the update's sections with one
+        # compiled once per run (the batched path, `ActorCritic.compile`); the first update pays
+        # the compilation (inductor caches it on disk)
         self.forward = self.net
         if cfg.ppo.compile:
-            torch._dynamo.config.fail_on_recompile_limit_hit = True
-            self.forward = torch.compile(self.net, dynamic=True)
+            self.net.compile()
 
     def epsilon(self, iteration: int) -> float:
         return 0.0
@@ -221,7 +219,7 @@ class PPOLearner:
         threads = torch.get_num_threads()
         torch.set_num_threads(p.torch_threads)  # compiled kernels sum in an order set by the thread count
         try:
-            stats = ppo_update(self.net, self.optimizer, steps, p, generator, self.forward, self.batch_of)
+            stats = ppo_update(self.net, self.optimizer, steps, p, generator, self.forward, self.batch_of, self.split)
         finally:
             torch.set_num_threads(threads)
         terms = np.concatenate([s.terms for s in steps]) if steps else np.zeros((0, len(REWARD_TERMS)))
@@ -252,12 +250,15 @@ def ppo_update(
     generator: torch.Generator,
     forward=None,
     batch_of=collate,
+    split: Split | None = None,
 ) -> dict[str, float]:
     """Clipped-surrogate PPO epochs over minibatches of decision steps (all agents of a step
     stay together, so one batched graph forward serves them). `forward` is the model or its
     compiled form, (batch) -> (logits, values, extras); `batch_of` makes a minibatch's input of
-    its steps' `graph` entries (a batched graph; Yan (PPO): its agents' observations stacked)."""
+    its steps' `graph` entries (a batched graph; Yan (PPO): its agents' observations stacked).
+    `split` times its sections (collate, forward, backward, optimizer step)."""
     forward = model if forward is None else forward
+    timed = split or untimed
     names = ("policy_loss", "value_loss", "entropy", "approx_kl", "clipfrac", "explained_variance")
     n = len(steps)
     if n == 0:  # no agent acted in the update's episodes: nothing to learn from
@@ -269,30 +270,35 @@ def ppo_update(
     for _ in range(cfg.update_epochs):
         perm = torch.randperm(n, generator=generator).tolist()
         for mb in np.array_split(np.array(perm), mb_count):
-            recs = [steps[i] for i in mb]
-            batch = batch_of([graphs[i] for i in mb])
-            actions = torch.as_tensor(np.concatenate([r.actions for r in recs]), dtype=torch.long)
-            old_logp = torch.as_tensor(np.concatenate([r.logprobs for r in recs]), dtype=torch.float32)
-            adv = torch.as_tensor(np.concatenate([r.advantages for r in recs]), dtype=torch.float32)
-            ret = torch.as_tensor(np.concatenate([r.returns for r in recs]), dtype=torch.float32)
-            logits, value, _ = forward(batch)
-            dist = torch.distributions.Categorical(logits=logits)
-            new_logp, entropy = dist.log_prob(actions), dist.entropy()
-            logratio = new_logp - old_logp
-            ratio = logratio.exp()
-            with torch.no_grad():
-                approx_kl = ((ratio - 1) - logratio).mean()
-                clipfrac = ((ratio - 1.0).abs() > cfg.clip_coef).float().mean()
-            if cfg.norm_adv and adv.numel() > 1:
-                adv = (adv - adv.mean()) / (adv.std() + 1e-8)
-            pg_loss = torch.max(-adv * ratio, -adv * torch.clamp(ratio, 1 - cfg.clip_coef, 1 + cfg.clip_coef)).mean()
-            v_loss = 0.5 * ((value - ret) ** 2).mean()
-            ent = entropy.mean()
-            loss = pg_loss - cfg.ent_coef * ent + cfg.vf_coef * v_loss
-            optimizer.zero_grad()
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.max_grad_norm)
-            optimizer.step()
+            with timed("collate"):
+                recs = [steps[i] for i in mb]
+                batch = batch_of([graphs[i] for i in mb])
+                actions = torch.as_tensor(np.concatenate([r.actions for r in recs]), dtype=torch.long)
+                old_logp = torch.as_tensor(np.concatenate([r.logprobs for r in recs]), dtype=torch.float32)
+                adv = torch.as_tensor(np.concatenate([r.advantages for r in recs]), dtype=torch.float32)
+                ret = torch.as_tensor(np.concatenate([r.returns for r in recs]), dtype=torch.float32)
+            with timed("forward"):
+                logits, value, _ = forward(batch)
+                dist = torch.distributions.Categorical(logits=logits)
+                new_logp, entropy = dist.log_prob(actions), dist.entropy()
+                logratio = new_logp - old_logp
+                ratio = logratio.exp()
+                with torch.no_grad():
+                    approx_kl = ((ratio - 1) - logratio).mean()
+                    clipfrac = ((ratio - 1.0).abs() > cfg.clip_coef).float().mean()
+                if cfg.norm_adv and adv.numel() > 1:
+                    adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+                clipped = torch.clamp(ratio, 1 - cfg.clip_coef, 1 + cfg.clip_coef)
+                pg_loss = torch.max(-adv * ratio, -adv * clipped).mean()
+                v_loss = 0.5 * ((value - ret) ** 2).mean()
+                ent = entropy.mean()
+                loss = pg_loss - cfg.ent_coef * ent + cfg.vf_coef * v_loss
+            with timed("backward"):
+                optimizer.zero_grad()
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.max_grad_norm)
+            with timed("optimizer step"):
+                optimizer.step()
             for k, val in zip(stats, (pg_loss, v_loss, ent, approx_kl, clipfrac), strict=True):
                 stats[k].append(float(val.detach()))
     values = np.concatenate([r.values for r in steps])

@@ -14,14 +14,18 @@ from hgrl import config as config_mod
 from hgrl.config import Config
 from hgrl.learn.jobs import EpisodeJob
 from hgrl.learn.registry import METHODS, TrainingEpisode
-from hgrl.model import ModelDims
+from hgrl.model import ActorCritic, ModelDims
 from hgrl.ray_pool import ActorPool
 from hgrl.sim import worker_context
 
 
 def _network(cfg: Config, method: str, dims: ModelDims) -> nn.Module:
+    """The method's network for acting in training episodes; with `ppo.compile` an actor-critic's
+    acting path is compiled (at its first step, in the process that steps)."""
     net = METHODS[method].network(cfg, dims)
     net.eval()
+    if cfg.ppo.compile and isinstance(net, ActorCritic):
+        net.compile()
     return net
 
 

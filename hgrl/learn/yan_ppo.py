@@ -124,9 +124,10 @@ class YanPPOLearner(PPOLearner):
         torch.manual_seed(seed)
         y = cfg.yan
         self.net = YanActorCritic(obs_dim, tuple(y.hidden), len(y.accelerations))
-        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5, fused=True)
         self.max_iterations = cfg.ppo.max_iterations
         self.forward = self.net.evaluate
+        self.split = None
 
     def update(self, results: list[dict], iteration: int) -> dict[str, float]:
         """PPO's update; without HGRL's reward terms, which Yan's global reward does not have."""

@@ -54,6 +54,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -139,6 +140,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -235,6 +237,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -330,6 +333,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -425,6 +429,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -518,6 +523,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -619,6 +625,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -709,6 +716,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py
@@ -789,6 +797,7 @@ stages:
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
       - hgrl/learn/rollout.py
+      - hgrl/learn/split.py
       - hgrl/learn/train.py
       - hgrl/learn/yan_ppo.py
       - hgrl/methods.py

@@ -57,6 +57,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -141,6 +142,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -224,6 +226,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -313,6 +316,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
@@ -393,6 +397,7 @@ stages:
       - hgrl/learn/ppo.py
       - hgrl/learn/registry.py
       - hgrl/learn/reinforce.py
+      - hgrl/learn/split.py
       - hgrl/learn/yan_ppo.py
       - hgrl/learn/rollout.py
       - hgrl/learn/train.py
