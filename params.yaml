@@ -105,7 +105,7 @@ ppo:                            # SPEC section 6
   norm_adv: true
   reward_scale: 0.1             # rewards x this for the critic and GAE (returns of -30 would swamp the update)
   torch_threads: 1              # update threads (1: compiled kernels sum in a fixed order, bit-reproducible)
-  compile: true                 # torch.compile the update's forward/backward (2.5x faster; first update compiles)
+  compile: true                 # torch.compile the update's forward/backward and the rollout's acting (first use compiles)
 wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
                                 # (rollouts as ppo.workers / episodes / horizon)
   max_iterations: 50            # the cap, as ppo.max_iterations (an update after ppo.episodes_per_update episodes).
