@@ -25,8 +25,8 @@ class _DynamoPlaceholder(types.ModuleType):
 
 
 def _import_pyg():
-    """PyTorch Geometric's layers (their parameters; the batched path computes their forward
-    itself), without the import of `torch._dynamo` (1.5 s of a 2.2 s PyG import) that
+    """PyTorch Geometric's layers (the compiled batched path computes their forward itself),
+    without the import of `torch._dynamo` (1.5 s of a 2.2 s PyG import) that
     `torch_geometric.isinstance` makes at import time only so that its `is_torch_instance` can
     name `torch._dynamo.OptimizedModule` when called. torch itself loads `torch._dynamo` lazily,
     on first use: while PyG imports, a placeholder stands in for it in sys.modules, removed
@@ -37,13 +37,14 @@ def _import_pyg():
         placeholder = sys.modules["torch._dynamo"] = _DynamoPlaceholder("torch._dynamo")
     try:
         from torch_geometric.nn import GATv2Conv, GCNConv  # noqa: PLC0415  (behind the placeholder)
+        from torch_geometric.utils import softmax  # noqa: PLC0415
     finally:
         if placeholder is not None and sys.modules.get("torch._dynamo") is placeholder:
             del sys.modules["torch._dynamo"]
-    return GATv2Conv, GCNConv
+    return GATv2Conv, GCNConv, softmax
 
 
-GATv2Conv, GCNConv = _import_pyg()
+GATv2Conv, GCNConv, softmax = _import_pyg()
 
 
 def group_starts(group: torch.Tensor, n: int) -> torch.Tensor:
@@ -93,8 +94,14 @@ class TopKConflictAttention(nn.Module):
 
     def forward(self, h: torch.Tensor, edge_index: torch.Tensor):
         src, dst = edge_index
-        out, keep, alpha = self.forward_masked(h, src, dst, group_starts(dst, h.size(0)))
-        return out, torch.stack([src[keep], dst[keep]]), alpha[keep]
+        q, key, v = self.q(h), self.key(h), self.v(h)
+        score = (q[dst] * key[src]).sum(-1) * self.scale
+        keep = topk_mask(score, dst, self.k)
+        src, dst, score = src[keep], dst[keep], score[keep]
+        alpha = softmax(score, dst, num_nodes=h.size(0))
+        out = torch.zeros(h.size(0), v.size(1), dtype=h.dtype, device=h.device)
+        out.index_add_(0, dst, alpha.unsqueeze(-1) * v[src])
+        return out + self.skip(h), torch.stack([src, dst]), alpha
 
     def forward_masked(self, h: torch.Tensor, src: torch.Tensor, dst: torch.Tensor, starts: torch.Tensor):
         """`forward` with shapes that follow the input sizes only (for `torch.compile`): a keep
@@ -200,9 +207,34 @@ class ActorCritic(nn.Module):
         nn.init.zeros_(self.actor[2].bias)
         nn.init.orthogonal_(self.critic[2].weight, 1.0)
         nn.init.zeros_(self.critic[2].bias)
-        self._compiled = self._act_compiled = None  # the batched and acting paths compiled (`compile`)
+        # the batched path (update) and the acting path compiled (`compile_update`, `compile_acting`)
+        self._compiled = self._act_compiled = None
 
     # -- the batched, sparse path -------------------------------------------------------------
+
+    def encode(self, g: GraphBatch) -> tuple[torch.Tensor, dict]:
+        """Node embeddings (N, attention_dim) of a batch by PyG's layers and, for the sparse
+        variants, the kept conflict edges and their attention weights: the eager batched path
+        (a network's junctions acting at once, an uncompiled update)."""
+        x = g.x
+        v = self.variant
+        extras: dict = {}
+        if v.encoder == "mlp":
+            h = self.encoder(x)
+        elif v.graph == "homogeneous":
+            h = self.encoder(x, g.edges[HOMO][0])
+        elif v.encoder == "gat":
+            h = sum(conv(x, g.edges[rel][0], g.edges[rel][1]) for rel, conv in self.encoder.items())
+        else:
+            h = sum(conv(x, g.edges[rel][0]) for rel, conv in self.encoder.items())
+        h = torch.relu(h + self.residual(x))  # residual aggregation into H (N x 128)
+        if v.sparse_attention:
+            out, kept, alpha = self.attention(h, g.edges[CONF][0])
+            extras["attention_edges"], extras["attention"] = kept, alpha
+            h = torch.relu(out)
+        else:
+            h = torch.relu(self.project(h))
+        return h, extras
 
     def _encode_sparse(self, t: dict[str, torch.Tensor]):
         """`encode` on `batch_inputs`: plain tensor operations whose shapes follow the input sizes
@@ -239,15 +271,19 @@ class ActorCritic(nn.Module):
         logits, value = self._heads(h, t["agent_index"], t["batch"], t["nodes_per_graph"], num_graphs)
         return logits, value, keep, alpha
 
-    def compile(self) -> None:  # nn.Module.compile, narrowed to our two paths
-        """Compile, with dynamic shapes, the batched path (the update's forward and, through
-        autograd, its backward) and the rollout's acting path (`act`, `values`); each compiles
-        at its first call. `forward` on one graph (evaluation, recordings) stays eager, so a
-        committed policy acts as it always did. Past dynamo's recompile limit a function would
-        silently run eagerly, with other float sums: fail instead, so a run's numbers never
-        depend on how often it recompiled."""
+    def compile_update(self) -> None:
+        """Compile the batched path on `batch_inputs` (the update's forward and, through autograd,
+        its backward) with dynamic shapes, at its first call. Past dynamo's recompile limit a
+        function would silently run eagerly, with other float sums: fail instead, so a run's
+        numbers never depend on how often it recompiled."""
         torch._dynamo.config.fail_on_recompile_limit_hit = True
         self._compiled = torch.compile(self._batched, dynamic=True)
+
+    def compile_acting(self) -> None:
+        """Compile the rollout's one-graph acting path (`act`, `values`), as `compile_update`.
+        `forward` on one graph (evaluation, recordings) stays eager, so a committed policy acts
+        as it always did."""
+        torch._dynamo.config.fail_on_recompile_limit_hit = True
         self._act_compiled = torch.compile(self._act, dynamic=True)
 
     def _heads(self, h: torch.Tensor, agent: torch.Tensor, batch: torch.Tensor, counts: torch.Tensor, num_graphs: int):
@@ -319,8 +355,12 @@ class ActorCritic(nn.Module):
             counts = torch.full((1,), float(max(n, 1)))
             logits, value = self._heads(h, _agent_index(g), torch.zeros(n, dtype=torch.long), counts, 1)
             return logits, value, extras
+        if self._compiled is None:  # eager: PyG's layers
+            h, extras = self.encode(g)
+            logits, value = self._heads(h, g.agent.nonzero().squeeze(-1), g.batch, _node_counts(g), g.num_graphs)
+            return logits, value, extras
         inputs = batch_inputs(g, self.variant)
-        logits, value, keep, alpha = (self._compiled or self._batched)(inputs, g.num_graphs)
+        logits, value, keep, alpha = self._compiled(inputs, g.num_graphs)
         extras: dict = {}
         if keep is not None:
             src, dst = inputs["attention_edges"]
@@ -354,6 +394,11 @@ def _agent_index(g: StepGraph) -> torch.Tensor:
     return torch.from_numpy(np.flatnonzero(g.agent))
 
 
+def _node_counts(g: GraphBatch) -> torch.Tensor:
+    """(num_graphs,) each graph's node count as a float, at least 1 (the pooled mean's divisor)."""
+    return torch.bincount(g.batch, minlength=g.num_graphs).to(g.x.dtype).clamp(min=1)
+
+
 def batch_inputs(g: GraphBatch, variant: Variant) -> dict[str, torch.Tensor]:
     """What the batched path reads of a batch, built from its data alone (no weight), outside the
     compiled function: per relation the edges with the self loops its layer adds appended
@@ -363,7 +408,7 @@ def batch_inputs(g: GraphBatch, variant: Variant) -> dict[str, torch.Tensor]:
     edges and each one's group start (its target's first edge)."""
     n = g.x.size(0)
     t: dict[str, torch.Tensor] = {"x": g.x, "batch": g.batch, "agent_index": g.agent.nonzero().squeeze(-1)}
-    t["nodes_per_graph"] = torch.bincount(g.batch, minlength=g.num_graphs).to(g.x.dtype).clamp(min=1)
+    t["nodes_per_graph"] = _node_counts(g)
     loops = torch.arange(n)
     for rel, (edge_index, attr) in g.edges.items():
         src, dst = edge_index
@@ -417,14 +462,20 @@ def _sparse_gatv2(
     edge = (edge if attr_index is None else edge[attr_index]).view(-1, heads, c)
     score = (F.leaky_relu(xr[dst] + xl[src] + edge, conv.negative_slope) * conv.att).sum(-1)  # (E, heads)
     alpha = _segment_softmax(score, dst, n)
-    out = torch.zeros(n, heads, c, dtype=x.dtype).index_add_(0, dst, xl[src] * alpha.unsqueeze(-1))
-    return out.view(n, heads * c) + conv.bias
+    # sum_j alpha_ij (W_l x_j + b_l) = W_l (sum_j alpha_ij x_j) + b_l, a node's weights summing to
+    # 1 (its self loop makes every node a target): the messages carry the F input features, not
+    # the heads x c projected ones, and no gradient flows back to them (x is the input)
+    f = x.size(1)
+    mixed = torch.zeros(n, heads, f, dtype=x.dtype).index_add_(0, dst, x[src].unsqueeze(1) * alpha.unsqueeze(-1))
+    out = torch.einsum("nhf,hcf->nhc", mixed, conv.lin_l.weight.view(heads, c, f)) + conv.lin_l.bias.view(heads, c)
+    return out.reshape(n, heads * c) + conv.bias
 
 
 def _sparse_gcn(conv: GCNConv, x: torch.Tensor, src: torch.Tensor, dst: torch.Tensor, norm: torch.Tensor):
-    """GCNConv on edges (self loops included) with their normalisation d_i^-1/2 d_j^-1/2."""
-    xw = conv.lin(x)
-    return torch.zeros_like(xw).index_add_(0, dst, norm.unsqueeze(-1) * xw[src]) + conv.bias
+    """GCNConv on edges (self loops included) with their normalisation d_i^-1/2 d_j^-1/2:
+    sum_j norm_ij W x_j = W sum_j norm_ij x_j, so the messages carry the F input features."""
+    mixed = torch.zeros_like(x).index_add_(0, dst, norm.unsqueeze(-1) * x[src])
+    return conv.lin(mixed) + conv.bias
 
 
 def _coop_values(adjacency: torch.Tensor, value: torch.Tensor) -> torch.Tensor:

@@ -218,7 +218,7 @@ def test_acting_draws_what_the_categorical_distribution_draws(random_graphs):
 
 
 def test_the_compiled_acting_path_matches_the_eager_one_and_repeats(random_graphs):
-    """Compiled (`ActorCritic.compile`), acting gives the eager path's values to float tolerance,
+    """Compiled (`ActorCritic.compile_acting`), acting gives the eager path's values to float tolerance,
     the same greedy actions, and the same numbers again in a second compiled model."""
     from hgrl.model import _agent_index, _dense_tensors
 
@@ -229,7 +229,7 @@ def test_the_compiled_acting_path_matches_the_eager_one_and_repeats(random_graph
     for _ in range(2):
         compiled = ActorCritic("hgrl", ModelDims(28)).eval()
         compiled.load_state_dict(eager.state_dict())
-        compiled.compile()
+        compiled.compile_acting()
         gen = torch.Generator().manual_seed(9)
         runs.append([compiled.act(g, gen) for g in graphs])
     gen = torch.Generator().manual_seed(9)

@@ -190,11 +190,11 @@ class PPOLearner:
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.ppo.learning_rate, eps=1e-5, fused=True)
         self.max_iterations = cfg.ppo.max_iterations
         self.split: Split | None = None  # `bench train` times the update's sections with one
-        # compiled once per run (the batched path, `ActorCritic.compile`); the first update pays
+        # compiled once per run (the batched path, `ActorCritic.compile_update`); the first update pays
         # the compilation (inductor caches it on disk)
         self.forward = self.net
         if cfg.ppo.compile:
-            self.net.compile()
+            self.net.compile_update()
 
     def epsilon(self, iteration: int) -> float:
         return 0.0

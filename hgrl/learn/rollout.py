@@ -21,11 +21,12 @@ from hgrl.sim import worker_context
 
 def _network(cfg: Config, method: str, dims: ModelDims) -> nn.Module:
     """The method's network for acting in training episodes; with `ppo.compile` an actor-critic's
-    acting path is compiled (at its first step, in the process that steps)."""
+    one-graph acting path is compiled (at its first step, in the process that steps; a network's
+    junctions, acting as one batch, stay on the eager batched path)."""
     net = METHODS[method].network(cfg, dims)
     net.eval()
     if cfg.ppo.compile and isinstance(net, ActorCritic):
-        net.compile()
+        net.compile_acting()
     return net
 
 
