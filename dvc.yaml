@@ -762,7 +762,7 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv
+    cmd: python -m pipeline.evaluate --controller hgrl --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl --out data/eval/${item.intersection}-p${item.penetration}-hgrl.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-hgrl.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p${item.penetration}-hgrl
@@ -816,6 +816,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -835,12 +836,15 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-hgrl.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-hgrl.json:
+          cache: false
 
   evaluate_wang:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv
+    cmd: python -m pipeline.evaluate --controller wang --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-wang --out data/eval/${item.intersection}-p${item.penetration}-wang.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-wang.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p${item.penetration}-wang
@@ -894,6 +898,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -913,11 +918,14 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-wang.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-wang.json:
+          cache: false
 
   evaluate_yan:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv
+    cmd: python -m pipeline.evaluate --controller yan --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-yan --out data/eval/${item.intersection}-p1.0-yan.csv --metrics data/metrics/${item.intersection}-p1.0-yan.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p1.0-yan
@@ -971,6 +979,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -990,11 +999,14 @@ stages:
     outs:
       - data/eval/${item.intersection}-p1.0-yan.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p1.0-yan.json:
+          cache: false
 
   evaluate_yan_ppo:  # beyond the paper: Yan (PPO)
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.evaluate --controller yan_ppo --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-yan_ppo --out data/eval/${item.intersection}-p1.0-yan_ppo.csv
+    cmd: python -m pipeline.evaluate --controller yan_ppo --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-yan_ppo --out data/eval/${item.intersection}-p1.0-yan_ppo.csv --metrics data/metrics/${item.intersection}-p1.0-yan_ppo.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p1.0-yan_ppo
@@ -1048,6 +1060,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -1067,11 +1080,14 @@ stages:
     outs:
       - data/eval/${item.intersection}-p1.0-yan_ppo.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p1.0-yan_ppo.json:
+          cache: false
 
   evaluate_ablation:
     matrix:
       method: ${ablation.methods}
-    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv
+    cmd: python -m pipeline.evaluate --controller ${item.method} --intersection ${ablation.intersection} --penetration ${ablation.penetration} --checkpoint data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method} --out data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv --metrics data/metrics/${ablation.intersection}-p${ablation.penetration}-${item.method}.json
     deps:
       - data/scenarios
       - data/policies/${ablation.intersection}-p${ablation.penetration}-${item.method}
@@ -1125,6 +1141,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -1144,11 +1161,14 @@ stages:
     outs:
       - data/eval/${ablation.intersection}-p${ablation.penetration}-${item.method}.csv:
           cache: false
+    metrics:
+      - data/metrics/${ablation.intersection}-p${ablation.penetration}-${item.method}.json:
+          cache: false
 
   evaluate_team:
     matrix:
       intersection: ${scenario.intersections}
-    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-hgrl_team --out data/eval/${item.intersection}-p1.0-hgrl_team.csv
+    cmd: python -m pipeline.evaluate --controller hgrl_team --intersection ${item.intersection} --penetration 1.0 --checkpoint data/policies/${item.intersection}-p1.0-hgrl_team --out data/eval/${item.intersection}-p1.0-hgrl_team.csv --metrics data/metrics/${item.intersection}-p1.0-hgrl_team.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p1.0-hgrl_team
@@ -1202,6 +1222,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -1221,11 +1242,14 @@ stages:
     outs:
       - data/eval/${item.intersection}-p1.0-hgrl_team.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p1.0-hgrl_team.json:
+          cache: false
 
   evaluate_hdv:
     matrix:
       penetration: ${hdv.penetrations}
-    cmd: python -m pipeline.evaluate --controller hgrl_hdv --intersection ${hdv.intersection} --penetration ${item.penetration} --checkpoint data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv --out data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv
+    cmd: python -m pipeline.evaluate --controller hgrl_hdv --intersection ${hdv.intersection} --penetration ${item.penetration} --checkpoint data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv --out data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv --metrics data/metrics/${hdv.intersection}-p${item.penetration}-hgrl_hdv.json
     deps:
       - data/scenarios
       - data/policies/${hdv.intersection}-p${item.penetration}-hgrl_hdv
@@ -1279,6 +1303,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -1298,12 +1323,15 @@ stages:
     outs:
       - data/eval/${hdv.intersection}-p${item.penetration}-hgrl_hdv.csv:
           cache: false
+    metrics:
+      - data/metrics/${hdv.intersection}-p${item.penetration}-hgrl_hdv.json:
+          cache: false
 
   evaluate_hgrl_planner:  # beyond the paper: HGRL taught by the planner, at its cells
     matrix:
       intersection: ${hgrl_planner.intersections}
       penetration: ${hgrl_planner.penetrations}
-    cmd: python -m pipeline.evaluate --controller hgrl_planner --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_planner --out data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv
+    cmd: python -m pipeline.evaluate --controller hgrl_planner --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_planner --out data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-hgrl_planner.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p${item.penetration}-hgrl_planner
@@ -1357,6 +1385,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -1376,12 +1405,15 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-hgrl_planner.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-hgrl_planner.json:
+          cache: false
 
   evaluate_hgrl_order:  # beyond the paper: HGRL (order), at its cells
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${hgrl_order.penetrations}
-    cmd: python -m pipeline.evaluate --controller hgrl_order --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_order --out data/eval/${item.intersection}-p${item.penetration}-hgrl_order.csv
+    cmd: python -m pipeline.evaluate --controller hgrl_order --intersection ${item.intersection} --penetration ${item.penetration} --checkpoint data/policies/${item.intersection}-p${item.penetration}-hgrl_order --out data/eval/${item.intersection}-p${item.penetration}-hgrl_order.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-hgrl_order.json
     deps:
       - data/scenarios
       - data/policies/${item.intersection}-p${item.penetration}-hgrl_order
@@ -1435,6 +1467,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - train.seeds
       - scale
@@ -1455,12 +1488,15 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-hgrl_order.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-hgrl_order.json:
+          cache: false
 
   evaluate_baseline:
     matrix:
       intersection: ${scenario.intersections}
       controller: [tl, notl, notl_allway]
-    cmd: python -m pipeline.evaluate --controller ${item.controller} --intersection ${item.intersection} --penetration 1.0 --out data/eval/${item.intersection}-p1.0-${item.controller}.csv
+    cmd: python -m pipeline.evaluate --controller ${item.controller} --intersection ${item.intersection} --penetration 1.0 --out data/eval/${item.intersection}-p1.0-${item.controller}.csv --metrics data/metrics/${item.intersection}-p1.0-${item.controller}.json
     deps:
       - data/scenarios
       - pipeline/__init__.py
@@ -1513,6 +1549,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - scale
       - smoke
@@ -1532,12 +1569,15 @@ stages:
     outs:
       - data/eval/${item.intersection}-p1.0-${item.controller}.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p1.0-${item.controller}.json:
+          cache: false
 
   evaluate_resolver:  # the resolver alone (every CAV always Go): the control of every learned row
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${scenario.penetrations}
-    cmd: python -m pipeline.evaluate --controller resolver --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-resolver.csv
+    cmd: python -m pipeline.evaluate --controller resolver --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-resolver.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-resolver.json
     deps:
       - data/scenarios
       - pipeline/__init__.py
@@ -1590,6 +1630,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - scale
       - smoke
@@ -1608,6 +1649,9 @@ stages:
       - safety
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-resolver.csv:
+          cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-resolver.json:
           cache: false
 
   select_order:  # beyond the paper: the passing order of Resolver (best order), chosen on training scenario seeds
@@ -1692,7 +1736,7 @@ stages:
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${best_order.penetrations}
-    cmd: python -m pipeline.evaluate --controller resolver_best --intersection ${item.intersection} --penetration ${item.penetration} --order data/orders/${item.intersection}-p${item.penetration}.json --out data/eval/${item.intersection}-p${item.penetration}-resolver_best.csv
+    cmd: python -m pipeline.evaluate --controller resolver_best --intersection ${item.intersection} --penetration ${item.penetration} --order data/orders/${item.intersection}-p${item.penetration}.json --out data/eval/${item.intersection}-p${item.penetration}-resolver_best.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-resolver_best.json
     deps:
       - data/scenarios
       - data/orders/${item.intersection}-p${item.penetration}.json
@@ -1746,6 +1790,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - scale
       - smoke
@@ -1765,12 +1810,15 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-resolver_best.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-resolver_best.json:
+          cache: false
 
   evaluate_planner:  # beyond the paper: the lookahead planner over the resolver, a clairvoyant reference row
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${planner.penetrations}
-    cmd: python -m pipeline.evaluate --controller planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-planner.csv
+    cmd: python -m pipeline.evaluate --controller planner --intersection ${item.intersection} --penetration ${item.penetration} --out data/eval/${item.intersection}-p${item.penetration}-planner.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-planner.json
     deps:
       - data/scenarios
       - pipeline/__init__.py
@@ -1823,6 +1871,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - scale
       - smoke
@@ -1845,12 +1894,15 @@ stages:
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-planner.csv:
           cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-planner.json:
+          cache: false
 
   evaluate_order_planner:  # beyond the paper: the order planner over the cell's best order rule, a clairvoyant reference row
     matrix:
       intersection: ${scenario.intersections}
       penetration: ${order_planner.penetrations}
-    cmd: python -m pipeline.evaluate --controller order_planner --intersection ${item.intersection} --penetration ${item.penetration} --order data/orders/${item.intersection}-p${item.penetration}.json --out data/eval/${item.intersection}-p${item.penetration}-order_planner.csv
+    cmd: python -m pipeline.evaluate --controller order_planner --intersection ${item.intersection} --penetration ${item.penetration} --order data/orders/${item.intersection}-p${item.penetration}.json --out data/eval/${item.intersection}-p${item.penetration}-order_planner.csv --metrics data/metrics/${item.intersection}-p${item.penetration}-order_planner.json
     deps:
       - data/scenarios
       - data/orders/${item.intersection}-p${item.penetration}.json
@@ -1904,6 +1956,7 @@ stages:
       - hgrl/sim.py
       - hgrl/stats.py
       - hgrl/study.py
+      - hgrl/tables.py
     params:
       - scale
       - smoke
@@ -1922,6 +1975,9 @@ stages:
       - order_planner
     outs:
       - data/eval/${item.intersection}-p${item.penetration}-order_planner.csv:
+          cache: false
+    metrics:
+      - data/metrics/${item.intersection}-p${item.penetration}-order_planner.json:
           cache: false
 
   tables:

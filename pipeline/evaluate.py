@@ -1,11 +1,14 @@
 """Stage `evaluate_*`: one controller on every cell the study evaluates it on (all evaluation
 seeds), episodes spread over `eval.workers` processes; per-episode rows as CSV. A learned
 controller is evaluated once per training run of its cell (<--checkpoint>/s<seed>.pt for every
-seed of `train.seeds`), its rows tagged with `train_seed`."""
+seed of `train.seeds`), its rows tagged with `train_seed`. With --metrics, the cell's metrics
+(the tables' value of every tracked metric at each of its demands, keyed as metrics.json) as
+JSON: a DVC metrics file, so that `dvc metrics diff` shows one cell's change without the tables."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -15,6 +18,7 @@ from hgrl.config import ConfigError
 from hgrl.evaluation import Job, evaluate_jobs
 from hgrl.methods import CONTROLLERS, LEARNED
 from hgrl.study import read_order, study_cells
+from hgrl.tables import flat_metrics
 from pipeline.common import run_stage
 
 # The controllers run under the passing order select_order chose for their cell.
@@ -40,9 +44,16 @@ def build_parser() -> argparse.ArgumentParser:
         help="resolver_best, order_planner: the select_order file of its cell (its passing order)",
     )
     p.add_argument("--out", type=Path, required=True, help="per-episode CSV")
+    p.add_argument("--metrics", type=Path, default=None, help="the cell's metrics JSON (a DVC metrics file)")
     p.add_argument("--params", default="params.yaml")
     p.add_argument("--scenario-dir", default="data/scenarios")
     return p
+
+
+def write_cell_metrics(rows, path: Path) -> None:
+    """The cell's metrics JSON: `tables.flat_metrics` of its rows (the tables' IQM over runs x seeds)."""
+    text = json.dumps(flat_metrics(rows), indent=1) + "\n"
+    atomic_write(path, lambda tmp: Path(tmp).write_text(text))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -67,6 +78,9 @@ def main(argv: list[str] | None = None) -> int:
             rows["resolver_order"] = cfg.resolver.order  # the passing order chosen for the cell
         atomic_write(args.out, lambda tmp: rows.to_csv(tmp, index=False))
         print(f"wrote {args.out} ({len(rows)} episodes)")
+        if args.metrics is not None:
+            write_cell_metrics(rows, args.metrics)
+            print(f"wrote {args.metrics}")
 
     return run_stage("evaluate", body)
 
