@@ -67,5 +67,41 @@ def test_stages_run_one_by_one_in_order_each_committed(tmp_path):
     assert (
         "Running stage" not in again.stdout and len((repo / "data" / "stage_times.tsv").read_text().splitlines()) == 3
     )
-    assert run(repo, *study, "--only", "thi*").stdout.startswith("1 stages to go through: third")
+    assert "stage 2 of 2: second (0 min last time; at most 0 min left by the committed times)" in again.stdout
+    assert "second: up to date" in again.stdout
+    third = run(repo, *study, "--only", "thi*")
+    assert third.stdout.startswith("1 stages to go through: third")
+    assert (
+        "stage 1 of 1: third (no committed time; at most 0 min left by the committed times (1 of the 1" in third.stdout
+    )
     assert (repo / "data" / "c.txt").read_text() == "c"
+    forced = run(repo, *study, "--only", "first", "--force")  # up to date, and run again
+    assert "Running stage 'first'" in forced.stdout
+    assert [line.split("\t")[0] for line in (repo / "data" / "stage_times.tsv").read_text().splitlines()[1:]] == [
+        "first",
+        "second",
+        "third",
+        "first",
+    ]
+
+
+def test_progress_counts_the_stages_and_sums_the_committed_times_still_ahead(tmp_path):
+    from pipeline.stage_by_stage import committed_times, progress
+
+    tsv = tmp_path / "stage_times.tsv"
+    tsv.write_text(
+        "stage\tstart_utc\tend_utc\tseconds\thost\n"
+        "a\t-\t-\t600\th\nb\t-\t-\t9000\th\nb\t-\t-\t3000\th\n"  # b's latest line counts
+    )
+    times = committed_times(tsv)
+    assert times == {"a": 600.0, "b": 3000.0}
+    stages = ["a", "b", "c"]
+    assert progress(1, stages, times) == (
+        "stage 1 of 3: a (10 min last time; at most 1 h 00 min left by the committed times"
+        " (1 of the 3 stages without one))"
+    )
+    assert progress(2, stages, times).startswith("stage 2 of 3: b (50 min last time; at most 50 min left")
+    assert progress(3, stages, times) == (
+        "stage 3 of 3: c (no committed time; at most 0 min left by the committed times (1 of the 1 stages without one))"
+    )
+    assert committed_times(tmp_path / "none.tsv") == {}
