@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from hgrl import checkpoint, config
+from hgrl import checkpoint, config, tables
 from hgrl.recording import trace_reader
 from pipeline import first_look
 from pipeline.first_look import build_project, stages_run, write_params
@@ -305,6 +305,21 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl", "train_team@II"} <= dry
     diff = dvc(project, "params", "diff").stdout
     assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
+
+    # One cell's diff: the experiment runs that cell's trainings and evaluation only, and `dvc metrics
+    # diff` reads the cell's metrics file, old (committed) against new (the experiment's rows).
+    run(project, "git", "checkout", "params.yaml")
+    cell_file = "data/metrics/II-p1.0-hgrl.json"
+    committed = json.loads((project / cell_file).read_text())
+    assert committed == tables.flat_metrics(rows)  # the stage's metrics are the tables' values of its rows
+    done = dvc(project, "exp", "run", "-S", "reward.w_v=0.5", "evaluate_hgrl@II-1.0")
+    assert set(stages_run(done.stdout)) == {"train_hgrl@II-1.0", "evaluate_hgrl@II-1.0"}
+    new_rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
+    cell = json.loads(dvc(project, "metrics", "diff", "--all", "--json").stdout)[cell_file]
+    key = "II_p1p0_d900_hgrl_travel_time_s"
+    assert cell[key]["old"] == committed[key]
+    assert cell[key]["new"] == tables.flat_metrics(new_rows)[key] == json.loads((project / cell_file).read_text())[key]
+    assert sorted(cell) == sorted(committed)  # every tracked metric of the cell
 
 
 def test_record_stage_clears_only_the_recordings_of_an_earlier_run(tmp_path):
