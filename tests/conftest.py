@@ -4,6 +4,7 @@ order the xdist workers take the tests in, and `--cpu-times` (each test's wall a
 
 from __future__ import annotations
 
+import os
 import resource
 import time
 from pathlib import Path
@@ -42,6 +43,28 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
         return next((i for i, first in enumerate(LONGEST_FIRST) if name.startswith(first)), len(LONGEST_FIRST))
 
     items.sort(key=rank)  # stable: within a rank, the collection order
+
+
+# Skips: where HGRL_EXPECTED_SKIPS is set (.ci/run sets it, to the tests whose system packages it
+# could not install, comma-separated node ids), a test that skips and is not in it fails the session.
+_SKIPPED: list[str] = []
+
+
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    if report.skipped and report.when in ("setup", "call"):
+        _SKIPPED.append(report.nodeid)
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    expected = os.environ.get("HGRL_EXPECTED_SKIPS")
+    if expected is None or hasattr(session.config, "workerinput"):  # not asked for, or an xdist worker
+        return
+    unexpected = sorted(set(_SKIPPED) - {s for s in expected.split(",") if s})
+    if unexpected:
+        print(f"\nerror: {len(unexpected)} tests skipped that HGRL_EXPECTED_SKIPS does not list:")
+        for nodeid in unexpected:
+            print(f"  {nodeid}")
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import re
 import tempfile
 from pathlib import Path
-
-import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 DOC = ROOT / "docs" / "environment.md"
@@ -56,13 +53,6 @@ def test_environment_loop_example(tmp_path, monkeypatch, capsys):
     assert f"{len(seen)} agents, {len(entered)} entered the box" in capsys.readouterr().out
 
 
-needs_rllib = pytest.mark.skipif(
-    not all(importlib.util.find_spec(m) for m in ("tree", "ormsgpack")),
-    reason="RLlib needs dm-tree and ormsgpack, which the project does not lock (docs/environment.md)",
-)
-
-
-@needs_rllib
 def test_rllib_wrapper_example(tmp_path, monkeypatch):
     ns = run_example(["rllib"], tmp_path, monkeypatch)
     env = ns["env"]
@@ -73,7 +63,6 @@ def test_rllib_wrapper_example(tmp_path, monkeypatch):
     assert env.par_env.scn.seed == 0  # the reset with RLlib's seed kept the scenario
 
 
-@needs_rllib
 def test_rllib_ppo_example(tmp_path, monkeypatch):
     import ray  # lazy: only this test starts Ray
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import ast
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -285,3 +286,25 @@ def test_cpu_times_lists_each_test_with_its_wall_and_cpu_seconds(tmp_path):
     rows = [line.split("\t") for line in out.read_text().splitlines()]
     assert len(rows) == int(done.stdout.split(" passed")[0].split()[-1]) > 0
     assert all(float(wall) >= 0 and float(cpu) >= 0 and node.startswith(target) for wall, cpu, node in rows)
+
+
+def test_a_skip_that_ci_does_not_expect_fails_the_suite(tmp_path):
+    """tests/conftest.py: with HGRL_EXPECTED_SKIPS set (as .ci/run sets it), a skip it does not list
+    fails the run and is named; one it lists passes."""
+    (tmp_path / "test_x.py").write_text(
+        "import pytest\n\ndef test_runs():\n    pass\n\ndef test_skips():\n    pytest.skip('no package')\n"
+    )
+
+    def suite(expected: str | None) -> subprocess.CompletedProcess:
+        env = {**os.environ, "PYTHONPATH": str(ROOT)}
+        env.pop("HGRL_EXPECTED_SKIPS", None)
+        if expected is not None:
+            env["HGRL_EXPECTED_SKIPS"] = expected
+        cmd = [sys.executable, "-m", "pytest", "-p", "tests.conftest", "-p", "no:cacheprovider", "test_x.py"]
+        return subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True)
+
+    unexpected = suite("")
+    assert unexpected.returncode == 1 and "1 tests skipped that HGRL_EXPECTED_SKIPS does not list" in unexpected.stdout
+    assert "  test_x.py::test_skips" in unexpected.stdout
+    assert suite("test_x.py::test_skips,tests/other.py::t").returncode == 0
+    assert suite(None).returncode == 0  # outside CI a skip is only reported
