@@ -102,6 +102,21 @@ def test_the_demand_covariate_takes_the_draws_out_of_the_trend():
         plateau.trend(y, demand[:9])
 
 
+def test_assess_fits_the_drawn_demand_beside_the_trend():
+    """A settled run whose last ten episodes drew their heavy demands late: its return falls with
+    the draws only. `assess` reads `train/demand_vph` and holds; the same returns without the
+    column read as a falling return and fail."""
+    demand = np.full(N, 900.0)
+    demand[-10:] = [600, 750, 600, 900, 750, 1050, 900, 1200, 1050, 1200]
+    returns = -0.2 - 0.0005 * (demand - 900) + _noise(N, 0.005, seed=7)
+    returns[:20] = -0.8 + 0.6 * RAMP[:20] + _noise(20, 0.005, seed=8)
+    beside, alone = policy_log(returns, LEARNED_ENTROPY, demand), policy_log(returns, LEARNED_ENTROPY)
+    held, failed = plateau.assess(beside, CFG, plateau.POLICY), plateau.assess(alone, CFG, plateau.POLICY)
+    assert held[plateau.FLAG] == 1 and failed[plateau.FLAG] == 0
+    assert failed["plateau/return_change_hi"] < -failed["plateau/return_band"] / 2  # falling, by the draws
+    assert held["plateau/return_change_lo"] < 0 < held["plateau/return_change_hi"]
+
+
 def test_a_run_that_learned_and_settled_passes():
     rows = policy_log(LEARNED_RETURN, LEARNED_ENTROPY)
     out = plateau.assess(rows, CFG, plateau.POLICY)
