@@ -1,15 +1,17 @@
 """The figures the README and docs quote from the committed results, written from the data:
 `python -m pipeline.docs_figures` rewrites every marked figure of README.md and docs/*.md from
-data/ (the scorecard, the tables, the per-episode rows, data/stage_times.tsv); `--check` changes
+data/ (the scorecard, the tables, the per-episode rows, the network study's table and training logs,
+data/stage_times.tsv); `--check` changes
 nothing and lists every figure whose text differs from the data (exit 1), naming its file, line
 and both texts. tests/test_docs_figures.py runs the check, so a quoted figure cannot drift.
 
 A figure is marked in the Markdown as `<!-- fig NAME -->text<!-- /fig -->` (the comments do not
 render); the text may span lines (a table). NAME is a key of FIGURES, or a stage figure over the
 stages whose name matches a glob, by their latest lines of data/stage_times.tsv: `time:GLOB`
-(their summed time, `1 h 54 min`), `seconds:GLOB` (`6883 s`), `count:GLOB` (`23`); a stage of a
-group is named `pipeline/<group>/dvc.yaml:<stage>`. After a re-run of the study,
-run this module and commit the pages with the results."""
+(their summed time, `1 h 54 min`), `seconds:GLOB` (`6883 s`), `count:GLOB` (`23`), `range:GLOB`
+(the shortest and longest stage, `177-242 s`); a stage of a group is named
+`pipeline/<group>/dvc.yaml:<stage>`. After a re-run of the study, run this module and commit the
+pages with the results."""
 
 from __future__ import annotations
 
@@ -23,6 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from hgrl.methods import LABELS
 from hgrl.stats import iqm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -53,6 +56,30 @@ class Data:
 
     def rows(self, cell: str) -> pd.DataFrame:
         return pd.read_csv(self.root / f"data/eval/{cell}.csv")
+
+    @functools.cached_property
+    def episodes(self) -> pd.DataFrame:
+        """Every per-episode row of data/eval/*.csv."""
+        return pd.concat([pd.read_csv(f) for f in sorted((self.root / "data/eval").glob("*.csv"))], ignore_index=True)
+
+    @functools.cached_property
+    def network(self) -> pd.DataFrame:
+        """data/results/network/network.md's tables as one frame of strings, with the network and demand of each."""
+        out, network, demand = [], None, None
+        for line in (self.root / "data/results/network/network.md").read_text().splitlines():
+            if m := re.match(r"## (\w+), (\d+) veh/h", line):
+                network, demand, head = m[1], int(m[2]), None
+            elif line.startswith("| ") and network:
+                cells = [c.strip() for c in line.strip("|").split("|")]
+                if head is None:
+                    head = cells
+                else:
+                    out.append({"network": network, "demand": demand, **dict(zip(head, cells, strict=True))})
+        return pd.DataFrame(out)
+
+    def updates(self, logs: str) -> list[int]:
+        """The updates of each training run (seed order) of a log folder, e.g. `data/network/logs/grid-p1.0-hgrl`."""
+        return [len(pd.read_csv(f)) for f in sorted((self.root / logs).glob("s*.csv"))]
 
 
 def clock(seconds: float) -> str:
@@ -160,8 +187,8 @@ def paired_vs_resolver(d: Data, model: str) -> str:
     return text + f", slower in {len(slower)}" + (f" (by {_span(slower)})" if slower else "")
 
 
-def _span(values: list[float], unit: str = " s") -> str:
-    lo, hi = f"{min(values):.1f}", f"{max(values):.1f}"
+def _span(values, unit: str = " s", fmt: str = "{:.1f}") -> str:
+    lo, hi = fmt.format(min(values)), fmt.format(max(values))
     return f"{lo}{unit}" if lo == hi else f"{lo}-{hi}{unit}"
 
 
@@ -317,6 +344,410 @@ def headline_table(d: Data) -> str:
     return "\n".join(lines)
 
 
+# ---- the learned rows' training, read from the tables' `trained` column ("plateau 33/cap 60/31, entropy ...")
+
+
+def _runs(d: Data, model: str, penetrations: str = "all") -> list[tuple[str, float]]:
+    """(how it ended: `cap N` or `plateau`, its last entropy or greedy change) per training run of a row of
+    Tables 3, 4 and 6, at `penetrations` "all", "full" (p 1.0) or "below" (p < 1.0)."""
+    out = []
+    for name in ("table3", "table4", "table6"):
+        t = d.table(name)
+        if "penetration" in t:
+            keep = {"all": t["penetration"] > 0, "full": t["penetration"] == 1, "below": t["penetration"] < 1}
+            t = t[keep[penetrations]]
+        elif out or penetrations == "below":
+            break  # Table 6 (p 1.0) only for a row Tables 3 and 4 do not have: HGRL's row there is its main run
+        for trained in t.loc[t["model"] == model, "trained"].dropna():
+            stops, _, last = trained.partition(", ")
+            values = [float(v) for v in last.rsplit(" ", 1)[1].split("/")]
+            ends = (
+                [stops] * len(values)
+                if stops.startswith("cap ")
+                else [e if e.startswith("cap ") else "plateau" for e in stops.removeprefix("plateau ").split("/")]
+            )
+            out += list(zip(ends, values, strict=True))
+    return out
+
+
+def entropy_span(d: Data, model: str, penetrations: str = "all") -> str:
+    """The range of a row's entropy (or greedy change) at the last update over its runs: `0.04-0.12`."""
+    return _span([v for _, v in _runs(d, model, penetrations)], "", "{:.2f}")
+
+
+def capped(d: Data, model: str, penetrations: str = "all") -> str:
+    """How many of a row's runs the cap ended: `25 of 30 runs end at the cap of 60 updates`."""
+    runs = _runs(d, model, penetrations)
+    caps = sorted({e for e, _ in runs if e != "plateau"})
+    n = sum(e != "plateau" for e, _ in runs)
+    return f"{n} of {len(runs)} runs end at the cap" + (f" of {caps[0].split()[1]} updates" if len(caps) == 1 else "")
+
+
+def left_uniform(d: Data, model: str, below: float = 1.0) -> str:
+    """Yan's runs whose entropy left the uniform policy (below `below` nats): `0.67-0.89 ... in 5 of 6 runs`."""
+    values = [v for _, v in _runs(d, model)]
+    left = [v for v in values if v < below]
+    return f"{_span(left, '', '{:.2f}')} at its last update in {len(left)} of {len(values)} runs"
+
+
+# ---- "What learning changed" (table*_vs_resolver.csv) and the per-episode rows
+
+
+def _vs(d: Data, model: str, penetration: float | None = None):
+    """(table, penetration, demand, travel minus the resolver's, lo, hi, share, the resolver's travel) per cell."""
+    for name in ("table3", "table4"):
+        t, ref = d.table(f"{name}_vs_resolver"), d.table(name)
+        for r in t[t["model"] == model].itertuples(index=False):
+            if penetration is not None and r.penetration != penetration:
+                continue
+            res = ref[(ref["model"] == "Resolver") & (ref["penetration"] == r.penetration)].iloc[0]
+            row = r._asdict()
+            for c in [c for c in t.columns if c.endswith("_travel_vs_resolver_s")]:
+                dm = c.split("_")[0]
+                if pd.notna(row[c]):
+                    yield (
+                        name,
+                        r.penetration,
+                        int(dm[1:]),
+                        row[c],
+                        row[c + "_lo"],
+                        row[c + "_hi"],
+                        row[f"{dm}_resolver_diff_share"],
+                        res[f"{dm}_travel_time_s"],
+                    )
+
+
+def share_span(d: Data, model: str, table: str | None = None, fmt: str = "{:.1f}") -> str:
+    """The range of a row's `resolver_diff_share` (IQM per cell) in `table` (or both): `0.1-4.6 %`."""
+    return _span([100 * c[6] for c in _vs(d, model) if table in (None, c[0])], " %", fmt)
+
+
+def episode_share(d: Data, controller: str) -> str:
+    """The range of a controller's `resolver_diff_share` over its episodes: `0.4-4.6 %`."""
+    return _span(100 * d.episodes.loc[d.episodes["controller"] == controller, "resolver_diff_share"], " %")
+
+
+def vs_value(d: Data, model: str, table: str, column: str) -> str:
+    """One cell of "What learning changed", signed with its interval: `+0.06 s [-0.46, +0.13]`."""
+    t = d.table(f"{table}_vs_resolver")
+    r = t[t["model"] == model].iloc[0]
+    return f"{r[column]:+.2f} s [{r[column + '_lo']:+.2f}, {r[column + '_hi']:+.2f}]"
+
+
+def gains(d: Data, model: str, penetration: float | None = None, pct: bool = False) -> str:
+    """A row's gains over the resolver where its interval is below 0: `0.8-2.1 s` (`, 2-4.5 %`)."""
+    won = [(-c[3], -100 * c[3] / c[7]) for c in _vs(d, model, penetration) if c[5] < 0]
+    text = _span([g for g, _ in won])
+    return text + (f", {_span([p for _, p in won], ' %', '{:.2g}')} of the travel time" if pct else "")
+
+
+def most_gain(d: Data, model: str) -> str:
+    """A row's largest gain over the resolver where its interval is below 0: `2.1 s (4.5 %)`."""
+    won = [(-c[3], -100 * c[3] / c[7]) for c in _vs(d, model) if c[5] < 0]
+    g, pct = max(won)
+    return f"{g:.1f} s ({pct:.1f} %)"
+
+
+def team_within(d: Data) -> str:
+    """The largest travel-time difference between HGRL + team reward and HGRL in any cell: `0.9 s`."""
+    diffs = []
+    for name in ("table3", "table4"):
+        t = d.table(name)
+        team = t[t["model"] == "HGRL + team reward"]
+        for r in team.itertuples(index=False):
+            base = t[(t["model"] == "HGRL") & (t["penetration"] == r.penetration)].iloc[0]
+            diffs += [abs(getattr(r, c) - base[c]) for c in t.columns if c.endswith("_travel_time_s")]
+    return f"{max(diffs):.1f} s"
+
+
+def _planner_cell(v: float, lo: float, hi: float) -> str:
+    text = f"{v:+.2f} [{lo:+.2f}, {hi:+.2f}]"
+    return f"**{text}**" if hi < 0 else text
+
+
+def planner_table(d: Data) -> str:
+    """planner.md's table: the Planner's travel time minus the resolver's per cell, in bold where it wins."""
+    lines = ["", "", "| cell | 600 veh/h | 900 veh/h | 1200 veh/h |", "|---|---|---|---|"]
+    cells = list(_vs(d, "Planner"))
+    for name in ("table3", "table4"):
+        for p in sorted({c[1] for c in cells if c[0] == name}, reverse=True):
+            at = {c[2]: _planner_cell(*c[3:6]) for c in cells if c[0] == name and c[1] == p}
+            x = "I" if name == "table3" else "II"
+            lines.append(f"| {x}, p {p:.1f} | " + " | ".join(at.get(dm, "") for dm in (600, 900, 1200)) + " |")
+    return "\n".join(lines).replace("|  |", "| |").replace("|  |", "| |")
+
+
+ORDER_ROWS = ("resolver_best", "planner", "order_planner")
+
+
+def order_planner_table(d: Data) -> str:
+    """planner.md's table: per cell the resolver's mean travel time and each row's minus it, paired by
+    evaluation seed: mean [min, max] over the seeds, the order planner in bold."""
+    e = d.episodes
+    lines = [
+        "",
+        "",
+        "| cell | demand | Resolver [s] | Resolver (best order) | hold planner | Planner (order) |",
+        "|---|---|---|---|---|---|",
+    ]
+    cells = e[e["controller"] == "order_planner"][["intersection", "penetration", "demand_vph"]].drop_duplicates()
+    cells = cells.sort_values(["intersection", "penetration", "demand_vph"], ascending=[True, False, True])
+    for x, p, dm in cells.itertuples(index=False):
+        at = e[(e["intersection"] == x) & (e["penetration"] == p) & (e["demand_vph"] == dm)]
+        res = at[at["controller"] == "resolver"].set_index("seed")["travel_time_s"]
+        row = [f"{x}, p {p:.1f}", f"{dm:.0f} veh/h", f"{res.mean():.2f}"]
+        for c in ORDER_ROWS:
+            diff = at[at["controller"] == c].set_index("seed")["travel_time_s"] - res
+            text = f"{diff.mean():+.2f} [{diff.min():+.2f}, {diff.max():+.2f}]"
+            row.append(f"**{text}**" if c == "order_planner" else text)
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+UNGUARDED = ("yan", "yan_ppo")  # no resolver guards them
+
+
+def _label(controller: str) -> str:
+    return LABELS.get(controller, controller)
+
+
+def episodes(d: Data) -> str:
+    return str(len(d.episodes))
+
+
+def guarded(d: Data) -> str:
+    """The episodes of the rows on the resolver, TL and NoTL: the rows leaving a trip unfinished or colliding."""
+    e = d.episodes[~d.episodes["controller"].isin(UNGUARDED)]
+    g = e.groupby("controller")
+    unfinished = [_label(c) for c, n in g["n_unfinished"].max().items() if n > 0]
+    hits = [
+        f"{_label(c)}, {int(n)} collisions over its {g.size()[c]} episodes"
+        for c, n in g["collisions"].sum().items()
+        if n
+    ]
+    return (
+        f"the {len(e)} of the rows on the resolver, TL or NoTL: "
+        + (f"episodes of {', '.join(unfinished)} leave" if unfinished else "none leaves")
+        + " a measured vehicle unfinished, and none collides"
+        + (f" except {'; '.join(hits)}" if hits else "")
+    )
+
+
+def unguarded_collisions(d: Data) -> str:
+    e = d.episodes
+    n = [int(e.loc[e["controller"] == c, "collisions"].sum()) for c in UNGUARDED]
+    k = {int((e["controller"] == c).sum()) for c in UNGUARDED}
+    return f"{n[0]} and {n[1]} times over their " + ("/".join(map(str, sorted(k)))) + " episodes each"
+
+
+def unguarded_max(d: Data, column: str, intersection: str, unit: str = "") -> str:
+    """The largest per-episode value of a column over Yan and Yan (PPO) at one intersection: `503`."""
+    e = d.episodes
+    v = e.loc[e["controller"].isin(UNGUARDED) & (e["intersection"] == intersection), column].max()
+    return f"{v:.0f}{unit}"
+
+
+def unguarded_lockups(d: Data) -> str:
+    """The most episodes of one cell of Yan or Yan (PPO) that locked up: `6 of 9`."""
+    e = d.episodes[d.episodes["controller"].isin(UNGUARDED)]
+    g = e.groupby(["controller", "intersection", "demand_vph"])["locked_up"]
+    n, k = g.sum(), g.size()
+    return f"{int(n.max())} of {int(k[n.idxmax()])}"
+
+
+def unfinished_means(d: Data, controller: str, intersection: str) -> str:
+    """The range over cells of a controller's mean unfinished trips per episode: `84-302`."""
+    e = d.episodes
+    at = e[(e["controller"] == controller) & (e["intersection"] == intersection)]
+    return _span(at.groupby("demand_vph")["n_unfinished"].mean(), "", "{:.0f}")
+
+
+def ablation(d: Data) -> str:
+    """Table 6's ranking by travel time: `HGRL 31.0 < GRL_SAT 31.1 < ... = DRL 33.2 s, every trip finished`."""
+    t = d.table("table6").sort_values("travel_time_s")
+    text = t["model"].iloc[0] + f" {t['travel_time_s'].iloc[0]:.1f}"
+    for (_, a), (_, b) in zip(t.iloc[:-1].iterrows(), t.iloc[1:].iterrows(), strict=True):
+        sign = "=" if f"{a.travel_time_s:.1f}" == f"{b.travel_time_s:.1f}" else "<"
+        text += f" {sign} {b.model} {b.travel_time_s:.1f}"
+    return text + " s" + (", every trip finished" if (t["n_unfinished"] == 0).all() else "")
+
+
+def ablation_span(d: Data) -> str:
+    t = d.table("table6")["travel_time_s"]
+    return f"{t.max() - t.min():.1f} s"
+
+
+# ---- the scorecard
+
+
+def beyond_counts(d: Data) -> str:
+    lines = d.card[d.card["source"] == "beyond"]
+    return (
+        f"{_counts(lines, 'verdict')} of {len(lines)} lines; after Holm's correction {_counts(lines, 'verdict_holm')}"
+    )
+
+
+def versus_holm(d: Data, claim: str) -> str:
+    """A line beyond the paper after Holm's correction (travel time): `holds in 1, does not in 1`."""
+    n = _beyond(d, claim)["verdict_holm"].value_counts()
+    return f"holds in {int(n.get('holds', 0))}, does not in {int(n.get('does not hold', 0))}"
+
+
+def versus_cells(d: Data, claim: str) -> str:
+    """A line beyond the paper (travel time) with the cells that decide and their relative gain."""
+    lines = _beyond(d, claim)
+
+    def cells(verdict: str) -> str:
+        held = lines[lines["verdict"] == verdict]
+        return "; ".join(
+            f"{r.intersection}, p {r.penetration:.1f}, {r.demand_vph:.0f} veh/h: {abs(r.gain_pct):.1f} %"
+            for r in held.itertuples()
+        )
+
+    n = lines["verdict"].value_counts()
+    text = f"holds in {int(n.get('holds', 0))} of {len(lines)} cells"
+    text += f" ({cells('holds')})" if n.get("holds", 0) else ""
+    text += f", does not in {int(n.get('does not hold', 0))}"
+    return text + (f" ({cells('does not hold')})" if n.get("does not hold", 0) else "")
+
+
+def slower_in(d: Data, claim: str) -> str:
+    """A line beyond the paper that does not hold (travel time): `does not hold in 8 of 8 cells (4-29 % slower)`."""
+    lines = _beyond(d, claim)
+    lost = lines[lines["verdict"] == "does not hold"]
+    text = f"does not hold in {len(lost)} of {len(lines)} cells"
+    return text + (f" ({_span(-lost['gain_pct'], ' %', '{:.0f}')} slower)" if len(lost) else "")
+
+
+def paper_not_holding(d: Data) -> str:
+    """The paper's claims that do not hold, by what they compare: the lines against Wang per metric, the
+    ablation's pairs, and any other."""
+    card = d.card
+    lost = card[(card["source"] != "beyond") & (card["verdict"] == "does not hold")]
+    wang = lost[lost["reference"] == "wang"]
+    ablation_ = lost[lost["source"] == "table6"]
+    parts = []
+    for metric, g in wang.groupby("metric", sort=False):
+        text = f"{metric.removesuffix('_s').removesuffix('_ml').replace('_', ' ')} in {len(g)}"
+        if metric == "travel_time_s":
+            text += ": " + " and ".join(
+                f"{r.intersection}, p {r.penetration:.1f}, {r.demand_vph:.0f} veh/h" for r in g.itertuples()
+            )
+        parts.append(text)
+    text = (
+        f"of the {len(lost)} that do not hold, {len(wang)} are cells where our HGRL and Wang are in the other "
+        f"order from the paper's ({'; '.join(parts)}), and {len(ablation_)} are pairs of the ablation's ranking "
+        f"({', '.join(ablation_['claim'])})"
+    )
+    others = len(lost) - len(wang) - len(ablation_)
+    return text + (f", and {others} others" if others else "")
+
+
+# ---- the stage groups
+
+
+def network_updates(d: Data, run: str, sep: str = " + ") -> str:
+    """The updates of a network training's three runs: `27 + 29 + 28`."""
+    return sep.join(map(str, d.updates(f"data/network/logs/{run}")))
+
+
+def network_update_span(d: Data, method: str) -> str:
+    """The range of the updates of a method's network training runs: `27-29`."""
+    return _span(
+        [n for net in ("corridor", "grid") for n in d.updates(f"data/network/logs/{net}-p1.0-{method}")], "", "{:.0f}"
+    )
+
+
+def network_evaluations(d: Data) -> str:
+    """The network study's evaluation stages (rules, zero-shot, trained rows) and their summed time."""
+    prefix = GROUPS["network"] + ":network_"
+    times = [
+        t
+        for s, t in d.stage_seconds.items()
+        if s.startswith(prefix) and s[len(prefix) :].split("@")[0] in ("rule", "zero_shot", "hgrl", "wang")
+    ]
+    return f"{len(times)} evaluation stages {clock(sum(times))}"
+
+
+def stages_time(d: Data, names: tuple[str, ...]) -> str:
+    """The summed time of the named stages (each its latest line)."""
+    return clock(sum(d.stage_seconds[n] for n in names))
+
+
+NETWORK_COLUMNS = (
+    "TL",
+    "TL (green wave)",
+    "NoTL",
+    "Resolver",
+    "HGRL (trained on I)",
+    "Wang (trained on I)",
+    "Wang (trained on the network)",
+    "HGRL (trained on the network)",
+)
+
+
+def network_table(d: Data) -> str:
+    """network.md's table: each row's travel time per network and demand (the IQM), the learned rows' with
+    their paired difference to the resolver, from data/results/network/network.md."""
+    t = d.network
+    lines = [
+        "",
+        "",
+        "| network, veh/h per entrance | " + " | ".join(NETWORK_COLUMNS) + " |",
+        "|---" * (len(NETWORK_COLUMNS) + 1) + "|",
+    ]
+    for (network, demand), g in t.groupby(["network", "demand"], sort=False):
+        g = g.set_index("row")
+        cells = []
+        for row in NETWORK_COLUMNS:
+            travel = g.loc[row, "travel time [s]"].split(" [")[0]
+            vs = g.loc[row, "travel time vs Resolver [s]"]
+            if row == "Resolver":
+                cells.append(f"**{travel}**")
+            elif row.startswith(("HGRL", "Wang")):
+                sign = "" if vs.startswith("-") else "+"
+                cells.append(f"{travel} ({sign}{vs})")
+            else:
+                cells.append(travel)
+        lines.append(f"| {network}, {demand} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def hdv_table(d: Data) -> str:
+    """robustness.md's table: HGRL + HDV nodes at 600 / 900 / 1200 veh/h, minus HGRL, and paired minus the resolver."""
+    t, vs = d.table("table3"), d.table("table3_vs_resolver")
+    rates = sorted(t.loc[t["model"] == "HGRL + HDV nodes", "penetration"])
+    demands = [c.removesuffix("_travel_time_s") for c in t.columns if c.endswith("_travel_time_s")]
+
+    def row(model: str, p: float, frame: pd.DataFrame = t) -> pd.Series:
+        return frame[(frame["model"] == model) & (frame["penetration"] == p)].iloc[0]
+
+    own = [" / ".join(f"{row('HGRL + HDV nodes', p)[f'{dm}_travel_time_s']:.1f}" for dm in demands) for p in rates]
+    minus = [
+        " / ".join(
+            f"{row('HGRL + HDV nodes', p)[f'{dm}_travel_time_s'] - row('HGRL', p)[f'{dm}_travel_time_s']:+.1f}"
+            for dm in demands
+        )
+        for p in rates
+    ]
+    paired = []
+    for p in rates:
+        r = row("HGRL + HDV nodes", p, vs)
+        c = [f"{dm}_travel_vs_resolver_s" for dm in demands]
+        paired.append(" / ".join(f"{r[x]:+.2f} [{r[x + '_lo']:.2f}, {r[x + '_hi']:.2f}]" for x in c))
+    return "\n".join(
+        [
+            "",
+            "",
+            "| I, travel time (s) | " + " | ".join(f"p {p:.1f}" for p in rates) + " |",
+            "|---" * (len(rates) + 1) + "|",
+            "| HGRL + HDV nodes | " + " | ".join(own) + " |",
+            "| its IQM minus HGRL's | " + " | ".join(minus) + " |",
+            '| paired minus the resolver ("What learning changed") | ' + " | ".join(paired) + " |",
+        ]
+    )
+
+
 FIGURES: dict[str, Callable[[Data], str]] = {
     "table.headline": headline_table,
     "study.stages": stages,
@@ -340,6 +771,68 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "card.hold_planner_vs_resolver": functools.partial(versus, claim="Planner < Resolver"),
     "card.order_planner_vs_best": functools.partial(versus, claim="Planner (order) < Resolver (best order)"),
     "rows.order_planner": order_planner,
+    "card.beyond_counts": beyond_counts,
+    "card.paper_not_holding": paper_not_holding,
+    "card.order_planner_vs_planner": functools.partial(versus, claim="Planner (order) < Planner"),
+    "card.hgrl_order_vs_resolver_holm": functools.partial(versus_holm, claim="HGRL (order) < Resolver"),
+    "card.hgrl_order_vs_resolver_cells": functools.partial(versus_cells, claim="HGRL (order) < Resolver"),
+    "card.hgrl_order_vs_best": functools.partial(versus, claim="HGRL (order) < Resolver (best order)"),
+    "card.hgrl_order_vs_order_planner": functools.partial(slower_in, claim="HGRL (order) < Planner (order)"),
+    "share.hgrl_I": functools.partial(share_span, model="HGRL", table="table3"),
+    "share.hgrl_II": functools.partial(share_span, model="HGRL", table="table4"),
+    "share.planner": functools.partial(share_span, model="Planner", fmt="{:.2g}"),
+    "rows.share_hgrl_order": functools.partial(episode_share, controller="hgrl_order"),
+    "rows.share_hgrl_planner": functools.partial(episode_share, controller="hgrl_planner"),
+    "trained.hgrl_full": functools.partial(entropy_span, model="HGRL", penetrations="full"),
+    "trained.hgrl_below": functools.partial(entropy_span, model="HGRL", penetrations="below"),
+    "trained.hgrl_below_capped": functools.partial(capped, model="HGRL", penetrations="below"),
+    "trained.hgrl_order": functools.partial(entropy_span, model="HGRL (order)"),
+    "trained.hgrl_order_capped": functools.partial(capped, model="HGRL (order)"),
+    "trained.hgrl_planner": functools.partial(entropy_span, model="HGRL (planner-taught)"),
+    "trained.yan": functools.partial(left_uniform, model="Yan"),
+    "trained.yan_ppo": functools.partial(entropy_span, model="Yan (PPO)"),
+    "trained.yan_ppo_capped": functools.partial(capped, model="Yan (PPO)"),
+    "table.team_within": team_within,
+    "table.ablation": ablation,
+    "table.ablation_span": ablation_span,
+    "table.planner": planner_table,
+    "table.hdv": hdv_table,
+    "vs.planner_wins": functools.partial(gains, model="Planner", pct=True),
+    "vs.planner_most": functools.partial(most_gain, model="Planner"),
+    "vs.order_planner_full": functools.partial(gains, model="Planner (order)", penetration=1.0),
+    "vs.order_planner_below": functools.partial(gains, model="Planner (order)", penetration=0.7),
+    "vs.hgrl_planner": functools.partial(
+        vs_value, model="HGRL (planner-taught)", table="table4", column="d900_travel_vs_resolver_s"
+    ),
+    "vs.hgrl_planner_planner": functools.partial(
+        vs_value, model="HGRL (planner-taught)", table="table4", column="d900_travel_vs_planner_s"
+    ),
+    "rows.episodes": episodes,
+    "rows.guarded": guarded,
+    "rows.unguarded_collisions": unguarded_collisions,
+    "rows.unguarded_unfinished_I": functools.partial(unguarded_max, column="n_unfinished", intersection="I"),
+    "rows.unguarded_unfinished_II": functools.partial(unguarded_max, column="n_unfinished", intersection="II"),
+    "rows.unguarded_backlog_I": functools.partial(unguarded_max, column="depart_delay_s", intersection="I", unit=" s"),
+    "rows.unguarded_backlog_II": functools.partial(
+        unguarded_max, column="depart_delay_s", intersection="II", unit=" s"
+    ),
+    "rows.unguarded_lockups": unguarded_lockups,
+    "rows.yan_ppo_unfinished_I": functools.partial(unfinished_means, controller="yan_ppo", intersection="I"),
+    "rows.yan_ppo_unfinished_II": functools.partial(unfinished_means, controller="yan_ppo", intersection="II"),
+    "table.order_planner": order_planner_table,
+    "network.table": network_table,
+    "network.evaluations": network_evaluations,
+    "network.other_stages": functools.partial(
+        stages_time, names=tuple(f"{GROUPS['network']}:network_{s}" for s in ("scenarios", "table", "record"))
+    ),
+    "network.updates_hgrl": functools.partial(network_update_span, method="hgrl"),
+    "network.updates_wang": functools.partial(network_update_span, method="wang"),
+    "network.updates_corridor_wang_slash": functools.partial(network_updates, run="corridor-p1.0-wang", sep=" / "),
+    "network.updates_grid_wang_slash": functools.partial(network_updates, run="grid-p1.0-wang", sep=" / "),
+    "network.updates_corridor_hgrl": functools.partial(network_updates, run="corridor-p1.0-hgrl"),
+    "network.updates_grid_hgrl": functools.partial(network_updates, run="grid-p1.0-hgrl"),
+    "network.updates_corridor_wang": functools.partial(network_updates, run="corridor-p1.0-wang"),
+    "network.updates_grid_wang": functools.partial(network_updates, run="grid-p1.0-wang"),
 }
 
 
@@ -348,6 +841,8 @@ def _stage_figure(kind: str, pattern: str) -> Callable[[Data], str]:
         times = [t for s, t in d.stage_seconds.items() if fnmatch.fnmatchcase(s, pattern)]
         if not times:
             raise KeyError(f"no stage of data/stage_times.tsv matches {pattern!r}")
+        if kind == "range":
+            return _span(times, " s", "{:.0f}")
         return {"time": clock, "seconds": lambda t: f"{t:.0f} s", "count": lambda _: str(len(times))}[kind](sum(times))
 
     return figure
@@ -356,7 +851,7 @@ def _stage_figure(kind: str, pattern: str) -> Callable[[Data], str]:
 def figure(name: str) -> Callable[[Data], str] | None:
     """The figure NAME stands for (a key of FIGURES or a stage figure), None if none."""
     kind, _, pattern = name.partition(":")
-    if pattern and kind in ("time", "seconds", "count"):
+    if pattern and kind in ("time", "seconds", "count", "range"):
         return _stage_figure(kind, pattern)
     return FIGURES.get(name)
 

@@ -69,6 +69,11 @@ OLD_TEXTS = [
     ("study.stages", "122 stages, 8 h 43 min"),  # rounded up
     ("time:tables", "57 s"),  # an earlier run's line
     ("network.stages", "23 stages, 1 h 55 min"),
+    ("time:pipeline/network-study/dvc.yaml:network_train@*", "33 min"),  # HGRL's network trainings, rounded up
+    ("range:pipeline/network-study/dvc.yaml:network_[rzhw]*@grid-*", "5-6 min"),  # the grid's evaluations
+    ("range:pipeline/robustness-study/dvc.yaml:robustness_evaluate@*", "149-242 s"),  # the fault-free stage's 149 s
+    ("vs.order_planner_full", "1.0-4.2 s"),  # the order planner's gains at p 1.0
+    ("time:train_yan_ppo@I", "18 min"),  # rounded up
 ]
 
 
