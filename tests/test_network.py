@@ -455,3 +455,53 @@ def test_wang_trains_on_the_network_one_q_network_at_both_junctions(pair_cfg, tm
     assert len(runs[0].transitions) == again["decisions"] == again["A0.decisions"] + again["B0.decisions"]
     assert [t[1] for t in runs[0].transitions] == [t[1] for t in runs[1].transitions]
     assert {t[1] for t in runs[0].transitions} == {0, 1}  # epsilon 0.5 explores both actions
+
+
+@pytest.mark.parametrize("method", ["hgrl", "wang"])
+def test_a_policy_trained_on_i_acts_zero_shot_at_every_junction(pair_cfg, method, tmp_path):
+    """The study's zero-shot rows: a committed Intersection-I policy (data/policies/I-p1.0-<method>)
+    drives both junctions of the pair unchanged; its row is seeded, decided at both junctions, and
+    pairs with the resolver's by seed in the network table."""
+    cfg = pair_cfg.replace("eval", seeds=(100,)).replace("train", seeds=(0,))
+    row = f"{method}_zero_shot"
+    (job,) = study.jobs_of(cfg, "pair", row, tmp_path, ROOT / "data/policies", (1.0,))
+    assert job.policy == ROOT / f"data/policies/I-p1.0-{method}/s0.pt" and job.trained_on == "I"
+    jobs = [job, *study.jobs_of(cfg, "pair", "resolver", tmp_path, tmp_path, (1.0,))]
+    rows = study.evaluate(jobs, tmp_path / "scn", workers=1, log=lambda s: None)
+    again = study.evaluate([job], tmp_path / "scn", workers=1, log=lambda s: None)
+    pd.testing.assert_frame_equal(rows[rows.controller == row].reset_index(drop=True), again)
+    zero_shot = rows[rows.controller == row].iloc[0]
+    assert zero_shot["train_seed"] == 0 and zero_shot["n_unfinished"] == 0
+    assert min(zero_shot["A0.decisions"], zero_shot["B0.decisions"]) > 50  # it decided at both junctions
+    cells = study.network_table(rows, study.study_rows(cfg))
+    label = study.LABELS[row]
+    mine = cells[cells["controller"] == row].iloc[0]
+    resolver = rows[rows.controller == "resolver"].iloc[0]
+    assert mine["travel_time_s_vs_resolver"] == pytest.approx(zero_shot["travel_time_s"] - resolver["travel_time_s"])
+    assert f"| {label} |" in study.to_markdown(cells)
+
+
+def test_the_3x3_grid_is_nine_intersections_i_and_the_resolver_keeps_each_apart(pair_cfg, tmp_path):
+    """The network study's grid: nine junctions, each Intersection I's movements, the inner links
+    between them; every junction's resolver keeps its box free of conflicting movements."""
+    grid = {**PAIR, "rows": 3, "cols": 3, "demand_vph": [600.0]}
+    cfg = pair_cfg.replace("network_study", networks=())
+    cfg = cfg.replace("scenario", networks={"grid3": config.NetworkConfig(**grid)})
+    cfg = cfg.replace("episode", horizon_s=90.0, drain_max_s=90.0)
+    scn, net = ns.build(cfg, "grid3", 600.0, 1.0, 0, out_dir=tmp_path / "grid")
+    assert len(net.junctions) == len(set(net.junctions)) == 9
+    i_moves = scenario.movements(scenario.build_network(cfg, "I", False, tmp_path / "i"))
+    for j in net.junctions:
+        assert [(m.name, m.link_index) for m in net.movements[j]] == [(m.name, m.link_index) for m in i_moves]
+    assert len(net.entrances) == 12  # three per side, no inner link among them
+    env = NetworkEnv(cfg, scn, net, tmp_path / "sumo")
+    env.reset()
+    violations, seen = [], set()
+    while not env.done:
+        seen |= {split_agent(a)[1] for a in env.agents}
+        env.step(dict.fromkeys(env.agents, GO))
+        for v in env.views:
+            violations += _conflicting_in_box(v)
+    env.close()
+    assert violations == [] and seen == set(net.junctions)  # every junction had agents
+    assert env.counters()["locked_up"] == 0
