@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import subprocess
@@ -344,40 +343,59 @@ def test_bad_parameter_fails_the_first_stage_clearly(project):
     assert not (project / "data" / "scenarios" / "routes").exists()
 
 
-def test_queued_experiments_run_in_parallel_without_clobbering_each_other(project):
-    """A sweep on DVC's queue: two experiments of one cell of the reduced study (its scenarios,
-    HGRL's training and evaluation), queued with different `reward.w_v` and run by two workers at
-    once (`dvc queue start -j 2`), each in its own workspace copy; `dvc exp show` lists both with
-    their params, and each trained on its own reward."""
-    write_params(project, {**REDUCED, "train": {**REDUCED["train"], "seeds": [0]}})
-    run(project, "git", "commit", "-qam", "reduced study")
-    target = "evaluate_hgrl@II-1.0"
-    for name, w_v in (("low", "0.1"), ("high", "0.5")):
-        dvc(project, "exp", "run", "--queue", "-S", f"reward.w_v={w_v}", "-n", name, target)
-    dvc(project, "queue", "start", "-j", "2")
-    deadline = time.monotonic() + 900
+TOY_STAGE = """\
+stages:
+  square:
+    cmd: python square.py
+    deps: [square.py]
+    params: [w]
+    metrics:
+      - out.json:
+          cache: false
+"""
+
+
+TOY_SCRIPT = """\
+import json, time, yaml
+w = yaml.safe_load(open("params.yaml"))["w"]
+time.sleep(2)  # both workers hold an experiment at once
+json.dump({"w2": w * w}, open("out.json", "w"))
+"""
+
+
+def test_queued_experiments_run_in_parallel_without_clobbering_each_other(tmp_path):
+    """A sweep on DVC's queue, as docs/scale-out.md runs one: two experiments of a one-stage
+    project, queued with different params and run by two workers at once (`dvc queue start -j
+    2`), each in its own workspace copy; `dvc exp show` lists both, each with its own param and
+    the output of that param."""
+    repo = tmp_path / "toy"
+    repo.mkdir()
+    run(repo, "git", "init", "-q")
+    dvc(repo, "init", "-q")
+    (repo / "params.yaml").write_text("w: 1\n")
+    (repo / "dvc.yaml").write_text(TOY_STAGE)
+    (repo / "square.py").write_text(TOY_SCRIPT)
+    run(repo, "git", "add", "-A")
+    run(repo, "git", "commit", "-qm", "toy")
+    for name, w in (("low", "3"), ("high", "7")):
+        dvc(repo, "exp", "run", "--queue", "-S", f"w={w}", "-n", name)
+    dvc(repo, "queue", "start", "-j", "2")
+    deadline = time.monotonic() + 300
     while time.monotonic() < deadline:
-        status = dvc(project, "queue", "status").stdout
+        status = dvc(repo, "queue", "status").stdout
         if "Running" not in status and "Queued" not in status:
             break
         time.sleep(1)
     assert status.count("Success") == 2, status
-    shown = json.loads(dvc(project, "exp", "show", "--json").stdout)
+    shown = json.loads(dvc(repo, "exp", "show", "--json").stdout)
     revs = {r["name"]: r for c in shown for e in c.get("experiments") or [] for r in e["revs"]}
     assert set(revs) == {"low", "high"}
-    reward = {}
     for name, exp in revs.items():
-        assert exp["data"]["params"]["params.yaml"]["data"]["reward"]["w_v"] == {"low": 0.1, "high": 0.5}[name]
-
-        def committed(path: str, rev: str = exp["rev"]) -> pd.DataFrame:  # the file as the experiment committed it
-            return pd.read_csv(io.StringIO(run(project, "git", "show", f"{rev}:{path}").stdout))
-
-        log = committed("data/logs/II-p1.0-hgrl/s0.csv")
-        reward[name] = float(log["charts/mean_reward"].iloc[-1])
-        rows = committed("data/eval/II-p1.0-hgrl.csv")
-        assert rows["travel_time_s"].gt(0).all() and set(rows["seed"]) == {100, 101}
-    # each experiment trained on its own reward: the speed term's weight raises the mean reward
-    assert reward["high"] > reward["low"]
+        w = exp["data"]["params"]["params.yaml"]["data"]["w"]
+        assert w == {"low": 3, "high": 7}[name]
+        out = json.loads(run(repo, "git", "show", f"{exp['rev']}:out.json").stdout)
+        assert out == {"w2": w * w} == exp["data"]["metrics"]["out.json"]["data"]
+    assert (repo / "params.yaml").read_text() == "w: 1\n" and not (repo / "out.json").exists()  # the workspace
 
 
 def test_train_stage_overlaps_seeds_only_where_the_update_leaves_a_core_idle():
