@@ -11,7 +11,7 @@ from hgrl.baselines import wang
 from hgrl.config import ConfigError, FaultsConfig, Spread
 from hgrl.env import faults, features
 from hgrl.env.core import IntersectionEnv
-from hgrl.env.state import GO
+from hgrl.env.state import GO, SPEED_LIMIT_MPS
 
 pytestmark = pytest.mark.xdist_group("faults")  # one worker: the module's fault-free and faulted episodes, once
 
@@ -114,17 +114,42 @@ def test_observation_fault_is_deterministic_and_leaves_the_ground_truth(fault, f
     assert _same_truth(one, baseline)  # SUMO, the resolver and the reward do not
 
 
+def assert_normal(errors, std: float) -> None:
+    """`errors` are draws of N(0, std): their mean within 4 standard errors of 0 (std / sqrt(n)),
+    their standard deviation within 4 standard errors of `std` (std / sqrt(2 (n - 1)) for a
+    normal sample; a chance of about 1e-4 that a correct noise fails), and enough of them that
+    this tolerance is tighter than 20 % of `std`."""
+    x = np.asarray(errors, dtype=float)
+    n = len(x)
+    tol = 4.0 * std / np.sqrt(2.0 * (n - 1))
+    assert tol < 0.2 * std, n
+    assert abs(x.mean()) <= 4.0 * std / np.sqrt(n), (x.mean(), n)
+    assert abs(x.std(ddof=1) - std) <= tol, (x.std(ddof=1), std, n)
+
+
 def test_noise_perturbs_positions_and_speeds(cfg, faulted_runs):
+    """Each ego observes its position + N(0, 1 m) per axis and its speed + N(0, 0.5 m/s) clipped at
+    0: exactly the draw of the episode's noise stream at that time (seed 0, the vehicles in id
+    order, one row of x, y, speed each), and the position errors spread as N(0, 1 m) within their
+    sampling error."""
     run = faulted_runs["noise"][0]
-    dx, dv = [], []
+    dxy, dv = [], []
     for step in run:
+        truth = step["truth"]
+        ids = sorted(truth.vehicles)
+        seq = np.random.SeedSequence([0, faults.FAULTS_TAG, faults.NOISE_STREAM, round(truth.time_s * 1000)])
+        draw = np.random.default_rng(seq).standard_normal((len(ids), 3))
         for a, o in step["obs"].items():
-            st = step["truth"].vehicles[a]
-            dx.append(o[0] * cfg.env.position_norm_m - st.x_m)
+            st = truth.vehicles[a]
+            nx, ny, nv = draw[ids.index(a)]
+            seen = o[:3] * np.array([cfg.env.position_norm_m, cfg.env.position_norm_m, SPEED_LIMIT_MPS])
+            assert seen == pytest.approx(
+                [st.x_m + 1.0 * nx, st.y_m + 1.0 * ny, max(0.0, st.speed_mps + 0.5 * nv)], abs=1e-3
+            )
+            dxy += [seen[0] - st.x_m, seen[1] - st.y_m]
             dv.append(o[2] - features.ego_features(cfg, st)[2])
-            assert np.array_equal(o[4:], features.lane_features(cfg, step["truth"], list(step["truth"].queue_veh)))
-    dx = np.array(dx)
-    assert 0.5 < dx.std() < 1.5 and abs(dx.mean()) < 0.5  # N(0, 1 m)
+            assert np.array_equal(o[4:], features.lane_features(cfg, truth, list(truth.queue_veh)))
+    assert_normal(dxy, 1.0)
     assert np.count_nonzero(dv) > 0.9 * len(dv)
 
 
@@ -149,8 +174,7 @@ def test_position_noise_moves_the_along_lane_readings_with_the_position(cfg, bui
             elif st.in_box:
                 assert 0.0 <= seen.box_progress <= 1.0
                 in_box += seen.box_progress != st.box_progress
-    d_dist = np.array(d_dist)
-    assert 0.7 < d_dist.std() < 1.3 and abs(d_dist.mean()) < 0.3  # the projection of N(0, I) m: N(0, 1 m)
+    assert_normal(d_dist, 1.0)  # the projection of N(0, I) m: N(0, 1 m)
     assert in_box > 0
     env = IntersectionEnv(cfg, build(intersection="I", demand=900, penetration=1.0, seed=0), tmp_path)
     try:

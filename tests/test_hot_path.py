@@ -14,6 +14,7 @@ import pickle
 
 import numpy as np
 import pytest
+import yaml
 
 from hgrl.baselines.planner import Planner
 from hgrl.baselines.rules import ResolverOnly
@@ -40,10 +41,12 @@ class RandomStopGo(BaseController):
         self.n = n  # actions: 0..n-1 (2: Stop/Go; Yan's accelerations)
         self.trace = hashlib.sha256()
         self.steps = 0
+        self.parts: dict[str, hashlib._Hash] = {}  # the current chunk's digest of each part of the trace
+        self.chunks: list[dict[str, str]] = []
 
     def act(self, env):
         inp = env.graph_input(hdv_nodes=True)
-        self._add(inp.ids, inp.movements, inp.xy_m, inp.features, inp.agent)
+        self._add(inp.ids, inp.movements, inp.xy_m, inp.features, inp.agent, part="graph")
         draws = self.rng.random(len(env.agents))
         if self.n == 2:
             return {a: int(d < self.p_go) for a, d in zip(env.agents, draws, strict=True)}
@@ -54,28 +57,53 @@ class RandomStopGo(BaseController):
         self.steps += 1
         for a in sorted(obs):
             info = infos[a]
+            self._add(a, obs[a], part="observation")
+            self._add(rewards[a], part="reward")
+            self._add(terms[a], truncs[a], part="done")
             self._add(
-                a,
-                obs[a],
-                rewards[a],
-                terms[a],
-                truncs[a],
-                info.get("chosen"),
-                info.get("executed"),
-                info.get("override"),
-                info.get("released"),
-                sorted((info.get("reward_terms") or {}).items()),
+                info.get("chosen"), info.get("executed"), info.get("override"), info.get("released"), part="action"
             )
-        self._add(env.agents, env.snapshot.time_s, sorted(env.snapshot.queue_veh.items()))
-        self._add(sorted(env.snapshot.queue_wait_s.items()))
+            self._add(sorted((info.get("reward_terms") or {}).items()), part="reward")
+        self._add(env.agents, env.snapshot.time_s, sorted(env.snapshot.queue_veh.items()), part="queues")
+        self._add(sorted(env.snapshot.queue_wait_s.items()), part="queues")
+        if self.steps % CHUNK == 0:
+            self._close_chunk()
 
-    def _add(self, *values) -> None:
+    def _add(self, *values, part: str) -> None:
+        """Feed the values to the episode's digest, and to the current chunk's digest of `part`."""
+        hasher = self.parts.setdefault(part, hashlib.sha256())
         for v in values:
             if isinstance(v, np.ndarray):
                 v = np.round(v.astype(np.float64), 9).tolist()
             elif isinstance(v, float):
                 v = round(v, 9)
             self.trace.update(repr(v).encode())
+            hasher.update(repr(v).encode())
+
+    def _close_chunk(self) -> None:
+        first = len(self.chunks) * CHUNK + 1
+        self.chunks.append(
+            {"steps": f"{first}-{self.steps}", **{k: h.hexdigest()[:12] for k, h in sorted(self.parts.items())}}
+        )
+        self.parts = {}
+
+    def digests(self) -> list[dict[str, str]]:
+        """Per chunk of CHUNK steps, a short digest of each part of the trace (the last chunk closed)."""
+        if self.parts:
+            self._close_chunk()
+        return self.chunks
+
+
+CHUNK = 100  # steps per chunk of the trace's part digests
+
+
+def first_difference(stored: list[dict[str, str]], now: list[dict[str, str]]) -> str:
+    """Where a trace first changed: the chunk's steps and the parts that differ."""
+    for old, new in zip(stored, now, strict=False):
+        parts = sorted(k for k in {*old, *new} - {"steps"} if old.get(k) != new.get(k))
+        if parts or old["steps"] != new["steps"]:
+            return f"steps {old['steps']} (now {new['steps']}): {', '.join(parts) or 'the step count'}"
+    return f"after the stored {len(stored)} chunks: the episode has {len(now)}"
 
 
 def _row(row: dict) -> dict:
@@ -126,7 +154,10 @@ def _changed(cfg, changes: dict):
 
 
 @pytest.mark.parametrize("case", sorted(CASES))
-def test_episode_rows_and_traces_are_unchanged(cfg, scenario_dir, data_regression, case):
+def test_episode_rows_and_traces_are_unchanged(cfg, scenario_dir, data_regression, original_datadir, request, case):
+    """Each case's episode row, and the digest of its whole trace (observations, rewards, actions,
+    the graph input, the queues of every step) as stored. Where the trace changed, the failure
+    names the first chunk of steps that differs and its parts (`trace_parts`)."""
     changes, make, intersection, demand, penetration, seed = CASES[case]
     controller = make()
     row, _ = run_episode(
@@ -137,6 +168,14 @@ def test_episode_rows_and_traces_are_unchanged(cfg, scenario_dir, data_regressio
         assert controller.steps > 20  # the trace covers a real episode
         out["steps"] = controller.steps
         out["trace_sha256"] = controller.trace.hexdigest()
+        out["trace_parts"] = controller.digests()
+        stored = original_datadir / f"{request.node.name.replace('[', '_').replace(']', '_')}.yml"
+        if stored.exists() and not request.config.getoption("force_regen"):
+            old = yaml.safe_load(stored.read_text())
+            if old.get("trace_sha256") != out["trace_sha256"]:
+                pytest.fail(
+                    f"the episode's trace changed, first at {first_difference(old['trace_parts'], out['trace_parts'])}"
+                )
     data_regression.check(out)
 
 
@@ -205,7 +244,6 @@ class _EveryStepEnv(IntersectionEnv):
 
 def test_reading_every_step_whole_changes_nothing(cfg, scenario_dir, datadir):
     """A recorded episode reads every step whole (exit lanes too): the same episode as ever."""
-    import yaml
 
     controller = RandomStopGo(1, p_go=0.5, env_class=_EveryStepEnv)
     row, _ = run_episode(cfg, controller, "I", 1200, 1.0, 4, scenario_dir=scenario_dir)

@@ -1,7 +1,7 @@
 """The order planner: its crossing-time model and branch and bound against brute force, the
 execution of a plan through the resolver on random snapshots, its bad input, and on a short real
-scenario: the resolver's row with the rule alone, determinism, never worse than the rule in its
-own lookahead, and a failed lookahead."""
+scenario: the resolver's row with the rule alone, determinism, the choice it executes against the
+branches of its lookahead scored here, and a failed lookahead."""
 
 from __future__ import annotations
 
@@ -18,15 +18,15 @@ from hgrl.baselines.order_planner import OrderPlanner, crossing_model
 from hgrl.baselines.rules import ResolverOnly
 from hgrl.config import RESOLVER_ORDERS, ConfigError
 from hgrl.controllers import make_controller
-from hgrl.env import order_plan, planning
-from hgrl.env.lookahead import LookaheadFailed, branch_score
+from hgrl.env import order_plan
+from hgrl.env.lookahead import LookaheadFailed
 from hgrl.env.order_plan import NO_PLAN, CrossingModel, PlannedPlatoon
 from hgrl.env.resolver import passing_order, resolve
 from hgrl.env.state import GO, STOP, Snapshot, VehicleState
 from hgrl.episode import run_episode
 from hgrl.metrics import PLANNER_METRICS
 from pipeline import evaluate
-from tests.test_planner import CorruptEnv
+from tests.test_planner import CorruptEnv, RecordingEnv, check_lookaheads, lowest_total_time
 from tests.test_resolver import CMAP, LANE, MOVES, granted_safely, random_step
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -224,33 +224,49 @@ def test_rule_alone_reproduces_the_resolver_row(cfg, scenario_dir):
     assert (row["planner_branches"], row["lookahead_sim_s"]) == (0, 0.0)
 
 
-class _Scored(OrderPlanner):
-    """The order planner, keeping every lookahead's scores and its choice."""
+class _Watched(OrderPlanner):
+    """The shipped order planner, its lookaheads recorded (`RecordingEnv`) with the choice it makes
+    at each re-plan."""
+
+    env_class = RecordingEnv
 
     def plan(self, env):
-        self.choices = getattr(self, "choices", [])
-        choices = self.candidates(env)
-        if len(choices) == 1:
-            return choices[0]
-        scores = [branch_score(b) for b in env.lookahead_plans(choices, env.cfg.order_planner.horizon_s)]
-        k = planning.best(scores)
-        env.record_choice(k)
-        self.choices.append((choices, scores, k))
-        return choices[k]
+        self.plans, self.env = getattr(self, "plans", []), env
+        before = len(env.looked)
+        choice = super().plan(env)
+        self.plans.append((env.looked[before:], choice))
+        return choice
 
 
-def test_order_planner_never_worse_than_the_rule_in_its_lookahead_and_deterministic(cfg, scenario_dir):
+def test_order_planner_executes_its_best_choice_and_is_deterministic(cfg, scenario_dir):
+    """At each re-plan with a lookahead, the shipped order planner executes the choice of the least
+    total time in its lookahead (`lowest_total_time`, ties to no plan, then the earlier choice);
+    at the first two, each choice simulated again alone gives the branch it was scored by; its
+    choices are no plan, each other rule alone, then plans; the row counts the lookaheads and the
+    departures from no plan; the same episode again gives the same row."""
     short = cfg.replace("order_planner", horizon_s=20.0)
-    planner = _Scored(short, "I", scenario_dir)
+    planner = _Watched(short, "I", scenario_dir)
     row = _episode(short, planner, scenario_dir)
-    assert planner.choices and row["planner_branches"] == len(planner.choices)
     rules = [r for r in RESOLVER_ORDERS if r != short.resolver.order]
-    for choices, scores, k in planner.choices:
-        assert choices[0] == NO_PLAN and scores[k] == min(scores) <= scores[0]
+    chosen = []
+    for looked, choice in planner.plans:
+        if not looked:
+            assert choice == NO_PLAN  # nothing to order: no lookahead
+            continue
+        ((candidates, branches),) = looked
+        assert all(actions is None for actions, _ in candidates)  # a choice is executed from its first step
+        choices = [c for _, c in candidates]
+        assert choices[0] == NO_PLAN
         assert choices[1 : 1 + len(rules)] == [(r, ()) for r in rules]  # each other rule alone
         assert all(plan for _, plan in choices[1 + len(rules) :])  # then plans
         assert len(set(choices)) == len(choices)
-    assert row["planner_changed"] == sum(k != 0 for _, _, k in planner.choices) > 0
+        k = lowest_total_time(branches)
+        assert choice == choices[k]
+        chosen.append(k)
+    assert chosen and row["planner_branches"] == len(chosen)
+    assert row["planner_changed"] == sum(k != 0 for k in chosen) > 0
+    assert len({k for k in chosen if k}) > 1  # more than one other choice was executed
+    check_lookaheads(planner.env)
     assert row["collisions"] == 0 and row["locked_up"] == 0
     again = _episode(short, OrderPlanner(short, "I", scenario_dir), scenario_dir)
     assert again == row

@@ -141,7 +141,7 @@ REDUCED = {
     "eval": {"seeds": [100, 101], "workers": 1},  # in the stage process: no worker start-up
     "ablation": {"intersection": "II", "penetration": 1.0, "demand_vph": 900, "methods": ["drl"]},
     "record": {"controller": "hgrl", "intersection": "II", "penetration": 1.0, "demand_vph": 900, "seeds": [101]},
-    "train": {"seeds": [0, 1], "min_updates": 1},
+    "train": {"seeds": [0], "min_updates": 1},  # one run per cell; the --jobs 2 identity trains two below
     "hdv": {"intersection": "II", "penetrations": [0.5]},
     "planner": {"horizon_s": 10.0, "penetrations": [1.0]},
     "hgrl_planner": {"imitation_updates": 1},  # then one PPO update (ppo.iterations)
@@ -208,7 +208,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert ((card["verdict"] == "not comparable") == failed).all()
     assert "not scored: their cells are not in this study" in (res / "scorecard.md").read_text()
     table6 = pd.read_csv(res / "tables" / "table6.csv")
-    assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 2).all()
+    assert list(table6["model"]) == ["DRL", "HGRL"] and (table6["runs"] == 1).all()
     # robustness: the fault-free rows and the fault's levels, the rules only where a fault reaches them
     rob = pd.read_csv(res / "robustness" / "table.csv")
     at = {(f, c) for f, c in zip(rob["fault"], rob["controller"], strict=True)}
@@ -221,12 +221,12 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert "faults" not in checkpoint.load_policy(project / "data/policies/II-p1.0-hgrl/s0.pt")["meta"]["config"]
     metrics = json.loads((res / "metrics.json").read_text())
     rows = pd.read_csv(project / "data" / "eval" / "II-p1.0-hgrl.csv")
-    assert list(rows["seed"]) == [100, 101] * 2 and list(rows["train_seed"]) == [0, 0, 1, 1]
+    assert list(rows["seed"]) == [100, 101] and list(rows["train_seed"]) == [0, 0]
     # the cell's runs: a policy file and a log each, in git; the resumable state outside DVC
     logs, policies = project / "data/logs/II-p1.0-hgrl", project / "data/policies/II-p1.0-hgrl"
-    assert sorted(p.name for p in logs.iterdir()) == ["s0.csv", "s1.csv"]
-    assert sorted(p.name for p in policies.iterdir()) == ["s0.pt", "s1.pt"]
-    for s in (0, 1):
+    assert sorted(p.name for p in logs.iterdir()) == ["s0.csv"]
+    assert sorted(p.name for p in policies.iterdir()) == ["s0.pt"]
+    for s in (0,):
         state = project / f"data/runs/train/II-p1.0-hgrl/s{s}"
         assert (logs / f"s{s}.csv").read_bytes() == (state / "train_log.csv").read_bytes()
         assert (policies / f"s{s}.pt").stat().st_size < (state / "checkpoint.pt").stat().st_size
@@ -234,12 +234,27 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     side = project / "data/runs/side"
     cell = ("--method", "hgrl", "--intersection", "II", "--penetration", "1.0")
     folders = ("--out", str(side / "out"), "--logs", str(side / "logs"), "--state", str(side / "state"))
-    run(project, sys.executable, "-m", "pipeline.train", *cell, *folders, "--jobs", "2")
-    for s in (0, 1):
-        assert (side / "logs" / f"s{s}.csv").read_bytes() == (logs / f"s{s}.csv").read_bytes()
-        assert (side / "out" / f"s{s}.pt").read_bytes() == (policies / f"s{s}.pt").read_bytes()
-    middle = sorted(rows["travel_time_s"])[1:3]  # IQM of 2 runs x 2 seeds: the middle two
-    assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(sum(middle) / 2, abs=1e-3)
+    two = yaml.safe_load((project / "params.yaml").read_text())
+    two["train"]["seeds"] = [0, 1]
+    (side / "params.yaml").parent.mkdir(parents=True)
+    (side / "params.yaml").write_text(yaml.safe_dump(two))
+    run(
+        project,
+        sys.executable,
+        "-m",
+        "pipeline.train",
+        *cell,
+        *folders,
+        "--jobs",
+        "2",
+        "--params",
+        str(side / "params.yaml"),
+    )
+    assert (side / "logs" / "s0.csv").read_bytes() == (logs / "s0.csv").read_bytes()  # s0 beside s1: s0 alone
+    assert (side / "out" / "s0.pt").read_bytes() == (policies / "s0.pt").read_bytes()
+    assert (side / "logs" / "s1.csv").read_bytes() != (logs / "s0.csv").read_bytes()  # and s1 another run
+    # IQM of 1 run x 2 seeds: their mean
+    assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)
     assert (res / "figures" / "II_travel_time_s.png").stat().st_size > 1000
     assert (res / "figures" / "training.png").stat().st_size > 1000
     # dvc plots: every plot once, every model and demand a series of its penetration plot
@@ -257,22 +272,22 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
-    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team") for s in (0, 1)}
+    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team") for s in (0,)}
     # one update per run at this scale; hgrl_planner's imitation update and its PPO update: steps 0 and 1
     assert names <= set(curves) and curves["step"] == 1
     taught = pd.read_csv(project / "data/logs/II-p1.0-hgrl_planner/s0.csv")
     assert taught["losses/imitation_loss"].notna().tolist() == [True, False]  # imitation, then PPO
     assert curves["II-p1.0-hgrl_planner-s0"]["reward"] == pytest.approx(taught["charts/mean_reward"].iloc[-1])
-    log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s1.csv")
-    assert curves["II-p1.0-hgrl-s1"]["reward"] == pytest.approx(log["charts/mean_reward"].iloc[-1])
+    log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s0.csv")
+    assert curves["II-p1.0-hgrl-s0"]["reward"] == pytest.approx(log["charts/mean_reward"].iloc[-1])
     shown = json.loads(dvc(project, "metrics", "show", "--json").stdout)
     assert "II-p1.0-wang-s0" in json.dumps(shown) and "data/results/curves/metrics.json" in json.dumps(shown)
     assert "data/results/curves/plots/metrics/II-p1.0-hgrl-s0/reward.tsv" in plots
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
-    hdv = {f"II-p0.5-hgrl_hdv-s{s}" for s in (0, 1)}
+    hdv = {"II-p0.5-hgrl_hdv-s0"}
     learned = ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team", "hgrl_planner", "hgrl_order")
-    assert runs == {f"II-p1.0-{m}-s{s}" for m in learned for s in (0, 1)} | hdv
+    assert runs == {f"II-p1.0-{m}-s0" for m in learned} | hdv
     assert "up to date" in dvc(project, "status").stdout
 
     # A fresh clone (no DVC cache, no training state) re-runs nothing: every output is in git, the

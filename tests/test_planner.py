@@ -1,10 +1,13 @@
 """The lookahead planner: its candidates' invariant on random snapshots, its bad input, and on a
-short real scenario: the resolver's row with the resolver's action alone, determinism, never
-worse than the resolver's own action in its own lookahead, and a failed lookahead."""
+short real scenario: the resolver's row with the resolver's action alone, determinism, the
+candidate it executes against the branches of its lookahead scored here, and a failed
+lookahead."""
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
+import math
 
 import numpy as np
 import pytest
@@ -15,7 +18,8 @@ from hgrl.baselines.rules import ResolverOnly
 from hgrl.config import ConfigError
 from hgrl.controllers import CLAIRVOYANT_CONTROLLERS, make_controller
 from hgrl.env import planning
-from hgrl.env.lookahead import LookaheadFailed, PlannerEnv, branch_score
+from hgrl.env.lookahead import LookaheadFailed, PlannerEnv
+from hgrl.env.order_plan import NO_PLAN
 from hgrl.env.resolver import resolve
 from hgrl.env.state import GO, STOP, Snapshot
 from hgrl.episode import run_episode
@@ -124,30 +128,83 @@ def test_resolver_action_alone_reproduces_the_resolver_row(cfg, scenario_dir):
     assert row["controller"] == "planner" and "planner_branches" not in ref
 
 
-class _Scored(Planner):
-    """The planner, keeping every lookahead's scores and its choice."""
+class RecordingEnv(PlannerEnv):
+    """The planners' real episode, keeping every lookahead: its candidates and their branches, and
+    for the first `alone` lookaheads each candidate simulated again on its own from the same state
+    (the planner's counters left as they were, so the episode's row is the planner's own)."""
+
+    alone = 2
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.looked: list[tuple[list, list]] = []  # (candidates, branches) per lookahead
+        self.each_alone: list[list] = []  # per re-checked lookahead: each candidate's branch alone
+
+    def _simulate(self, candidates, horizon_s):
+        branches = super()._simulate(candidates, horizon_s)
+        self.looked.append((candidates, branches))
+        if len(self.each_alone) < self.alone:
+            kept = dataclasses.replace(self.planner_counters)
+            self.each_alone.append([super(RecordingEnv, self)._simulate([c], horizon_s)[0] for c in candidates])
+            self.planner_counters = kept
+        return branches
+
+
+def lowest_total_time(branches) -> int:
+    """The candidate the planners' docstrings say they execute, computed here from the branches
+    alone: the least total time in the network or waiting for insertion, a locked-up branch never
+    (+inf), ties to the earliest candidate (the resolver's, or no plan)."""
+    scores = [math.inf if b.locked_up else b.total_s for b in branches]
+    return min(k for k, s in enumerate(scores) if s == min(scores))
+
+
+def check_lookaheads(env: RecordingEnv) -> None:
+    """Each candidate's branch in a lookahead is the one it gives simulated alone (the candidates
+    are evaluated apart from each other)."""
+    assert len(env.each_alone) == min(env.alone, len(env.looked))
+    for (_, branches), alone in zip(env.looked, env.each_alone, strict=False):
+        assert alone == branches
+
+
+class _Watched(Planner):
+    """The shipped planner, its lookaheads recorded (`RecordingEnv`) with the action it executes."""
+
+    env_class = RecordingEnv
 
     def act(self, env):
-        self.choices = getattr(self, "choices", [])
-        candidates = env.candidates(self.holdable)
-        if len(candidates) == 1:
-            return candidates[0]
-        scores = [branch_score(b) for b in env.lookahead(candidates)]
-        k = planning.best(scores)
-        env.record_choice(k)
-        self.choices.append((scores, k))
-        return candidates[k]
+        self.steps, self.env = getattr(self, "steps", []), env
+        before = len(env.looked)
+        action = super().act(env)
+        self.steps.append((env.looked[before:], action))
+        return action
 
 
-def test_planner_never_worse_than_the_resolver_in_its_lookahead_and_deterministic(cfg, scenario_dir):
-    short = cfg.replace("planner", horizon_s=10.0)
-    planner = _Scored(short, "I", scenario_dir)
+def test_planner_executes_its_best_candidate_and_is_deterministic(cfg, scenario_dir):
+    """At each decision step with a lookahead, the shipped planner executes the candidate of the
+    least total time in its lookahead (`lowest_total_time`, ties to the resolver's own action);
+    at the first two, each candidate simulated again alone gives the branch it was scored by; the
+    row counts these steps and those it departed from the resolver's action; the same episode
+    again gives the same row."""
+    short = cfg.replace("planner", horizon_s=20.0)  # 10 s ahead: the resolver's action is never beaten
+    planner = _Watched(short, "I", scenario_dir)
     row = _episode(short, planner, scenario_dir)
-    assert planner.choices and row["planner_branches"] == len(planner.choices)
-    for scores, k in planner.choices:
-        assert scores[k] <= scores[0]
-    assert row["planner_changed"] == sum(k != 0 for _, k in planner.choices)
-    assert row["lookahead_sim_s"] >= 10.0 * 2 * row["planner_branches"]
+    chosen = []
+    for looked, action in planner.steps:
+        assert len(looked) <= 1  # one lookahead a step at most
+        if looked:
+            ((candidates, branches),) = looked
+            actions = [a for a, _ in candidates]
+            assert actions[0] == dict.fromkeys(action, GO) and len(actions) >= 2  # the resolver's own first
+            assert all(choice == NO_PLAN for _, choice in candidates)
+            k = lowest_total_time(branches)
+            assert action == actions[k]
+            chosen.append(k)
+        else:
+            assert action == dict.fromkeys(action, GO)  # nothing to branch on: the resolver's action
+    assert chosen and row["planner_branches"] == len(chosen)
+    assert row["planner_changed"] == sum(k != 0 for k in chosen) > 0  # the choice mattered somewhere
+    check_lookaheads(planner.env)
+    assert row["lookahead_sim_s"] >= 20.0 * 2 * row["planner_branches"]
     assert row["collisions"] == 0 and row["locked_up"] == 0
     assert set(PLANNER_METRICS) <= set(row)
     again = _episode(short, Planner(short, "I", scenario_dir), scenario_dir)

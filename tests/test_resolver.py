@@ -69,11 +69,59 @@ def granted_safely(executed, snap, acting, committed, entering) -> list[str]:
     return granted
 
 
+def order_key(order: str, snap: Snapshot, entries: dict[str, float], platoon_m: float):
+    """The passing order's sort key as docs/execution.md states it, written out here apart from
+    `passing_order` (the first of an order goes first; ties: nearer the line, then the id)."""
+    vehicles = snap.vehicles
+
+    def lane(a):
+        return LANE[vehicles[a].movement]
+
+    near = {}
+    for st in vehicles.values():
+        if st.inbound and st.dist_m <= platoon_m:
+            near[st.lane] = near.get(st.lane, 0) + 1
+    first = {
+        "longest_wait": lambda a: (-snap.queue_wait_s[lane(a)],),
+        "fcfs": lambda a: (entries[a],),
+        "longest_queue": lambda a: (-snap.queue_veh[lane(a)], -snap.queue_wait_s[lane(a)]),
+        "largest_platoon": lambda a: (-near.get(lane(a), 0), -snap.queue_wait_s[lane(a)]),
+        "nearest": lambda a: (),
+    }[order]
+    return lambda a: (*first(a), vehicles[a].dist_m, a)
+
+
+def held_for_cause(actions, executed, reasons, snap, committed, entering, key) -> dict[str, int]:
+    """Every Go the resolver held (an agent not committed that chose Go and was executed Stop) has
+    its stated reason true in the snapshot, recomputed from the vehicles' places and movements and
+    the conflict relation: `box_occupied` exactly when a vehicle of a conflicting movement is in
+    the box, committed or entering; else `yield_priority`, and an agent of a conflicting movement
+    that goes before it by `key` was granted Go in the same step. Returns the count per reason."""
+    vehicles = snap.vehicles
+    granted = [a for a in actions if executed[a] == GO and a not in committed]
+    count = {BOX_OCCUPIED: 0, YIELD_PRIORITY: 0}
+    for a, chosen in actions.items():
+        if chosen != GO or a in committed or executed[a] != STOP:
+            continue
+        foes = CMAP[vehicles[a].movement]
+        in_box = [
+            v for v, st in vehicles.items() if st.movement in foes and (st.in_box or v in committed or v in entering)
+        ]
+        first = [b for b in granted if vehicles[b].movement in foes and key(b) < key(a)]
+        assert reasons[a] == (BOX_OCCUPIED if in_box else YIELD_PRIORITY), (a, reasons[a], in_box, first)
+        if not in_box:
+            assert first, (a, "held for a conflicting Go, but none was granted before it")
+        count[reasons[a]] += 1
+    return count
+
+
 @pytest.mark.parametrize("order", RESOLVER_ORDERS)
 def test_resolver_invariant_on_random_snapshots(order):
-    """Whatever the passing order: nothing conflicting is admitted, committed agents go on."""
+    """Whatever the passing order: nothing conflicting is admitted, committed agents go on, and
+    every Go held has its reason true in the snapshot (`held_for_cause`)."""
     rng = np.random.default_rng(0)
     granted_total = overridden_total = 0
+    held = {BOX_OCCUPIED: 0, YIELD_PRIORITY: 0}
     for _ in range(2000):
         n = int(rng.integers(1, 14))
         vehicles = {
@@ -109,9 +157,13 @@ def test_resolver_invariant_on_random_snapshots(order):
                 assert executed[a] == STOP and reasons[a] is None  # any other Stop is never turned into Go
             else:
                 assert (executed[a] == STOP) == (reasons[a] in (BOX_OCCUPIED, YIELD_PRIORITY))
+        key = order_key(order, snap, entries, 50.0)
+        for reason, count in held_for_cause(actions, executed, reasons, snap, committed, entering, key).items():
+            held[reason] += count
         granted_total += len(granted)
         overridden_total += sum(r is not None for r in reasons.values())
     assert granted_total > 1000 and overridden_total > 1000  # both outcomes were exercised
+    assert min(held.values()) > 30, held  # and both reasons for a held Go
 
 
 def test_each_passing_order_by_hand():

@@ -259,10 +259,46 @@ def test_holms_adjusted_p_values():
     assert scorecard.two_sided_p(np.zeros(5), 0.0, 0.0) == 0.0  # equal rows: no sampling in it
 
 
-def test_holm_corrected_counts_never_exceed_the_uncorrected_ones():
+def _holm_by_hand(p: list[float]) -> list[float]:
+    """Holm's step-down adjusted p-values as Holm (1979) defines them: the i-th smallest of m,
+    p_(i), becomes max over j <= i of min(1, (m - j + 1) p_(j))."""
+    m = len(p)
+    ranked = sorted(range(m), key=lambda i: p[i])
+    out = [0.0] * m
+    for i, at in enumerate(ranked):
+        out[at] = max(min(1.0, (m - j) * p[ranked[j]]) for j in range(i + 1))
+    return out
+
+
+def test_holm_adjusts_a_family_and_undecides_exactly_above_the_family_alpha():
+    """p 0.01, 0.04, 0.03, 0.005, each line decided: sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2,
+    1 = 0.02, 0.03, 0.06, 0.04, made monotone 0.02, 0.03, 0.06, 0.06 (the last 0.04 raised to the
+    0.06 before it: a step-down stops at the first rejection it cannot make). So the lines at 0.04
+    and 0.03 become undecided, those at 0.01 and 0.005 keep their verdict; an adjusted p of exactly
+    0.05 keeps it, an undecided line stays undecided whatever its p."""
+    p = [0.01, 0.04, 0.03, 0.005]
+    assert _holm_by_hand(p) == pytest.approx([0.03, 0.06, 0.06, 0.02])
+    card = pd.DataFrame({"source": ["table3"] * 4, "p_value": p, "verdict": ["holds", "does not hold"] * 2})
+    card = scorecard.with_holm(card)
+    assert card.p_holm.tolist() == pytest.approx([0.03, 0.06, 0.06, 0.02])
+    assert card.verdict_holm.tolist() == ["holds", "undecided", "undecided", "does not hold"]
+    ranked = card.p_holm[np.argsort(p)].to_numpy()
+    assert (np.diff(ranked) >= 0).all()  # monotone in the raw p-values
+    # the edge: 2 x 0.025 = 0.05 exactly (at most FAMILY_ALPHA) keeps the verdict, 2 x 0.0251 does not
+    for p_edge, kept in ((0.025, "holds"), (0.0251, "undecided")):
+        edge = pd.DataFrame({"source": ["beyond"] * 2, "p_value": [p_edge, 0.5], "verdict": ["holds", "undecided"]})
+        edge = scorecard.with_holm(edge)
+        assert edge.p_holm.tolist() == pytest.approx([2 * p_edge, 0.5])
+        assert edge.verdict_holm.tolist() == [kept, "undecided"]
+
+
+def test_holm_corrects_each_family_apart():
     """A family of nine comparable claims, six decided at 95 % of which three only just (p 0.02-0.04):
     after Holm's correction those three are undecided, the clear ones keep their verdict, the
-    "not comparable" line is in no family, and the beyond-the-paper lines are corrected apart."""
+    "not comparable" line is in no family, and the beyond-the-paper lines are corrected apart;
+    on the card of our rows, each family's adjusted p-values are Holm's by hand (the lines not
+    comparable in none) and a decided verdict is kept exactly where its adjusted p-value is at most
+    0.05 (there, every one: two runs and three seeds give no p-value near it)."""
     p = [0.001, 0.002, 0.003, 0.02, 0.03, 0.04, 0.3, 0.6, 0.9, math.nan, 0.001, 0.04]
     verdicts = ["holds", "does not hold", "holds", "holds", "holds", "does not hold"] + ["undecided"] * 3
     verdicts += ["not comparable", "holds", "holds"]
@@ -273,11 +309,19 @@ def test_holm_corrected_counts_never_exceed_the_uncorrected_ones():
     assert before == {"holds": 4, "does not hold": 2, "undecided": 3, "not comparable": 1}
     assert after == {"holds": 2, "does not hold": 1, "undecided": 6, "not comparable": 1}
     assert paper_lines.verdict_holm.tolist()[:6] == ["holds", "does not hold", "holds"] + ["undecided"] * 3
+    assert card.p_holm[:9].tolist() == pytest.approx(_holm_by_hand(p[:9]))
     assert np.isnan(card.p_holm[9]) and card.p_holm[4] == pytest.approx(0.03 * 5)  # 5th smallest of 9
     # the beyond family has two lines: 0.001 x 2 and 0.04 x 1 (its own m, not the paper's 9)
     assert card.p_holm[10:].tolist() == pytest.approx([0.002, 0.04])
     assert card.verdict_holm[10:].tolist() == ["holds", "holds"]
-    # and on the card of our rows: never more decided after the correction than before
+    # and on the card of our rows
     real, _ = scorecard.scorecard(scorecard.read_paper(PAPER), _rows(BASE | {"tl": 32.6, "notl": 32.8}))
-    decided = [sum(scorecard.counts(real, c)[v] for v in scorecard.DECIDED) for c in ("verdict", "verdict_holm")]
-    assert decided[1] <= decided[0] and (real.p_holm.dropna() >= real.p_value[real.p_holm.notna()]).all()
+    for beyond in (False, True):
+        family = real[(real.source == "beyond") == beyond]
+        tested = family[(family.verdict != "not comparable") & family.p_value.notna()]
+        assert len(tested) > 1 and family.drop(tested.index).p_holm.isna().all()
+        assert tested.p_holm.tolist() == pytest.approx(_holm_by_hand(tested.p_value.tolist()))
+        for _, line in family.iterrows():
+            decided = line.verdict in scorecard.DECIDED
+            keeps = not decided or line.p_holm <= scorecard.FAMILY_ALPHA
+            assert line.verdict_holm == (line.verdict if keeps else "undecided")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from hgrl import stats
 from hgrl.stats import iqm_interval
 
 
@@ -30,9 +31,43 @@ def test_the_bootstrap_resamples_runs_within_each_evaluation_seed():
     assert iqm == pytest.approx(40.0) and lo < iqm < hi and hi - lo <= 20.0 + 1e-9
 
 
-def test_the_interval_is_a_pure_function_of_the_scores():
-    scores = np.random.default_rng(3).normal(size=(3, 5))
-    assert iqm_interval(scores) == iqm_interval(scores.copy())
+def _iqm_by_hand(values: np.ndarray) -> float:
+    """The mean of the middle half: a quarter of the values (rounded down) cut from each end."""
+    x = np.sort(values.reshape(-1))
+    cut = len(x) // 4
+    return float(x[cut : len(x) - cut].mean())
+
+
+def _interval_by_hand(scores: np.ndarray, seed: int, samples: int) -> tuple[float, float]:
+    """The stratified bootstrap as `iqm_interval` documents it, written out: per replicate, each
+    column (evaluation seed) redrawn over the runs with replacement (one run: the columns redrawn
+    instead), the replicate's IQM; the interval the 2.5 and 97.5 percentiles of the replicates."""
+    rng = np.random.default_rng(seed)
+    runs, tasks = scores.shape
+    if runs >= 2:
+        picks = rng.integers(runs, size=(samples, runs, tasks))
+        replicates = [_iqm_by_hand(scores[p, np.arange(tasks)]) for p in picks]
+    else:
+        replicates = [_iqm_by_hand(scores[0, p]) for p in rng.integers(tasks, size=(samples, tasks))]
+    lo, hi = np.percentile(replicates, [2.5, 97.5])
+    return float(lo), float(hi)
+
+
+@pytest.mark.parametrize("shape", [(3, 4), (1, 8)])
+def test_the_interval_is_the_seeded_stratified_bootstrap_of_the_iqm(shape, monkeypatch):
+    """12 (or 8) values, so that the IQM cuts 3 (2) from each end, where a 20 % trim would cut 2
+    (1): the IQM and the interval are those computed by hand with the bootstrap's seed; the same
+    scores give the same interval every time, and another seed another interval."""
+    scores = np.random.default_rng(3).normal(50.0, 10.0, size=shape)
+    iqm, lo, hi = stats.iqm_interval(scores, samples=500)
+    assert iqm == pytest.approx(_iqm_by_hand(scores))
+    assert (lo, hi) == pytest.approx(_interval_by_hand(scores, stats.BOOTSTRAP_SEED, 500))
+    assert lo < iqm < hi
+    assert stats.iqm_interval(scores, samples=500) == (iqm, lo, hi)
+    monkeypatch.setattr(stats, "BOOTSTRAP_SEED", stats.BOOTSTRAP_SEED + 1)
+    other = stats.iqm_interval(scores, samples=500)
+    assert other[0] == iqm and other[1:] != (lo, hi)
+    assert other[1:] == pytest.approx(_interval_by_hand(scores, stats.BOOTSTRAP_SEED, 500))
 
 
 def test_missing_entries_are_dropped():

@@ -239,11 +239,11 @@ def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
-def test_a_run_ends_at_its_plateau_or_its_cap_and_is_then_complete(tiny, tmp_path):
+def test_a_run_ends_at_its_plateau_before_its_cap_and_is_then_complete(tiny, tmp_path):
     """A short window and minimum (4 updates) under a cap of 5, the bands wide open and any
-    entropy drop enough to count as moved: the run stops where the plateau test first holds, or
-    at the cap if it never does; its checkpoint is complete and its log ends there; the same
-    command again trains nothing. Judged as the study judges it (a drop of 0.1 nats to have
+    entropy drop enough to count as moved: the plateau test first holds at update 4 and the run
+    stops there, before its cap, its log line saying so; its checkpoint is complete and its log
+    ends there; the same command again trains nothing. Judged as the study judges it (a drop of 0.1 nats to have
     moved), the same real log never moved."""
     cfg, _ = tiny
     cfg = cfg.replace("ppo", max_iterations=5, compile=False)
@@ -257,12 +257,12 @@ def test_a_run_ends_at_its_plateau_or_its_cap_and_is_then_complete(tiny, tmp_pat
     stopped = payload["iteration"]
     assert payload["complete"] and checkpoint.load_policy(out)["complete"]
     assert list(log["iteration"]) == list(range(1, stopped + 1)) and len(payload["log"]) == stopped
-    if stopped < 5:  # at its plateau: the first update the test held, after min_updates
-        assert flags == [0] * (stopped - 1) + [1] and stopped >= 4 and "plateau: stopping" in lines[-1]
-    else:  # at its cap: the test never held
-        assert flags == [0] * 5
-    # at update 4 the last window is the first: a drop of 0, moved at a minimum drop of 0
-    assert stopped == 4 and log[plateau.MOVED].iloc[-1] == 1
+    # at update 4 (min_updates, the first full window) the last window is the first: a drop of 0,
+    # moved at a minimum drop of 0, and the bands wide open: the test holds there, first, and the
+    # run stops at its plateau, one update short of its cap
+    assert stopped == 4 and flags == [0, 0, 0, 1] and log[plateau.MOVED].iloc[-1] == 1
+    assert [line.split(" | ")[0] for line in lines] == [f"update {i}/5" for i in range(1, 5)]
+    assert lines[-1].endswith(" | plateau: stopping") and not any("plateau" in line for line in lines[:-1])
     for col in plateau.COLUMNS[plateau.POLICY]:
         assert log[col].iloc[:3].isna().all() and log[col].iloc[3:].notna().all()  # from a full window on
     study = cfg.train.model_copy(update={"plateau_min_entropy_drop": 0.1})

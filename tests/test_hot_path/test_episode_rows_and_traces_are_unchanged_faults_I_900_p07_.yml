@@ -45,4 +45,19 @@ row:
   waiting_time_s: 21.538889
   warmup_s: 10.0
 steps: 167
+trace_parts:
+- action: ecf6985e41fc
+  done: f98d08bd1007
+  graph: 54a0030ea348
+  observation: 52a8756833ee
+  queues: 5cbea8875392
+  reward: c22e40ad67c0
+  steps: 1-100
+- action: e238e6ae0f7b
+  done: 4e6cb01ce03b
+  graph: 53d641c36c0d
+  observation: 7181fdbe1d1d
+  queues: 8cf76c043253
+  reward: f1cd1e93737d
+  steps: 101-167
 trace_sha256: 76574f06693f35503a655bc8aebbc6e1322b01ebc30f3682a2db75cb5a084220

@@ -45,4 +45,19 @@ row:
   waiting_time_s: 27.008929
   warmup_s: 10.0
 steps: 172
+trace_parts:
+- action: 506af056ac29
+  done: 9af545a67b8b
+  graph: a312e5f4dcac
+  observation: 440e1b15ab39
+  queues: 0bcb3e390cc6
+  reward: 1f2f1b1ed780
+  steps: 1-100
+- action: 39937b9632f3
+  done: 4d93799873b3
+  graph: 9ba5a1a04d62
+  observation: 5b84a2cdbd4b
+  queues: 434805a5843f
+  reward: 74408094a7f2
+  steps: 101-172
 trace_sha256: 26bf2e6de6068a966e36fd6e0957284d0f033c1b194f23732d423428d9179bb2

@@ -45,4 +45,19 @@ row:
   waiting_time_s: 12.5
   warmup_s: 10.0
 steps: 165
+trace_parts:
+- action: c387dd5f5824
+  done: bf7790d03291
+  graph: ee17bc87724f
+  observation: 1c637e1b5cef
+  queues: d3bbf97c5663
+  reward: fe0c70a2c2a2
+  steps: 1-100
+- action: 936d6666341c
+  done: 89514845945b
+  graph: 8a597f8a291b
+  observation: 604b57197f2d
+  queues: 79fc13fa8cb9
+  reward: e14a7d9048ec
+  steps: 101-165
 trace_sha256: 1cb7f30dfa1d80392cbe66e2df2b204fa09b6005108746d1e78461c074c03302

@@ -45,4 +45,19 @@ row:
   waiting_time_s: 15.50365
   warmup_s: 10.0
 steps: 183
+trace_parts:
+- action: efcecf03e762
+  done: 9f99fac2e066
+  graph: 1b1171cbc927
+  observation: 214f9071eac6
+  queues: b1e21b75a667
+  reward: 179bef4892bc
+  steps: 1-100
+- action: 90ed14ced248
+  done: 2ff4869f1ac2
+  graph: 0960ac4d654c
+  observation: 399dac947b71
+  queues: d45a32c19444
+  reward: 1b9a1a906e28
+  steps: 101-183
 trace_sha256: 6a7e0c001038d81413fb4bee06be0b1d53f913cf6826dd39f9a6dc62652171f6

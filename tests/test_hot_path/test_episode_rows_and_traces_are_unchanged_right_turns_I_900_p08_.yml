@@ -45,4 +45,19 @@ row:
   waiting_time_s: 16.575472
   warmup_s: 10.0
 steps: 167
+trace_parts:
+- action: bed2b4540b97
+  done: d44678cc94b0
+  graph: 8060fa11c547
+  observation: 3e9c376b10c9
+  queues: 917b21924ee2
+  reward: b8527fbfaf5d
+  steps: 1-100
+- action: 5e7b818e68c4
+  done: de422f9dfc6a
+  graph: 9502bc3a25fc
+  observation: 371d8653ebb1
+  queues: 3bfeb7175912
+  reward: 4c2c6ec83293
+  steps: 101-167
 trace_sha256: 05d0a768dad1f59257e7dab76b0a591e06917e8bec41ea60c14840e3265824c9

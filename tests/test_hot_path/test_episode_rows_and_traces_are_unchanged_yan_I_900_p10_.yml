@@ -45,4 +45,26 @@ row:
   waiting_time_s: 62.166667
   warmup_s: 10.0
 steps: 236
+trace_parts:
+- action: 7e75d5cedad1
+  done: eefe14fc688b
+  graph: 5803b91a75e4
+  observation: 51b35b45c269
+  queues: 65a50e4d8230
+  reward: 3cd108ae36e4
+  steps: 1-100
+- action: a3be73048d10
+  done: d17db1ec5b44
+  graph: 89f41779b716
+  observation: b1df2e9033e1
+  queues: 5e22e58d24d6
+  reward: b467778f457e
+  steps: 101-200
+- action: 0e07624451c2
+  done: 643cf33212a4
+  graph: 5db1291d0309
+  observation: 497970dedb03
+  queues: ffd419afbc3a
+  reward: 32e1d92c279f
+  steps: 201-236
 trace_sha256: be842edccbecff8df37a3d53528ff84be668698aa562e8fb7ecc437d54b6667c
