@@ -248,6 +248,14 @@ def test_a_row_that_does_not_finish_its_trips_gives_no_verdict_whatever_its_trav
     assert _line(card, "tl")["note"] == "TL: locked up in 1 of 3 episodes"
     assert _line(card, "notl")["verdict"] == "holds"  # 30 against 50 on every seed
     assert "not comparable" in scorecard.to_markdown(card, 0, "")
+    # and from the other side: HGRL's own rows leave trips unfinished, so no line of it decides
+    rows = _rows(BASE)
+    rows.loc[(rows.controller == "hgrl") & (rows.seed == 102), "n_unfinished"] = 4
+    card, _ = scorecard.scorecard(paper, rows)
+    for ref in ("tl", "notl", "wang"):
+        line = _line(card, ref)
+        assert (line["verdict"], line["verdict_holm"]) == ("not comparable", "not comparable"), ref
+        assert line["note"].startswith("HGRL: ") and "unfinished" in line["note"], line["note"]
 
 
 def test_holms_adjusted_p_values():

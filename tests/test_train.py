@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -48,11 +50,9 @@ def trained(tiny, tmp_path_factory) -> Path:
     return out
 
 
-def _train_cli(params: Path, out: Path, scenario_dir: Path, **popen):
-    cmd = [
-        sys.executable,
-        "-m",
-        "hgrl.cli.train",
+def _train_args(params: Path, out: Path, scenario_dir: Path) -> list[str]:
+    """`hgrl.cli.train`'s arguments for the tiny run of seed 0 at I, p 1.0."""
+    return [
         "--intersection",
         "I",
         "--penetration",
@@ -68,6 +68,10 @@ def _train_cli(params: Path, out: Path, scenario_dir: Path, **popen):
         "--scenario-dir",
         str(scenario_dir),
     ]
+
+
+def _train_cli(params: Path, out: Path, scenario_dir: Path, **popen):
+    cmd = [sys.executable, "-m", "hgrl.cli.train", *_train_args(params, out, scenario_dir)]
     return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
 
 
@@ -127,6 +131,61 @@ def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tin
     pd.testing.assert_frame_equal(pd.read_csv(out / checkpoint.LOG_FILE), reference)
     resumed, uninterrupted = checkpoint.load(out)["learner"]["model"], checkpoint.load(trained)["learner"]["model"]
     assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
+
+
+KILLED_AFTER_THE_LOG = """
+import os, signal, sys
+from hgrl import checkpoint
+from hgrl.cli import train
+
+save, calls = checkpoint.save_atomic, []
+
+
+def save_or_die(path, payload):
+    calls.append(path)
+    if len(calls) == 3:  # update 2's checkpoint: its log row is on disk, its checkpoint is not
+        os.kill(os.getpid(), signal.SIGKILL)
+    save(path, payload)
+
+
+checkpoint.save_atomic = save_or_die
+sys.exit(train.main(sys.argv[1:]))
+"""
+
+
+def test_a_run_killed_between_its_log_and_its_checkpoint_resumes_identically(trained, tiny, tmp_path):
+    """SIGKILL after an update's log row is written and before its checkpoint: the folder then
+    holds a log one row ahead of its checkpoint. The checkpoint is what the run resumes from; the
+    resumed run rewrites the log and ends as the uninterrupted one, byte for byte."""
+    _, params = tiny
+    out = tmp_path / "killed"
+    proc = subprocess.Popen(  # no pipes: its rollout workers would hold them open after it died
+        [sys.executable, "-c", KILLED_AFTER_THE_LOG, *_train_args(params, out, tmp_path / "scn")],
+        cwd=ROOT,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    proc.wait(timeout=300)
+    if _group_alive(proc.pid):
+        os.killpg(proc.pid, signal.SIGKILL)  # its rollout workers too
+    assert proc.returncode == -signal.SIGKILL
+    assert len(pd.read_csv(out / checkpoint.LOG_FILE)) == 2 and checkpoint.load(out)["iteration"] == 1
+    done = _train_cli(params, out, tmp_path / "scn")
+    stdout, stderr = done.communicate(timeout=300)
+    assert done.returncode == 0, stderr
+    assert "resuming after update 1 of at most 2" in stdout
+    assert (out / checkpoint.LOG_FILE).read_bytes() == (trained / checkpoint.LOG_FILE).read_bytes()
+    resumed, uninterrupted = checkpoint.load(out)["learner"]["model"], checkpoint.load(trained)["learner"]["model"]
+    assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True
 
 
 def _run(args, tmp_path, params, capsys):
