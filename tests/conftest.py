@@ -26,14 +26,19 @@ ROOT = Path(__file__).resolve().parent.parent
 # worker, its module-scoped fixtures once.
 LONGEST_FIRST = (
     "test_pipeline.py::test_reduced_pipeline_runs_end_to_end_and_tracks_its_params",
-    "test_pipeline.py::test_queued_experiments_run_in_parallel_without_clobbering_each_other",
-    "test_ray.py",
     "test_train.py",
     "test_recording.py",
+    "test_ray.py",
+    "test_network.py",
+    "test_docs_example.py",
+    "test_pipeline.py::test_queued_experiments_run_in_parallel_without_clobbering_each_other",
+    "test_run.py",
+    "test_tables.py",
+    "test_hdv_nodes.py",
+    "test_order_planner.py",
+    "test_hgrl_planner.py",
     "test_ppo.py::test_the_compiled_update_is_reproducible_and_matches_the_eager_one",
     "test_faults.py",
-    "test_hdv_nodes.py",
-    "test_hgrl_planner.py",
 )
 
 

@@ -290,7 +290,8 @@ def test_cpu_times_lists_each_test_with_its_wall_and_cpu_seconds(tmp_path):
 
 def test_a_skip_that_ci_does_not_expect_fails_the_suite(tmp_path):
     """tests/conftest.py: with HGRL_EXPECTED_SKIPS set (as .ci/run sets it), a skip it does not list
-    fails the run and is named; one it lists passes."""
+    fails the run and is named; one it lists passes (unset, outside CI, a skip is only reported:
+    every other test of the suite runs so)."""
     (tmp_path / "test_x.py").write_text(
         "import pytest\n\ndef test_runs():\n    pass\n\ndef test_skips():\n    pytest.skip('no package')\n"
     )
@@ -307,4 +308,3 @@ def test_a_skip_that_ci_does_not_expect_fails_the_suite(tmp_path):
     assert unexpected.returncode == 1 and "1 tests skipped that HGRL_EXPECTED_SKIPS does not list" in unexpected.stdout
     assert "  test_x.py::test_skips" in unexpected.stdout
     assert suite("test_x.py::test_skips,tests/other.py::t").returncode == 0
-    assert suite(None).returncode == 0  # outside CI a skip is only reported

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import torch
 import yaml
 
 from hgrl import checkpoint, config, tables
@@ -251,7 +252,12 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
         str(side / "params.yaml"),
     )
     assert (side / "logs" / "s0.csv").read_bytes() == (logs / "s0.csv").read_bytes()  # s0 beside s1: s0 alone
-    assert (side / "out" / "s0.pt").read_bytes() == (policies / "s0.pt").read_bytes()
+    beside, alone = (checkpoint.load_policy(f / "s0.pt") for f in (side / "out", policies))
+    assert beside["weights"].keys() == alone["weights"].keys()
+    assert all(torch.equal(beside["weights"][k], alone["weights"][k]) for k in alone["weights"])
+    assert beside["meta"]["config"]["train"]["seeds"] == [0, 1]  # the policy names its params: all else equal
+    beside["meta"]["config"]["train"]["seeds"] = alone["meta"]["config"]["train"]["seeds"]
+    assert beside["meta"] == alone["meta"]
     assert (side / "logs" / "s1.csv").read_bytes() != (logs / "s0.csv").read_bytes()  # and s1 another run
     # IQM of 1 run x 2 seeds: their mean
     assert metrics["II_p1p0_d900_hgrl_travel_time_s"] == pytest.approx(rows["travel_time_s"].mean(), abs=1e-3)

@@ -18,7 +18,6 @@ from hgrl import checkpoint, config
 from hgrl.cli import run as run_cli
 from hgrl.learn import plateau
 from hgrl.learn.train import train
-from tests.conftest import kill_after_first_update
 
 pytestmark = pytest.mark.xdist_group("train")  # one worker: the module's training run, once
 
@@ -107,32 +106,6 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert payload["meta"]["obs_dim"] == 28
 
 
-def test_same_seed_same_training_and_killed_run_resumes_identically(trained, tiny, tmp_path, capsys):
-    _, params = tiny
-    reference = pd.read_csv(trained / checkpoint.LOG_FILE)
-    # kill a second run of the same seed as soon as its first update is on disk
-    out = tmp_path / "killed"
-    proc = _train_cli(params, out, tmp_path / "scn", start_new_session=True)
-    kill_after_first_update(proc, out)
-    partial = checkpoint.load(out)
-    assert partial["iteration"] == 1 and not partial["complete"]
-    assert pd.read_csv(out / checkpoint.LOG_FILE).equals(reference.iloc[:1])
-    # a half-trained model is not offered for evaluation
-    code, err, x = _run(
-        ["--controller", "hgrl", "--checkpoint", str(out), "--intersection", "I"], tmp_path, params, capsys
-    )
-    assert code == 2 and "training stopped at update 1 of 2" in err
-    assert not x.exists()
-    # the same command again resumes and ends exactly where an uninterrupted run ends
-    proc = _train_cli(params, out, tmp_path / "scn")
-    stdout, stderr = proc.communicate(timeout=300)
-    assert proc.returncode == 0, stderr
-    assert "resuming after update 1 of at most 2" in stdout
-    pd.testing.assert_frame_equal(pd.read_csv(out / checkpoint.LOG_FILE), reference)
-    resumed, uninterrupted = checkpoint.load(out)["learner"]["model"], checkpoint.load(trained)["learner"]["model"]
-    assert all(torch.equal(resumed[k], uninterrupted[k]) for k in uninterrupted)
-
-
 KILLED_AFTER_THE_LOG = """
 import os, signal, sys
 from hgrl import checkpoint
@@ -153,10 +126,14 @@ sys.exit(train.main(sys.argv[1:]))
 """
 
 
-def test_a_run_killed_between_its_log_and_its_checkpoint_resumes_identically(trained, tiny, tmp_path):
-    """SIGKILL after an update's log row is written and before its checkpoint: the folder then
-    holds a log one row ahead of its checkpoint. The checkpoint is what the run resumes from; the
-    resumed run rewrites the log and ends as the uninterrupted one, byte for byte."""
+def test_same_seed_same_training_and_a_run_killed_between_its_log_and_its_checkpoint_resumes_identically(
+    trained, tiny, tmp_path, capsys
+):
+    """A second run of the module's seed, SIGKILLed after update 2's log row is written and before
+    its checkpoint: the folder holds the log of the same rows as the first run, one row ahead of
+    its checkpoint (update 1, not complete, not offered for evaluation). The checkpoint is what the
+    run resumes from; the resumed run rewrites the log and ends as the uninterrupted one, byte for
+    byte, log and weights."""
     _, params = tiny
     out = tmp_path / "killed"
     proc = subprocess.Popen(  # no pipes: its rollout workers would hold them open after it died
@@ -170,7 +147,17 @@ def test_a_run_killed_between_its_log_and_its_checkpoint_resumes_identically(tra
     if _group_alive(proc.pid):
         os.killpg(proc.pid, signal.SIGKILL)  # its rollout workers too
     assert proc.returncode == -signal.SIGKILL
-    assert len(pd.read_csv(out / checkpoint.LOG_FILE)) == 2 and checkpoint.load(out)["iteration"] == 1
+    reference = pd.read_csv(trained / checkpoint.LOG_FILE)
+    assert pd.read_csv(out / checkpoint.LOG_FILE).equals(reference)  # the same seed, the same rows so far
+    partial = checkpoint.load(out)
+    assert partial["iteration"] == 1 and not partial["complete"]
+    # a half-trained model is not offered for evaluation
+    code, err, x = _run(
+        ["--controller", "hgrl", "--checkpoint", str(out), "--intersection", "I"], tmp_path, params, capsys
+    )
+    assert code == 2 and "training stopped at update 1 of 2" in err
+    assert not x.exists()
+    # the same command again resumes and ends exactly where an uninterrupted run ends
     done = _train_cli(params, out, tmp_path / "scn")
     stdout, stderr = done.communicate(timeout=300)
     assert done.returncode == 0, stderr
