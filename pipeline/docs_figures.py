@@ -77,6 +77,26 @@ class Data:
                     out.append({"network": network, "demand": demand, **dict(zip(head, cells, strict=True))})
         return pd.DataFrame(out)
 
+    @functools.cached_property
+    def network_rows(self) -> pd.DataFrame:
+        """Every per-episode row of the network study, data/network/rows/*.csv."""
+        return pd.concat(
+            [pd.read_csv(f) for f in sorted((self.root / "data/network/rows").glob("*.csv"))], ignore_index=True
+        )
+
+    @functools.cached_property
+    def network_logs(self) -> dict[str, list[pd.DataFrame]]:
+        """The network trainings' logs per run folder (`grid-p1.0-hgrl`), seed order."""
+        logs = self.root / "data/network/logs"
+        return {
+            p.name: [pd.read_csv(f) for f in sorted(p.glob("s*.csv"))] for p in sorted(logs.iterdir()) if p.is_dir()
+        }
+
+    @functools.cached_property
+    def robustness(self) -> pd.DataFrame:
+        """The robustness study's table, data/results/robustness/table.csv."""
+        return pd.read_csv(self.root / "data/results/robustness/table.csv")
+
     def updates(self, logs: str) -> list[int]:
         """The updates of each training run (seed order) of a log folder, e.g. `data/network/logs/grid-p1.0-hgrl`."""
         return [len(pd.read_csv(f)) for f in sorted((self.root / logs).glob("s*.csv"))]
@@ -611,6 +631,28 @@ def versus_cells(d: Data, claim: str) -> str:
     return text + (f" ({cells('does not hold')})" if n.get("does not hold", 0) else "")
 
 
+def versus_times(d: Data, claim: str) -> str:
+    """A line beyond the paper (travel time) against its reference, the cells that decide with both travel
+    times and the relative gain: `faster in 2 of 8 cells (II, p 0.7, 900 veh/h: 44.4 vs 46.6 s, 2.4 % [2.2, 2.7];
+    ...), slower in 2 (...) and undecided in 4`."""
+    lines = _beyond(d, claim)
+
+    def cells(verdict: str) -> str:
+        return "; ".join(
+            f"{r.intersection}, p {r.penetration:.1f}, {r.demand_vph:.0f} veh/h: {r.ours_model:.1f} vs "
+            f"{r.ours_reference:.1f} s, {abs(r.gain_pct):.1f} % [{min(abs(r.gain_pct_lo), abs(r.gain_pct_hi)):.1f}, "
+            f"{max(abs(r.gain_pct_lo), abs(r.gain_pct_hi)):.1f}]"
+            for r in lines[lines["verdict"] == verdict].itertuples()
+        )
+
+    n = lines["verdict"].value_counts()
+    text = f"faster in {int(n.get('holds', 0))} of {len(lines)} cells"
+    text += f" ({cells('holds')})" if n.get("holds", 0) else ""
+    text += f", slower in {int(n.get('does not hold', 0))}"
+    text += f" ({cells('does not hold')})" if n.get("does not hold", 0) else ""
+    return text + f" and undecided in {int(n.get('undecided', 0))}"
+
+
 def slower_in(d: Data, claim: str) -> str:
     """A line beyond the paper that does not hold (travel time): `does not hold in 8 of 8 cells (4-29 % slower)`."""
     lines = _beyond(d, claim)
@@ -748,6 +790,368 @@ def hdv_table(d: Data) -> str:
     )
 
 
+# ---- network.md's findings (data/results/network/network.md, data/network/rows/, data/network/logs/)
+
+NETWORK_ROWS = {
+    "tl": "TL",
+    "tl_wave": "TL (green wave)",
+    "notl": "NoTL",
+    "resolver": "Resolver",
+    "hgrl_zero_shot": "HGRL (trained on I)",
+    "wang_zero_shot": "Wang (trained on I)",
+    "wang": "Wang (trained on the network)",
+    "hgrl": "HGRL (trained on the network)",
+}
+WHERE = {"corridor": "on the corridor", "grid": "in the grid"}
+
+
+def _net(d: Data, row: str, column: str = "travel time [s]") -> dict[tuple[str, int], float]:
+    """A network.md row's leading number per (network, demand): `{("corridor", 600): 38.8, ...}`."""
+    t = d.network[d.network["row"] == row]
+    return {(n, dm): float(v.split(" [")[0]) for n, dm, v in zip(t["network"], t["demand"], t[column], strict=True)}
+
+
+def _net_interval(d: Data, row: str, column: str = "travel time vs Resolver [s]") -> dict[tuple[str, int], tuple]:
+    """A network.md row's (value, lo, hi) per (network, demand)."""
+    t = d.network[d.network["row"] == row]
+    out = {}
+    for n, dm, v in zip(t["network"], t["demand"], t[column], strict=True):
+        m = re.match(r"(-?[\d.]+)(?: \[(-?[\d.]+), (-?[\d.]+)\])?", v)
+        out[(n, dm)] = (float(m[1]), float(m[2] or m[1]), float(m[3] or m[1]))
+    return out
+
+
+def resolver_cut(d: Data, row: str, paired: bool = True) -> str:
+    """How much of a rule's travel time the resolver takes off (its IQMs): `54-65 % off TL's travel time
+    (69-131 s, paired)`."""
+    own, res = _net(d, row), _net(d, "Resolver")
+    pct = [100 * (own[c] - res[c]) / own[c] for c in own]
+    text = f"{_span(pct, ' %', '{:.0f}')} off {row}'s travel time"
+    if paired:
+        text += f" ({_span([v for v, _, _ in _net_interval(d, row).values()], ' s', '{:.0f}')}, paired)"
+    return text
+
+
+def network_drains(d: Data, controller: str = "resolver") -> str:
+    """Whether a row of data/network/rows/ finishes every trip: `finishes every trip of every episode`."""
+    e = d.network_rows[d.network_rows["controller"] == controller]
+    left = e[e["n_unfinished"] > 0]
+    if left.empty:
+        return "finishes every trip of every episode"
+    return f"leaves {int(left['n_unfinished'].sum())} trips unfinished in {len(left)} of its {len(e)} episodes"
+
+
+def network_unfinished(d: Data, rows: tuple[str, ...], demand: int = 900) -> str:
+    """The unfinished trips (IQM) of rows at one demand, where not 0: `9-16` or `42 in the grid`."""
+    values = {c: v for row in rows for c, v in _net(d, row, "unfinished trips").items() if c[1] == demand and v}
+    if len(rows) > 1:
+        return _span(values.values(), "", "{:.0f}")
+    return " and ".join(f"{v:.0f} {WHERE[n]}" for (n, _), v in values.items())
+
+
+def network_collisions(d: Data, controller: str) -> str:
+    """The cells in which any episode of a row collides: `3 of the 4 cells`."""
+    e = d.network_rows[d.network_rows["controller"] == controller]
+    n = e.groupby(["network", "demand_vph"])["collisions"].sum()
+    return f"{int((n > 0).sum())} of the {len(n)} cells"
+
+
+def behind(d: Data, row: str, pct: bool = False) -> str:
+    """A learned row's paired travel-time difference to the resolver over the cells: `0.3-1.5 s (0.8-1.4 %)`."""
+    vs, res = _net_interval(d, row), _net(d, "Resolver")
+    text = _span([v for v, _, _ in vs.values()])
+    return text + (f" ({_span([100 * vs[c][0] / res[c] for c in vs], ' %')})" if pct else "")
+
+
+def beyond_interval(d: Data, row: str) -> str:
+    """In how many cells a row's paired interval to the resolver is above 0: `in 3 of 4 cells`, `in every cell`."""
+    vs = _net_interval(d, row).values()
+    n = sum(lo > 0 for _, lo, _ in vs)
+    return "in every cell" if n == len(vs) else f"in {n} of {len(vs)} cells"
+
+
+def row_versus(d: Data, row: str, other: str, within: tuple[str, object]) -> str:
+    """A row's IQM travel time against another's: within some seconds in the cells of `within`
+    (`("demand", 600)` or `("network", "corridor")`), faster or slower in each other cell."""
+    a, b = _net(d, row), _net(d, other)
+    field = 0 if within[0] == "network" else 1
+    inside = [abs(a[c] - b[c]) for c in a if c[field] == within[1]]
+    where = WHERE[within[1]] if field == 0 else f"at {within[1]} veh/h"
+    parts = []
+    for c in [c for c in a if c[field] != within[1]]:
+        diff = a[c] - b[c]
+        at = f"at {c[1]} veh/h" if field == 0 else f"{WHERE[c[0]]} at {c[1]}"
+        parts.append(f"{abs(diff):.1f} s {'faster' if diff < 0 else 'slower'} {at}")
+    head = f"within {max(inside):.1f} s {where}"
+    if field == 0:
+        return f"{head}; {WHERE[[c for c in a if c[0] != within[1]][0][0]]} " + " and ".join(parts)
+    return f"{head}, " + " and ".join(parts)
+
+
+def green_wave(d: Data) -> str:
+    """The green wave against TL: `within 2.2 s of TL, inside its interval in every cell`."""
+    tl, wave = _net(d, "TL"), _net_interval(d, "TL (green wave)", "travel time [s]")
+    inside = sum(lo <= tl[c] <= hi for c, (_, lo, hi) in wave.items())
+    where = "in every cell" if inside == len(tl) else f"in {inside} of {len(tl)} cells"
+    return f"within {max(abs(wave[c][0] - tl[c]) for c in tl):.1f} s of TL, TL inside its interval {where}"
+
+
+def _window(frames: list[pd.DataFrame], column: str, end: str, n: int = 3) -> list[float]:
+    """Each run's mean of a log column over its first or last `n` updates."""
+    return [float((f[column].head(n) if end == "first" else f[column].tail(n)).mean()) for f in frames]
+
+
+def curve(d: Data, method: str, end: str) -> str:
+    """A network training's override rate and travel time over its first or last three updates:
+    `override rate 0.30, travel 73-94 s on the corridor and 116-134 s in the grid`."""
+    logs = {net: d.network_logs[f"{net}-p1.0-{method}"] for net in WHERE}
+    override = [v for frames in logs.values() for v in _window(frames, "train/override_rate", end)]
+    travel = [
+        f"{_span(_window(frames, 'train/travel_time_s', end), ' s', '{:.0f}')} {WHERE[net]}"
+        for net, frames in logs.items()
+    ]
+    return f"override rate {sum(override) / len(override):.2f}, travel " + " and ".join(travel)
+
+
+def curve_travel(d: Data, method: str, network: str) -> str:
+    """A network training's travel time from its first to its last three updates: `from 63-82 s ... to 56-62 s`."""
+    frames = d.network_logs[f"{network}-p1.0-{method}"]
+    first, last = (_span(_window(frames, "train/travel_time_s", e), " s", "{:.0f}") for e in ("first", "last"))
+    return f"from {first} over its first three updates to {last} over its last three"
+
+
+def network_entropy(d: Data, method: str = "hgrl") -> str:
+    """The entropy of a network training from its first update to its last: `from 0.69 to 0.04-0.07`."""
+    frames = [f for net in WHERE for f in d.network_logs[f"{net}-p1.0-{method}"]]
+    first = sum(f["losses/entropy"].iloc[0] for f in frames) / len(frames)
+    return f"from {first:.2f} to {_span([f['losses/entropy'].iloc[-1] for f in frames], '', '{:.2f}')}"
+
+
+def network_greedy(d: Data, method: str = "wang") -> str:
+    """Wang's greedy action at its last update: against the initial network's on the probe states
+    (`losses/greedy_moved`), and the share of the update's observations it changed (`losses/greedy_change`)."""
+    frames = [f for net in WHERE for f in d.network_logs[f"{net}-p1.0-{method}"]]
+    moved = [100 * f["losses/greedy_moved"].iloc[-1] for f in frames]
+    change = [100 * f["losses/greedy_change"].iloc[-1] for f in frames]
+    return (
+        f"{_span(moved, ' %', '{:.0f}')} of the probe states, and that update changed it on "
+        f"{_span(change, ' %', '{:.0f}')} of its observations"
+    )
+
+
+def network_stops(d: Data, controller: str = "wang", demand: int = 600) -> str:
+    """A row's median stops per vehicle against the resolver's per network at one demand."""
+    e = d.network_rows[d.network_rows["demand_vph"] == demand]
+    med = e.groupby(["controller", "network"])["stops_per_vehicle"].median()
+    return (
+        " and ".join(f"{med[controller, n]:.2f} against {med['resolver', n]:.2f} {WHERE[n]}" for n in WHERE).replace(
+            " against", " stops per vehicle against", 1
+        )
+        + f" (medians at {demand} veh/h)"
+    )
+
+
+LEARNED = ("hgrl", "hgrl_zero_shot", "wang_zero_shot", "wang")
+
+
+def learned_unfinished(d: Data, demand: int = 900) -> str:
+    """The learned rows' episodes at one demand that leave trips unfinished, per row and network, each with
+    the upper end of its cell's paired interval (the IQM hides them)."""
+    e = d.network_rows[(d.network_rows["demand_vph"] == demand) & (d.network_rows["n_unfinished"] > 0)]
+    words = {1: "one", 2: "two", 3: "three"}
+    parts = []
+    for c in LEARNED:
+        row = NETWORK_ROWS[c]
+        at = []
+        for n in WHERE:
+            g = e[(e["controller"] == c) & (e["network"] == n)]
+            if g.empty:
+                continue
+            counts = " and ".join(f"{int(n)}" for n in g["n_unfinished"]) + " trips"
+            counts += "".join(f", the {int(r.n_unfinished)} a lock-up," for r in g.itertuples() if r.locked_up)
+            hi = _net_interval(d, row)[(n, demand)][2]
+            episodes = f"{words.get(len(g), len(g))} episode" + ("s" if len(g) > 1 else "")
+            at.append(f"{counts} in {episodes} {WHERE[n]} ({hi:.1f} s)")
+        if at:
+            parts.append(f"{row.replace(' (', ' ').rstrip(')')}, {' and '.join(at)}")
+    return "; ".join(parts)
+
+
+# ---- robustness.md's study (data/results/robustness/table.csv)
+
+FAULTS = {
+    "position_noise_m": ("m position noise", 1),
+    "speed_noise_mps": ("m/s speed noise", 1),
+    "delay_steps": ("steps of delay", 1),
+    "loss_prob": ("% loss", 100),
+}
+ROBUST_LABELS = {
+    "hgrl": "HGRL",
+    "wang": "Wang",
+    "resolver": "resolver alone",
+    "tl": "TL",
+    "notl": "NoTL",
+    "hgrl_robust": "HGRL trained under the fault",
+}
+
+
+def _robust(d: Data, controller: str, penetration: float, fault: str = "none") -> pd.DataFrame:
+    t = d.robustness
+    return t[(t["controller"] == controller) & (t["penetration"] == penetration) & (t["fault"] == fault)]
+
+
+def _levels(d: Data, fault: str) -> str:
+    scale = FAULTS[fault][1]
+    return " / ".join(f"{v * scale:g}" for v in sorted(set(d.robustness.loc[d.robustness["fault"] == fault, "level"])))
+
+
+def robust_levels(d: Data, controller: str, penetration: float) -> str:
+    """A row's travel time fault-free and at each observation fault's levels: `31.0 fault-free, 31.0 / 31.0
+    with 1 / 3 m position noise, ...`."""
+    text = f"{_robust(d, controller, penetration)['travel_time_s'].iloc[0]:.1f} fault-free"
+    for fault, (label, scale) in FAULTS.items():
+        r = _robust(d, controller, penetration, fault).sort_values("level")
+        values = " / ".join(f"{v:.1f}" for v in r["travel_time_s"])
+        levels = " / ".join(f"{v * scale:g}" for v in r["level"])
+        text += f", {values} with {levels} {label}"
+    return text
+
+
+def robust_fault(d: Data, controller: str, fault: str) -> str:
+    """A row's travel time at one fault's levels per penetration: `33.2 / 32.9 at p 1.0 and 65.7 / 64.5 at p 0.7`."""
+    parts = []
+    for p in (1.0, 0.7):
+        r = _robust(d, controller, p, fault).sort_values("level")
+        parts.append(" / ".join(f"{v:.1f}" for v in r["travel_time_s"]) + f" at p {p:.1f}")
+    return " and ".join(parts)
+
+
+def robust_unchanged(d: Data, controller: str, fault: str) -> str:
+    """Whether a fault leaves a row's travel time as fault-free: `unchanged to the last digit (32.6 at p 1.0, ...)`."""
+    parts, same = [], True
+    for p in (1.0, 0.7):
+        free = _robust(d, controller, p)["travel_time_s"].iloc[0]
+        same &= bool((_robust(d, controller, p, fault)["travel_time_s"] == free).all())
+        parts.append(f"{free:.1f} at p {p:.1f}")
+    return ("unchanged to the last digit" if same else "changed") + f" ({', '.join(parts)})"
+
+
+def robust_worst(d: Data, controller: str, faults: tuple[str, ...] = tuple(FAULTS), detail: bool = False) -> str:
+    """The most a row's travel time rises over its fault-free one under the faults: `1.4 s` (`(p 0.7, 50 %
+    loss: 66.6)`)."""
+    worst = (float("-inf"), None)
+    for fault in faults:
+        for p in (1.0, 0.7):
+            free = _robust(d, controller, p)["travel_time_s"].iloc[0]
+            for r in _robust(d, controller, p, fault).itertuples():
+                worst = max(worst, (r.travel_time_s - free, (p, fault, r.level, r.travel_time_s)), key=lambda w: w[0])
+    cost, (p, fault, level, value) = worst
+    label, scale = FAULTS[fault]
+    return f"{cost:.1f} s" + (f" (p {p:.1f}, {level * scale:g} {label}: {value:.1f})" if detail else "")
+
+
+def robust_ttc(d: Data, controller: str, penetration: float | None = None) -> str:
+    """The most TTC conflicts per episode (IQM) of a row under any observation fault: `0.2`."""
+    t = d.robustness
+    t = t[(t["controller"] == controller) & t["fault"].isin(FAULTS)]
+    if penetration is not None:
+        t = t[t["penetration"] == penetration]
+    return f"{t['ttc_conflicts'].max():.1f}"
+
+
+def robust_free_ttc(d: Data, controller: str, penetration: float) -> str:
+    return f"{_robust(d, controller, penetration)['ttc_conflicts'].iloc[0]:.1f}"
+
+
+def robust_span(d: Data, controller: str, penetration: float) -> str:
+    """A row under every observation fault at one penetration: `61.9 fault-free and 60.8-62.8 under every
+    observation fault, with 0.4-0.6 TTC conflicts per episode (0.4 fault-free)`."""
+    t = d.robustness
+    t = t[(t["controller"] == controller) & (t["penetration"] == penetration) & t["fault"].isin(FAULTS)]
+    free = _robust(d, controller, penetration).iloc[0]
+    return (
+        f"{free['travel_time_s']:.1f} fault-free and {_span(t['travel_time_s'], '')} under every observation fault, "
+        f"with {_span(t['ttc_conflicts'], '')} TTC conflicts per episode ({free['ttc_conflicts']:.1f} fault-free)"
+    )
+
+
+def robust_hdv_guarded(d: Data, penetration: float = 0.7) -> str:
+    """The most HDV variability changes the guarded rows' travel time: `4.1 s for ... (HGRL 61.9 -> 66.0)`."""
+    changes = []
+    for c in ("hgrl", "wang", "resolver"):
+        a = _robust(d, c, penetration)["travel_time_s"].iloc[0]
+        b = _robust(d, c, penetration, "hdv_variability")["travel_time_s"].iloc[0]
+        changes.append((abs(b - a), c, a, b))
+    n, c, a, b = max(changes)
+    return f"{n:.1f} s for the controllers the resolver guards ({ROBUST_LABELS[c]} {a:.1f} -> {b:.1f})"
+
+
+def robust_hdv_ttc(d: Data, penetration: float = 0.7) -> str:
+    """TTC conflicts per episode fault-free -> under HDV variability per row, the lowest minimum TTC named."""
+    rows = []
+    for c in ("hgrl", "resolver", "tl", "wang", "notl"):
+        a = _robust(d, c, penetration).iloc[0]
+        b = _robust(d, c, penetration, "hdv_variability").iloc[0]
+        rows.append((c, a["ttc_conflicts"], b["ttc_conflicts"], b["min_ttc_s"]))
+    lowest = min(rows, key=lambda r: r[3])[0]
+    return ", ".join(
+        f"{a:.1f} -> {b:.1f} ({ROBUST_LABELS[c]}" + (f", minimum TTC {ttc:.2f} s)" if c == lowest else ")")
+        for c, a, b, ttc in rows
+    )
+
+
+def robust_trained(d: Data, fault: str = "loss_prob") -> str:
+    """HGRL trained under a fault against HGRL, fault-free and at the fault's levels."""
+
+    def at(c: str, p: float, f: str) -> str:
+        return " / ".join(f"{v:.1f}" for v in _robust(d, c, p, f).sort_values("level")["travel_time_s"])
+
+    free = {c: [at(c, p, "none") for p in (1.0, 0.7)] for c in ("hgrl_robust", "hgrl")}
+    under = {c: [at(c, p, fault) for p in (1.0, 0.7)] for c in ("hgrl_robust", "hgrl")}
+    label, _ = FAULTS[fault]
+    return (
+        f"fault-free {free['hgrl_robust'][0]} s at p 1.0 and {free['hgrl_robust'][1]} at p 0.7 (HGRL: "
+        f"{' and '.join(free['hgrl'])}), under {_levels(d, fault)} {label} {' and '.join(under['hgrl_robust'])} "
+        f"(HGRL: {' and '.join(under['hgrl'])})"
+    )
+
+
+# ---- planner.md: the order planner episode by episode
+
+
+def order_planner_episodes(d: Data) -> str:
+    """The order planner against the resolver, Resolver (best order) and the hold planner, episode by episode
+    on the same seeds (travel time), each episode where it is not faster named."""
+    e = d.episodes
+    keys = ["intersection", "penetration", "demand_vph", "seed"]
+    plan = e[e["controller"] == "order_planner"][[*keys, "travel_time_s"]]
+    res = e[e["controller"] == "resolver"][[*keys, "travel_time_s"]].rename(columns={"travel_time_s": "res"})
+    parts = []
+    for ref, label in (
+        ("resolver", "the resolver"),
+        ("resolver_best", "Resolver (best order)"),
+        ("planner", "the hold planner"),
+    ):
+        other = e[e["controller"] == ref][[*keys, "travel_time_s"]].rename(columns={"travel_time_s": "ref"})
+        both = plan.merge(other, on=keys).merge(res, on=keys)
+        won = int((both["travel_time_s"] < both["ref"]).sum())
+        text = f"than {label} in " + (f"all {len(both)}" if won == len(both) else f"{won}")
+        lost = both[both["travel_time_s"] >= both["ref"]]
+        if len(lost):
+            text += (
+                " (not at "
+                + "; ".join(
+                    f"{r.intersection}, p {r.penetration:.1f}, {r.demand_vph:.0f} veh/h, seed {r.seed}: "
+                    f"{r.travel_time_s:.2f} s against {r.ref:.2f} s, where that row is {abs(r.res - r.ref):.1f} s "
+                    f"{'faster' if r.res > r.ref else 'slower'} than the resolver"
+                    for r in lost.itertuples()
+                )
+                + ")"
+            )
+        parts.append(text)
+    return f"faster {parts[0]} episodes, " + " and ".join(parts[1:])
+
+
 FIGURES: dict[str, Callable[[Data], str]] = {
     "table.headline": headline_table,
     "study.stages": stages,
@@ -833,6 +1237,49 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "network.updates_grid_hgrl": functools.partial(network_updates, run="grid-p1.0-hgrl"),
     "network.updates_corridor_wang": functools.partial(network_updates, run="corridor-p1.0-wang"),
     "network.updates_grid_wang": functools.partial(network_updates, run="grid-p1.0-wang"),
+    "network.resolver_vs_tl": functools.partial(resolver_cut, row="TL"),
+    "network.resolver_vs_notl": functools.partial(resolver_cut, row="NoTL", paired=False),
+    "network.resolver_drains": network_drains,
+    "network.tl_unfinished": functools.partial(network_unfinished, rows=("TL", "TL (green wave)")),
+    "network.notl_unfinished": functools.partial(network_unfinished, rows=("NoTL",)),
+    "network.notl_collisions": functools.partial(network_collisions, controller="notl"),
+    "network.hgrl_behind": functools.partial(behind, row="HGRL (trained on the network)", pct=True),
+    "network.hgrl_beyond": functools.partial(beyond_interval, row="HGRL (trained on the network)"),
+    "network.hgrl_start": functools.partial(curve, method="hgrl", end="first"),
+    "network.hgrl_plateau": functools.partial(curve, method="hgrl", end="last"),
+    "network.hgrl_entropy": network_entropy,
+    "network.learned_unfinished": learned_unfinished,
+    "network.zero_shot": functools.partial(
+        row_versus, row="HGRL (trained on I)", other="HGRL (trained on the network)", within=("demand", 600)
+    ),
+    "network.wang_zero_shot_behind": functools.partial(behind, row="Wang (trained on I)"),
+    "network.wang_zero_shot_beyond": functools.partial(beyond_interval, row="Wang (trained on I)"),
+    "network.wang_behind": functools.partial(behind, row="Wang (trained on the network)"),
+    "network.wang_beyond": functools.partial(beyond_interval, row="Wang (trained on the network)"),
+    "network.wang_vs_zero_shot": functools.partial(
+        row_versus, row="Wang (trained on the network)", other="Wang (trained on I)", within=("network", "corridor")
+    ),
+    "network.wang_greedy": network_greedy,
+    "network.wang_travel_corridor": functools.partial(curve_travel, method="wang", network="corridor"),
+    "network.wang_stops": network_stops,
+    "network.green_wave": green_wave,
+    "robust.hgrl_worst": functools.partial(robust_worst, controller="hgrl"),
+    "robust.wang_worst": functools.partial(robust_worst, controller="wang"),
+    "robust.hgrl_full": functools.partial(robust_levels, controller="hgrl", penetration=1.0),
+    "robust.hgrl_full_ttc": functools.partial(robust_ttc, controller="hgrl", penetration=1.0),
+    "robust.hgrl_below": functools.partial(robust_span, controller="hgrl", penetration=0.7),
+    "robust.wang_speed": functools.partial(robust_unchanged, controller="wang", fault="speed_noise_mps"),
+    "robust.wang_position": functools.partial(robust_fault, controller="wang", fault="position_noise_m"),
+    "robust.wang_delay_loss": functools.partial(
+        robust_worst, controller="wang", faults=("delay_steps", "loss_prob"), detail=True
+    ),
+    "robust.wang_ttc": functools.partial(robust_ttc, controller="wang"),
+    "robust.wang_free_ttc_below": functools.partial(robust_free_ttc, controller="wang", penetration=0.7),
+    "robust.hdv_guarded": robust_hdv_guarded,
+    "robust.hdv_ttc": robust_hdv_ttc,
+    "robust.trained": robust_trained,
+    "rows.order_planner_episodes": order_planner_episodes,
+    "card.hgrl_order_vs_resolver_times": functools.partial(versus_times, claim="HGRL (order) < Resolver"),
 }
 
 
