@@ -202,8 +202,18 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     card = pd.read_csv(res / "scorecard.csv")
     assert set(card["source"]) == {"table4", "beyond"} and set(card["intersection"]) == {"II"}
     assert set(card["penetration"]) == {1.0} and len(card[card["source"] == "table4"]) == 12
-    assert card["verdict"].isin(["holds", "does not hold", "undecided", "not comparable"]).all()
-    assert card["verdict_holm"].isin(["holds", "does not hold", "undecided", "not comparable"]).all()
+    # each comparable line's verdict is the side of 0 its difference's interval lies on, read by hand
+    for r in card[card["verdict"] != "not comparable"].itertuples():
+        sign = 1 if " < " in r.claim else -1  # the paper's side: reference - model above 0 for "<"
+        lo, hi = sorted((sign * r.difference_lo, sign * r.difference_hi))
+        if r.difference_lo == r.difference_hi == 0:
+            want = "does not hold"  # equal on every run and seed
+        else:
+            want = "holds" if lo > 0 else "does not hold" if hi < 0 else "undecided"
+        assert r.verdict == want, (r.claim, r.difference_lo, r.difference_hi, r.verdict)
+        assert r.verdict_holm in (r.verdict, "undecided") and (r.verdict_holm == r.verdict) == (
+            r.verdict == "undecided" or r.p_holm <= 0.05
+        )
     # a line is not comparable exactly where its note names what a row failed (unfinished trips, ...)
     failed = card["note"].fillna("") != ""
     assert ((card["verdict"] == "not comparable") == failed).all()
