@@ -1116,6 +1116,272 @@ def robust_trained(d: Data, fault: str = "loss_prob") -> str:
     )
 
 
+# ---- robustness.md's surrogate safety (the safety columns of Tables 3 and 4, the per-episode rows)
+
+UNGUARDED_ROWS = ("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan", "Yan (PPO)")  # not on the resolver
+
+
+def _n(v: float) -> str:
+    """A count per episode as the safety bullets write it: `4.67`, `10`, `4.2`."""
+    return f"{round(float(v), 2):g}"
+
+
+def _zero_span(values) -> str:
+    """A range of conflicts per episode: `0-1.0`, its lower end `0` where it is."""
+    lo, hi = f"{min(values):.1f}", f"{max(values):.1f}"
+    lo = "0" if lo == "0.0" else lo
+    return lo if lo == hi else f"{lo}-{hi}"
+
+
+def _safety(d: Data, table: str = "table3", demand: int = 900) -> pd.DataFrame:
+    """A table's safety columns at one demand, named without their demand prefix."""
+    t = d.table(table)
+    columns = ("min_ttc_s", "ttc_p5_s", "min_pet_s", "pet_p5_s", "ttc_conflicts", "pet_conflicts")
+    return t[["model", "penetration"]].assign(**{c: t[f"d{demand}_{c}"] for c in columns})
+
+
+def _guarded(t: pd.DataFrame) -> pd.DataFrame:
+    return t[~t["model"].isin(UNGUARDED_ROWS)]
+
+
+def safety_guarded_pet(d: Data) -> str:
+    """The minimum PET of the rows on the resolver at I, 900 veh/h over every rate, and their PET conflicts."""
+    t = _guarded(_safety(d))
+    text = f"{_span(t['min_pet_s'], ' s', '{:.2f}')} (2.00 is the cap)"
+    most = t["pet_conflicts"].max()
+    return text + (" and has no PET conflict at any rate" if most == 0 else f" and up to {_n(most)} PET conflicts")
+
+
+def safety_pet_rows(d: Data, table: str) -> str:
+    """The rows of a table with PET conflicts at 900 veh/h: `NoTL (priority) is the one row with PET conflicts:
+    4.67 per episode (minimum PET 0.86 s, minimum TTC 0.79 s)`."""
+    t = _safety(d, table)
+    t = t[t["pet_conflicts"].round(2) > 0]
+    if t.empty:
+        return "no row has a PET conflict"
+    each = [
+        f"{_n(r.pet_conflicts)} per episode ({'' if len(t) == 1 else r.model + ', '}minimum PET {r.min_pet_s:.2f} s, "
+        f"minimum TTC {r.min_ttc_s:.2f} s)"
+        for r in t.itertuples()
+    ]
+    head = f"{t['model'].iloc[0]} is the one row" if len(t) == 1 else f"{', '.join(t['model'])} are the rows"
+    return f"{head} with PET conflicts: " + "; ".join(each)
+
+
+def safety_conflicts(d: Data, model: str, table: str) -> str:
+    """A row's TTC conflicts per episode at 900 veh/h (p 1.0): `10`."""
+    t = _safety(d, table)
+    return _n(t.loc[(t["model"] == model) & (t["penetration"] == 1.0), "ttc_conflicts"].iloc[0])
+
+
+def safety_unguarded(d: Data) -> str:
+    """Yan's and Yan (PPO)'s minimum TTC and TTC conflicts at I, 900 veh/h."""
+    t = _safety(d).set_index("model").loc[["Yan", "Yan (PPO)"]]
+    return (
+        f"{' and '.join(f'{v:.2f}' for v in t['min_ttc_s'])} s with "
+        f"{' and '.join(_n(v) for v in t['ttc_conflicts'])} TTC conflicts per episode"
+    )
+
+
+def safety_guarded_ttc(d: Data) -> str:
+    """The rows on the resolver at I, 900 veh/h: minimum TTC and TTC conflicts over every rate, and per row."""
+    t = _guarded(_safety(d))
+
+    def both(g: pd.DataFrame) -> str:
+        return f"{_span(g['min_ttc_s'], ' s', '{:.2f}')} and {_zero_span(g['ttc_conflicts'])}"
+
+    rows = ", ".join(f"{label} {both(t[t['model'] == m])}" for m, label in (("HGRL", "HGRL"), ("Wang", "Wang")))
+    return f"minimum TTC {both(t)} TTC conflicts per episode ({rows}, the resolver {both(t[t['model'] == 'Resolver'])})"
+
+
+def safety_closest(d: Data) -> str:
+    """The row on the resolver with the lowest minimum TTC at I, 900 veh/h."""
+    t = _guarded(_safety(d))
+    r = t.loc[t["min_ttc_s"].idxmin()]
+    return (
+        f"{r['model']} has the lowest, at p {r['penetration']:.1f} ({r['min_ttc_s']:.2f} s, PET "
+        f"{r['min_pet_s']:.2f} s, {r['ttc_conflicts']:.1f} conflicts per episode)"
+    )
+
+
+def safety_p5(d: Data, column: str) -> str:
+    """The 5th percentile most rows share at I, 900 veh/h, and the rows that differ: `1.60 s in 33 of the 34
+    rows (NoTL (all-way stop) 1.53 s)`."""
+    t = _safety(d)
+    v = t[column].round(2)
+    mode = v.mode().iloc[0]
+    other = t[v != mode]
+    text = f"{mode:.2f} s in {len(t) - len(other)} of the {len(t)} rows"
+    return text + (
+        " (" + ", ".join(f"{r.model} {getattr(r, column):.2f} s" for r in other.itertuples()) + ")"
+        if len(other)
+        else ""
+    )
+
+
+def _cells(d: Data, controller: str, intersection: str, penetrations: tuple[float, ...], demand: int | None):
+    e = d.episodes
+    e = e[(e["controller"] == controller) & (e["intersection"] == intersection)]
+    if demand is not None:
+        e = e[e["demand_vph"] == demand]
+    return [e[e["penetration"] == p] for p in penetrations]
+
+
+def episode_stat(
+    d: Data,
+    controller: str,
+    column: str,
+    stat: str = "mean",
+    fmt: str = "{:.0f}",
+    scale: float = 1,
+    unit: str = "",
+    intersection: str = "I",
+    penetrations: tuple[float, ...] = (0.5, 0.7),
+    demand: int | None = None,
+) -> str:
+    """A per-episode column's mean, minimum or range per penetration, over a controller's episodes of one
+    intersection (at one demand, or all): `67 / 93`, `0.4-4.8 % / 0.2-3.2 %`."""
+    parts = []
+    for g in _cells(d, controller, intersection, penetrations, demand):
+        v = scale * g[column]
+        parts.append(_span(v, unit, fmt) if stat == "span" else fmt.format(getattr(v, stat)()) + unit)
+    return " / ".join(parts)
+
+
+def episodes_clean(d: Data, controller: str) -> str:
+    """Whether a controller's episodes finish every vehicle without a collision: `Every one of its 54 ...`."""
+    e = d.episodes[d.episodes["controller"] == controller]
+    left, hits = int((e["n_unfinished"] > 0).sum()), int(e["collisions"].sum())
+    if not left and not hits:
+        return f"Every one of its {len(e)} episodes finishes every vehicle without a collision"
+    return f"Of its {len(e)} episodes, {left} leave a vehicle unfinished, with {hits} collisions in all"
+
+
+def trained_ends(d: Data, model: str, table: str = "table3") -> str:
+    """How a row's runs ended per rate, from its `trained` column: `plateau 49/60/cap 60 at p 0.5, ...`."""
+    t = d.table(table)
+    t = t[(t["model"] == model)].sort_values("penetration")
+    return ", ".join(f"{tr.split(', ')[0]} at p {p:.1f}" for p, tr in zip(t["penetration"], t["trained"], strict=True))
+
+
+def paired_faster_at(d: Data, model: str, like: str) -> str:
+    """In how many of the cells another row has (`like`) a row is faster than the resolver, paired."""
+    at = {(c[0], c[1], c[2]) for c in _vs(d, like)}
+    mine = [c for c in _vs(d, model) if (c[0], c[1], c[2]) in at]
+    return f"{sum(c[5] < 0 for c in mine)} of those {len(mine)} cells"
+
+
+def paired_gains(d: Data, model: str) -> str:
+    """The cells where a row is faster than the resolver, paired, and by how much: `in 4 cells, 0.9-1.4 s`."""
+    won = [-c[3] for c in _vs(d, model) if c[5] < 0]
+    return f"in {len(won)} cells, {_span(won)}" if won else "in no cell"
+
+
+def planner_cells(d: Data, model: str = "Planner") -> str:
+    return f"{len(list(_vs(d, model)))} cells"
+
+
+def table_rates(d: Data, model: str, table: str = "table3", descending: bool = False) -> str:
+    """The penetration rates a row of a table has: `p 0.5 and 0.7` (`p 1.0 and 0.7` descending)."""
+    t = d.table(table)
+    rates = [f"{v:.1f}" for v in sorted(t.loc[t["model"] == model, "penetration"], reverse=descending)]
+    return "p " + (" and ".join([", ".join(rates[:-1]), rates[-1]]) if len(rates) > 1 else rates[0])
+
+
+# ---- the training logs, data/logs/<cell>/s<seed>.csv
+
+
+def train_logs(d: Data, runs: tuple[str, ...]) -> list[pd.DataFrame]:
+    """The training logs of the cells' runs (`I-p1.0-hgrl_order`), cell then seed order."""
+    return [pd.read_csv(f) for run in runs for f in sorted((d.root / "data/logs" / run).glob("s*.csv"))]
+
+
+def log_window(d: Data, runs: tuple[str, ...], column: str, n: int = 10, kind: str = "span") -> str:
+    """The range over runs of a log column's mean over their last `n` updates: `0.81-0.92`, or
+    `6e-5 to 5e-4` for `kind="exp"`."""
+    values = [float(f[column].tail(n).mean()) for f in train_logs(d, runs)]
+    if kind == "exp":
+        lo, hi = (f"{v:.0e}".replace("e-0", "e-") for v in (min(values), max(values)))
+        return lo if lo == hi else f"{lo} to {hi}"
+    return _span(values, "", "{:.2f}")
+
+
+def log_trend(d: Data, runs: tuple[str, ...], column: str = "train/travel_time_s", n: int = 10) -> str:
+    """The range over runs of a log column's mean over the last `n` updates minus the first `n`: `-4.0 to +1.2 s`."""
+    values = [float(f[column].tail(n).mean() - f[column].head(n).mean()) for f in train_logs(d, runs)]
+    return f"{min(values):+.1f} to {max(values):+.1f} s"
+
+
+def log_updates(d: Data, runs: tuple[str, ...]) -> str:
+    """The updates of the cells' runs: `60`, or their range."""
+    return _span([len(f) for f in train_logs(d, runs)], "", "{:.0f}")
+
+
+ORDER_RUNS = {x: f"{x}-hgrl_order" for x in ("I-p1.0", "I-p0.7", "II-p1.0", "II-p0.7")}
+
+
+# ---- results.md: the scorecard's scale and family, Resolver (best order)
+
+
+def paper_scale(d: Data) -> str:
+    """The paper's figures over ours per metric, for every row of its comparable claims (each row and cell once):
+    `its travel times 0.9-2.7 times ours (median 1.4), ...`."""
+    card = d.card
+    lines = card[(card["source"] != "beyond") & (card["verdict"] != "not comparable")]
+    keys = ["source", "intersection", "penetration", "demand_vph", "metric"]
+    both = pd.concat(
+        [
+            lines[[*keys, side, f"paper_{end}", f"ours_{end}"]].set_axis([*keys, "row", "paper", "ours"], axis=1)
+            for side, end in (("model", "model"), ("reference", "reference"))
+        ]
+    ).drop_duplicates([*keys, "row"])
+    ratio = both["paper"] / both["ours"]
+    parts = []
+    for metric, label, fmt in (
+        ("travel_time_s", "travel times", "{:.1f}"),
+        ("waiting_time_s", "waiting times", "{:.2f}"),
+        ("fuel_ml", "fuel", "{:.0f}"),
+    ):
+        r = ratio[both["metric"] == metric]
+        parts.append(f"{label} {_span(r, '', fmt)} times ours (median {fmt.format(r.median())})")
+    return "its " + ", its ".join(parts[:-1]) + " and its " + parts[-1]
+
+
+def paper_family(d: Data) -> str:
+    """The size of the paper's family for Holm's correction: its comparable claims."""
+    card = d.card
+    return str(int(((card["source"] != "beyond") & (card["verdict"] != "not comparable")).sum()))
+
+
+def not_comparable(d: Data) -> str:
+    """Which of the paper's claims are not comparable: `every claim against Yan`, if they are all of its."""
+    paper = d.card[d.card["source"] != "beyond"]
+    lost = paper[paper["verdict"] == "not comparable"]
+    refs = sorted(set(lost["reference"]))
+    whole = all((paper.loc[paper["reference"] == r, "verdict"] == "not comparable").all() for r in refs)
+    names = " and ".join(_label(r) for r in refs)
+    return f"every claim against {names} not comparable" if whole else f"{len(lost)} claims against {names}"
+
+
+def best_order(d: Data) -> str:
+    """Resolver (best order) against the resolver per cell, the mean of the paired differences (travel time):
+    `faster in 5 of 8 cells (by up to 4.2 s, at I, p 0.7, 1200 veh/h) and slower in 3 (...)`."""
+    e = d.episodes
+    keys = ["intersection", "penetration", "demand_vph", "seed"]
+    best = e[e["controller"] == "resolver_best"][[*keys, "travel_time_s"]]
+    res = e[e["controller"] == "resolver"][[*keys, "travel_time_s"]]
+    both = best.merge(res, on=keys, suffixes=("", "_res"))
+    both["diff"] = both["travel_time_s"] - both["travel_time_s_res"]
+    cells = both.groupby(keys[:3])["diff"].mean()
+
+    def side(s: pd.Series) -> str:
+        (x, p, dm), v = s.abs().idxmax(), s.abs().max()
+        return f" (by up to {v:.1f} s, at {x}, p {p:.1f}, {dm:.0f} veh/h)" if len(s) else ""
+
+    faster, slower = cells[cells.round(1) < 0], cells[cells.round(1) > 0]
+    return f"faster in {len(faster)} of {len(cells)} cells{side(faster)} and slower in {len(slower)}{side(slower)}"
+
+
 # ---- planner.md: the order planner episode by episode
 
 
@@ -1280,6 +1546,66 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "robust.trained": robust_trained,
     "rows.order_planner_episodes": order_planner_episodes,
     "card.hgrl_order_vs_resolver_times": functools.partial(versus_times, claim="HGRL (order) < Resolver"),
+    "safety.guarded_pet": safety_guarded_pet,
+    "safety.pet_I": functools.partial(safety_pet_rows, table="table3"),
+    "safety.pet_II": functools.partial(safety_pet_rows, table="table4"),
+    "safety.notl_ttc_II": functools.partial(safety_conflicts, model="NoTL (priority)", table="table4"),
+    "safety.unguarded": safety_unguarded,
+    "safety.guarded_ttc": safety_guarded_ttc,
+    "safety.closest": safety_closest,
+    "safety.ttc_p5": functools.partial(safety_p5, column="ttc_p5_s"),
+    "safety.pet_p5": functools.partial(safety_p5, column="pet_p5_s"),
+    "hdv.trained": functools.partial(trained_ends, model="HGRL + HDV nodes"),
+    "hdv.hgrl_faster": functools.partial(paired_faster_at, model="HGRL", like="HGRL + HDV nodes"),
+    "hdv.holds": functools.partial(episode_stat, controller="hgrl_hdv", column="hold_releases"),
+    "hdv.holds_hgrl": functools.partial(episode_stat, controller="hgrl", column="hold_releases"),
+    "hdv.share": functools.partial(
+        episode_stat,
+        controller="hgrl_hdv",
+        column="resolver_diff_share",
+        stat="span",
+        fmt="{:.1f}",
+        scale=100,
+        unit=" %",
+    ),
+    "hdv.share_hgrl": functools.partial(
+        episode_stat, controller="hgrl", column="resolver_diff_share", stat="span", fmt="{:.1f}", scale=100, unit=" %"
+    ),
+    "hdv.ttc_conflicts": functools.partial(
+        episode_stat, controller="hgrl_hdv", column="ttc_conflicts", fmt="{:.1f}", demand=900
+    ),
+    "hdv.ttc_conflicts_hgrl": functools.partial(
+        episode_stat, controller="hgrl", column="ttc_conflicts", fmt="{:.1f}", demand=900
+    ),
+    "hdv.min_ttc": functools.partial(
+        episode_stat, controller="hgrl_hdv", column="min_ttc_s", stat="min", fmt="{:.2f}", demand=900
+    ),
+    "hdv.min_ttc_hgrl": functools.partial(
+        episode_stat, controller="hgrl", column="min_ttc_s", stat="min", fmt="{:.2f}", demand=900
+    ),
+    "hdv.clean": functools.partial(episodes_clean, controller="hgrl_hdv"),
+    "logs.hgrl_order_entropy_I": functools.partial(log_window, runs=(ORDER_RUNS["I-p1.0"],), column="losses/entropy"),
+    "logs.hgrl_order_entropy_II": functools.partial(log_window, runs=(ORDER_RUNS["II-p1.0"],), column="losses/entropy"),
+    "logs.hgrl_order_entropy_below": functools.partial(
+        log_window, runs=(ORDER_RUNS["I-p0.7"], ORDER_RUNS["II-p0.7"]), column="losses/entropy"
+    ),
+    "logs.hgrl_order_kl": functools.partial(
+        log_window, runs=tuple(ORDER_RUNS.values()), column="losses/approx_kl", kind="exp"
+    ),
+    "logs.hgrl_order_trend_I": functools.partial(log_trend, runs=(ORDER_RUNS["I-p1.0"],)),
+    "logs.hgrl_order_trend_I_below": functools.partial(log_trend, runs=(ORDER_RUNS["I-p0.7"],)),
+    "logs.hgrl_order_trend_II": functools.partial(log_trend, runs=(ORDER_RUNS["II-p1.0"], ORDER_RUNS["II-p0.7"])),
+    "logs.hgrl_order_updates": functools.partial(log_updates, runs=tuple(ORDER_RUNS.values())),
+    "card.paper_scale": paper_scale,
+    "card.paper_family": paper_family,
+    "card.not_comparable": not_comparable,
+    "rows.best_order": best_order,
+    "vs.planner_cells": planner_cells,
+    "paired.hgrl_gains": functools.partial(paired_gains, model="HGRL"),
+    "table.hdv_rates": functools.partial(table_rates, model="HGRL + HDV nodes"),
+    "table.planner_rates_I": functools.partial(table_rates, model="Planner (order)", descending=True),
+    "table.planner_rates_II": functools.partial(table_rates, model="Planner (order)", table="table4", descending=True),
+    "table.hgrl_planner_rates": functools.partial(table_rates, model="HGRL (planner-taught)", table="table4"),
 }
 
 
