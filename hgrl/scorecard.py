@@ -496,8 +496,9 @@ def _count_text(c: dict[str, int]) -> str:
 
 METHOD = (
     "The paper's figures are `data/paper/` (its Tables 3, 4 and 6 as printed); ours are this study's tables "
-    "(`data/results/tables/`). The absolute values differ (their ratios per metric: docs/results.md), so only orderings "
-    'and relative gains are compared. A claim is the ordering the paper prints in one cell for one metric ("HGRL '
+    "(`data/results/tables/`). The absolute values differ (their ratios per metric: docs/results.md), so only "
+    "orderings and relative gains are compared. A claim is the ordering the paper prints in one cell for one metric "
+    '("HGRL '
     '< TL": its HGRL figure below its TL figure; "HGRL > Wang" where it prints HGRL above): Tables 3 and 4, HGRL '
     "against every model the paper prints in that cell; Table 6, the paper's ranking of the ablation variants per"
     " metric as its adjacent pairs (best < second < ...), which all hold exactly when the ranking does. The "
