@@ -25,6 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from hgrl.cli.scaleout import read_times
 from hgrl.methods import LABELS
 from hgrl.stats import iqm
 
@@ -48,8 +49,7 @@ class Data:
     @functools.cached_property
     def stage_seconds(self) -> dict[str, float]:
         """Each stage's seconds in its latest line of data/stage_times.tsv."""
-        times = pd.read_csv(self.root / "data/stage_times.tsv", sep="\t")
-        return {s: float(t) for s, t in zip(times["stage"], times["seconds"], strict=True)}
+        return read_times(self.root / "data/stage_times.tsv")
 
     def table(self, name: str) -> pd.DataFrame:
         return pd.read_csv(self.root / f"data/results/tables/{name}.csv")
@@ -125,10 +125,6 @@ def stages(d: Data, group: str | None = None) -> str:
 def trainings(d: Data) -> str:
     times = {s: t for s, t in _group(d, None).items() if s.startswith("train_")}
     return f"{len(times)} training stages {clock(sum(times.values()))}"
-
-
-def stage_time(d: Data, stage: str) -> str:
-    return clock(d.stage_seconds[stage])
 
 
 VERDICTS = ("holds", "does not hold", "undecided", "not comparable")
@@ -298,13 +294,6 @@ def order_planner(d: Data) -> str:
         f"faster than the resolver in {faster} of its {len(episodes)} episodes, by {span(full)} per cell "
         f"at p 1.0 and {span(part, pct=True)} at p 0.7 (the IQM of the paired differences)"
     )
-
-
-def headline_row(d: Data, model: str, table: str = "table3", penetration: float = 0.7) -> str:
-    """A row's travel time at I p 0.7 / II p 0.7 as docs/results.md's headline table prints it."""
-    t = d.table(table)
-    r = t[(t["model"] == model) & (t["penetration"] == penetration)].iloc[0]
-    return " | ".join(f"{r[c]:.1f}" for c in t.columns if c.endswith("_travel_time_s"))
 
 
 # docs/results.md's headline: (table, penetration, demand) per column, and its rows.
@@ -1422,7 +1411,6 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "table.headline": headline_table,
     "study.stages": stages,
     "study.trainings": trainings,
-    "study.tables_time": functools.partial(stage_time, stage="tables"),
     "robustness.stages": functools.partial(stages, group="robustness"),
     "network.stages": functools.partial(stages, group="network"),
     "card.paper_counts": paper_counts,

@@ -24,7 +24,7 @@ import time
 from datetime import UTC, datetime
 from pathlib import Path
 
-from hgrl.cli.scaleout import stage_log_name
+from hgrl.cli.scaleout import read_times, stage_log_name
 from pipeline.first_look import stages_run
 
 TIMES = Path("data/stage_times.tsv")
@@ -60,14 +60,7 @@ def repro(stage: str, force: bool = False) -> tuple[int, bool, str]:
 
 def committed_times(path: Path = TIMES) -> dict[str, float]:
     """Each stage's seconds in its latest line of data/stage_times.tsv (none where it has no line)."""
-    if not path.exists():
-        return {}
-    times = {}
-    for line in path.read_text().splitlines()[1:]:
-        fields = line.split("\t")
-        if len(fields) >= 4:
-            times[fields[0]] = float(fields[3])
-    return times
+    return read_times(path) if path.exists() else {}
 
 
 def _clock(seconds: float) -> str:
