@@ -73,13 +73,14 @@ def stage_env() -> dict[str, str]:
 
 def build_project(dest: Path, root: Path = ROOT, env: dict[str, str] | None = None) -> Path:
     """A fresh git + DVC repository at `dest` (absent or empty) with the pipeline, code and params of `root`
-    (the default study and its robustness group; the network study's group, a study of its own, is left out)."""
+    (the default study and its robustness group; the network study's and the cap study's groups, studies of
+    their own, are left out)."""
     dest = Path(dest)
     if dest.exists() and (not dest.is_dir() or any(dest.iterdir())):
         raise ProjectError(f"--out {dest}: exists and is not an empty folder; give a new one")
     env = env or stage_env()
     dest.mkdir(parents=True, exist_ok=True)
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "dvc.lock", "network-study")
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "dvc.lock", "network-study", "cap-study")
     for name in COPIED_DIRS:
         shutil.copytree(root / name, dest / name, ignore=ignore)
     for name in COPIED_FILES:

@@ -177,8 +177,8 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
 
 def test_every_stage_lists_exactly_the_code_it_imports():
     graph = import_graph()
-    # the study, its robustness group, its network group
-    files = (ROOT / "dvc.yaml", ROOT / "pipeline/robustness-study/dvc.yaml", ROOT / "pipeline/network-study/dvc.yaml")
+    # the study and its stage groups
+    files = (ROOT / "dvc.yaml", *sorted(ROOT.glob("pipeline/*/dvc.yaml")))
     stages = {name: st for f in files for name, st in yaml.safe_load(f.read_text())["stages"].items()}
     assert any(name.startswith("robustness_") for name in stages) and "record" in stages
     for name, st in stages.items():
