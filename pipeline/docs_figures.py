@@ -32,7 +32,15 @@ from hgrl.stats import iqm
 ROOT = Path(__file__).resolve().parent.parent
 PAGES = ("README.md", "docs/*.md")
 MARK = re.compile(r"<!-- fig (?P<name>\S+) -->(?P<text>.*?)<!-- /fig -->", re.DOTALL)
-GROUPS = {"robustness": "pipeline/robustness-study/dvc.yaml", "network": "pipeline/network-study/dvc.yaml"}
+GROUPS = {
+    "robustness": "pipeline/robustness-study/dvc.yaml",
+    "network": "pipeline/network-study/dvc.yaml",
+    "yan": "pipeline/yan-study/dvc.yaml",
+    "cap": "pipeline/cap-study/dvc.yaml",
+}
+# The stage groups whose rows sit beside the default graph's at its cells (pipeline/beyond.py): their
+# per-episode rows data/<group>/eval/*.csv, their tables data/results/<group>/<intersection>/<intersection>.csv.
+ROW_GROUPS = ("yan-study",)
 SEEDS = ["seed"]
 
 
@@ -52,15 +60,26 @@ class Data:
         return read_times(self.root / "data/stage_times.tsv")
 
     def table(self, name: str) -> pd.DataFrame:
-        return pd.read_csv(self.root / f"data/results/tables/{name}.csv")
+        """A table of data/results/tables; Tables 3 and 4 (and their `_vs_resolver` parts) with the rows of
+        the groups beside them (ROW_GROUPS: their own rows, not the default graph's they repeat)."""
+        t = pd.read_csv(self.root / f"data/results/tables/{name}.csv")
+        main, _, part = name.partition("_")
+        if main not in ("table3", "table4"):
+            return t
+        x = "I" if main == "table3" else "II"
+        files = [self.root / f"data/results/{g}/{x}/{x}{'_' + part if part else ''}.csv" for g in ROW_GROUPS]
+        extra = [e[~e["model"].isin(t["model"])] for e in (pd.read_csv(f) for f in files if f.is_file())]
+        return pd.concat([t, *extra], ignore_index=True)
 
     def rows(self, cell: str) -> pd.DataFrame:
         return pd.read_csv(self.root / f"data/eval/{cell}.csv")
 
     @functools.cached_property
     def episodes(self) -> pd.DataFrame:
-        """Every per-episode row of data/eval/*.csv."""
-        return pd.concat([pd.read_csv(f) for f in sorted((self.root / "data/eval").glob("*.csv"))], ignore_index=True)
+        """Every per-episode row of the default graph (data/eval/*.csv) and of the groups beside it (ROW_GROUPS)."""
+        files = sorted((self.root / "data/eval").glob("*.csv"))
+        files += [f for g in ROW_GROUPS for f in sorted((self.root / f"data/{g}/eval").glob("*.csv"))]
+        return pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
 
     @functools.cached_property
     def network(self) -> pd.DataFrame:
@@ -715,6 +734,40 @@ NETWORK_COLUMNS = (
     "Wang (trained on the network)",
     "HGRL (trained on the network)",
 )
+
+
+CAP_COLUMNS = {
+    "run": "run (seed 0)",
+    "updates": "updates",
+    "today_cap": "today's cap",
+    "plateau_first_held": "plateau test first held",
+    "greedy_cap": "greedy cap",
+    "greedy_tt_at_today_cap_s": "greedy travel time at today's cap [s]",
+    "greedy_tt_at_greedy_cap_s": "at the greedy cap",
+    "greedy_tt_at_end_s": "at the end",
+}
+
+
+def cap_table(d: Data) -> str:
+    """The cap study's table, data/results/cap-study/caps.csv: per run where the plateau test first held,
+    where its greedy travel time stopped improving beyond its interval, and that travel time there."""
+    t = pd.read_csv(d.root / "data/results/cap-study/caps.csv")
+    lines = ["", "", "| " + " | ".join(CAP_COLUMNS.values()) + " |", "|---" * len(CAP_COLUMNS) + "|"]
+    for _, r in t.iterrows():
+        cells = []
+        for k in CAP_COLUMNS:
+            v = r[k]
+            cells.append(
+                "never"
+                if k == "plateau_first_held" and pd.isna(v)
+                else f"{v:.1f}"
+                if k.endswith("_s")
+                else f"{v:.0f}"
+                if isinstance(v, float)
+                else str(v)
+            )
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def network_table(d: Data) -> str:
@@ -1413,6 +1466,7 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "study.trainings": trainings,
     "robustness.stages": functools.partial(stages, group="robustness"),
     "network.stages": functools.partial(stages, group="network"),
+    "yan.stages": functools.partial(stages, group="yan"),
     "card.paper_counts": paper_counts,
     "card.tl_notl": tl_notl,
     "card.tl_notl_others": tl_notl_others,
@@ -1479,6 +1533,8 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "rows.yan_ppo_unfinished_II": functools.partial(unfinished_means, controller="yan_ppo", intersection="II"),
     "table.order_planner": order_planner_table,
     "network.table": network_table,
+    "cap.table": cap_table,
+    "cap.stages": functools.partial(stages, group="cap"),
     "network.evaluations": network_evaluations,
     "network.other_stages": functools.partial(
         stages_time, names=tuple(f"{GROUPS['network']}:network_{s}" for s in ("scenarios", "table", "record"))

@@ -60,7 +60,7 @@ def _scale_note(cfg: Config, logs: dict[str, pd.DataFrame]) -> str:
     return ""
 
 
-def _caption(cfg: Config, title: str, rows: pd.DataFrame, logs: dict[str, pd.DataFrame]) -> str:
+def caption(cfg: Config, title: str, rows: pd.DataFrame, logs: dict[str, pd.DataFrame]) -> str:
     seeds = ", ".join(str(s) for s in cfg.eval.seeds)
     note = _scale_note(cfg, logs)
     scale = {
@@ -287,7 +287,7 @@ def run_ends(cell: pd.DataFrame) -> dict[int, tuple[int, bool]]:
     return ends
 
 
-def _method_training_figures(folder: Path, curves: pd.DataFrame) -> list[Path]:
+def method_training_figures(folder: Path, curves: pd.DataFrame) -> list[Path]:
     """One figure per learned method, `training_<method>.png`: a row per cell it was trained at,
     its curves in the columns (mean agent reward; the policy's settling: entropy, or for DQN the
     share of greedy actions an update changed; the training episodes' travel time; their trips
@@ -373,7 +373,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
     for name, x, title, frame, effect in specs:
         _write_csv(out / "tables" / f"{name}.csv", frame)
         general, safety = _split_safety(frame)
-        text = _caption(cfg, title, rows, runs) + tables.to_markdown(general) + unfinished_note(frame)
+        text = caption(cfg, title, rows, runs) + tables.to_markdown(general) + unfinished_note(frame)
         if x is not None:
             text += order_note(rows, x)
         if safety is not None:
@@ -407,7 +407,7 @@ def build(cfg: Config, rows: pd.DataFrame, logs_dir: Path, out: Path, paper_dir:
         training = tables.training_curves(runs)
         _write_csv(out / "plots" / "training.csv", training)
         _training_figure(out / "figures" / "training.png", training)
-        _method_training_figures(out / "figures", training)
+        method_training_figures(out / "figures", training)
     logs: dict[str, list[pd.DataFrame]] = {}
     for method in (*a.methods, "hgrl") if a.methods else ():
         for seed in cfg.train.seeds:

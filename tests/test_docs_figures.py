@@ -66,14 +66,14 @@ OLD_TEXTS = [
         "card.wang_I",
         "holds at p 0.5 / 600, p 0.6 / 600, p 0.7 / 600, p 0.8 / 600, p 0.9 / 600 of 15 cells",
     ),  # "gone at 900, 1200"
-    ("study.stages", "122 stages, 8 h 43 min"),  # rounded up
+    ("study.stages", "118 stages, 8 h 8 min"),  # rounded up
     ("time:tables", "57 s"),  # an earlier run's line
     ("network.stages", "23 stages, 1 h 55 min"),
     ("time:pipeline/network-study/dvc.yaml:network_train@*", "33 min"),  # HGRL's network trainings, rounded up
     ("range:pipeline/network-study/dvc.yaml:network_[rzhw]*@grid-*", "5-6 min"),  # the grid's evaluations
     ("range:pipeline/robustness-study/dvc.yaml:robustness_evaluate@*", "149-242 s"),  # the fault-free stage's 149 s
     ("vs.order_planner_full", "1.0-4.2 s"),  # the order planner's gains at p 1.0
-    ("time:train_yan_ppo@I", "18 min"),  # rounded up
+    ("time:pipeline/yan-study/dvc.yaml:train_yan_ppo@I", "18 min"),  # rounded up
 ]
 
 

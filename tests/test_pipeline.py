@@ -53,7 +53,7 @@ def expected_stages(params: dict) -> set[str]:
     out = {"scenarios", "tables", "curves", "record"}
     for kind in ("train", "evaluate"):  # one stage per cell; its training seeds run inside it
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
-        out |= {f"{kind}_{m}@{x}" for m in ("yan", "yan_ppo", "team") for x in xs}
+        out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
         out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
         taught = params["hgrl_planner"]
@@ -77,6 +77,13 @@ def best_rates(params: dict) -> list[float]:
 
 
 ROBUSTNESS = "pipeline/robustness-study/dvc.yaml"  # the robustness study's stage group
+YAN = "pipeline/yan-study/dvc.yaml"  # the Yan study's: Yan (PPO) beside the default graph's rows
+
+
+def yan_stages(params: dict) -> set[str]:
+    xs = params["scenario"]["intersections"]
+    out = {f"{k}@{x}" for k in ("train_yan_ppo", "evaluate_yan_ppo", "yan_table") for x in xs}
+    return {f"{YAN}:{name}" for name in out}
 
 
 def robustness_stages(params: dict) -> set[str]:
@@ -94,7 +101,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     assert (
         len(listed)
         == len(set(listed))
-        == 4 + 2 * (2 * 12 + 2 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2 + 2 * 2 * 2
+        == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2 + 2 * 2 * 2
     )
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
@@ -114,10 +121,10 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
-    assert set(kinds) == every and len(every) == 28
+    assert set(kinds) == every and len(every) == 26
     # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
-    assert len(listed) == len(every) + 2 == 30
+    assert len(listed) == len(every) + 2 == 28
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
     assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.max_iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
@@ -168,13 +175,25 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     # the robustness study is not in the default run; its own target runs it on the same models
     assert f"{ROBUSTNESS}:robustness_table" in dvc(project, "status").stdout
     assert set(stages_run(dvc(project, "repro", ROBUSTNESS).stdout)) == robustness_stages(params)
+    # so is the Yan study: Yan (PPO) trained, evaluated and tabled beside the default graph's rows
+    assert set(stages_run(dvc(project, "repro", YAN).stdout)) == yan_stages(params)
+    beside = pd.read_csv(project / "data/results/yan-study/II/II.csv")
+    assert list(beside["model"]) == ["Resolver", "Wang", "HGRL", "Yan", "Yan (PPO)"]
+    default_rows = pd.read_csv(project / "data/results/tables/table4.csv").set_index("model")
+    for model in ("Resolver", "Wang", "HGRL", "Yan"):  # the default graph's own rows, read from its outputs
+        assert beside.set_index("model").loc[model, "d900_travel_time_s"] == pytest.approx(
+            default_rows.loc[model, "d900_travel_time_s"], abs=1e-3
+        )
+    paired = pd.read_csv(project / "data/results/yan-study/II/II_vs_resolver.csv")
+    assert list(paired["model"]) == ["Wang", "HGRL", "Yan", "Yan (PPO)"]
+    assert (project / "data/results/yan-study/II/training_yan_ppo.png").stat().st_size > 1000
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
         "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
         *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)", "Resolver (best order)"),
         *("Planner (order)", "HGRL (order)"),
-        *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan", "Yan (PPO)"),
+        *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
         "HGRL + team reward",
     ]
     assert list(table4["penetration"])[:2] == [0.5, 1.0]
@@ -190,12 +209,12 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
     assert list(effect["model"]) == [
         *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "HGRL (order)"),
-        *("Yan", "Yan (PPO)", "HGRL + team reward", "Planner", "Planner (order)"),
+        *("Yan", "HGRL + team reward", "Planner", "Planner (order)"),
     ]
     at_planner = effect[effect["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
     assert at_planner.drop("Planner").notna().all() and pd.isna(at_planner["Planner"])  # paired with the planner
     share = effect.set_index("model")["d900_resolver_diff_share"]
-    yans = ["Yan", "Yan (PPO)"]
+    yans = ["Yan"]
     assert share.drop(yans).between(0, 1).all() and share[yans].isna().all()  # Yan drives without the resolver
     # the scorecard: Table 4 at p 1.0 (the one rate here) and the lines beyond the paper; Tables 3 and 6 are
     # of Intersection I, not in this study
@@ -288,7 +307,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
-    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team") for s in (0,)}
+    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0,)}
     # one update per run at this scale; hgrl_planner's imitation update and its PPO update: steps 0 and 1
     assert names <= set(curves) and curves["step"] == 1
     taught = pd.read_csv(project / "data/logs/II-p1.0-hgrl_planner/s0.csv")
@@ -302,7 +321,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     hdv = {"II-p0.5-hgrl_hdv-s0"}
-    learned = ("hgrl", "wang", "yan", "yan_ppo", "drl", "hgrl_team", "hgrl_planner", "hgrl_order")
+    learned = ("hgrl", "wang", "yan", "drl", "hgrl_team", "hgrl_planner", "hgrl_order")
     assert runs == {f"II-p1.0-{m}-s0" for m in learned} | hdv
     assert "up to date" in dvc(project, "status").stdout
 
@@ -316,6 +335,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     run(project.parent, "git", "clone", "-q", str(project), str(fresh))
     assert stages_run(dvc(fresh, "repro", "--dry").stdout) == []
     assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS).stdout) == []
+    assert stages_run(dvc(fresh, "repro", "--dry", YAN).stdout) == []
     assert stages_run(dvc(fresh, "repro").stdout) == []
     # the recordings beside the committed traces, which stay as they are
     committed = (fresh / f"{name}.mcap").read_bytes()

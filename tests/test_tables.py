@@ -191,7 +191,7 @@ def test_training_curves_name_each_run_its_method_and_seed():
 def test_each_method_gets_a_training_figure_of_its_cells_with_where_each_run_ended(tmp_path):
     from matplotlib import image
 
-    from pipeline.tables import _method_training_figures, run_ends
+    from pipeline.tables import method_training_figures, run_ends
 
     def log(n: int, plateau_at: int | None, settle: str) -> pd.DataFrame:
         it = np.arange(1, n + 1)
@@ -214,7 +214,7 @@ def test_each_method_gets_a_training_figure_of_its_cells_with_where_each_run_end
     }
     curves = tables.training_curves(runs)
     assert run_ends(curves[curves["run"].str.startswith("I-p1.0-hgrl")]) == {0: (22, True), 1: (30, False)}
-    paths = _method_training_figures(tmp_path, curves)
+    paths = method_training_figures(tmp_path, curves)
     assert [p.name for p in paths] == ["training_hgrl.png", "training_wang.png"]
     hgrl, wang = (image.imread(p) for p in paths)
     assert hgrl.shape[0] > 1.5 * wang.shape[0]  # a row per cell: two for HGRL, one for Wang
