@@ -142,10 +142,10 @@ yan:                            # the Yan baseline: the original's policy gradie
   minibatches: 1                # one gradient step on the whole update batch (the original's n_gds = 1)
   collision_weight: 5.0         # reward per step = arrivals - this x collisions, centred and normalised
 team:                           # beyond the paper: the hgrl_team variant, HGRL trained with reward.w_team = w_team,
-  w_team: 1.0                   # at penetration 1.0 on every intersection (stages train_team, evaluate_team)
+  w_team: 1.0                   # at penetration 1.0 on every intersection (pipeline/variants-study: train_team, evaluate_team)
 hdv:                            # beyond the paper: the hgrl_hdv variant, HGRL trained with graph.hdv_nodes on,
-  intersection: I               # on every demand of this intersection at these penetrations (stages train_hdv,
-  penetrations: [0.5, 0.7]      # evaluate_hdv)
+  intersection: I               # on every demand of this intersection at these penetrations (pipeline/variants-study:
+  penetrations: [0.5, 0.7]      # train_hdv, evaluate_hdv)
 train:                          # the training runs of every learned cell
   seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
   min_updates: 20               # the plateau test (hgrl/learn/plateau.py) holds after this many updates at the

@@ -5,11 +5,13 @@ what each learned row changed against the resolver alone, paired by evaluation s
 (`hgrl.tables.vs_resolver`).
 
 `python -m pipeline.beyond --title T --rows <the group's CSVs> --reference-rows <the default
-graph's CSVs> --logs <every learned row's cell folder of training logs> --out OUT` writes
+graph's CSVs, or data/eval> [--references C ...] --logs <the learned rows' cell folders of
+training logs, or data/logs> --out OUT` writes
 OUT/<intersection>.csv, OUT/<intersection>_vs_resolver.csv, OUT/table.md, OUT/metrics.json
 (the group's rows' flat metrics, for `dvc metrics diff`) and OUT/training_<method>.png (the
-training curves of the group's learned rows, as the tables stage draws every method's). Every file is named, so that the
-group's stage depends on those cells only."""
+training curves of the group's learned rows, as the tables stage draws every method's). Named
+files keep a stage's dependencies to its cells; a folder (data/eval) serves a group whose cells
+the default graph may not have evaluated every reference at (the references are then absent)."""
 
 from __future__ import annotations
 
@@ -35,21 +37,24 @@ VS_RESOLVER_TEXT = (
 )
 
 
-def read_files(files: list[Path], option: str) -> pd.DataFrame:
-    """Per-episode rows of the named CSVs (each must exist)."""
-    missing = [str(f) for f in files if not f.is_file()]
+def read_files(paths: list[Path], option: str) -> pd.DataFrame:
+    """Per-episode rows of the named CSVs, or of every CSV of a named folder (each must exist)."""
+    missing = [str(f) for f in paths if not f.exists()]
     if missing:
         raise ConfigError(f"{option}: {', '.join(missing)} missing (run the stages that write them first)")
+    files = [f for p in paths for f in (sorted(p.glob("*.csv")) if p.is_dir() else [p])]
     return pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
 
 
 def read_log_folders(folders: list[Path]) -> dict[str, pd.DataFrame]:
-    """The training logs of the given cell folders (<cell>/s<seed>.csv), by run name."""
+    """The training logs by run name: of a cell folder (<cell>/s<seed>.csv), or of every cell folder
+    of a folder of them (data/logs)."""
     logs: dict[str, pd.DataFrame] = {}
     for folder in folders:
         if not folder.is_dir():
             raise ConfigError(f"--logs: {folder} is not a folder of training logs")
-        logs.update({f"{folder.name}-{f.stem}": pd.read_csv(f) for f in sorted(folder.glob("s*.csv"))})
+        cells = [folder] if any(folder.glob("s*.csv")) else sorted(p for p in folder.iterdir() if p.is_dir())
+        logs.update({f"{c.name}-{f.stem}": pd.read_csv(f) for c in cells for f in sorted(c.glob("s*.csv"))})
     return logs
 
 
@@ -91,8 +96,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m pipeline.beyond", description=__doc__)
     p.add_argument("--title", required=True)
     p.add_argument("--rows", type=Path, nargs="+", required=True, help="the group's per-episode CSVs")
-    p.add_argument("--reference-rows", type=Path, nargs="+", required=True, help="the default graph's CSVs")
-    p.add_argument("--logs", type=Path, nargs="*", default=[], help="every learned row's cell folder of logs")
+    p.add_argument(
+        "--reference-rows", type=Path, nargs="+", required=True, help="the default graph's CSVs (or their folder)"
+    )
+    p.add_argument("--references", nargs="*", default=None, help="only these controllers' reference rows")
+    p.add_argument(
+        "--logs", type=Path, nargs="*", default=[], help="the learned rows' log folders (cells, or data/logs)"
+    )
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--params", default="params.yaml")
     return p
@@ -105,6 +115,8 @@ def main(argv: list[str] | None = None) -> int:
         cfg = config.load(args.params)
         mine = read_files(args.rows, "--rows")
         references = read_files(args.reference_rows, "--reference-rows")
+        if args.references is not None:
+            references = references[references["controller"].isin(args.references)]
         build(cfg, args.title, mine, references, read_log_folders(args.logs), args.out)
 
     return run_stage("beyond", body)

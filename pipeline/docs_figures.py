@@ -37,10 +37,11 @@ GROUPS = {
     "network": "pipeline/network-study/dvc.yaml",
     "yan": "pipeline/yan-study/dvc.yaml",
     "cap": "pipeline/cap-study/dvc.yaml",
+    "variants": "pipeline/variants-study/dvc.yaml",
 }
 # The stage groups whose rows sit beside the default graph's at its cells (pipeline/beyond.py): their
-# per-episode rows data/<group>/eval/*.csv, their tables data/results/<group>/<intersection>/<intersection>.csv.
-ROW_GROUPS = ("yan-study",)
+# per-episode rows data/<group>/eval/*.csv, their tables data/results/<group>/<part>/<intersection>.csv.
+ROW_GROUPS = ("yan-study", "variants-study")
 SEEDS = ["seed"]
 
 
@@ -67,9 +68,13 @@ class Data:
         if main not in ("table3", "table4"):
             return t
         x = "I" if main == "table3" else "II"
-        files = [self.root / f"data/results/{g}/{x}/{x}{'_' + part if part else ''}.csv" for g in ROW_GROUPS]
-        extra = [e[~e["model"].isin(t["model"])] for e in (pd.read_csv(f) for f in files if f.is_file())]
-        return pd.concat([t, *extra], ignore_index=True)
+        name = f"{x}{'_' + part if part else ''}.csv"
+        files = [f for g in ROW_GROUPS for f in sorted((self.root / f"data/results/{g}").glob(f"*/{name}"))]
+        for f in files:  # a group's own rows: those whose (model, penetration) the table lacks
+            e = pd.read_csv(f)
+            have = pd.MultiIndex.from_frame(t[["model", "penetration"]])
+            t = pd.concat([t, e[~pd.MultiIndex.from_frame(e[["model", "penetration"]]).isin(have)]], ignore_index=True)
+        return t
 
     def rows(self, cell: str) -> pd.DataFrame:
         return pd.read_csv(self.root / f"data/eval/{cell}.csv")
@@ -1467,6 +1472,7 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "robustness.stages": functools.partial(stages, group="robustness"),
     "network.stages": functools.partial(stages, group="network"),
     "yan.stages": functools.partial(stages, group="yan"),
+    "variants.stages": functools.partial(stages, group="variants"),
     "card.paper_counts": paper_counts,
     "card.tl_notl": tl_notl,
     "card.tl_notl_others": tl_notl_others,

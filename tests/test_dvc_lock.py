@@ -22,6 +22,7 @@ TRAININGS = (
     "train_*",
     "pipeline/robustness-study/dvc.yaml:robustness_train@*",
     "pipeline/yan-study/dvc.yaml:train_yan_ppo@*",
+    "pipeline/variants-study/dvc.yaml:train_*",
     "pipeline/network-study/dvc.yaml:network_train@*",
     "pipeline/network-study/dvc.yaml:network_train_wang@*",
 )

@@ -53,9 +53,8 @@ def expected_stages(params: dict) -> set[str]:
     out = {"scenarios", "tables", "curves", "record"}
     for kind in ("train", "evaluate"):  # one stage per cell; its training seeds run inside it
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
-        out |= {f"{kind}_{m}@{x}" for m in ("yan", "team") for x in xs}
+        out |= {f"{kind}_yan@{x}" for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
-        out |= {f"{kind}_hdv@{p}" for p in params["hdv"]["penetrations"]}
         taught = params["hgrl_planner"]
         out |= {f"{kind}_hgrl_planner@{x}-{p}" for x in taught["intersections"] for p in taught["penetrations"]}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
@@ -80,6 +79,16 @@ ROBUSTNESS = "pipeline/robustness-study/dvc.yaml"  # the robustness study's stag
 YAN = "pipeline/yan-study/dvc.yaml"  # the Yan study's: Yan (PPO) beside the default graph's rows
 
 
+VARIANTS = "pipeline/variants-study/dvc.yaml"  # HGRL + team reward, HGRL + HDV nodes
+
+
+def variants_stages(params: dict) -> set[str]:
+    xs, hdv = params["scenario"]["intersections"], params["hdv"]["penetrations"]
+    out = {f"{k}@{x}" for k in ("train_team", "evaluate_team", "team_table") for x in xs}
+    out |= {f"{k}@{p}" for k in ("train_hdv", "evaluate_hdv", "hdv_table") for p in hdv}
+    return {f"{VARIANTS}:{name}" for name in out}
+
+
 def yan_stages(params: dict) -> set[str]:
     xs = params["scenario"]["intersections"]
     out = {f"{k}@{x}" for k in ("train_yan_ppo", "evaluate_yan_ppo", "yan_table") for x in xs}
@@ -98,11 +107,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert (
-        len(listed)
-        == len(set(listed))
-        == 4 + 2 * (2 * 12 + 2 + 2 + 5 + 2 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2 + 2 * 2 * 2
-    )
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 5 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2 + 2 * 2 * 2
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -121,10 +126,10 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
-    assert set(kinds) == every and len(every) == 26
+    assert set(kinds) == every and len(every) == 22
     # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
-    assert len(listed) == len(every) + 2 == 28
+    assert len(listed) == len(every) + 2 == 24
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
     assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.max_iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
@@ -184,19 +189,22 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
         assert beside.set_index("model").loc[model, "d900_travel_time_s"] == pytest.approx(
             default_rows.loc[model, "d900_travel_time_s"], abs=1e-3
         )
+    assert set(stages_run(dvc(project, "repro", VARIANTS).stdout)) == variants_stages(params)
+    team = pd.read_csv(project / "data/results/variants-study/team-II/II.csv")
+    assert list(team["model"]) == ["Resolver", "Wang", "HGRL", "HGRL + team reward"]
+    hdv = pd.read_csv(project / "data/results/variants-study/hdv-0.5/II.csv")  # no default row at p 0.5 here
+    assert list(hdv["model"]) == ["HGRL + HDV nodes"] and list(hdv["penetration"]) == [0.5]
     paired = pd.read_csv(project / "data/results/yan-study/II/II_vs_resolver.csv")
     assert list(paired["model"]) == ["Wang", "HGRL", "Yan", "Yan (PPO)"]
     assert (project / "data/results/yan-study/II/training_yan_ppo.png").stat().st_size > 1000
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
-        "HGRL + HDV nodes",  # at its own rate, 0.5, before the rows at 1.0
         *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)", "Resolver (best order)"),
         *("Planner (order)", "HGRL (order)"),
         *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
-        "HGRL + team reward",
     ]
-    assert list(table4["penetration"])[:2] == [0.5, 1.0]
+    assert set(table4["penetration"]) == {1.0}
     assert table4["d900_depart_delay_s"].ge(0).all() and table4["d900_n_unfinished"].ge(0).all()
     assert table4["d900_travel_time_s"].gt(0).all()
     assert (table4["d900_travel_time_s_lo"] <= table4["d900_travel_time_s"]).all()
@@ -208,8 +216,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert f"p 1: `{chosen['order']}`" in md  # the chosen order under the table
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
     assert list(effect["model"]) == [
-        *("Wang", "HGRL", "HGRL + HDV nodes", "HGRL (planner-taught)", "HGRL (order)"),
-        *("Yan", "HGRL + team reward", "Planner", "Planner (order)"),
+        *("Wang", "HGRL", "HGRL (planner-taught)", "HGRL (order)"),
+        *("Yan", "Planner", "Planner (order)"),
     ]
     at_planner = effect[effect["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
     assert at_planner.drop("Planner").notna().all() and pd.isna(at_planner["Planner"])  # paired with the planner
@@ -307,7 +315,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert plot["content"]["facet"]["column"]["field"] == "demand"  # one panel per demand
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
-    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl", "hgrl_team") for s in (0,)}
+    names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl") for s in (0,)}
     # one update per run at this scale; hgrl_planner's imitation update and its PPO update: steps 0 and 1
     assert names <= set(curves) and curves["step"] == 1
     taught = pd.read_csv(project / "data/logs/II-p1.0-hgrl_planner/s0.csv")
@@ -320,9 +328,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert "data/results/curves/plots/metrics/II-p1.0-hgrl-s0/reward.tsv" in plots
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
-    hdv = {"II-p0.5-hgrl_hdv-s0"}
-    learned = ("hgrl", "wang", "yan", "drl", "hgrl_team", "hgrl_planner", "hgrl_order")
-    assert runs == {f"II-p1.0-{m}-s0" for m in learned} | hdv
+    learned = ("hgrl", "wang", "yan", "drl", "hgrl_planner", "hgrl_order")
+    assert runs == {f"II-p1.0-{m}-s0" for m in learned}
     assert "up to date" in dvc(project, "status").stdout
 
     # A fresh clone (no DVC cache, no training state) re-runs nothing: every output is in git, the
@@ -336,6 +343,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert stages_run(dvc(fresh, "repro", "--dry").stdout) == []
     assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS).stdout) == []
     assert stages_run(dvc(fresh, "repro", "--dry", YAN).stdout) == []
+    assert stages_run(dvc(fresh, "repro", "--dry", VARIANTS).stdout) == []
     assert stages_run(dvc(fresh, "repro").stdout) == []
     # the recordings beside the committed traces, which stay as they are
     committed = (fresh / f"{name}.mcap").read_bytes()
@@ -352,7 +360,8 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     write_params(project, {"reward": {"w_v": 0.5}})
     dry = set(stages_run(dvc(project, "repro", "--dry").stdout))
     assert "scenarios" not in dry
-    assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl", "train_team@II"} <= dry
+    assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl"} <= dry
+    assert f"{VARIANTS}:train_team@II" in set(stages_run(dvc(project, "repro", "--dry", VARIANTS).stdout))
     diff = dvc(project, "params", "diff").stdout
     assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
 
