@@ -232,7 +232,7 @@ planner:                        # beyond the paper: the lookahead planner over t
                                 # back in turn (a Stop for its agents) while a conflicting movement has CAVs waiting
   waiting_m: 30.0               # branch only where a conflicting movement has a CAV within this of its line [m]
   movements: null               # per intersection, the movements it may hold back, e.g. {I: [N-S, S-S]}; null: all
-  penetrations: [1.0, 0.7]      # its evaluate_planner stages: these rates on every intersection of `scenario`
+  penetrations: [1.0, 0.7]      # its evaluate_planner stages (pipeline/order-study): these rates on every intersection of `scenario`
 order_planner:                  # beyond the paper: the order planner (controller order_planner, row Planner (order)), a
                                 # clairvoyant reference: it searches the passing order of the platoons in view by
                                 # branch and bound over a crossing-time model and checks the best orders in the lookahead

@@ -19,8 +19,9 @@ lines beyond it), from each line's two-sided bootstrap p-value (its own draw of 
 replicates, so that the smallest p-value a line can have, 2 / (replicates + 1), is below what
 the correction asks of it). Lines beyond the paper (no paper figure): HGRL below the resolver
 alone and below NoTL on the other junction type, in every cell
-the paper prints HGRL in; and in every cell our rows have the planner in (a clairvoyant
-reference), the planner below the resolver alone, HGRL below the planner, and HGRL taught by the
+the paper prints HGRL in; and, the order study's own lines (`group_scorecard`, a Holm family of
+their own), in every cell its rows have the planner in (a clairvoyant reference), the planner
+below the resolver alone, HGRL below the planner, and HGRL taught by the
 planner (`hgrl_planner`) below the resolver alone and below the planner where its rows exist;
 the order planner below the resolver alone, below the resolver under the best order rule and below
 the planner, and HGRL below the order planner; HGRL (order) below the resolver alone, the best order
@@ -451,11 +452,11 @@ def score(claim: Claim, cells: Cells) -> dict | None:
 
 
 def scorecard(paper: pd.DataFrame, rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
-    """Every claim (the paper's and the lines beyond it, `claims`, then the planner's lines,
-    `planner_claims`) scored on our per-episode rows, and how many claims of the paper could not
-    be scored (a cell not in our rows)."""
+    """Every claim (the paper's and the lines beyond it, `claims`) scored on our per-episode rows,
+    and how many claims of the paper could not be scored (a cell not in our rows). The planners'
+    lines are the order study's (`group_scorecard`)."""
     lines, missing, cells = [], 0, Cells(rows)
-    for claim in (*claims(paper), *planner_claims(rows)):
+    for claim in claims(paper):
         line = score(claim, cells)
         if line is None:
             missing += claim.source != "beyond"
@@ -473,10 +474,14 @@ SECTIONS = {
     "table3": "Table 3: HGRL against each model the paper prints, Intersection I",
     "table4": "Table 4: HGRL against each model the paper prints, Intersection II, 900 veh/h",
     "table6": "Table 6: the ablation ranking per metric as adjacent pairs, Intersection I, 900 veh/h, p 1.0",
-    "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction; the "
-    "planner (a clairvoyant reference) against the resolver alone, HGRL against the planner, HGRL taught by "
-    "the planner against both; the order planner against the resolver, the best order rule and the planner, "
-    "HGRL against the order planner, HGRL (order) against the resolver, the best order rule and both planners",
+    "beyond": "Beyond the paper: HGRL against the resolver alone and NoTL on the all-way stop junction",
+}
+# The order study's lines (pipeline/order-study, `group_scorecard`): one section of their own.
+PLANNER_SECTIONS = {
+    "beyond": "The planners and the learned orders: the planner (a clairvoyant reference) against the resolver "
+    "alone, HGRL against the planner, HGRL taught by the planner against both; the order planner against the "
+    "resolver, the best order rule and the planner, HGRL against the order planner, HGRL (order) against the "
+    "resolver, the best order rule and both planners",
 }
 
 
@@ -517,35 +522,56 @@ METHOD = (
     "adjusted value is at most 0.05. Beyond the paper (no "
     "paper figure; the claim is the first row"
     " below the second): HGRL against the resolver alone (every CAV Go, the same conflict resolver) and against "
-    "NoTL on the `allway_stop` junction, in every cell the paper prints HGRL in; and in every cell of Tables 3 "
-    "and 4 the planner was evaluated in (`evaluate_planner`), the planner (the resolver with a lookahead that "
-    "knows the future arrivals: a clairvoyant reference, not a deployable controller) against the resolver alone "
-    "(Planner < Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the planner (imitation "
-    "of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, and the order "
-    "planner (its search over the passing order of the platoons in view, also clairvoyant) against the resolver "
-    "alone, the resolver under the best order rule (Planner (order) < Resolver (best order)) and the planner, "
-    "and HGRL against it, and HGRL (order) (HGRL's network choosing each agent's priority level in the resolver's "
-    "order) against the resolver alone, the best order rule and both planners, where both rows exist. "
+    "NoTL on the `allway_stop` junction, in every cell the paper prints HGRL in (the order study's lines on the "
+    "planners and learned orders: `data/results/order-study/scorecard.md`). Note: why a row is not comparable.\n"
+)
+PLANNER_METHOD = (
+    "Scored as the reproduction scorecard's lines beyond the paper (`data/results/scorecard.md`: IQM [95 % "
+    "interval], the relative gain with the interval of a paired bootstrap, the verdict on the interval of the "
+    "difference, Holm's correction over this family of lines), on the order study's rows beside the default "
+    "graph's: in every cell of Tables 3 and 4 the planner was evaluated in, the planner (the resolver with a "
+    "lookahead that knows the future arrivals: a clairvoyant reference, not a deployable controller) against "
+    "the resolver alone (Planner < Resolver), HGRL against the planner (HGRL < Planner), and HGRL taught by the "
+    "planner (imitation of its decisions, then PPO; `hgrl_planner`) against the resolver alone and the planner, "
+    "and the order planner (its search over the passing order of the platoons in view, also clairvoyant) against "
+    "the resolver alone, the resolver under the best order rule (Planner (order) < Resolver (best order)) and the "
+    "planner, and HGRL against it, and HGRL (order) (HGRL's network choosing each agent's priority level in the "
+    "resolver's order) against the resolver alone, the best order rule and both planners, where both rows exist. "
     "Note: why a row is not comparable.\n"
 )
 
 
-def to_markdown(card: pd.DataFrame, missing: int, caption: str) -> str:
+def group_scorecard(rows: pd.DataFrame) -> pd.DataFrame:
+    """The order study's lines (`planner_claims`) scored on its rows beside the default graph's,
+    Holm's correction over them alone."""
+    cells = Cells(rows)
+    lines = [line for claim in planner_claims(rows) if (line := score(claim, cells)) is not None]
+    return with_holm(pd.DataFrame(lines))
+
+
+def to_markdown(card: pd.DataFrame, missing: int, caption: str, group: bool = False) -> str:
     """The scorecard as Markdown: the counts first (the paper's claims, then the lines beyond it),
-    how it is scored, then one block per table; cells 'IQM [95 % interval]', gains in %."""
+    how it is scored, then one block per table; cells 'IQM [95 % interval]', gains in %. With
+    `group`, the order study's lines (`group_scorecard`) alone."""
     paper = card[card["source"] != "beyond"] if len(card) else card
     beyond = card[card["source"] == "beyond"] if len(card) else card
-    text = [
-        "# Reproduction scorecard\n",
-        f"**The paper's claims: {_count_text(counts(paper))}** ({len(paper)} claims"
-        + (f"; {missing} not scored: their cells are not in this study" if missing else "")
-        + f"); after Holm's correction over the comparable claims: {_count_text(counts(paper, 'verdict_holm'))}. "
-        f"Beyond the paper: {_count_text(counts(beyond))} ({len(beyond)} lines); after Holm's correction: "
-        f"{_count_text(counts(beyond, 'verdict_holm'))}.\n",
-        caption,
-        METHOD,
-    ]
-    for source, title in SECTIONS.items():
+    if group:
+        head = [
+            "# The order study's scorecard lines\n",
+            f"**{_count_text(counts(beyond))}** ({len(beyond)} lines); after Holm's correction: "
+            f"{_count_text(counts(beyond, 'verdict_holm'))}.\n",
+        ]
+    else:
+        head = [
+            "# Reproduction scorecard\n",
+            f"**The paper's claims: {_count_text(counts(paper))}** ({len(paper)} claims"
+            + (f"; {missing} not scored: their cells are not in this study" if missing else "")
+            + f"); after Holm's correction over the comparable claims: {_count_text(counts(paper, 'verdict_holm'))}. "
+            f"Beyond the paper: {_count_text(counts(beyond))} ({len(beyond)} lines); after Holm's correction: "
+            f"{_count_text(counts(beyond, 'verdict_holm'))}.\n",
+        ]
+    text = [*head, caption, PLANNER_METHOD if group else METHOD]
+    for source, title in (PLANNER_SECTIONS if group else SECTIONS).items():
         part = card[card["source"] == source] if len(card) else card
         if part.empty:
             continue

@@ -9,7 +9,8 @@ graph's CSVs, or data/eval> [--references C ...] --logs <the learned rows' cell 
 training logs, or data/logs> --out OUT` writes
 OUT/<intersection>.csv, OUT/<intersection>_vs_resolver.csv, OUT/table.md, OUT/metrics.json
 (the group's rows' flat metrics, for `dvc metrics diff`) and OUT/training_<method>.png (the
-training curves of the group's learned rows, as the tables stage draws every method's). Named
+training curves of the group's learned rows, as the tables stage draws every method's); with
+--scorecard, OUT/scorecard.csv and OUT/scorecard.md (the order study's lines). Named
 files keep a stage's dependencies to its cells; a folder (data/eval) serves a group whose cells
 the default graph may not have evaluated every reference at (the references are then absent)."""
 
@@ -22,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from hgrl import config, tables
+from hgrl import config, scorecard, tables
 from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.methods import LEARNED
@@ -59,10 +60,17 @@ def read_log_folders(folders: list[Path]) -> dict[str, pd.DataFrame]:
 
 
 def build(
-    cfg: Config, title: str, mine: pd.DataFrame, references: pd.DataFrame, logs: dict[str, pd.DataFrame], out: Path
+    cfg: Config,
+    title: str,
+    mine: pd.DataFrame,
+    references: pd.DataFrame,
+    logs: dict[str, pd.DataFrame],
+    out: Path,
+    card: bool = False,
 ) -> None:
     """The group's tables: at each intersection its rows have, its rows and the references' at the
-    same penetrations and demands."""
+    same penetrations and demands; with `card`, the order study's scorecard lines on them
+    (`hgrl.scorecard.group_scorecard`)."""
     cells = mine[["intersection", "penetration"]].drop_duplicates()
     refs = references.merge(cells, on=["intersection", "penetration"])
     rows = pd.concat([mine, refs], ignore_index=True)
@@ -78,6 +86,17 @@ def build(
             _write(out / f"{x}_vs_resolver.csv", lambda tmp, f=effect: f.to_csv(tmp, index=False, float_format="%.4f"))
             text += VS_RESOLVER_TEXT + tables.to_markdown(effect, digits=2)
     _write(out / "table.md", lambda tmp: Path(tmp).write_text(text))
+    if card:
+        lines = scorecard.group_scorecard(rows)
+        _write(out / "scorecard.csv", lambda tmp: lines.to_csv(tmp, index=False, float_format="%.4f"))
+        note = (
+            f"Training runs: seeds {', '.join(str(s) for s in cfg.train.seeds)}; evaluation seeds "
+            f"{', '.join(str(s) for s in cfg.eval.seeds)}; {len(rows)} episodes in all. Every line is also in "
+            f"`{out / 'scorecard.csv'}`.\n"
+        )
+        md = scorecard.to_markdown(lines, 0, note, group=True)
+        _write(out / "scorecard.md", lambda tmp: Path(tmp).write_text(md))
+        print(f"scorecard: {scorecard.counts(lines)} ({len(lines)} lines)", flush=True)
     learned = set(mine["controller"]) & set(LEARNED)
     if learned and logs:
         curves = tables.training_curves(logs)
@@ -103,6 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--logs", type=Path, nargs="*", default=[], help="the learned rows' log folders (cells, or data/logs)"
     )
+    p.add_argument("--scorecard", action="store_true", help="the order study's scorecard lines too")
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--params", default="params.yaml")
     return p
@@ -117,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
         references = read_files(args.reference_rows, "--reference-rows")
         if args.references is not None:
             references = references[references["controller"].isin(args.references)]
-        build(cfg, args.title, mine, references, read_log_folders(args.logs), args.out)
+        build(cfg, args.title, mine, references, read_log_folders(args.logs), args.out, args.scorecard)
 
     return run_stage("beyond", body)
 

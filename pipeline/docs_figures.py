@@ -38,10 +38,11 @@ GROUPS = {
     "yan": "pipeline/yan-study/dvc.yaml",
     "cap": "pipeline/cap-study/dvc.yaml",
     "variants": "pipeline/variants-study/dvc.yaml",
+    "order": "pipeline/order-study/dvc.yaml",
 }
 # The stage groups whose rows sit beside the default graph's at its cells (pipeline/beyond.py): their
-# per-episode rows data/<group>/eval/*.csv, their tables data/results/<group>/<part>/<intersection>.csv.
-ROW_GROUPS = ("yan-study", "variants-study")
+# per-episode rows data/<group>/eval/*.csv, their tables data/results/<group>/[<part>/]<intersection>.csv.
+ROW_GROUPS = ("yan-study", "variants-study", "order-study")
 SEEDS = ["seed"]
 
 
@@ -53,7 +54,11 @@ class Data:
 
     @functools.cached_property
     def card(self) -> pd.DataFrame:
-        return pd.read_csv(self.root / "data/results/scorecard.csv")
+        """The scorecard's lines, data/results/scorecard.csv, and those of the groups beside it (their own
+        Holm family each)."""
+        files = [self.root / "data/results/scorecard.csv"]
+        files += [f for g in ROW_GROUPS if (f := self.root / f"data/results/{g}/scorecard.csv").is_file()]
+        return pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
 
     @functools.cached_property
     def stage_seconds(self) -> dict[str, float]:
@@ -69,7 +74,12 @@ class Data:
             return t
         x = "I" if main == "table3" else "II"
         name = f"{x}{'_' + part if part else ''}.csv"
-        files = [f for g in ROW_GROUPS for f in sorted((self.root / f"data/results/{g}").glob(f"*/{name}"))]
+        files = [
+            f
+            for g in ROW_GROUPS
+            for pattern in (name, f"*/{name}")
+            for f in sorted((self.root / f"data/results/{g}").glob(pattern))
+        ]
         for f in files:  # a group's own rows: those whose (model, penetration) the table lacks
             e = pd.read_csv(f)
             have = pd.MultiIndex.from_frame(t[["model", "penetration"]])
@@ -77,7 +87,11 @@ class Data:
         return t
 
     def rows(self, cell: str) -> pd.DataFrame:
-        return pd.read_csv(self.root / f"data/eval/{cell}.csv")
+        """A cell's per-episode rows, from data/eval or a group's beside it (ROW_GROUPS)."""
+        for folder in ("data/eval", *(f"data/{g}/eval" for g in ROW_GROUPS)):
+            if (f := self.root / folder / f"{cell}.csv").is_file():
+                return pd.read_csv(f)
+        raise FileNotFoundError(f"no per-episode rows of {cell} in data/eval or data/<group>/eval")
 
     @functools.cached_property
     def episodes(self) -> pd.DataFrame:
@@ -294,7 +308,8 @@ def findings(d: Data) -> str:
 def order_planner(d: Data) -> str:
     """The order planner against the resolver, episode by episode on the same seeds (travel time)."""
     gains, cells = [], []
-    for path in sorted((d.root / "data/eval").glob("*-order_planner.csv")):
+    folders = ("data/eval", *(f"data/{g}/eval" for g in ROW_GROUPS))
+    for path in sorted(f for folder in folders for f in (d.root / folder).glob("*-order_planner.csv")):
         cell = path.stem.removesuffix("-order_planner")
         planner, resolver = d.rows(f"{cell}-order_planner"), d.rows(f"{cell}-resolver")
         keys = ["demand_vph", "seed"]
@@ -773,6 +788,26 @@ def cap_table(d: Data) -> str:
             )
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def _cap_run(d: Data, run: str) -> tuple[pd.DataFrame, pd.DataFrame, pd.Series]:
+    folder = d.root / "data/cap-study" / run
+    caps = pd.read_csv(d.root / "data/results/cap-study/caps.csv").set_index("run")
+    return pd.read_csv(folder / "log.csv"), pd.read_csv(folder / "probes.csv"), caps.loc[run]
+
+
+def cap_greedy_after(d: Data, run: str) -> str:
+    """A cap-study run's greedy travel time over the probes from its greedy cap on: `58.5-69.4 s`."""
+    _, probes, row = _cap_run(d, run)
+    means = probes.groupby("update")["travel_time_s"].mean()
+    return _span(means[means.index >= row["greedy_cap"]], " s", "{:.1f}")
+
+
+def cap_window_change(d: Data, run: str, column: str, digits: int = 1) -> str:
+    """A cap-study run's log column, the mean of its first 20 updates and of its last 20: `-27.7 to -18.0`."""
+    log, _, _ = _cap_run(d, run)
+    v = log[column]
+    return f"{v.iloc[:20].mean():.{digits}f} to {v.iloc[-20:].mean():.{digits}f}"
 
 
 def network_table(d: Data) -> str:
@@ -1340,7 +1375,8 @@ def table_rates(d: Data, model: str, table: str = "table3", descending: bool = F
 
 def train_logs(d: Data, runs: tuple[str, ...]) -> list[pd.DataFrame]:
     """The training logs of the cells' runs (`I-p1.0-hgrl_order`), cell then seed order."""
-    return [pd.read_csv(f) for run in runs for f in sorted((d.root / "data/logs" / run).glob("s*.csv"))]
+    folders = [d.root / "data/logs", *(d.root / f"data/{g}/logs" for g in ROW_GROUPS)]
+    return [pd.read_csv(f) for run in runs for folder in folders for f in sorted((folder / run).glob("s*.csv"))]
 
 
 def log_window(d: Data, runs: tuple[str, ...], column: str, n: int = 10, kind: str = "span") -> str:
@@ -1473,6 +1509,7 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "network.stages": functools.partial(stages, group="network"),
     "yan.stages": functools.partial(stages, group="yan"),
     "variants.stages": functools.partial(stages, group="variants"),
+    "order.stages": functools.partial(stages, group="order"),
     "card.paper_counts": paper_counts,
     "card.tl_notl": tl_notl,
     "card.tl_notl_others": tl_notl_others,
@@ -1540,6 +1577,16 @@ FIGURES: dict[str, Callable[[Data], str]] = {
     "table.order_planner": order_planner_table,
     "network.table": network_table,
     "cap.table": cap_table,
+    **{
+        f"cap.{kind}:{run}": fn
+        for run in ("I-p0.7-hgrl", "II-p0.7-hgrl", "I-p0.7-wang")
+        for kind, fn in (
+            ("greedy_after", functools.partial(cap_greedy_after, run=run)),
+            ("return", functools.partial(cap_window_change, run=run, column="charts/episodic_return")),
+            ("entropy", functools.partial(cap_window_change, run=run, column="losses/entropy", digits=2)),
+            ("greedy_change", functools.partial(cap_window_change, run=run, column="losses/greedy_change", digits=3)),
+        )
+    },
     "cap.stages": functools.partial(stages, group="cap"),
     "network.evaluations": network_evaluations,
     "network.other_stages": functools.partial(

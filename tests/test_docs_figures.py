@@ -66,7 +66,7 @@ OLD_TEXTS = [
         "card.wang_I",
         "holds at p 0.5 / 600, p 0.6 / 600, p 0.7 / 600, p 0.8 / 600, p 0.9 / 600 of 15 cells",
     ),  # "gone at 900, 1200"
-    ("study.stages", "118 stages, 8 h 8 min"),  # rounded up
+    ("study.stages", "92 stages, 5 h 0 min"),  # rounded up
     ("time:tables", "57 s"),  # an earlier run's line
     ("network.stages", "23 stages, 1 h 55 min"),
     ("time:pipeline/network-study/dvc.yaml:network_train@*", "33 min"),  # HGRL's network trainings, rounded up

@@ -23,6 +23,7 @@ TRAININGS = (
     "pipeline/robustness-study/dvc.yaml:robustness_train@*",
     "pipeline/yan-study/dvc.yaml:train_yan_ppo@*",
     "pipeline/variants-study/dvc.yaml:train_*",
+    "pipeline/order-study/dvc.yaml:train_*",
     "pipeline/network-study/dvc.yaml:network_train@*",
     "pipeline/network-study/dvc.yaml:network_train_wang@*",
 )

@@ -55,12 +55,19 @@ def expected_stages(params: dict) -> set[str]:
         out |= {f"{kind}_{m}@{x}-{p}" for m in ("hgrl", "wang") for x in xs for p in ps}
         out |= {f"{kind}_yan@{x}" for x in xs}
         out |= {f"{kind}_ablation@{m}" for m in methods}
-        taught = params["hgrl_planner"]
-        out |= {f"{kind}_hgrl_planner@{x}-{p}" for x in taught["intersections"] for p in taught["penetrations"]}
     out |= {f"evaluate_baseline@{x}-{c}" for x in xs for c in ("tl", "notl", "notl_allway")}
     out |= {f"evaluate_resolver@{x}-{p}" for x in xs for p in ps}
-    out |= {f"evaluate_planner@{x}-{p}" for x in xs for p in params["planner"]["penetrations"]}
     out |= {f"{k}@{x}-{p}" for k in ("select_order", "evaluate_resolver_best") for x in xs for p in best_rates(params)}
+    return out
+
+
+ORDER = "pipeline/order-study/dvc.yaml"  # the planners, HGRL (order), HGRL (planner-taught)
+
+
+def order_stages(params: dict) -> set[str]:
+    xs = params["scenario"]["intersections"]
+    out = {"order_table"}
+    out |= {f"evaluate_planner@{x}-{p}" for x in xs for p in params["planner"]["penetrations"]}
     out |= {f"evaluate_order_planner@{x}-{p}" for x in xs for p in params["order_planner"]["penetrations"]}
     out |= {
         f"{k}_hgrl_order@{x}-{p}"
@@ -68,7 +75,14 @@ def expected_stages(params: dict) -> set[str]:
         for x in xs
         for p in params["hgrl_order"]["penetrations"]
     }
-    return out
+    taught = params["hgrl_planner"]
+    out |= {
+        f"{k}_hgrl_planner@{x}-{p}"
+        for k in ("train", "evaluate")
+        for x in taught["intersections"]
+        for p in taught["penetrations"]
+    }
+    return {f"{ORDER}:{name}" for name in out}
 
 
 def best_rates(params: dict) -> list[float]:
@@ -107,7 +121,7 @@ def test_dry_run_lists_every_stage_of_the_study(project):
     listed = stages_run(dvc(project, "repro", "--dry", "--force").stdout)
     assert set(listed) == expected_stages(params)
     assert len(params["train"]["seeds"]) == 3
-    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 5 + 1) + 6 + 12 + 4 + 2 * 2 * 2 + 2 * 2 + 2 * 2 * 2
+    assert len(listed) == len(set(listed)) == 4 + 2 * (2 * 12 + 2 + 5) + 6 + 12 + 2 * 2 * 2 == 92
     assert listed[0] == "scenarios"
     # every training precedes the evaluation of its checkpoints
     assert listed.index("train_hgrl@I-0.7") < listed.index("evaluate_hgrl@I-0.7")
@@ -126,10 +140,10 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
     listed = stages_run(dvc(repo, "repro", "--dry", "--force").stdout)  # --force: no outputs yet to check
     kinds = [first_look.stage_kind(name) for name in listed]
     every = first_look.dvc_stage_kinds(ROOT)
-    assert set(kinds) == every and len(every) == 22
+    assert set(kinds) == every and len(every) == 16
     # one stage of each kind, but the three rules of evaluate_baseline's literal matrix
     assert {k: kinds.count(k) for k in every if kinds.count(k) > 1} == {"evaluate_baseline": 3}
-    assert len(listed) == len(every) + 2 == 24
+    assert len(listed) == len(every) + 2 == 18
     cfg = config.load(repo / "params.yaml")  # the smoke budgets applied, torch.compile off
     assert cfg.scale == "smoke" and not cfg.ppo.compile and cfg.ppo.max_iterations == 1
     assert cfg.scenario.intersections == ("II",) and cfg.episode.horizon_s == 80.0
@@ -200,8 +214,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     res = project / "data" / "results"
     table4 = pd.read_csv(res / "tables" / "table4.csv")
     assert list(table4["model"]) == [
-        *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)", "Resolver (best order)"),
-        *("Planner (order)", "HGRL (order)"),
+        *("Resolver", "Wang", "HGRL", "Resolver (best order)"),
         *("TL", "NoTL (priority)", "NoTL (all-way stop)", "Yan"),
     ]
     assert set(table4["penetration"]) == {1.0}
@@ -215,12 +228,30 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert chosen["order"] in chosen["orders"] and all(s >= 1_000_000 for s in chosen["seeds"])  # training seeds
     assert f"p 1: `{chosen['order']}`" in md  # the chosen order under the table
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
-    assert list(effect["model"]) == [
-        *("Wang", "HGRL", "HGRL (planner-taught)", "HGRL (order)"),
-        *("Yan", "Planner", "Planner (order)"),
+    assert list(effect["model"]) == ["Wang", "HGRL", "Yan"]
+    # the order study: the planners and the learned orders beside the default graph's rows, their lines
+    assert set(stages_run(dvc(project, "repro", ORDER).stdout)) == order_stages(params)
+    order = res / "order-study"
+    rows4 = pd.read_csv(order / "II.csv")
+    assert list(rows4["model"]) == [
+        *("Resolver", "Wang", "HGRL", "Planner", "HGRL (planner-taught)", "Resolver (best order)"),
+        *("Planner (order)", "HGRL (order)"),
     ]
-    at_planner = effect[effect["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
+    paired4 = pd.read_csv(order / "II_vs_resolver.csv")
+    assert list(paired4["model"]) == [
+        "Wang",
+        "HGRL",
+        "HGRL (planner-taught)",
+        "HGRL (order)",
+        "Planner",
+        "Planner (order)",
+    ]
+    at_planner = paired4[paired4["penetration"] == 1.0].set_index("model")["d900_travel_vs_planner_s"]
     assert at_planner.drop("Planner").notna().all() and pd.isna(at_planner["Planner"])  # paired with the planner
+    lines = pd.read_csv(order / "scorecard.csv")
+    assert set(lines["source"]) == {"beyond"} and "Planner < Resolver" in set(lines["claim"])
+    assert "HGRL (order) < Resolver (best order)" in set(lines["claim"]) and lines["p_holm"].notna().any()
+    assert (order / "scorecard.md").read_text().startswith("# The order study's scorecard lines")
     share = effect.set_index("model")["d900_resolver_diff_share"]
     yans = ["Yan"]
     assert share.drop(yans).between(0, 1).all() and share[yans].isna().all()  # Yan drives without the resolver
@@ -228,6 +259,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     # of Intersection I, not in this study
     card = pd.read_csv(res / "scorecard.csv")
     assert set(card["source"]) == {"table4", "beyond"} and set(card["intersection"]) == {"II"}
+    assert not card["claim"].str.contains("Planner").any()  # the planners' lines are the order study's
     assert set(card["penetration"]) == {1.0} and len(card[card["source"] == "table4"]) == 12
     # each comparable line's verdict is the side of 0 its difference's interval lies on, read by hand
     for r in card[card["verdict"] != "not comparable"].itertuples():
@@ -316,11 +348,10 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     # DVCLive: every run's curves as DVC metrics (dvc exp show) and plots (dvc plots diff)
     curves = json.loads((res / "curves" / "metrics.json").read_text())
     names = {f"II-p1.0-{m}-s{s}" for m in ("hgrl", "wang", "yan", "drl") for s in (0,)}
-    # one update per run at this scale; hgrl_planner's imitation update and its PPO update: steps 0 and 1
-    assert names <= set(curves) and curves["step"] == 1
-    taught = pd.read_csv(project / "data/logs/II-p1.0-hgrl_planner/s0.csv")
+    assert names <= set(curves) and curves["step"] == 0  # one update per run at this scale
+    taught = pd.read_csv(project / "data/order-study/logs/II-p1.0-hgrl_planner/s0.csv")
     assert taught["losses/imitation_loss"].notna().tolist() == [True, False]  # imitation, then PPO
-    assert curves["II-p1.0-hgrl_planner-s0"]["reward"] == pytest.approx(taught["charts/mean_reward"].iloc[-1])
+    assert (order / "training_hgrl_planner.png").stat().st_size > 1000
     log = pd.read_csv(project / "data/logs/II-p1.0-hgrl/s0.csv")
     assert curves["II-p1.0-hgrl-s0"]["reward"] == pytest.approx(log["charts/mean_reward"].iloc[-1])
     shown = json.loads(dvc(project, "metrics", "show", "--json").stdout)
@@ -328,7 +359,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert "data/results/curves/plots/metrics/II-p1.0-hgrl-s0/reward.tsv" in plots
     (training,) = plots["training_reward"]
     runs = {r["run"] for r in training["content"]["data"]["values"]}
-    learned = ("hgrl", "wang", "yan", "drl", "hgrl_planner", "hgrl_order")
+    learned = ("hgrl", "wang", "yan", "drl")
     assert runs == {f"II-p1.0-{m}-s0" for m in learned}
     assert "up to date" in dvc(project, "status").stdout
 
@@ -344,6 +375,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS).stdout) == []
     assert stages_run(dvc(fresh, "repro", "--dry", YAN).stdout) == []
     assert stages_run(dvc(fresh, "repro", "--dry", VARIANTS).stdout) == []
+    assert stages_run(dvc(fresh, "repro", "--dry", ORDER).stdout) == []
     assert stages_run(dvc(fresh, "repro").stdout) == []
     # the recordings beside the committed traces, which stay as they are
     committed = (fresh / f"{name}.mcap").read_bytes()

@@ -184,8 +184,9 @@ def test_lines_beyond_the_paper_on_the_planner_at_the_cells_it_has():
     # 600 veh/h on II (not a cell of Table 4)
     other = rows[rows.controller.isin(["planner", "resolver"])].assign(penetration=0.7)
     off_table = rows[rows.controller == "planner"].assign(demand_vph=600.0)
-    card, missing = scorecard.scorecard(scorecard.read_paper(PAPER), pd.concat([rows, other, off_table]))
-    assert missing == 123 - 12  # the planner's lines are beyond the paper: never counted as missing
+    card = scorecard.group_scorecard(pd.concat([rows, other, off_table]))  # the order study's lines
+    default, missing = scorecard.scorecard(scorecard.read_paper(PAPER), pd.concat([rows, other, off_table]))
+    assert missing == 123 - 12 and not (default.model == "planner").any()  # none in the default scorecard
     planner = card[(card.source == "beyond") & ((card.model == "planner") | (card.reference == "planner"))]
     cells = list(zip(planner["penetration"], planner["claim"], planner["metric"], strict=True))
     assert cells == [
@@ -206,14 +207,15 @@ def test_lines_beyond_the_paper_on_the_planner_at_the_cells_it_has():
     assert set(planner.loc[planner.claim == "HGRL < Planner", "verdict"]) == {"holds"}
     travel = planner[(planner.claim == "HGRL < Planner") & (planner.metric == "travel_time_s")].iloc[0]
     assert travel["ours_reference"] == pytest.approx(35.0)  # IQM of 33, 35, 37
-    md = scorecard.to_markdown(card, missing, "")
+    md = scorecard.to_markdown(card, 0, "", group=True)
+    assert md.startswith("# The order study's scorecard lines") and "The paper's claims" not in md
     assert "| II | 0.7 | 900 | travel time | Planner < Resolver | – |" in md
 
 
 def test_lines_beyond_the_paper_on_hgrl_taught_by_the_planner():
     """HGRL taught by the planner against the resolver alone and the planner, where its rows are."""
     rows = _rows(BASE | {"planner": 33.0, "hgrl_planner": 31.0})
-    card, _ = scorecard.scorecard(scorecard.read_paper(PAPER), rows)
+    card = scorecard.group_scorecard(rows)
     taught = card[(card.source == "beyond") & (card.model == "hgrl_planner")]
     assert list(zip(taught["claim"], taught["metric"], strict=True)) == [
         (claim, m)
@@ -225,8 +227,8 @@ def test_lines_beyond_the_paper_on_hgrl_taught_by_the_planner():
     assert travel["ours_model"] == pytest.approx(33.5) and travel["verdict"] == "holds"
     assert set(taught.loc[taught.reference == "resolver", "verdict"]) == {"undecided"}  # 31 or 32 vs 32
     # without its rows, no line (and none counted as missing: the lines are beyond the paper)
-    card, missing = scorecard.scorecard(scorecard.read_paper(PAPER), _rows(BASE | {"planner": 33.0}))
-    assert not (card.model == "hgrl_planner").any() and missing == 123 - 12
+    card = scorecard.group_scorecard(_rows(BASE | {"planner": 33.0}))
+    assert not (card.model == "hgrl_planner").any() and (card.model == "planner").any()
 
 
 def test_a_row_that_does_not_finish_its_trips_gives_no_verdict_whatever_its_travel_time():
