@@ -430,7 +430,7 @@ def test_bad_parameter_fails_the_first_stage_clearly(project):
     write_params(project, {**REDUCED, "ppo": {**REDUCED["ppo"], "learning_rate": -1.0}})
     done = dvc(project, "repro", check=False)
     assert done.returncode != 0
-    assert stages_run(done.stdout) == ["scenarios"]
+    assert len(stages_run(done.stdout)) == 1  # every stage reads the whole params: the first one DVC runs stops
     assert "ppo.learning_rate" in done.stderr + done.stdout
     assert not (project / "data" / "scenarios" / "routes").exists()
 

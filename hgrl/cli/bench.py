@@ -62,7 +62,8 @@ class _LoggedEnv(IntersectionEnv):
 
 
 _COMMANDS = ("set_speed", "set_speed_mode")
-STAGE_GROUPS = ("robustness-study", "network-study")  # pipeline/<group>/dvc.yaml: the stage groups beside dvc.yaml
+# pipeline/<group>/dvc.yaml: the stage groups beside dvc.yaml (the cap study, a study of the method, apart)
+STAGE_GROUPS = ("robustness-study", "network-study", "order-study", "yan-study", "variants-study")
 
 
 def _replay(scn: scenario.Scenario, cfg: config.Config, log: list, out_dir: Path, reading: bool) -> float:
