@@ -242,6 +242,11 @@ def to_markdown(table: pd.DataFrame) -> str:
     )
 
 
+def return_column(log: pd.DataFrame) -> str:
+    """A log's training return: a policy learner's episodic return, a DQN's mean agent reward."""
+    return "charts/episodic_return" if "charts/episodic_return" in log else "charts/mean_reward"
+
+
 def figure(runs: dict[str, tuple[pd.DataFrame, pd.DataFrame]], table: pd.DataFrame, out: Path) -> None:
     import matplotlib  # noqa: PLC0415
 
@@ -252,7 +257,7 @@ def figure(runs: dict[str, tuple[pd.DataFrame, pd.DataFrame]], table: pd.DataFra
     caps = table.set_index("run")
     for j, (name, (log, probes)) in enumerate(runs.items()):
         x = log["iteration"]
-        axes[0, j].plot(x, log["charts/episodic_return"], lw=0.8)
+        axes[0, j].plot(x, log[return_column(log)], lw=0.8)
         axes[0, j].set_title(name)
         if "losses/entropy" in log:
             axes[1, j].plot(x, log["losses/entropy"], lw=0.8)
@@ -267,7 +272,7 @@ def figure(runs: dict[str, tuple[pd.DataFrame, pd.DataFrame]], table: pd.DataFra
             if not math.isnan(caps.loc[name, "plateau_first_held"]):
                 ax.axvline(caps.loc[name, "plateau_first_held"], color="tab:red", ls="-.", lw=1)
         axes[2, j].set_xlabel("update")
-    axes[0, 0].set_ylabel("training return")
+    axes[0, 0].set_ylabel("training return (Wang: mean reward)")
     axes[1, 0].set_ylabel("entropy (Wang: greedy change)")
     axes[2, 0].set_ylabel("greedy travel time [s]")
     fig.suptitle("green: greedy cap; grey: today's cap; red: the plateau test first held")

@@ -806,6 +806,8 @@ def cap_greedy_after(d: Data, run: str) -> str:
 def cap_window_change(d: Data, run: str, column: str, digits: int = 1) -> str:
     """A cap-study run's log column, the mean of its first 20 updates and of its last 20: `-27.7 to -18.0`."""
     log, _, _ = _cap_run(d, run)
+    if column == "return":  # a policy learner's episodic return, a DQN's mean agent reward
+        column = "charts/episodic_return" if "charts/episodic_return" in log else "charts/mean_reward"
     v = log[column]
     return f"{v.iloc[:20].mean():.{digits}f} to {v.iloc[-20:].mean():.{digits}f}"
 
@@ -1582,7 +1584,7 @@ FIGURES: dict[str, Callable[[Data], str]] = {
         for run in ("I-p0.7-hgrl", "II-p0.7-hgrl", "I-p0.7-wang")
         for kind, fn in (
             ("greedy_after", functools.partial(cap_greedy_after, run=run)),
-            ("return", functools.partial(cap_window_change, run=run, column="charts/episodic_return")),
+            ("return", functools.partial(cap_window_change, run=run, column="return")),
             ("entropy", functools.partial(cap_window_change, run=run, column="losses/entropy", digits=2)),
             ("greedy_change", functools.partial(cap_window_change, run=run, column="losses/greedy_change", digits=3)),
         )
