@@ -803,6 +803,12 @@ def cap_greedy_after(d: Data, run: str) -> str:
     return _span(means[means.index >= row["greedy_cap"]], " s", "{:.1f}")
 
 
+def cap_value(d: Data, run: str, column: str) -> str:
+    """A cap-study run's value in data/results/cap-study/caps.csv: an update (`140`) or a travel time (`62.3 s`)."""
+    v = _cap_run(d, run)[2][column]
+    return f"{v:.1f} s" if column.endswith("_s") else f"{v:.0f}"
+
+
 def cap_window_change(d: Data, run: str, column: str, digits: int = 1) -> str:
     """A cap-study run's log column, the mean of its first 20 updates and of its last 20: `-27.7 to -18.0`."""
     log, _, _ = _cap_run(d, run)
@@ -1584,6 +1590,10 @@ FIGURES: dict[str, Callable[[Data], str]] = {
         for run in ("I-p0.7-hgrl", "II-p0.7-hgrl", "I-p0.7-wang")
         for kind, fn in (
             ("greedy_after", functools.partial(cap_greedy_after, run=run)),
+            ("greedy_cap", functools.partial(cap_value, run=run, column="greedy_cap")),
+            ("plateau", functools.partial(cap_value, run=run, column="plateau_first_held")),
+            ("tt_today", functools.partial(cap_value, run=run, column="greedy_tt_at_today_cap_s")),
+            ("tt_cap", functools.partial(cap_value, run=run, column="greedy_tt_at_greedy_cap_s")),
             ("return", functools.partial(cap_window_change, run=run, column="return")),
             ("entropy", functools.partial(cap_window_change, run=run, column="losses/entropy", digits=2)),
             ("greedy_change", functools.partial(cap_window_change, run=run, column="losses/greedy_change", digits=3)),
