@@ -51,6 +51,7 @@ class Data:
 
     def __init__(self, root: Path = ROOT):
         self.root = root
+        self._tables: dict[str, pd.DataFrame] = {}
 
     @functools.cached_property
     def card(self) -> pd.DataFrame:
@@ -68,6 +69,11 @@ class Data:
     def table(self, name: str) -> pd.DataFrame:
         """A table of data/results/tables; Tables 3 and 4 (and their `_vs_resolver` parts) with the rows of
         the groups beside them (ROW_GROUPS: their own rows, not the default graph's they repeat)."""
+        if name not in self._tables:
+            self._tables[name] = self._table(name)
+        return self._tables[name].copy()
+
+    def _table(self, name: str) -> pd.DataFrame:
         t = pd.read_csv(self.root / f"data/results/tables/{name}.csv")
         main, _, part = name.partition("_")
         if main not in ("table3", "table4"):

@@ -193,9 +193,9 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert set(stages_run(done.stdout)) == expected_stages(params)
     # the robustness study is not in the default run; its own target runs it on the same models
     assert f"{ROBUSTNESS}:robustness_table" in dvc(project, "status").stdout
-    assert set(stages_run(dvc(project, "repro", ROBUSTNESS).stdout)) == robustness_stages(params)
-    # so is the Yan study: Yan (PPO) trained, evaluated and tabled beside the default graph's rows
-    assert set(stages_run(dvc(project, "repro", YAN).stdout)) == yan_stages(params)
+    # nor are the groups beyond the paper: in one call, each runs its own stages on the default graph's outputs
+    groups = robustness_stages(params) | yan_stages(params) | variants_stages(params) | order_stages(params)
+    assert set(stages_run(dvc(project, "repro", ROBUSTNESS, YAN, VARIANTS, ORDER).stdout)) == groups
     beside = pd.read_csv(project / "data/results/yan-study/II/II.csv")
     assert list(beside["model"]) == ["Resolver", "Wang", "HGRL", "Yan", "Yan (PPO)"]
     default_rows = pd.read_csv(project / "data/results/tables/table4.csv").set_index("model")
@@ -203,7 +203,6 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
         assert beside.set_index("model").loc[model, "d900_travel_time_s"] == pytest.approx(
             default_rows.loc[model, "d900_travel_time_s"], abs=1e-3
         )
-    assert set(stages_run(dvc(project, "repro", VARIANTS).stdout)) == variants_stages(params)
     team = pd.read_csv(project / "data/results/variants-study/team-II/II.csv")
     assert list(team["model"]) == ["Resolver", "Wang", "HGRL", "HGRL + team reward"]
     hdv = pd.read_csv(project / "data/results/variants-study/hdv-0.5/II.csv")  # no default row at p 0.5 here
@@ -230,7 +229,6 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     effect = pd.read_csv(res / "tables" / "table4_vs_resolver.csv")
     assert list(effect["model"]) == ["Wang", "HGRL", "Yan"]
     # the order study: the planners and the learned orders beside the default graph's rows, their lines
-    assert set(stages_run(dvc(project, "repro", ORDER).stdout)) == order_stages(params)
     order = res / "order-study"
     rows4 = pd.read_csv(order / "II.csv")
     assert list(rows4["model"]) == [
@@ -372,10 +370,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     fresh = project.parent / "fresh"
     run(project.parent, "git", "clone", "-q", str(project), str(fresh))
     assert stages_run(dvc(fresh, "repro", "--dry").stdout) == []
-    assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS).stdout) == []
-    assert stages_run(dvc(fresh, "repro", "--dry", YAN).stdout) == []
-    assert stages_run(dvc(fresh, "repro", "--dry", VARIANTS).stdout) == []
-    assert stages_run(dvc(fresh, "repro", "--dry", ORDER).stdout) == []
+    assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS, YAN, VARIANTS, ORDER).stdout) == []
     assert stages_run(dvc(fresh, "repro").stdout) == []
     # the recordings beside the committed traces, which stay as they are
     committed = (fresh / f"{name}.mcap").read_bytes()
