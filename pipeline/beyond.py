@@ -28,7 +28,7 @@ from hgrl.atomic import atomic_write
 from hgrl.config import Config, ConfigError
 from hgrl.methods import LEARNED
 from pipeline.common import run_stage
-from pipeline.tables import caption, method_training_figures, unfinished_note
+from pipeline.tables import caption, method_training_figures, read_rows, unfinished_note
 
 VS_RESOLVER_TEXT = (
     "\n### What learning changed\n\nPer learned row: the share of its decisions executed otherwise than the "
@@ -43,8 +43,8 @@ def read_files(paths: list[Path], option: str) -> pd.DataFrame:
     missing = [str(f) for f in paths if not f.exists()]
     if missing:
         raise ConfigError(f"{option}: {', '.join(missing)} missing (run the stages that write them first)")
-    files = [f for p in paths for f in (sorted(p.glob("*.csv")) if p.is_dir() else [p])]
-    return pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
+    # a folder as the tables stage reads one (its learned rows must name their training run)
+    return pd.concat([read_rows(p) if p.is_dir() else pd.read_csv(p) for p in paths], ignore_index=True)
 
 
 def read_log_folders(folders: list[Path]) -> dict[str, pd.DataFrame]:
