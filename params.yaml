@@ -82,9 +82,9 @@ model:                          # SPEC section 5; the variant (hgrl, drl, gnn, g
   top_k: 4                      # conflict neighbours kept per node by the sparse attention
   gat_heads: 1
 ppo:                            # SPEC section 6
-  max_iterations: 60            # the cap: a run ends at its plateau (train) or after this many PPO updates
-                                # (HGRL at I p 0.5, trained past it, first held its plateau at update 54;
-                                # the 6 h budget of the default graph leaves no room for 80: docs/method.md)
+  max_iterations: 40            # the cap: a run ends at its plateau (train) or after this many PPO updates
+                                # (the cap study: HGRL's greedy travel time flat from update 10 at I and II
+                                # p 0.7 through 200 updates; docs/method.md)
   workers: 2                    # rollout subprocesses or Ray actors (one libsumo each; on Ray, more than the cores)
   episodes_per_update: 2        # episodes per update (the algorithm's batch); the workers share them, so more workers
                                 # run them sooner and change no result (a worker beyond this many idles)
@@ -109,8 +109,8 @@ ppo:                            # SPEC section 6
 wang:                           # the Wang baseline: distributional dueling double DQN with prioritized replay
                                 # (rollouts as ppo.workers / episodes / horizon)
   max_iterations: 50            # the cap, as ppo.max_iterations (an update after ppo.episodes_per_update episodes).
-                                # 50, not PPO's 80: below p 1.0 the return is flat from about update 20 while the
-                                # greedy change stays above 0.04 (I p 0.5-0.8 at cap 80: as high at 50-80 as at 20-50)
+                                # the cap study: Wang's greedy travel time flat from update 20 at I p 0.7 through
+                                # 200 updates, while its greedy change stays above 0.04 below p 1.0
   hidden: [512, 512, 512]       # MLP of their RLlib run
   learning_rate: 5.0e-4
   gamma: 0.99
@@ -150,19 +150,18 @@ train:                          # the training runs of every learned cell
   seeds: [0, 1, 2]              # one model per seed; tables give IQM and a bootstrap interval over them
   min_updates: 20               # the plateau test (hgrl/learn/plateau.py) holds after this many updates at the
                                 # earliest (a flat start is a policy that has not begun to learn)
-  plateau_window: 10            # over the last this many updates, all three: the return shown flat (the whole
-                                # 95 % interval of its fitted change over the window, the drawn demand a
-  plateau_return_band: 1.0      # covariate, within +- this x the return's standard deviation over the run);
-                                # the policy moved from its start (a run that never moved trains to its cap):
+  plateau_window: 10            # all three: the return no longer rising (the 95 % interval of its fitted change
+                                # over the last third of the run, at least this many updates, the drawn demand
+                                # a covariate, not above 0); the policy moved from its start (a run that never
+                                # moved trains to its cap):
   plateau_min_entropy_drop: 0.1 # PPO, PG: the window's mean entropy this many nats below the first window's;
   plateau_min_moved: 0.05       # DQN: the greedy action changed on this share of a fixed probe set of states;
-                                # and the policy settled, by the learner's rule:
-  plateau_entropy_tol: 0.1      # PPO, PG: the 95 % interval of the entropy's fitted change within +- this [nats]
-  plateau_loss_tol: 0.1         # DQN: epsilon at its floor, TD-loss slope not significant or its fitted change
-                                # within this share of its mean, and
-  plateau_action_tol: 0.05      # the greedy actions an update changes (losses/greedy_change) at most this share
-                                # on average (Wang at I p 1.0: 0.02-0.04 per update for 40 updates of flat
-                                # return, near-tie states flipping; docs/method.md)
+                                # and the greedy actions settled over the last this-many updates: the share of
+  plateau_policy_action_tol: 0.02 # the update's decisions whose argmax it changed (losses/greedy_change) at most
+                                # this on average, PPO and PG (HGRL at I p 0.7: 0.02-0.04 to update 27, then
+  plateau_action_tol: 0.05      # 0.016-0.019), and at most this, DQN (near-tie states flip: docs/method.md);
+  plateau_loss_tol: 0.1         # DQN also: epsilon at its floor, TD-loss slope not significant or its fitted
+                                # change within this share of its mean
   stop_at_plateau: true         # end a run at its plateau; off: train every run to its cap (the flag still logged)
   hold_bound: false             # training episodes with the hold bound (env.max_hold_s) too; off: it is a
                                 # shield of evaluation only. Trained with it, HGRL learns to Stop and be released

@@ -420,27 +420,26 @@ class HdvConfig(_Section):
 
 class TrainConfig(_Section):
     """The training runs of every learned cell, and when a run has converged (its plateau,
-    hgrl.learn.plateau): after `min_updates` updates, over the last `plateau_window` updates, the
-    return shown flat (the 95 % interval of its fitted change within +-`plateau_return_band` x
-    its spread over the run), the policy moved from its start (PPO and policy gradient: the
-    entropy at least `plateau_min_entropy_drop` below its first window's; DQN: the greedy action
-    changed on at least `plateau_min_moved` of a fixed probe set) and settled by its learner's
-    rule: PPO and policy gradient, the 95 % interval of the entropy's fitted change within
-    +-`plateau_entropy_tol` nats; DQN, epsilon at its floor, the TD loss's slope not significant
-    or its fitted change within `plateau_loss_tol` of its mean, and the share of greedy actions
-    an update changed at most `plateau_action_tol` on average. A run ends there
+    hgrl.learn.plateau): after `min_updates` updates, the return no longer rising (the 95 %
+    interval of its fitted change over the last third of the run, at least `plateau_window`
+    updates, not above 0), the policy moved from its start (PPO and policy gradient: the entropy
+    at least `plateau_min_entropy_drop` below its first window's; DQN: the greedy action changed
+    on at least `plateau_min_moved` of a fixed probe set) and its greedy actions settled: the
+    share an update changed at most `plateau_policy_action_tol` (PPO, policy gradient) or
+    `plateau_action_tol` (DQN) on average over the last `plateau_window` updates (DQN also:
+    epsilon at its floor, the TD loss's slope not significant
+    or its fitted change within `plateau_loss_tol` of its mean). A run ends there
     (`stop_at_plateau`) or at its learner's cap.
     """
 
     seeds: Seeds  # training seeds of every learned cell (one model each)
     min_updates: int = Field(ge=1)  # no plateau before this many updates
     plateau_window: int = Field(ge=4, description="a slope beside the demand covariate needs n - 3 >= 1 dof")
-    plateau_return_band: float = Field(gt=0, allow_inf_nan=False)  # x the return's spread: a change this small is flat
     plateau_min_entropy_drop: float = Field(ge=0, allow_inf_nan=False)  # [nats] below the first window: moved
     plateau_min_moved: float = Field(ge=0, le=1, allow_inf_nan=False)  # DQN: probe share of greedy actions changed
-    plateau_entropy_tol: float = Field(ge=0, allow_inf_nan=False)  # [nats] an entropy change this small is settled
     plateau_loss_tol: float = Field(ge=0, allow_inf_nan=False)  # a TD-loss change this small (of its mean) is flat
-    plateau_action_tol: float = Field(ge=0, allow_inf_nan=False)  # mean share of greedy actions changed, at most
+    plateau_policy_action_tol: float = Field(ge=0, le=1, allow_inf_nan=False)  # PPO, PG: mean greedy change, at most
+    plateau_action_tol: float = Field(ge=0, le=1, allow_inf_nan=False)  # DQN: mean share of greedy actions changed
     stop_at_plateau: bool  # end a run at its plateau (else train to the cap)
     hold_bound: bool  # training episodes with env.max_hold_s too (else it applies to evaluation only)
 
@@ -1027,14 +1026,19 @@ RENAMED = {
     "wang.iterations": "wang.max_iterations",
     "yan.iterations": "yan.max_iterations",
 }
-RETIRED = ("wang.epsilon_fraction", "train.plateau_return_tol")
+RETIRED = (
+    "wang.epsilon_fraction",
+    "train.plateau_return_tol",
+    "train.plateau_return_band",
+    "train.plateau_entropy_tol",
+)
 ADDED = {
     "ppo.lr_final_frac": 0.1,
     "wang.epsilon_updates": 10,
     "train.min_updates": 20,
-    "train.plateau_return_band": 1.0,
     "train.plateau_min_entropy_drop": 0.1,
     "train.plateau_min_moved": 0.05,
+    "train.plateau_policy_action_tol": 0.02,
 }
 
 

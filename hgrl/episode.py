@@ -73,6 +73,23 @@ class Observer(Protocol):
         ...
 
 
+def drive(env, controller, scn, observer=None) -> None:
+    """One episode of `env` from its reset to its end, `controller` acting at every decision
+    step and `observer` (a recording) seeing each; the simulation closed however it ends (the
+    intersection's and the network's episodes alike)."""
+    try:
+        env.reset()
+        if observer is not None:
+            observer.begin(env, controller, scn)
+        while not env.done:
+            result = env.step(controller.act(env))
+            controller.observe(env, result)
+            if observer is not None:
+                observer.step(env, result, controller)
+    finally:
+        env.close()
+
+
 def run_episode(
     cfg: Config,
     controller: Controller,
@@ -115,17 +132,7 @@ def run_episode(
                 gui=gui,
                 read_every_step=observer is not None,  # a recording's map shows the exit lanes too
             )
-            try:
-                env.reset()
-                if observer is not None:
-                    observer.begin(env, controller, scn)
-                while not env.done:
-                    result = env.step(controller.act(env))
-                    controller.observe(env, result)
-                    if observer is not None:
-                        observer.step(env, result, controller)
-            finally:
-                env.close()
+            drive(env, controller, scn, observer)
             row, vehicles = episode_row(cfg, scn, env, controller.name)
         if observer is not None:
             observer.end(row)

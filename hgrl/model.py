@@ -331,16 +331,19 @@ class ActorCritic(nn.Module):
         n = h.size(0)
         return self._heads(h, agent_index, torch.zeros(n, dtype=torch.long), torch.full((1,), float(n)), 1)
 
-    def act(self, g: StepGraph, generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """(action, its log-probability, value) per agent of one graph, the action sampled: the
-        rollout's step, on the compiled acting path after `compile`, without gradients and
-        without the attention extras (`get_action_and_value` gives them). The same draws as
-        `torch.distributions.Categorical` makes, without its argument checks."""
+    def act(
+        self, g: StepGraph, generator: torch.Generator
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(action, its log-probability, value, greedy action) per agent of one graph, the action
+        sampled: the rollout's step, on the compiled acting path after `compile`, without
+        gradients and without the attention extras (`get_action_and_value` gives them). The same
+        draws as `torch.distributions.Categorical` makes, without its argument checks. The greedy
+        action (the argmax) is what the plateau test compares after the update (`ppo_update`)."""
         with torch.no_grad():
             logits, value = (self._act_compiled or self._act)(*_dense_tensors(g), _agent_index(g))
             logits = logits - logits.logsumexp(dim=-1, keepdim=True)
             action = torch.multinomial(torch.softmax(logits, dim=-1), 1, generator=generator)
-            return action.squeeze(-1), logits.gather(-1, action).squeeze(-1), value
+            return action.squeeze(-1), logits.gather(-1, action).squeeze(-1), value, logits.argmax(-1)
 
     def values(self, g: StepGraph) -> torch.Tensor:
         """V of one graph's agents (the rollout's bootstrap), as `act` computes them."""

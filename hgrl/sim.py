@@ -95,6 +95,22 @@ def sumo_args(
     return _base_args(scn, step_length_s, emergency_threshold, out) + _ssm_args(ssm, out.ssm)
 
 
+def episode_args(cfg, scn, output_dir: Path, ssm: bool) -> tuple[SumoOutputs, list[str]]:
+    """The output files of one episode in `output_dir` (made if missing) and its SUMO command
+    line, with the ssm device of `cfg.safety` on every vehicle when `ssm` (both environments
+    start their episodes with it)."""
+    output_dir.mkdir(parents=True, exist_ok=True)
+    outputs = SumoOutputs(
+        tripinfo=output_dir / "tripinfo.xml",
+        collisions=output_dir / "collisions.xml",
+        statistics=output_dir / "statistics.xml",
+        ssm=output_dir / "ssm.xml" if ssm else None,
+    )
+    safety = cfg.safety
+    device = SsmDevice(safety.range_m, safety.ttc_log_s, safety.pet_log_s) if ssm else None
+    return outputs, sumo_args(scn, cfg.sumo.step_length_s, cfg.sumo.emergency_brake_threshold, outputs, device)
+
+
 def _ssm_args(ssm: SsmDevice | None, file: Path | None) -> list[str]:
     if ssm is None:
         return []

@@ -178,6 +178,24 @@ def greedy_cap(probes: pd.DataFrame, metric: str = "travel_time_s") -> int:
     raise ConfigError("--runs: a run has no probed update")
 
 
+def greedy_flat_from(probes: pd.DataFrame, metric: str = "travel_time_s") -> int:
+    """The first probed update that the later ones, taken together, do not improve on beyond
+    the interval: the 95 % interval of the paired difference between this update's episode and
+    the mean of every later update's (on the same demand and seed) reaches 0 or below. Unlike
+    `greedy_cap`, one lucky later snapshot among many does not move it (with 19 later updates, one
+    beyond its own 95 % interval is what chance alone gives)."""
+    wide = probes.pivot_table(index=["demand_vph", "seed"], columns="update", values=metric)
+    updates = sorted(wide.columns)
+    for i, u in enumerate(updates):
+        later = updates[i + 1 :]
+        if not later:
+            return int(u)
+        mean, half = mean_ci95((wide[u] - wide[later].mean(axis=1)).to_numpy())
+        if math.isnan(half) or mean - half <= 0:
+            return int(u)
+    raise ConfigError("--runs: a run has no probed update")
+
+
 def _greedy_curve(probes: pd.DataFrame, metric: str = "travel_time_s") -> pd.DataFrame:
     out = []
     for u, g in probes.groupby("update"):
@@ -216,6 +234,7 @@ def caps_table(runs: dict[str, tuple[pd.DataFrame, pd.DataFrame]], today: dict[s
                 "updates": int(log["iteration"].max()),
                 "today_cap": today[method],
                 "greedy_cap": cap,
+                "greedy_flat_from": greedy_flat_from(probes),
                 "plateau_first_held": reached if reached is not None else math.nan,
                 "greedy_tt_at_today_cap_s": at_today,
                 "greedy_tt_at_greedy_cap_s": curve["mean"][cap],
@@ -236,6 +255,8 @@ def to_markdown(table: pd.DataFrame) -> str:
         "Each run trained far past its method's cap (seed 0; the plateau test logged, not obeyed); its greedy "
         "policy probed every few updates on training-scenario seeds. `greedy_cap`: the first probed update that "
         "no later one improves on beyond the 95 % interval of their paired difference (same demand and seed). "
+        "`greedy_flat_from`: the first probed update that the mean of all later ones does not improve on "
+        "beyond that interval. "
         "`plateau_first_held`: where the plateau test first held (empty: never). Travel times in s.\n\n"
         + md(table, digits=1)
         + "\n"

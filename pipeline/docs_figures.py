@@ -768,6 +768,7 @@ CAP_COLUMNS = {
     "today_cap": "today's cap",
     "plateau_first_held": "plateau test first held",
     "greedy_cap": "greedy cap",
+    "greedy_flat_from": "greedy flat from",
     "greedy_tt_at_today_cap_s": "greedy travel time at today's cap [s]",
     "greedy_tt_at_greedy_cap_s": "at the greedy cap",
     "greedy_tt_at_end_s": "at the end",
@@ -1597,6 +1598,7 @@ FIGURES: dict[str, Callable[[Data], str]] = {
         for kind, fn in (
             ("greedy_after", functools.partial(cap_greedy_after, run=run)),
             ("greedy_cap", functools.partial(cap_value, run=run, column="greedy_cap")),
+            ("flat_from", functools.partial(cap_value, run=run, column="greedy_flat_from")),
             ("plateau", functools.partial(cap_value, run=run, column="plateau_first_held")),
             ("tt_today", functools.partial(cap_value, run=run, column="greedy_tt_at_today_cap_s")),
             ("tt_cap", functools.partial(cap_value, run=run, column="greedy_tt_at_greedy_cap_s")),

@@ -45,6 +45,21 @@ def test_the_greedy_cap_is_the_first_update_no_later_one_beats_beyond_its_interv
         cap_study.greedy_cap(_probes({}).reindex(columns=["update", "demand_vph", "seed", "travel_time_s"]))
 
 
+def test_the_greedy_curve_is_flat_from_the_first_update_the_later_ones_together_do_not_beat():
+    noise = [0.3, -0.2, 0.1, -0.3, 0.2, -0.1]
+    flat = [50 + e for e in noise]
+    # flat from 20, with one lucky snapshot at 60 (3 s better on every episode) and one unlucky at
+    # 80: `greedy_cap` follows the lucky one to 60, `greedy_flat_from` stays at 20
+    lucky = {10: [55 + e for e in noise], **{u: flat[::-1] if u % 20 else flat for u in (20, 30, 40, 50)}}
+    lucky |= {60: [47 + e for e in noise], 70: flat, 80: [53 + e for e in noise], 90: flat}
+    probes = _probes(lucky)
+    assert cap_study.greedy_cap(probes) == 60 and cap_study.greedy_flat_from(probes) == 20
+    # a clear improvement that lasts moves it: from 30 on every snapshot is 5 s better
+    lasting = _probes({10: flat, 20: flat, **{u: [45 + e for e in noise] for u in (30, 40, 50)}})
+    assert cap_study.greedy_flat_from(lasting) == 30
+    assert cap_study.greedy_flat_from(_probes({10: flat})) == 10  # the last probe: nothing later
+
+
 def test_probe_seeds_are_training_scenarios_no_run_draws_and_the_same_for_every_snapshot():
     cfg = config.load(ROOT / "params.yaml")
     snaps = [Path("u0010.pt"), Path("u0020.pt")]
@@ -119,5 +134,6 @@ def test_a_tiny_run_trains_probes_and_tables_and_bad_options_are_refused(tmp_pat
     assert table.returncode == 0, table.stderr
     caps = pd.read_csv(res / "caps.csv")
     assert list(caps["run"]) == ["II-p1.0-hgrl"] and caps["greedy_cap"].iloc[0] == cap_study.greedy_cap(probes)
-    assert caps["today_cap"].iloc[0] == 60 and caps["updates"].iloc[0] == 2
+    today = config.load(ROOT / "params.yaml").ppo.max_iterations
+    assert caps["today_cap"].iloc[0] == today and caps["updates"].iloc[0] == 2
     assert "| II-p1.0-hgrl | HGRL |" in (res / "caps.md").read_text() and (res / "curves.png").stat().st_size > 5000

@@ -83,7 +83,7 @@ def test_load_applies_the_section_of_its_scale(tmp_path, scale):
 def test_the_scales_budgets():
     base = config.load(ROOT / "params.yaml")
     assert base.train.stop_at_plateau and base.train.min_updates == 20 and base.train.plateau_window == 10
-    assert base.caps() == {"ppo.max_iterations": 60, "wang.max_iterations": 50, "yan.max_iterations": 60}
+    assert base.caps() == {"ppo.max_iterations": 40, "wang.max_iterations": 50, "yan.max_iterations": 60}
     raw = yaml.safe_load((ROOT / "params.yaml").read_text())
     quick = config.from_dict(apply_scale({**raw, "scale": "quick"}))
     assert set(quick.caps().values()) == {10} and not quick.train.stop_at_plateau  # today's short budget
@@ -118,12 +118,13 @@ def test_a_bad_scale_budget_is_refused_at_the_default_scale_too(tmp_path, scale)
         ({"train": {"plateau_window": 3}}, r"train\.plateau_window: must be >= 4"),
         ({"resolver": {"order": "random"}}, r"resolver\.order: must be one of longest_wait, fcfs, .*, got 'random'"),
         ({"resolver": {"platoon_m": 0}}, r"resolver\.platoon_m: must be > 0"),
-        ({"train": {"plateau_return_band": 0}}, r"train\.plateau_return_band: must be > 0"),
+        ({"train": {"plateau_action_tol": 1.5}}, r"train\.plateau_action_tol: must be in \[0, 1\], got 1.5"),
         ({"train": {"plateau_min_moved": 1.5}}, r"train\.plateau_min_moved: must be in \[0, 1\], got 1.5"),
         ({"train": {"min_updates": 0}}, r"train\.min_updates: must be >= 1"),
-        ({"train": {"plateau_entropy_tol": -0.01}}, r"train\.plateau_entropy_tol: must be >= 0"),
+        ({"train": {"plateau_entropy_tol": 0.1}}, r"train\.plateau_entropy_tol: unknown key"),  # retired
         ({"train": {"plateau_loss_tol": -1.0}}, r"train\.plateau_loss_tol: must be >= 0"),
-        ({"train": {"plateau_action_tol": float("nan")}}, r"train\.plateau_action_tol: must be >= 0"),
+        ({"train": {"plateau_action_tol": float("nan")}}, r"train\.plateau_action_tol: must be in \[0, 1\], got nan"),
+        ({"train": {"plateau_policy_action_tol": -0.1}}, r"train\.plateau_policy_action_tol: must be in \[0, 1\]"),
         ({"ppo": {"lr_final_frac": 0.0}}, r"ppo\.lr_final_frac: must be in \(0, 1\]"),
         ({"wang": {"epsilon_updates": 0}}, r"wang\.epsilon_updates: must be >= 1"),
         ({"ppo": {"iterations": 10}}, r"ppo\.iterations: unknown key"),  # the earlier name of the cap

@@ -210,10 +210,12 @@ def test_acting_draws_what_the_categorical_distribution_draws(random_graphs):
     graphs = random_graphs([1, 2, 5, 13, 26], True, seed=11)
     mine, theirs = torch.Generator().manual_seed(5), torch.Generator().manual_seed(5)
     for g in graphs:
-        action, logp, value = model.act(g, mine)
+        action, logp, value, greedy = model.act(g, mine)
         with torch.no_grad():
             ref_action, ref_logp, _, ref_value, _, _ = model.get_action_and_value(g, generator=theirs)
+            ref_greedy = model.get_action_and_value(g, greedy=True)[0]
         assert torch.equal(action, ref_action) and torch.equal(logp, ref_logp) and torch.equal(value, ref_value)
+        assert torch.equal(greedy, ref_greedy)
         assert torch.equal(model.values(g), ref_value)
 
 
@@ -233,8 +235,8 @@ def test_the_compiled_acting_path_matches_the_eager_one_and_repeats(random_graph
         gen = torch.Generator().manual_seed(9)
         runs.append([compiled.act(g, gen) for g in graphs])
     gen = torch.Generator().manual_seed(9)
-    for g, (a, logp, value), (a2, logp2, value2) in zip(graphs, runs[0], runs[1], strict=True):
-        ref_a, ref_logp, ref_value = eager.act(g, gen)
+    for g, (a, logp, value, _), (a2, logp2, value2, _) in zip(graphs, runs[0], runs[1], strict=True):
+        ref_a, ref_logp, ref_value, _ = eager.act(g, gen)
         assert torch.allclose(value, ref_value, atol=1e-5) and torch.allclose(logp, ref_logp, atol=1e-5)
         assert torch.equal(a, a2) and torch.equal(logp, logp2) and torch.equal(value, value2)  # bit for bit
     inputs = [(*_dense_tensors(g), _agent_index(g)) for g in graphs]

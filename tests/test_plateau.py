@@ -19,11 +19,10 @@ CFG = (  # params.yaml's train section at the tolerances these logs are built ar
         "train",
         min_updates=20,
         plateau_window=10,
-        plateau_return_band=1.0,
         plateau_min_entropy_drop=0.1,
         plateau_min_moved=0.05,
-        plateau_entropy_tol=0.1,
         plateau_loss_tol=0.1,
+        plateau_policy_action_tol=0.02,
         plateau_action_tol=0.02,
     )
     .train
@@ -36,10 +35,11 @@ def _noise(n: int, scale: float, seed: int = 0) -> np.ndarray:
     return np.random.default_rng(seed).normal(0.0, scale, n)
 
 
-def policy_log(returns, entropies, demand=None) -> list[dict]:
+def policy_log(returns, entropies, demand=None, changed=None) -> list[dict]:
+    changed = LEARNED_CHANGE if changed is None else changed
     rows = [
-        {"iteration": i + 1, "charts/mean_reward": float(r), "losses/entropy": float(e)}
-        for i, (r, e) in enumerate(zip(returns, entropies, strict=True))
+        {"iteration": i + 1, "charts/mean_reward": r, "losses/entropy": e, "losses/greedy_change": c}
+        for i, (r, e, c) in enumerate(zip(map(float, returns), map(float, entropies), map(float, changed), strict=True))
     ]
     for r, d in zip(rows, demand if demand is not None else [], strict=False):
         r["train/demand_vph"] = float(d)
@@ -70,10 +70,12 @@ def first(rows, kind=plateau.POLICY) -> int | None:
 
 
 # A PPO run that learned and settled: the return rises from -0.8 to -0.2 over the first 20
-# updates and is then flat with noise; the entropy falls from 0.69 to 0.05 and stays there.
+# updates and is then flat with noise; the entropy falls from 0.69 to 0.05 and stays there; the
+# greedy actions an update changes fall from 30 % to 0.5 %.
 RAMP = np.minimum(np.arange(N), 20) / 20
-LEARNED_RETURN = -0.8 + 0.6 * RAMP + _noise(N, 0.03)
+LEARNED_RETURN = -0.8 + 0.6 * RAMP + _noise(N, 0.03, seed=10)
 LEARNED_ENTROPY = 0.69 - 0.64 * RAMP + _noise(N, 0.002, seed=1)
+LEARNED_CHANGE = 0.005 + 0.295 * (1 - RAMP)
 
 
 def test_the_slope_and_its_interval_are_those_of_ordinary_least_squares():
@@ -103,31 +105,33 @@ def test_the_demand_covariate_takes_the_draws_out_of_the_trend():
 
 
 def test_assess_fits_the_drawn_demand_beside_the_trend():
-    """A settled run whose last ten episodes drew their heavy demands late: its return falls with
-    the draws only. `assess` reads `train/demand_vph` and holds; the same returns without the
-    column read as a falling return and fail."""
+    """A settled run whose last third (14 of 40 updates) drew its heavy demands first: its return
+    rises with the draws only. `assess` reads `train/demand_vph` and holds; the same returns
+    without the column read as a rising return and fail."""
     demand = np.full(N, 900.0)
-    demand[-10:] = [600, 750, 600, 900, 750, 1050, 900, 1200, 1050, 1200]
+    demand[-14:] = [1200, 1200, 1050, 1200, 900, 1050, 900, 1050, 750, 900, 600, 750, 600, 600]
     returns = -0.2 - 0.0005 * (demand - 900) + _noise(N, 0.005, seed=7)
     returns[:20] = -0.8 + 0.6 * RAMP[:20] + _noise(20, 0.005, seed=8)
     beside, alone = policy_log(returns, LEARNED_ENTROPY, demand), policy_log(returns, LEARNED_ENTROPY)
     held, failed = plateau.assess(beside, CFG, plateau.POLICY), plateau.assess(alone, CFG, plateau.POLICY)
     assert held[plateau.FLAG] == 1 and failed[plateau.FLAG] == 0
-    assert failed["plateau/return_change_hi"] < -failed["plateau/return_band"] / 2  # falling, by the draws
+    assert failed["plateau/return_change_lo"] > 0.1  # rising, by the draws
     assert held["plateau/return_change_lo"] < 0 < held["plateau/return_change_hi"]
+    assert held["plateau/return_span"] == failed["plateau/return_span"] == 14  # the last third of 40
 
 
 def test_a_run_that_learned_and_settled_passes():
     rows = policy_log(LEARNED_RETURN, LEARNED_ENTROPY)
     out = plateau.assess(rows, CFG, plateau.POLICY)
     assert out[plateau.FLAG] == 1 and out[plateau.MOVED] == 1
-    assert -out["plateau/return_band"] <= out["plateau/return_change_lo"] < out["plateau/return_change_hi"]
-    assert out["plateau/return_change_hi"] <= out["plateau/return_band"]
+    assert out["plateau/return_change_lo"] <= 0 < out["plateau/return_change_hi"]
+    assert out["plateau/greedy_change"] == pytest.approx(0.005)
     assert out["plateau/entropy_drop"] == pytest.approx(0.64 - 0.64 * np.mean(RAMP[:10]), abs=0.01)
-    # not while it is still learning: the window must be (nearly) past the ramp, which ends at
-    # update 21 (at 28 two of its ten updates are the ramp's last, 0.03 apart)
-    assert 28 <= first(rows) <= N
-    assert not any(flag(rows[:n]) for n in range(20, 28))
+    # not while it is still learning: the greedy change's window mean is above 0.02 until update
+    # 25 (the ramp's last values), and the return is shown rising while the span holds the ramp
+    # (to update 26)
+    assert first(rows) == 27
+    assert all(plateau.rising(rows[:n], CFG) for n in range(20, 27))
 
 
 def test_a_run_flat_from_its_start_never_moved_and_trains_to_its_cap():
@@ -135,7 +139,7 @@ def test_a_run_flat_from_its_start_never_moved_and_trains_to_its_cap():
     updates. The old rule called it settled at update 20; it has not left its start."""
     flat = -0.5 + _noise(N, 0.03, seed=2)
     uniform = math.log(3) + _noise(N, 0.001, seed=3)
-    rows = policy_log(flat, uniform)
+    rows = policy_log(flat, uniform, changed=np.zeros(N))  # flat and settled: only "moved" fails
     assert first(rows) is None
     out = plateau.assess(rows, CFG, plateau.POLICY)
     assert out[plateau.MOVED] == 0 and abs(out["plateau/entropy_drop"]) < 0.01
@@ -148,46 +152,41 @@ def test_a_run_flat_from_its_start_never_moved_and_trains_to_its_cap():
     )
 
 
-def test_a_noisy_rising_return_fails():
-    """Still learning: the return rising by 0.01 an update under noise 0.05 for 40 updates. Its
-    slope is not significant in the last window (the old rule's "lower bound <= 0" called it
-    flat), but the interval of its change leaves the band, at every update."""
-    rising = -0.8 + 0.01 * np.arange(N) + _noise(N, 0.05, seed=4)
-    rows = policy_log(rising, LEARNED_ENTROPY)
-    t = plateau.trend(rising[-10:])
-    assert t.lo <= 0 < t.hi  # not significantly rising: the old rule would have stopped here
-    out = plateau.assess(rows, CFG, plateau.POLICY)
-    assert out["plateau/return_change_hi"] > out["plateau/return_band"] and first(rows) is None
+def test_a_rising_return_fails_at_every_update():
+    """Still learning: the return rising by 0.02 an update under noise 0.03 for 40 updates, the
+    greedy actions as settled as the learned run's. The trend over the last third is shown above
+    0 at every update from the window's first, so the run is never stopped while it rises."""
+    still = -0.8 + 0.02 * np.arange(N) + _noise(N, 0.03, seed=4)
+    rows = policy_log(still, LEARNED_ENTROPY, changed=np.full(N, 0.005))
+    assert first(rows) is None
+    assert all(plateau.rising(rows[:n], CFG) for n in range(10, N + 1))
+    assert not plateau.rising(policy_log(LEARNED_RETURN, LEARNED_ENTROPY), CFG)
 
 
-def test_an_oscillating_return_fails():
-    """After learning, the return swings by +-0.2 with a period of 8 updates: no trend, but the
-    window cannot show it flat."""
-    swinging = LEARNED_RETURN + 0.2 * np.sign(np.sin(2 * np.pi * np.arange(N) / 8)) * (np.arange(N) >= 20)
-    rows = policy_log(swinging, LEARNED_ENTROPY)
-    assert [flag(rows[:n]) for n in range(30, N + 1)] == [0] * (N - 29)
+def test_the_return_span_is_the_last_third_and_at_least_the_window():
+    assert [plateau.return_span(n, CFG) for n in (5, 10, 20, 30, 31, 60, 200)] == [5, 10, 10, 10, 11, 20, 67]
 
 
-def test_a_rising_entropy_is_not_settled():
-    """hgrl_planner's committed runs: the entropy rising from 0.13 to 0.32 over the last ten
-    updates (the old rule took "not falling" for settled)."""
-    rising = LEARNED_ENTROPY + np.maximum(0, np.arange(N) - 29) * 0.02
-    out = plateau.assess(policy_log(LEARNED_RETURN, rising), CFG, plateau.POLICY)
-    assert out[plateau.FLAG] == 0 and out["plateau/entropy_change_lo"] > CFG.plateau_entropy_tol
+def test_greedy_actions_still_changing_are_not_settled_whatever_the_return():
+    """A flat return and a falling entropy, but an update changes 8 % of the greedy actions: the
+    policy that evaluation plays is still moving."""
+    out = plateau.assess(policy_log(LEARNED_RETURN, LEARNED_ENTROPY, changed=np.full(N, 0.08)), CFG, plateau.POLICY)
+    assert out[plateau.FLAG] == 0 and out["plateau/greedy_change"] == pytest.approx(0.08)
+    assert out["plateau/return_change_lo"] <= 0 and out[plateau.MOVED] == 1
 
 
-def test_a_falling_entropy_is_not_settled_and_a_slow_drift_within_tolerance_is():
-    falling = 0.75 - 0.015 * np.arange(N) + _noise(N, 0.003, seed=5)  # -0.135 over the window
-    out = plateau.assess(policy_log(LEARNED_RETURN, falling), CFG, plateau.POLICY)
-    assert out[plateau.FLAG] == 0 and out["plateau/entropy_change_hi"] < -CFG.plateau_entropy_tol
-    drifting = LEARNED_ENTROPY - 0.005 * np.arange(N)  # -0.045 over the window, significantly
-    assert plateau.trend(drifting[-10:]).hi < 0
-    assert flag(policy_log(LEARNED_RETURN, drifting)) == 1
+def test_an_entropy_still_falling_under_settled_greedy_actions_is_a_plateau():
+    """The cap study's HGRL runs: the entropy falls for 150 updates more while the greedy policy
+    (what evaluation plays) has stopped changing. The old rule (the entropy shown flat) never
+    held on such a run; this one holds."""
+    falling = 0.69 - 0.012 * np.arange(N) + _noise(N, 0.003, seed=5)  # -0.108 over the window
+    assert plateau.trend(falling[-10:]).hi < -0.01
+    assert flag(policy_log(LEARNED_RETURN, falling)) == 1
 
 
 def test_nothing_plateaus_before_min_updates():
     returns = np.where(np.arange(N) < 10, -0.8, -0.2) + _noise(N, 0.01)  # learned at update 10
-    rows = policy_log(returns, np.full(N, 0.05) + _noise(N, 0.001, seed=6))
+    rows = policy_log(returns, np.full(N, 0.05) + _noise(N, 0.001, seed=6), changed=np.full(N, 0.005))
     learned = [{**r, "losses/entropy": 0.69} if i < 10 else r for i, r in enumerate(rows)]
     assert [flag(learned[:n]) for n in (9, 10, 19)] == [0, 0, 0]  # the window full at 10, min_updates 20
     assert flag(learned[:20]) == 1
@@ -202,6 +201,10 @@ def test_an_update_without_decisions_in_the_window_fails():
     returns = LEARNED_RETURN.copy()
     returns[-1] = float("nan")
     assert flag(policy_log(returns, LEARNED_ENTROPY)) == 0
+    changed = LEARNED_CHANGE.copy()
+    changed[-5] = float("nan")
+    assert flag(policy_log(LEARNED_RETURN, LEARNED_ENTROPY, changed=changed)) == 0
+    assert flag(policy_log(LEARNED_RETURN, LEARNED_ENTROPY)) == 1
 
 
 # A settled DQN run: epsilon decayed to its floor over the first 10 updates, the TD loss flat

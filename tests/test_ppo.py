@@ -146,6 +146,7 @@ def test_the_compiled_update_is_reproducible_and_matches_the_eager_one(cfg, rand
                 np.zeros(n, np.float32),
                 advantages=rng.normal(size=n),
                 returns=rng.normal(size=n),
+                greedy=rng.integers(0, 2, n),  # what the rollout's policy would have played greedily
             )
         )
     result = {"steps": steps, "agent_returns": [0.0], "metrics": {}, "decisions": 0, "rewards": []}
@@ -155,7 +156,13 @@ def test_the_compiled_update_is_reproducible_and_matches_the_eager_one(cfg, rand
         stats = learner.update([result], 0)
         runs[name] = (stats, torch.cat([p.detach().flatten() for p in learner.net.parameters()]))
     losses = [{k: v for k, v in runs[r][0].items() if k.startswith("losses/")} for r in ("compiled", "again")]
-    assert losses[0] == losses[1] and len(losses[0]) == 6
+    assert losses[0] == losses[1] and len(losses[0]) == 7
+    # the greedy change: the updated policy's argmax, graph by graph, against the records' greedy
+    with torch.no_grad():
+        after = np.concatenate([learner.net(g)[0].argmax(-1).numpy() for g in graphs])
+    before = np.concatenate([r.greedy for r in steps])
+    assert runs["eager"][0]["losses/greedy_change"] == pytest.approx(float((after != before).mean()))
+    assert 0.2 < runs["eager"][0]["losses/greedy_change"] < 0.8  # random records: about half differ
     assert torch.equal(runs["compiled"][1], runs["again"][1])  # bit for bit
     assert torch.allclose(runs["compiled"][1], runs["eager"][1], atol=1e-5)
     untrained = PPOLearner(cfg.replace("ppo", compile=False), "hgrl", ModelDims(28), seed=0).net.parameters()

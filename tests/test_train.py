@@ -286,15 +286,16 @@ def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
 
 
 def test_a_run_ends_at_its_plateau_before_its_cap_and_is_then_complete(tiny, tmp_path):
-    """A short window and minimum (4 updates) under a cap of 5, the bands wide open and any
+    """A short window and minimum (4 updates) under a cap of 5, any greedy change settled and any
     entropy drop enough to count as moved: the plateau test first holds at update 4 and the run
     stops there, before its cap, its log line saying so; its checkpoint is complete and its log
     ends there; the same command again trains nothing. Judged as the study judges it (a drop of 0.1 nats to have
     moved), the same real log never moved."""
     cfg, _ = tiny
     cfg = cfg.replace("ppo", max_iterations=5, compile=False)
-    loose = {"plateau_return_band": 1e9, "plateau_entropy_tol": 1e9}
-    cfg = cfg.replace("train", min_updates=4, plateau_window=4, plateau_min_entropy_drop=0.0, **loose)
+    cfg = cfg.replace(
+        "train", min_updates=4, plateau_window=4, plateau_min_entropy_drop=0.0, plateau_policy_action_tol=1.0
+    )
     lines: list[str] = []
     out = tmp_path / "I-p1.0-hgrl-s0"
     payload = train(cfg, "I", 1.0, "hgrl", 0, out, scenario_dir=tmp_path / "scn", log=lines.append)
@@ -304,8 +305,9 @@ def test_a_run_ends_at_its_plateau_before_its_cap_and_is_then_complete(tiny, tmp
     assert payload["complete"] and checkpoint.load_policy(out)["complete"]
     assert list(log["iteration"]) == list(range(1, stopped + 1)) and len(payload["log"]) == stopped
     # at update 4 (min_updates, the first full window) the last window is the first: a drop of 0,
-    # moved at a minimum drop of 0, and the bands wide open: the test holds there, first, and the
-    # run stops at its plateau, one update short of its cap
+    # moved at a minimum drop of 0, any greedy change settled, and the return over 4 updates beside
+    # the drawn demand (1 dof) not shown rising: the test holds there, first, and the run stops at
+    # its plateau, one update short of its cap
     assert stopped == 4 and flags == [0, 0, 0, 1] and log[plateau.MOVED].iloc[-1] == 1
     assert [line.split(" | ")[0] for line in lines] == [f"update {i}/5" for i in range(1, 5)]
     assert lines[-1].endswith(" | plateau: stopping") and not any("plateau" in line for line in lines[:-1])

@@ -605,13 +605,16 @@ def bench_record(
 def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
     """Per training stage of the committed run: each run's updates, where its plateau held (or
     "cap"), its last entropy (Wang: greedy change), whether its policy moved from its start
-    ("yes", "never moved", or "-" for a log from before the test logged it), and the stage's wall time from
-    `data/stage_times.tsv` (its latest line; none if the stage has not run stage by stage)."""
+    ("yes", "never moved", or "-" for a log from before the test logged it), whether it ended with
+    its return still rising (`hgrl.learn.plateau.rising` over its last third, at the checkout's
+    params.yaml), and the stage's wall time from `data/stage_times.tsv` (its latest line; none if
+    the stage has not run stage by stage)."""
     import pandas as pd  # noqa: PLC0415  (start-up cost: only this benchmark reads tables)
     import yaml  # noqa: PLC0415
 
     from hgrl.learn import plateau  # noqa: PLC0415
 
+    train_cfg = config.load(root / "params.yaml").train
     seconds = {}
     if times.exists():
         for r in pd.read_csv(times, sep="\t").itertuples():
@@ -626,10 +629,12 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
             if "train" not in words or not logs:  # train_<method>, network_train, network_train_<method>
                 continue
             runs = sorted((root / logs[0]).glob("s*.csv"), key=lambda f: int(f.stem[1:]))
-            updates, ended, last, moved = [], [], [], []
+            updates, ended, last, moved, rising = [], [], [], [], []
             for f in runs:
                 log = pd.read_csv(f)
-                reached = plateau.first_plateau(log.to_dict("records"))
+                records = log.to_dict("records")
+                reached = plateau.first_plateau(records)
+                rising.append("rising" if plateau.rising(records, train_cfg) else "no")
                 updates.append(int(log["iteration"].iloc[-1]))
                 ended.append(str(reached) if reached is not None else "cap")
                 col = "losses/entropy" if "losses/entropy" in log else "losses/greedy_change"
@@ -645,6 +650,7 @@ def bench_convergence(root: Path, locks: list[Path], times: Path) -> list[dict]:
                     "plateau": ended,
                     "last": last,
                     "moved": moved,
+                    "rising": rising,
                     "seconds": seconds.get(prefix + stage),
                 }
             )
@@ -886,7 +892,7 @@ def _print_convergence(root: Path) -> int:
         return 2
     print(
         f"{'stage':<28} {'updates':<14} {'plateau at':<16} {'entropy|greedy':<20} {'moved':<24} "
-        f"{'stage s':>8} {'s/update':>9}"
+        f"{'return at end':<20} {'stage s':>8} {'s/update':>9}"
     )
     total = 0
     for r in rows:
@@ -896,10 +902,12 @@ def _print_convergence(root: Path) -> int:
         print(
             f"{r['stage']:<28} {'/'.join(map(str, r['updates'])):<14} {'/'.join(r['plateau']):<16} "
             f"{'/'.join(f'{v:.3f}' for v in r['last']):<20} {'/'.join(r['moved']):<24} "
-            f"{secs if secs is not None else '-':>8} {per}"
+            f"{'/'.join(r['rising']):<20} {secs if secs is not None else '-':>8} {per}"
         )
     timed = sum(r["seconds"] is not None for r in rows)
     print(f"{timed} of {len(rows)} stages timed stage by stage: {total} s ({total / 3600:.2f} h) of training")
+    still = [r["stage"] for r in rows if "rising" in r["rising"]]
+    print(f"{len(still)} of {len(rows)} stages have a run that ended with its return still rising: {' '.join(still)}")
     return 0
 
 

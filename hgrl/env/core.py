@@ -27,7 +27,7 @@ from hgrl.env.features import GraphInput
 from hgrl.env.reader import SnapshotReader, route_file_vehicles
 from hgrl.env.reward import CrossingLanes, agent_reward
 from hgrl.env.state import STOP, EpisodeState, Snapshot, StepCounters
-from hgrl.sim import SPEED_MODE_STOP, Simulation, SsmDevice, SumoOutputs, sumo_args
+from hgrl.sim import SPEED_MODE_STOP, Simulation, episode_args
 
 
 class IntersectionEnv(ExecutionLayer, ParallelEnv):
@@ -136,19 +136,8 @@ class IntersectionEnv(ExecutionLayer, ParallelEnv):
             )
             self._read_route_file()
         self.close()
-        self.output_dir.mkdir(parents=True, exist_ok=True)
-        self.outputs = SumoOutputs(
-            tripinfo=self.output_dir / "tripinfo.xml",
-            collisions=self.output_dir / "collisions.xml",
-            statistics=self.output_dir / "statistics.xml",
-            ssm=self.output_dir / "ssm.xml" if self.ssm else None,
-        )
-        safety = self.cfg.safety
-        device = SsmDevice(safety.range_m, safety.ttc_log_s, safety.pet_log_s) if self.ssm else None
-        args = sumo_args(
-            self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs, device
-        ) + list(self.extra_sumo_args)
-        self.sim = self._start_simulation(args)
+        self.outputs, args = episode_args(self.cfg, self.scn, self.output_dir, self.ssm)
+        self.sim = self._start_simulation(args + list(self.extra_sumo_args))
         self.state = EpisodeState(end_s=self.scn.horizon_s + self.cfg.episode.drain_max_s)
         self._start_faults()
         self.reader = SnapshotReader(

@@ -50,6 +50,7 @@ PPO_COLUMNS = (
     "losses/approx_kl",
     "losses/clipfrac",
     "losses/explained_variance",
+    "losses/greedy_change",
     "charts/learning_rate",
 )
 IMITATION_COLUMNS = (

@@ -1,37 +1,35 @@
-"""When a training run has converged: the plateau test over the last window of its log rows,
-one rule per kind of learner (pure functions of the rows, no torch).
+"""When a training run has converged: the plateau test over its log rows, one rule per kind of
+learner (pure functions of the rows, no torch).
 
-After `train.min_updates` updates, over the last `train.plateau_window` updates (their log
-rows), a run has plateaued when all three hold:
+After `train.min_updates` updates, a run has plateaued when all three hold:
 
-- **its return is shown flat** (an equivalence test, not "no evidence of rising", which a noisy
-  curve always gives): the whole 95 % t-interval of the return's fitted change over the window
-  (the least-squares slope of `charts/mean_reward` against the update, times the window's
-  length - 1) lies within +-`train.plateau_return_band` x the return's spread (its standard
-  deviation over the run's updates so far). Training episodes draw their demand level, and the
-  return follows it, so where the drawn demand (`train/demand_vph`) varies in the window the
-  line is fitted with it as a covariate: a window of heavy draws is not read as a trend;
+- **its return is no longer rising**: over the last third of the run so far (at least
+  `train.plateau_window` updates), the 95 % t-interval of the return's fitted change (the
+  least-squares slope of `charts/mean_reward` against the update, times the span's length - 1)
+  does not lie above 0. Training episodes draw their demand level, and the return follows it, so
+  where the drawn demand (`train/demand_vph`) varies in the span the line is fitted with it as a
+  covariate: a span of heavy draws is not read as a trend. This is the test a finished run is
+  held to (`bench convergence`), so a run stopped at its plateau never ends still rising;
 - **its policy has left its start** (a run that never moved is not converged, however flat it
   is):
   - `policy` (PPO, policy gradient): the window's mean entropy is at least
-    `train.plateau_min_entropy_drop` nats below the first window's. The entropy is the one
-    measure every policy learner logs at no cost, and it is what moving away from the uniform
-    start (or from an imitation start, for `hgrl_planner`, which is judged from its PPO updates)
-    changes first;
+    `train.plateau_min_entropy_drop` nats below the first window's (`hgrl_planner`, judged from
+    its PPO updates, starts from the imitated policy);
   - `value` (DQN, which has no entropy): the greedy action changed, against the initial
     network, on at least `train.plateau_min_moved` of a fixed probe set of states (the
     observations of the run's first update; `losses/greedy_moved`);
-- **its policy has settled**, by the learner's rule (`Learner.plateau_kind`):
-  - `policy`: the entropy is shown flat: the 95 % interval of its fitted change over the window
-    lies within +-`train.plateau_entropy_tol` nats (a rising entropy is not settled, nor one
-    still falling);
-  - `value`: epsilon is at its floor in every update of the window; the TD loss neither falls
-    nor rises significantly (its slope's interval contains 0, or the fitted line changes by at
-    most `train.plateau_loss_tol` of its mean); and the greedy actions no longer change: the
-    window's mean of `losses/greedy_change` (the share of an update's observations whose argmax
-    action the update changed) is at most `train.plateau_action_tol`.
+- **its greedy policy has settled**: over the last `train.plateau_window` updates, the mean of
+  `losses/greedy_change` (the share of an update's decisions whose argmax action the update
+  changed) is at most `train.plateau_policy_action_tol` (`policy`) or `train.plateau_action_tol`
+  (`value`: a DQN flips near-tie states more). Evaluation plays the greedy policy, so this is
+  the policy a table reports. A PPO entropy that is still falling is not a reason to go on: the
+  cap study (pipeline/cap-study, docs/method.md) showed HGRL's greedy travel time flat from
+  update 10-20 while its entropy fell for 150 updates more. `value` (DQN) adds: epsilon at its
+  floor in every update of the window, and the TD loss neither falling nor rising significantly
+  (its slope's interval contains 0, or the fitted line changes by at most `train.plateau_loss_tol`
+  of its mean).
 
-A value that is not finite in the window (an update in which no agent acted) fails the test. A
+A value that is not finite in the span (an update in which no agent acted) fails the test. A
 run that never moves trains to its cap, and its log's `plateau/moved` column stays 0 (`bench
 convergence` says "never moved").
 """
@@ -53,9 +51,9 @@ FLAG = "plateau"  # the log row's 0/1 column
 MOVED = "plateau/moved"  # 0/1: the policy has left its start (by the window just judged)
 # The log columns a rule adds beside the flag (nan until the window is full), for a reader of the
 # log to see why a run has or has not plateaued.
-RETURN_COLUMNS = ("plateau/return_change_lo", "plateau/return_change_hi", "plateau/return_band")
+RETURN_COLUMNS = ("plateau/return_change_lo", "plateau/return_change_hi", "plateau/return_span")
 COLUMNS = {
-    POLICY: (*RETURN_COLUMNS, MOVED, "plateau/entropy_drop", "plateau/entropy_change_lo", "plateau/entropy_change_hi"),
+    POLICY: (*RETURN_COLUMNS, MOVED, "plateau/entropy_drop", "plateau/greedy_change"),
     VALUE: (*RETURN_COLUMNS, MOVED, "plateau/greedy_moved", "plateau/td_loss_change", "plateau/greedy_change"),
 }
 EPSILON_ATOL = 1e-12  # epsilon "at its floor": equal to it up to float rounding
@@ -108,44 +106,53 @@ def _window(rows: list[dict], key: str, w: int) -> np.ndarray | None:
 
 def assess(rows: list[dict], cfg: TrainConfig, kind: str, epsilon_floor: float = 0.0) -> dict[str, float]:
     """The plateau columns of the last row of `rows` (the run's log so far): its flag (0/1),
-    whether the policy has moved (0/1), and the rule's figures over the window (nan until the
-    window is full)."""
+    whether the policy has moved (0/1), and the rule's figures (nan until the window is full)."""
     if kind not in RULES:
         raise ValueError(f"unknown plateau rule {kind!r} (one of {', '.join(RULES)})")
     w = cfg.plateau_window
     out = dict.fromkeys(COLUMNS[kind], math.nan)
     settled = False
     if len(rows) >= w:
-        flat = _return_flat(rows, cfg, out)
+        flat = not rising(rows, cfg, out)
         if kind == POLICY:
-            entropy = _window(rows, "losses/entropy", w)
-            moved, steady = _policy_moved(rows, entropy, cfg, out), _policy_settled(entropy, cfg, out)
+            moved = _policy_moved(rows, cfg, out)
+            steady = _greedy_settled(rows, cfg, cfg.plateau_policy_action_tol, out)
         else:
-            moved, steady = _value_moved(rows, cfg, out), _value_settled(rows, cfg, epsilon_floor, out)
+            moved = _value_moved(rows, cfg, out)
+            steady = _greedy_settled(rows, cfg, cfg.plateau_action_tol, out)
+            steady = _value_settled(rows, cfg, epsilon_floor, out) and steady
         out[MOVED] = int(moved)
         settled = flat and moved and steady
     return {FLAG: int(settled and len(rows) >= cfg.min_updates), **out}
 
 
-def _return_flat(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
-    """The return's fitted change over the window, its whole 95 % interval within the band."""
-    w = cfg.plateau_window
-    returns = _window(rows, "charts/mean_reward", w)
-    if returns is None:
-        return False
-    demand = _window(rows, "train/demand_vph", w)
-    t = trend(returns, demand if demand is not None and w >= 4 else None)
-    run = np.array([r["charts/mean_reward"] for r in rows], dtype=float)
-    spread = float(np.std(run[np.isfinite(run)], ddof=1))
-    band = cfg.plateau_return_band * spread
-    lo, hi = t.lo * (w - 1), t.hi * (w - 1)
-    out["plateau/return_change_lo"], out["plateau/return_change_hi"], out["plateau/return_band"] = lo, hi, band
-    return -band <= lo and hi <= band
+def return_span(n: int, cfg: TrainConfig) -> int:
+    """The updates the return's trend is fitted over after `n` updates: the last third, at least
+    the window (all `n` while fewer)."""
+    return min(n, max(cfg.plateau_window, math.ceil(n / 3)))
 
 
-def _policy_moved(rows: list[dict], entropy: np.ndarray | None, cfg: TrainConfig, out: dict[str, float]) -> bool:
+def rising(rows: list[dict], cfg: TrainConfig, out: dict[str, float] | None = None) -> bool:
+    """Whether the return is still rising at the end of `rows`: the whole 95 % interval of its
+    fitted change over the last third (`return_span`; the drawn demand a covariate) above 0. True
+    also where a value of the span is not finite (not shown to have stopped)."""
+    out = {} if out is None else out
+    span = return_span(len(rows), cfg)
+    returns = _window(rows, "charts/mean_reward", span)
+    if returns is None or span < 3:
+        return True
+    demand = _window(rows, "train/demand_vph", span)
+    t = trend(returns, demand if demand is not None and span >= 4 else None)
+    lo, hi = t.lo * (span - 1), t.hi * (span - 1)
+    out["plateau/return_change_lo"], out["plateau/return_change_hi"], out["plateau/return_span"] = lo, hi, span
+    return lo > 0
+
+
+def _policy_moved(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
     """The window's mean entropy at least `plateau_min_entropy_drop` below the first window's."""
-    first = np.array([r.get("losses/entropy", math.nan) for r in rows[: cfg.plateau_window]], dtype=float)
+    w = cfg.plateau_window
+    first = np.array([r.get("losses/entropy", math.nan) for r in rows[:w]], dtype=float)
+    entropy = _window(rows, "losses/entropy", w)
     if entropy is None or not np.isfinite(first).all():
         return False
     drop = float(first.mean() - entropy.mean())
@@ -153,15 +160,13 @@ def _policy_moved(rows: list[dict], entropy: np.ndarray | None, cfg: TrainConfig
     return drop >= cfg.plateau_min_entropy_drop
 
 
-def _policy_settled(entropy: np.ndarray | None, cfg: TrainConfig, out: dict[str, float]) -> bool:
-    """The 95 % interval of the entropy's fitted change over the window within +-`plateau_entropy_tol`."""
-    if entropy is None:
+def _greedy_settled(rows: list[dict], cfg: TrainConfig, tol: float, out: dict[str, float]) -> bool:
+    """The window's mean share of greedy actions an update changed at most `tol`."""
+    changed = _window(rows, "losses/greedy_change", cfg.plateau_window)
+    if changed is None:
         return False
-    t = trend(entropy)
-    w = cfg.plateau_window
-    lo, hi = t.lo * (w - 1), t.hi * (w - 1)
-    out["plateau/entropy_change_lo"], out["plateau/entropy_change_hi"] = lo, hi
-    return -cfg.plateau_entropy_tol <= lo and hi <= cfg.plateau_entropy_tol
+    out["plateau/greedy_change"] = float(changed.mean())
+    return float(changed.mean()) <= tol
 
 
 def _value_moved(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> bool:
@@ -171,10 +176,9 @@ def _value_moved(rows: list[dict], cfg: TrainConfig, out: dict[str, float]) -> b
 
 
 def _value_settled(rows: list[dict], cfg: TrainConfig, epsilon_floor: float, out: dict[str, float]) -> bool:
+    """DQN's own clauses: epsilon at its floor over the window, the TD loss's trend not shown."""
     w = cfg.plateau_window
-    epsilon, loss, changed = (_window(rows, k, w) for k in ("charts/epsilon", "losses/td_loss", "losses/greedy_change"))
-    if changed is not None:
-        out["plateau/greedy_change"] = float(changed.mean())
+    epsilon, loss = (_window(rows, k, w) for k in ("charts/epsilon", "losses/td_loss"))
     loss_flat = False
     if loss is not None:
         t = trend(loss)
@@ -182,8 +186,7 @@ def _value_settled(rows: list[dict], cfg: TrainConfig, epsilon_floor: float, out
         out["plateau/td_loss_change"] = abs(t.change) / scale if scale > 0 else math.nan
         loss_flat = t.lo <= 0 <= t.hi or abs(t.change) <= cfg.plateau_loss_tol * scale
     at_floor = epsilon is not None and bool((epsilon <= epsilon_floor + EPSILON_ATOL).all())
-    actions_settled = changed is not None and float(changed.mean()) <= cfg.plateau_action_tol
-    return at_floor and loss_flat and actions_settled
+    return at_floor and loss_flat
 
 
 def ever_moved(rows) -> bool:

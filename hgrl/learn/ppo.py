@@ -58,6 +58,7 @@ class StepRecord:
     terms: np.ndarray = field(default_factory=lambda: np.zeros((0, len(REWARD_TERMS))))
     advantages: np.ndarray | None = None
     returns: np.ndarray | None = None
+    greedy: np.ndarray | None = None  # per agent, the argmax action of the policy that acted (the rollout's)
 
 
 class RolloutCollector(BaseController):
@@ -73,9 +74,11 @@ class RolloutCollector(BaseController):
 
     def act(self, env: IntersectionEnv) -> dict[str, int]:
         data = graph_of(env, self.model.variant.heterogeneous, hdv_nodes=self.model.dims.hdv_nodes)
-        action, logp, value = self.model.act(data, self.generator)
+        action, logp, value, greedy = self.model.act(data, self.generator)
         agents = list(env.agents)  # node order: the agents come first, in env.agents order
-        self._pending = StepRecord(data.arrays(), agents, action.numpy(), logp.numpy(), value.numpy())
+        self._pending = StepRecord(
+            data.arrays(), agents, action.numpy(), logp.numpy(), value.numpy(), greedy=greedy.numpy()
+        )
         return dict(zip(agents, action.tolist(), strict=True))
 
     def observe(self, env: IntersectionEnv, result: StepResult) -> None:
@@ -179,7 +182,7 @@ class PPOLearner:
     """The actor-critic, its optimizer and the PPO update of one training run."""
 
     cap_key = "ppo.max_iterations"
-    plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
+    plateau_kind = "policy"  # hgrl.learn.plateau: return not rising, entropy dropped, greedy actions settled
     judged_from = 0  # every update is judged by the plateau test
     batch_of = staticmethod(collate)  # a minibatch's input from its steps' graphs (ppo_update)
 
@@ -305,6 +308,7 @@ def ppo_update(
     returns = np.concatenate([r.returns for r in steps])
     var = np.var(returns)
     return {
+        "losses/greedy_change": greedy_change(steps, forward, batch_of, mb_count),
         "losses/policy_loss": float(np.mean(stats["pg"])),
         "losses/value_loss": float(np.mean(stats["v"])),
         "losses/entropy": float(np.mean(stats["ent"])),
@@ -312,3 +316,18 @@ def ppo_update(
         "losses/clipfrac": float(np.mean(stats["clip"])),
         "losses/explained_variance": float(1 - np.var(returns - values) / var) if var > 0 else float("nan"),
     }
+
+
+def greedy_change(steps: list[StepRecord], forward, batch_of, chunks: int) -> float:
+    """The share of the update's decisions whose greedy action (the argmax) the update changed:
+    the rollout's policy (`StepRecord.greedy`) against the updated one, on the same steps (one
+    forward pass in `chunks` batches). The plateau test's measure of a policy that has settled
+    (hgrl/learn/plateau.py); nan where a record lacks its greedy action."""
+    if not steps or any(r.greedy is None for r in steps):
+        return float("nan")
+    before = np.concatenate([r.greedy for r in steps])
+    after = []
+    for chunk in np.array_split(np.arange(len(steps)), chunks):  # with gradients: the compiled
+        # update's graph as it was traced (no_grad would compile a second one)
+        after.append(forward(batch_of([steps[i].graph for i in chunk]))[0].detach().argmax(-1).numpy())
+    return float((np.concatenate(after) != before).mean())

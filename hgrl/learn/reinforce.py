@@ -65,7 +65,7 @@ class ReinforceLearner:
     does not depend on which worker played which episode."""
 
     cap_key = "yan.max_iterations"
-    plateau_kind = "policy"  # hgrl.learn.plateau: the return flat and the entropy no longer falling
+    plateau_kind = "policy"  # hgrl.learn.plateau: return not rising, entropy dropped, greedy actions settled
     judged_from = 0  # every update is judged by the plateau test
 
     def __init__(self, cfg: Config, obs_dim: int, seed: int):
@@ -124,6 +124,8 @@ class ReinforceLearner:
         perm = torch.randperm(len(actions), generator=generator)
         losses, entropies = [], []
         self.net.train()
+        with torch.no_grad():  # the rollout's greedy actions (the policy before this update)
+            greedy = self.net(obs).argmax(-1)
         for mb in torch.chunk(perm, y.minibatches):
             loss, entropy = self._loss(obs[mb], actions[mb], ret[mb])
             self.optimizer.zero_grad()
@@ -131,9 +133,12 @@ class ReinforceLearner:
             self.optimizer.step()
             losses.append(float(loss.detach()))
             entropies.append(float(entropy.detach()))
+        with torch.no_grad():
+            changed = float((self.net(obs).argmax(-1) != greedy).float().mean())
         return {
             "losses/policy_loss": float(np.mean(losses)),
             "losses/entropy": float(np.mean(entropies)),
+            "losses/greedy_change": changed,  # the plateau test's: the share of greedy actions the update changed
             "charts/mean_return": float(ret.mean()),
             "charts/reward_mean": self.reward_stats.mean,
             "charts/return_std": self.return_stats.std,

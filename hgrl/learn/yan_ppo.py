@@ -75,7 +75,9 @@ class YanPPOCollector(BaseController):
             dist = torch.distributions.Categorical(logits=logits)
             actions = torch.multinomial(dist.probs, 1, generator=self.generator).squeeze(-1)
             logp = dist.log_prob(actions)
-        self._pending = StepRecord(obs, agents, actions.numpy(), logp.numpy(), values.numpy())
+        self._pending = StepRecord(
+            obs, agents, actions.numpy(), logp.numpy(), values.numpy(), greedy=logits.argmax(-1).numpy()
+        )
         return {a: int(actions[i]) for i, a in enumerate(agents)}
 
     def observe(self, env: YanEnv, result) -> None:

@@ -45,9 +45,7 @@ from hgrl.sim import (
     SPEED_MODE_STOP,
     STEP_VARS,
     Simulation,
-    SsmDevice,
-    SumoOutputs,
-    sumo_args,
+    episode_args,
 )
 
 _LANE, _POS, _SPEED = STEP_VARS
@@ -306,18 +304,7 @@ class NetworkEnv(ParallelEnv):
             )
             self._read_route_file()
         self.close()
-        self.output_dir.mkdir(parents=True, exist_ok=True)
-        self.outputs = SumoOutputs(
-            tripinfo=self.output_dir / "tripinfo.xml",
-            collisions=self.output_dir / "collisions.xml",
-            statistics=self.output_dir / "statistics.xml",
-            ssm=self.output_dir / "ssm.xml" if self.ssm else None,
-        )
-        safety = self.cfg.safety
-        device = SsmDevice(safety.range_m, safety.ttc_log_s, safety.pet_log_s) if self.ssm else None
-        args = sumo_args(
-            self.scn, self.cfg.sumo.step_length_s, self.cfg.sumo.emergency_brake_threshold, self.outputs, device
-        )
+        self.outputs, args = episode_args(self.cfg, self.scn, self.output_dir, self.ssm)
         self.sim = Simulation(args)
         self.done = False
         self.locked_up = False

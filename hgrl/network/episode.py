@@ -21,6 +21,7 @@ import pandas as pd
 from hgrl import __version__, metrics
 from hgrl.config import Config
 from hgrl.env.state import GO
+from hgrl.episode import drive
 from hgrl.network import scenario as network_scenario
 from hgrl.network.env import NetworkEnv, agent_id
 
@@ -144,17 +145,7 @@ def run_network_episode(
         with tempfile.TemporaryDirectory() as tmp:
             out_dir = Path(sumo_dir) if sumo_dir is not None else Path(tmp)
             env = NetworkEnv(cfg, scn, net, out_dir, control=controller.controls_cavs, ssm=ssm)
-            try:
-                env.reset()
-                if observer is not None:
-                    observer.begin(env, controller, scn)
-                while not env.done:
-                    result = env.step(controller.act(env))
-                    controller.observe(env, result)
-                    if observer is not None:
-                        observer.step(env, result, controller)
-            finally:
-                env.close()
+            drive(env, controller, scn, observer)
             row, vehicles = episode_row(cfg, scn, env, controller.name)
         if observer is not None:
             observer.end(row)

@@ -57,15 +57,23 @@ class NetworkCollector(NetworkController):
             self._pending = []
             return {}
         with torch.no_grad():
-            action, logp, _, value, _, _ = self.model.get_action_and_value(
+            action, logp, _, value, probs, _ = self.model.get_action_and_value(
                 collate([g for _, _, g in graphs]), generator=self.generator
             )
+            greedy = probs.argmax(-1)
         self._pending, start, out = [], 0, {}
         for j, vids, g in graphs:
             end = start + len(vids)
             names = [agent_id(a, j) for a in vids]
             self._pending.append(
-                StepRecord(g, names, action[start:end].numpy(), logp[start:end].numpy(), value[start:end].numpy())
+                StepRecord(
+                    g,
+                    names,
+                    action[start:end].numpy(),
+                    logp[start:end].numpy(),
+                    value[start:end].numpy(),
+                    greedy=greedy[start:end].numpy(),
+                )
             )
             out.update(zip(names, action[start:end].tolist(), strict=True))
             start = end
