@@ -3,6 +3,8 @@ the PettingZoo API, seeded and resumed training."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from pettingzoo.test import parallel_api_test
@@ -221,3 +223,19 @@ def test_yan_ppo_trains_with_a_critic_on_the_centred_global_reward_and_evaluates
     row, _ = run_episode(cfg, controller, "I", 600, 1.0, 100, horizon_s=40, scenario_dir=tmp_path / "scn")
     assert row["controller"] == "yan_ppo" and row["decisions"] > 0
     assert not torch.equal(controller.net.actor.net[0].weight, net.actor.net[0].weight)  # the trained weights
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--batch", "0"], "--batch: must be at least 1, got 0"),
+        (["--pairs", "0"], "--pairs: must be at least 1, got 0"),
+        (["--halves", "0"], "--halves must be at least 1"),
+    ],
+)
+def test_the_gradient_benchmark_refuses_a_bad_batch_before_it_plays(args, message, capsys):
+    from hgrl.cli import bench
+
+    params = str(Path(__file__).resolve().parent.parent / "params.yaml")
+    assert bench.main(["pg-noise", "--params", params, *args]) == 2
+    assert message in capsys.readouterr().err

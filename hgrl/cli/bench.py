@@ -366,18 +366,27 @@ def bench_train(
 
 
 def bench_pg_noise(
-    cfg: config.Config, intersection: str, seed: int, halves: tuple[int, ...] = (1, 4), updates: int = 0
+    cfg: config.Config,
+    intersection: str,
+    seed: int,
+    halves: tuple[int, ...] = (1, 4),
+    updates: int = 0,
+    batch: int | None = None,
+    pairs: int = 1,
 ) -> list[dict]:
     """How much signal Yan's policy-gradient step has at a batch size: the cosine between the
     gradients of two disjoint half-batches of episodes (each `h` episodes, the learner's own loss
-    and normaliser), at the initial policy of `seed` or after `updates` updates of the study's
-    batch. Near 0 the step is noise; the original's 128 episodes per half would be near 1 if the
-    signal were there. One row per half size: the mean cosine over its disjoint pairs."""
+    and normaliser), at the initial policy of `seed` or after `updates` updates of `batch`
+    episodes each (the study's `ppo.episodes_per_update` if None; the original's is 256). The
+    measured batch is `pairs` pairs of the largest half, so every smaller half has more pairs.
+    Near 0 the step is noise; near 1 the halves agree. One row per half size: the cosines of its
+    disjoint pairs, their mean and spread (standard deviation; nan for one pair)."""
     cfg, learner, workers = _training(cfg, "yan", intersection, 1.0, seed)
+    pre = cfg if batch is None else cfg.replace("ppo", episodes_per_update=batch)
     try:
         for it in range(updates):
-            learner.update(workers.run(learner.net, episode_jobs(cfg, intersection, seed, it)), it)
-        n = 2 * max(halves)
+            learner.update(workers.run(learner.net, episode_jobs(pre, intersection, seed, it)), it)
+        n = 2 * max(halves) * pairs
         big = cfg.replace("ppo", episodes_per_update=n)
         results = workers.run(learner.net, episode_jobs(big, intersection, seed, updates))
     finally:
@@ -390,7 +399,13 @@ def bench_pg_noise(
             b = learner.gradient(results[(2 * k + 1) * h : (2 * k + 2) * h])
             cosines.append(float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b))))
         rows.append(
-            {"episodes_per_half": h, "pairs": len(cosines), "cosine": float(np.mean(cosines)), "cosines": cosines}
+            {
+                "episodes_per_half": h,
+                "pairs": len(cosines),
+                "cosine": float(np.mean(cosines)),
+                "spread": float(np.std(cosines, ddof=1)) if len(cosines) > 1 else math.nan,
+                "cosines": cosines,
+            }
         )
     return rows
 
@@ -796,7 +811,11 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--intersection", default="I")
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--halves", type=int, nargs="+", default=[1, 4], help="episodes per half-batch")
-    g.add_argument("--updates", type=int, default=0, help="measure after this many updates of the study's batch")
+    g.add_argument("--updates", type=int, default=0, help="measure after this many updates (of --batch episodes)")
+    g.add_argument(
+        "--batch", type=int, help="episodes per update before measuring (default: the study's; original 256)"
+    )
+    g.add_argument("--pairs", type=int, default=1, help="pairs of the largest half measured (its spread needs 2)")
     g.add_argument("--params", default="params.yaml")
     n = sub.add_parser("network", help="a network's cost against its junctions: simulated s per s, decisions/s, memory")
     n.add_argument("--grids", nargs="+", default=["1x1", "1x3", "3x3", "5x5"], help="rows x columns of junctions")
@@ -909,15 +928,23 @@ def _print_pg_noise(args) -> int:
         config.check_intersection(args.intersection, "--intersection")
         if any(h < 1 for h in args.halves) or args.updates < 0:
             raise ConfigError("--halves must be at least 1 and --updates at least 0")
+        if args.batch is not None and args.batch < 1:
+            raise ConfigError(f"--batch: must be at least 1, got {args.batch}")
+        if args.pairs < 1:
+            raise ConfigError(f"--pairs: must be at least 1, got {args.pairs}")
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    rows = bench_pg_noise(cfg, args.intersection, args.seed, tuple(args.halves), args.updates)
-    print(f"Yan's policy gradient on {args.intersection} p=1, seed {args.seed}, after {args.updates} updates:")
-    print(f"{'episodes per half':>18} {'pairs':>6} {'mean cosine':>12}  cosines")
+    rows = bench_pg_noise(cfg, args.intersection, args.seed, tuple(args.halves), args.updates, args.batch, args.pairs)
+    batch = args.batch or cfg.ppo.episodes_per_update
+    print(
+        f"Yan's policy gradient on {args.intersection} p=1, seed {args.seed}, "
+        f"after {args.updates} updates of {batch} episodes:"
+    )
+    print(f"{'episodes per half':>18} {'pairs':>6} {'mean cosine':>12} {'spread':>7}  cosines")
     for r in rows:
         each = " ".join(f"{c:+.3f}" for c in r["cosines"])
-        print(f"{r['episodes_per_half']:>18} {r['pairs']:>6} {r['cosine']:>+12.3f}  {each}")
+        print(f"{r['episodes_per_half']:>18} {r['pairs']:>6} {r['cosine']:>+12.3f} {r['spread']:>7.3f}  {each}")
     return 0
 
 
