@@ -105,6 +105,7 @@ def lone_update_times(stages: list[StageTime], at_least: int = 3) -> dict[str, f
 def estimate(s: StageTime, cores: int, lone: dict[str, float], start_s: float) -> float:
     """`s`'s wall time on `cores` cores by the model of this module."""
     spread = s.seconds * CORES_HERE / cores  # the work done here, over the cores
+    start_s = min(start_s, s.seconds)  # a stage shorter than a worker's start-up started in less
     if s.kind == "train" and s.updates:
         per = lone.get(s.group, s.seconds / sum(s.updates))  # no lone update: the stage's own rate
         first = s.first_update_s if not math.isnan(s.first_update_s) else per
