@@ -58,7 +58,7 @@ def plant(root: Path, name: str, text: str) -> set[str]:
 
 # The drifts found in the docs (issue 52), each as the text the docs had: it must fail now.
 OLD_TEXTS = [
-    ("card.tl_notl", "24 of 24"),  # "every claim against TL and NoTL holds": 23 of 24
+    ("card.tl_notl", "23 of 24"),  # the count before the study's re-run under the plateau test: 24 of 24 now
     ("paired.hgrl_vs_resolver", "faster in 4 of 24 cells (by 0.9-1.4 s), slower in 12"),  # the scorecard's 12
     ("card.hgrl_vs_resolver", "holds in 4 of 24 cells, does not in 10"),  # the paired difference's 10
     ("paired.hgrl_order_vs_resolver", "faster in 0 of 8 cells, slower in 0"),  # "its difference is 0 in every cell"
@@ -96,8 +96,10 @@ def test_the_headline_row_of_hgrl_order_is_the_tables(tmp_path):
 
 
 def test_the_wang_lead_and_the_tl_notl_exception_name_their_cells():
-    assert "p 0.7 / 900" in figure("card.wang_I")(DATA) and "p 0.9 / 1200" in figure("card.wang_I")(DATA)
-    assert figure("card.tl_notl_others")(DATA).startswith("I, p 1.0, 1200 veh/h, waiting time, HGRL < NoTL (priority)")
+    lead = figure("card.wang_I")(DATA)
+    assert "p 0.5 / 900" in lead and "p 0.9 / 900" in lead  # cells where the line holds ...
+    assert "p 0.7 / 900" not in lead and "/ 1200" not in lead  # ... and none where it does not
+    assert figure("card.tl_notl_others")(DATA) == "none"  # every claim against TL and NoTL holds
 
 
 def test_write_fills_every_mark_and_an_unknown_name_is_named(tmp_path):
