@@ -369,9 +369,7 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     assert run(project, "git", "ls-files", "data/recordings").stdout.split() == [f"{name}.mcap"]
     fresh = project.parent / "fresh"
     run(project.parent, "git", "clone", "-q", str(project), str(fresh))
-    assert stages_run(dvc(fresh, "repro", "--dry").stdout) == []
-    assert stages_run(dvc(fresh, "repro", "--dry", ROBUSTNESS, YAN, VARIANTS, ORDER).stdout) == []
-    assert stages_run(dvc(fresh, "repro").stdout) == []
+    assert stages_run(dvc(fresh, "repro", "dvc.yaml", ROBUSTNESS, YAN, VARIANTS, ORDER).stdout) == []
     # the recordings beside the committed traces, which stay as they are
     committed = (fresh / f"{name}.mcap").read_bytes()
     run(fresh, sys.executable, "-m", "pipeline.record", "--rrd-only")
@@ -385,10 +383,10 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
 
     # A reward weight is read by the trainings and evaluations, not by scenarios or tables' inputs.
     write_params(project, {"reward": {"w_v": 0.5}})
-    dry = set(stages_run(dvc(project, "repro", "--dry").stdout))
+    dry = set(stages_run(dvc(project, "repro", "--dry", "dvc.yaml", VARIANTS).stdout))
     assert "scenarios" not in dry
     assert {"train_hgrl@II-1.0", "train_wang@II-1.0", "train_yan@II", "train_ablation@drl"} <= dry
-    assert f"{VARIANTS}:train_team@II" in set(stages_run(dvc(project, "repro", "--dry", VARIANTS).stdout))
+    assert f"{VARIANTS}:train_team@II" in dry
     diff = dvc(project, "params", "diff").stdout
     assert "reward.w_v" in diff and "0.3" in diff and "0.5" in diff
 

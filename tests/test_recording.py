@@ -133,12 +133,11 @@ def _cli_episode(setup, out: Path, **env: str) -> tuple[dict, Path]:
 def test_another_cpus_kernels_give_the_same_decisions_and_metrics(setup, tmp_path):
     """What docs/recordings.md promises across machines: torch's CPU kernels (here the portable
     `default` against AVX2) change a trace's probabilities in their last bits, never an action
-    or a metric; on one machine and one kernel set the bytes repeat. That is why the record
-    stage's traces are committed, not rebuilt by a clone."""
+    or a metric (on one machine and one kernel set the bytes repeat: the two replays above). That
+    is why the record stage's traces are committed, not rebuilt by a clone."""
     runs = {cap: _cli_episode(setup, tmp_path / cap, ATEN_CPU_CAPABILITY=cap) for cap in ("default", "avx2")}
-    again = _cli_episode(setup, tmp_path / "default-again", ATEN_CPU_CAPABILITY="default")
-    assert again[1].read_bytes() == runs["default"][1].read_bytes()
     (row_a, mcap_a), (row_b, mcap_b) = runs.values()
+    assert mcap_a.read_bytes() != mcap_b.read_bytes()  # the kernels did differ: their last bits are in the trace
     assert row_a == row_b and row_a["decisions"] > 20
     a, b = trace_reader.read_trace(mcap_a), trace_reader.read_trace(mcap_b)
     decided = ["time_s", "vehicle", "action", "executed", "override", "reward"]
