@@ -29,11 +29,16 @@ def mean_ci95(values) -> tuple[float, float]:
 
 
 def _iqm(samples: np.ndarray) -> np.ndarray:
-    """Interquartile mean along the last axis: the mean of the middle half (scipy's trim_mean
-    with 25 % cut from each end, as rliable)."""
-    from scipy import stats  # noqa: PLC0415  (start-up cost, as in mean_ci95)
-
-    return stats.trim_mean(samples, 0.25, axis=-1)
+    """Interquartile mean along the last axis: the mean of the middle half, 25 % cut from each
+    end, as rliable takes it with `scipy.stats.trim_mean(samples, 0.25, axis=-1)`. Computed as
+    trim_mean computes it (a partition at the two cut points, then the mean of what lies between),
+    without importing scipy.stats, 1.5 s of every evaluation stage's start-up; tests/test_stats.py
+    holds it to trim_mean bit for bit."""
+    x = np.asarray(samples, dtype=float)
+    n = x.shape[-1]
+    low = int(0.25 * n)
+    kept = np.partition(x, (low, n - low - 1), axis=-1)[..., low : n - low]
+    return np.mean(kept, axis=-1)
 
 
 def iqm(scores) -> float:

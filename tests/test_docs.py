@@ -375,17 +375,20 @@ def test_stage_names_expand_as_dvc_names_them():
     """The expansion of foreach / matrix stages gives exactly the stage names DVC lists, and
     every stage of a committed lock is one of them (a lock may lack the stages of a run still
     under way)."""
-    for dvc_yaml in stage_files():
+    files = [str(f.relative_to(ROOT)) for f in stage_files()]
+    every = subprocess.run(  # one DVC call for every stage file: a group's names come as `<file>:<name>`
+        [sys.executable, "-m", "dvc", "stage", "list", "--name-only", *files],
+        cwd=ROOT,
+        env={**os.environ, "DVC_NO_ANALYTICS": "1"},
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    assert len(files) > 1 and "dvc.yaml" in files
+    for dvc_yaml, file in zip(stage_files(), files, strict=True):
         names = stage_names(dvc_yaml)
-        listed = subprocess.run(
-            [sys.executable, "-m", "dvc", "stage", "list", "--name-only", str(dvc_yaml.relative_to(ROOT))],
-            cwd=ROOT,
-            env={**os.environ, "DVC_NO_ANALYTICS": "1"},
-            capture_output=True,
-            text=True,
-            check=True,
-        ).stdout.split()
-        listed = {n.rpartition(":")[2] for n in listed}
+        prefix = "" if file == "dvc.yaml" else f"{file}:"
+        listed = {n.removeprefix(prefix) for n in every if (":" in n) == bool(prefix) and n.startswith(prefix)}
         groups = {n.split("@")[0] for n in listed if "@" in n}
         assert names - groups == listed, (
             f"{dvc_yaml}: expanded {sorted(names - groups - listed)}, not {sorted(listed - names)}"

@@ -39,6 +39,11 @@ CHANGED_CODE = {
     "hgrl/network/learn.py",
     "pipeline/cap_study.py",
 }
+# Changed since, each shown results-preserving and re-locked by `dvc commit` wherever a stage was
+# otherwise up to date: the interquartile mean computed without scipy.stats (tests/test_stats.py,
+# bit for bit; every committed metrics file and table rewritten to the same bytes), and the PyG
+# version in a training's metadata read without importing PyG first (the same string).
+RESULTS_PRESERVING = {"hgrl/stats.py", "hgrl/learn/train.py"}
 CHANGED_PARAMS = {"train", "ppo"}  # the plateau test's keys and PPO's cap
 DEFAULT_OUTPUTS = ("data/policies", "data/logs", "data/eval")  # ... and the default graph's outputs they read
 
@@ -62,7 +67,7 @@ def test_the_default_graph_is_up_to_date_and_a_group_waits_only_on_what_its_re_r
                 assert set(change) <= CHANGED_PARAMS, (stage, change)
             else:
                 assert change == "modified", (stage, dep, change)
-                assert dep in CHANGED_CODE or dep.startswith(DEFAULT_OUTPUTS), (stage, dep)
+                assert dep in CHANGED_CODE | RESULTS_PRESERVING or dep.startswith(DEFAULT_OUTPUTS), (stage, dep)
     # the rule stages the groups hold were re-locked by `dvc commit` (their rows do not change with
     # the learner: two of them re-ran to the same bytes); none of them is pending
     rules = ("network_rule@", "network_scenarios", "evaluate_planner@", "evaluate_order_planner@")

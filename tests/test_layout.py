@@ -138,7 +138,8 @@ import json, runpy, sys
 heavy, controllers, out, common = json.loads(sys.argv[1])
 for c in controllers:
     extra = ["--order", f"{out}/order.json"] if c in ("resolver_best", "order_planner") else []
-    sys.argv = ["pipeline.evaluate", "--controller", c, "--out", f"{out}/{c}.csv", *extra, *common]
+    sys.argv = ["pipeline.evaluate", "--controller", c, "--out", f"{out}/{c}.csv", "--metrics", f"{out}/{c}.json"]
+    sys.argv += [*extra, *common]
     try:
         runpy.run_module("pipeline.evaluate", run_name="__main__", alter_sys=True)
     except SystemExit as done:
@@ -148,9 +149,9 @@ print(json.dumps(sorted(m for m in heavy if m in sys.modules)))
 
 
 def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
-    """A rule's or the planner's evaluation stage (a real episode each) imports neither torch
-    nor PyTorch Geometric (about 6 s of start-up), nor scipy.stats (1.5 s): they load only where
-    a learned controller is chosen, or in the tables."""
+    """A rule's or the planner's evaluation stage (a real episode each, its rows and its cell's
+    metrics written) imports neither torch nor PyTorch Geometric (about 6 s of start-up), nor
+    scipy.stats (1.5 s): they load only where a learned controller is chosen, or in the tables."""
     params = yaml.safe_load((ROOT / "params.yaml").read_text())
     params["scenario"]["demand_vph"] = {"I": [600], "II": [600]}
     params["episode"] = {**params["episode"], "horizon_s": 40.0, "warmup_s": 10.0, "drain_max_s": 40.0}
@@ -169,7 +170,7 @@ def test_a_rule_stage_runs_without_torch_pyg_or_scipy_stats(tmp_path):
         text=True,
     )
     assert done.returncode == 0, done.stdout + done.stderr
-    assert all((tmp_path / f"{c}.csv").is_file() for c in controllers)
+    assert all((tmp_path / f"{c}.csv").is_file() and (tmp_path / f"{c}.json").is_file() for c in controllers)
     for c in ("resolver_best", "order_planner"):
         assert c in controllers and (tmp_path / f"{c}.csv").read_text().count("nearest") == 1
     assert json.loads(done.stdout.splitlines()[-1]) == []

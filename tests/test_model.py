@@ -89,7 +89,8 @@ def test_unknown_method_is_refused():
 DYNAMO_ON_FIRST_USE = """
 import sys
 import torch
-import hgrl.model
+import hgrl.cli.train, hgrl.learn.train, pipeline.train, pipeline.evaluate  # a learned stage's imports
+assert "torch_geometric" in sys.modules
 assert "torch._dynamo" not in sys.modules and "_dynamo" not in vars(torch), "PyG imported torch._dynamo"
 import torch_geometric
 compiled = torch.compile(torch.nn.Linear(2, 2))
@@ -99,8 +100,8 @@ assert type(sys.modules["torch._dynamo"]) is type(sys) and torch._dynamo is sys.
 
 
 def test_pyg_imports_without_torch_dynamo_which_still_loads_on_first_use():
-    """A learned controller's stage does not pay for torch._dynamo (1.5 s) when PyG imports;
-    torch.compile and PyG's is_torch_instance find the real module afterwards."""
+    """A learned controller's training or evaluation stage does not pay for torch._dynamo (2.3 s)
+    when PyG imports; torch.compile and PyG's is_torch_instance find the real module afterwards."""
     done = subprocess.run(
         [sys.executable, "-W", "ignore", "-c", DYNAMO_ON_FIRST_USE], cwd=ROOT, capture_output=True, text=True
     )

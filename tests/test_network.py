@@ -308,11 +308,10 @@ def test_a_run_holds_its_network_and_no_study(pair_cfg):
     assert "networks" not in single["scenario"]  # an intersection's run: the paper layout's bytes
 
 
-def _tiny(pair_cfg, tmp_path) -> tuple[config.Config, Path]:
+def _tiny(pair_cfg, tmp_path, workers: int = 2, compile: bool = True) -> tuple[config.Config, Path]:
     cfg = pair_cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
-    cfg = cfg.replace(
-        "ppo", max_iterations=2, workers=2, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
-    )
+    cfg = cfg.replace("ppo", max_iterations=2, workers=workers, episodes_per_update=2, horizon_s=40.0)
+    cfg = cfg.replace("ppo", update_epochs=2, minibatches=2, compile=compile)
     cfg = cfg.replace("train", min_updates=2).replace("wang", epsilon_updates=2)
     path = tmp_path / "params.yaml"
     data = cfg.to_dict()
@@ -322,9 +321,12 @@ def _tiny(pair_cfg, tmp_path) -> tuple[config.Config, Path]:
 
 
 def test_a_killed_network_training_resumes_identically(pair_cfg, tmp_path):
-    cfg, params = _tiny(pair_cfg, tmp_path)
+    """The uninterrupted run rolls out in two worker processes; the killed and resumed one in its
+    own process (`ppo.workers` 0, its params file): where the episodes run changes nothing. Eager
+    (`ppo.compile` off): the compiled path's resume is tests/test_train.py's, on the same learner."""
+    cfg, params = _tiny(pair_cfg, tmp_path, workers=0, compile=False)
     reference = tmp_path / "uninterrupted"
-    train_network(cfg, "pair", 1.0, 0, reference, tmp_path / "scn", log=lambda s: None)
+    train_network(cfg.replace("ppo", workers=2), "pair", 1.0, 0, reference, tmp_path / "scn", log=lambda s: None)
     out = tmp_path / "killed"
     cmd = [sys.executable, "-m", "hgrl.cli.network", "train", "--network", "pair", "--penetration", "1.0"]
     cmd += ["--seed", "0", "--out", str(out), "--params", str(params), "--scenario-dir", str(tmp_path / "scn2")]

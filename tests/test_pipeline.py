@@ -190,10 +190,9 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     write_params(project, REDUCED)
     done = dvc(project, "repro")
     params = yaml.safe_load((project / "params.yaml").read_text())
-    assert set(stages_run(done.stdout)) == expected_stages(params)
-    # the robustness study is not in the default run; its own target runs it on the same models
-    assert f"{ROBUSTNESS}:robustness_table" in dvc(project, "status").stdout
-    # nor are the groups beyond the paper: in one call, each runs its own stages on the default graph's outputs
+    assert set(stages_run(done.stdout)) == expected_stages(params)  # the default graph's, no group's
+    # the groups beyond the paper (robustness among them): in one call, each runs its own stages on the
+    # default graph's outputs
     groups = robustness_stages(params) | yan_stages(params) | variants_stages(params) | order_stages(params)
     assert set(stages_run(dvc(project, "repro", ROBUSTNESS, YAN, VARIANTS, ORDER).stdout)) == groups
     beside = pd.read_csv(project / "data/results/yan-study/II/II.csv")
@@ -359,10 +358,10 @@ def test_reduced_pipeline_runs_end_to_end_and_tracks_its_params(project):
     runs = {r["run"] for r in training["content"]["data"]["values"]}
     learned = ("hgrl", "wang", "yan", "drl")
     assert runs == {f"II-p1.0-{m}-s0" for m in learned}
-    assert "up to date" in dvc(project, "status").stdout
 
     # A fresh clone (no DVC cache, no training state) re-runs nothing: every output is in git, the
-    # traces too (their bytes depend on the CPU's kernels), the recordings (.rrd) are not.
+    # traces too (their bytes depend on the CPU's kernels), the recordings (.rrd) are not. (So the
+    # project was up to date: a stale stage would run in the clone.)
     name = "data/recordings/II-p1.0-hgrl-s0-d900-s101"
     run(project, "git", "add", "-A")
     run(project, "git", "commit", "-qm", "results")

@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import rerun.chunk as rc
+import torch
 import yaml
 from mcap.reader import make_reader
 
@@ -130,13 +131,17 @@ def _cli_episode(setup, out: Path, **env: str) -> tuple[dict, Path]:
     return json.loads((out / "row.json").read_text()), out / "x.mcap"
 
 
-def test_another_cpus_kernels_give_the_same_decisions_and_metrics(setup, tmp_path):
-    """What docs/recordings.md promises across machines: torch's CPU kernels (here the portable
-    `default` against AVX2) change a trace's probabilities in their last bits, never an action
-    or a metric (on one machine and one kernel set the bytes repeat: the two replays above). That
-    is why the record stage's traces are committed, not rebuilt by a clone."""
-    runs = {cap: _cli_episode(setup, tmp_path / cap, ATEN_CPU_CAPABILITY=cap) for cap in ("default", "avx2")}
-    (row_a, mcap_a), (row_b, mcap_b) = runs.values()
+def test_another_cpus_kernels_give_the_same_decisions_and_metrics(setup, recorded, tmp_path):
+    """What docs/recordings.md promises across machines: torch's CPU kernels (the module's episode
+    on this machine's own, against another kernel set in a process of its own: the portable
+    `default`, or AVX2 where the machine has no more) change a trace's probabilities in their last
+    bits, never an action or a metric (on one machine and one kernel set the bytes repeat: the two
+    replays above). That is why the record stage's traces are committed, not rebuilt by a clone."""
+    row_a, _, mcap_a = recorded
+    native = torch.backends.cpu.get_cpu_capability().lower()
+    other = "avx2" if native == "default" else "default"
+    row_b, mcap_b = _cli_episode(setup, tmp_path / other, ATEN_CPU_CAPABILITY=other)
+    assert row_b.pop("checkpoint") == str(setup[2])  # the command's row names its policy
     assert mcap_a.read_bytes() != mcap_b.read_bytes()  # the kernels did differ: their last bits are in the trace
     assert row_a == row_b and row_a["decisions"] > 20
     a, b = trace_reader.read_trace(mcap_a), trace_reader.read_trace(mcap_b)

@@ -16,6 +16,20 @@ def test_iqm_is_the_mean_of_the_middle_half():
     assert lo <= iqm <= hi
 
 
+@pytest.mark.parametrize("rows", [(), (7,), (2000,), (3, 5)])  # a cell's scores, a bootstrap's replicates
+def test_the_iqm_is_scipys_trim_mean_bit_for_bit(rows):
+    """`_iqm` computes what rliable's `scipy.stats.trim_mean(x, 0.25, axis=-1)` does without
+    importing scipy.stats: the same bits for every length (every cut point and remainder), so
+    the rows, tables and intervals written before it are the ones it writes."""
+    from scipy.stats import trim_mean
+
+    rng = np.random.default_rng(0)
+    for n in range(1, 41):
+        x = rng.normal(60.0, 15.0, size=(*rows, n))
+        ours, theirs = stats._iqm(x), trim_mean(x, 0.25, axis=-1)
+        assert np.shape(ours) == np.shape(theirs) and np.asarray(ours).tobytes() == np.asarray(theirs).tobytes(), n
+
+
 def test_the_bootstrap_resamples_runs_within_each_evaluation_seed():
     # three identical runs: resampling runs per seed never changes the matrix, so the interval
     # is the point; resampling the seeds would spread it

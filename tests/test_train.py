@@ -26,13 +26,15 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory) -> tuple[config.Config, Path]:
-    """A cap of two updates of two 40 s episodes (no plateau: its window is longer), written as a
-    params file too (the plateau's minimum and Wang's exploration within the cap, as `load` wants)."""
+    """A cap of two updates of two 40 s episodes (no plateau: its window is longer), rolled out in
+    the training process (`ppo.workers` 0: no worker start-up; the subprocess rollout is checked
+    against it below), written as a params file too (the plateau's minimum and Wang's exploration
+    within the cap, as `load` wants)."""
     cfg = config.load(ROOT / "params.yaml")
     cfg = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
     cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
     cfg = cfg.replace(
-        "ppo", max_iterations=2, workers=2, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
+        "ppo", max_iterations=2, workers=0, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
     )
     cfg = cfg.replace("train", min_updates=2).replace("wang", epsilon_updates=2)
     path = tmp_path_factory.mktemp("params") / "params.yaml"
@@ -103,6 +105,9 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert payload["meta"]["config"] == trained_with.for_site("I").to_dict()
     assert "networks" not in payload["meta"]["config"]["scenario"] and "network_study" not in payload["meta"]["config"]
     assert payload["meta"]["versions"]["sumo"] == "1.28.0" and "torch" in payload["meta"]["versions"]
+    import torch_geometric  # the installed version, as the committed policies name it
+
+    assert payload["meta"]["versions"]["torch_geometric"] == torch_geometric.__version__
     assert payload["meta"]["obs_dim"] == 28
 
 
@@ -136,7 +141,7 @@ def test_same_seed_same_training_and_a_run_killed_between_its_log_and_its_checkp
     byte, log and weights."""
     _, params = tiny
     out = tmp_path / "killed"
-    proc = subprocess.Popen(  # no pipes: its rollout workers would hold them open after it died
+    proc = subprocess.Popen(  # no pipes, its own session: nothing it started outlives it
         [sys.executable, "-c", KILLED_AFTER_THE_LOG, *_train_args(params, out, tmp_path / "scn")],
         cwd=ROOT,
         start_new_session=True,
@@ -145,7 +150,7 @@ def test_same_seed_same_training_and_a_run_killed_between_its_log_and_its_checkp
     )
     proc.wait(timeout=300)
     if _group_alive(proc.pid):
-        os.killpg(proc.pid, signal.SIGKILL)  # its rollout workers too
+        os.killpg(proc.pid, signal.SIGKILL)  # anything it started too
     assert proc.returncode == -signal.SIGKILL
     reference = pd.read_csv(trained / checkpoint.LOG_FILE)
     assert pd.read_csv(out / checkpoint.LOG_FILE).equals(reference)  # the same seed, the same rows so far
@@ -275,11 +280,13 @@ def test_a_retrained_checkpoint_is_byte_identical(trained, tiny, tmp_path):
 
 
 def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
-    """Workers only say how many of an update's `ppo.episodes_per_update` episodes run at once:
-    one worker running both gives the same log and weights as two."""
+    """Workers only say how many of an update's `ppo.episodes_per_update` episodes run at once, and
+    where: two rollout subprocesses running one episode each give the log and weights of the
+    training process running both itself."""
     cfg, _ = tiny
-    one = tmp_path / "one"
-    train(cfg.replace("ppo", workers=1), "I", 1.0, "hgrl", 0, one, scenario_dir=tmp_path / "scn", log=lambda s: None)
+    assert cfg.ppo.workers == 0
+    one = tmp_path / "two"
+    train(cfg.replace("ppo", workers=2), "I", 1.0, "hgrl", 0, one, scenario_dir=tmp_path / "scn", log=lambda s: None)
     assert pd.read_csv(one / checkpoint.LOG_FILE).equals(pd.read_csv(trained / checkpoint.LOG_FILE))
     a, b = checkpoint.load_policy(one)["weights"], checkpoint.load_policy(trained)["weights"]
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)

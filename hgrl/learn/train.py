@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import csv
 import time
+from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 import torch
-import torch_geometric
 
 from hgrl import __version__, checkpoint, scenario
 from hgrl.atomic import atomic_write
@@ -26,7 +26,9 @@ def versions() -> dict[str, str]:
     return {
         "hgrl": __version__,
         "torch": str(torch.__version__),
-        "torch_geometric": str(torch_geometric.__version__),
+        # its installed version, read without importing it here: imported first, PyG would import
+        # torch._dynamo (2.3 s of a training stage's start-up) that hgrl.model's import avoids
+        "torch_geometric": metadata.version("torch_geometric"),
         "sumo": scenario.sumo_version(),
     }
 
