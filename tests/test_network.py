@@ -323,7 +323,7 @@ def _tiny(pair_cfg, tmp_path, workers: int = 2, compile: bool = True) -> tuple[c
 def test_a_killed_network_training_resumes_identically(pair_cfg, tmp_path):
     """The uninterrupted run rolls out in two worker processes; the killed and resumed one in its
     own process (`ppo.workers` 0, its params file): where the episodes run changes nothing. Eager
-    (`ppo.compile` off): the compiled path's resume is tests/test_train.py's, on the same learner."""
+    (`ppo.compile` off), as tests/test_train.py's killed run: the compiled path is test_ppo's."""
     cfg, params = _tiny(pair_cfg, tmp_path, workers=0, compile=False)
     reference = tmp_path / "uninterrupted"
     train_network(cfg.replace("ppo", workers=2), "pair", 1.0, 0, reference, tmp_path / "scn", log=lambda s: None)

@@ -161,7 +161,7 @@ def test_first_look_runs_one_stage_of_every_kind_and_refuses_a_used_folder(tmp_p
 
 REDUCED = {
     "scenario": {"intersections": ["II"], "penetrations": [1.0], "demand_vph": {"I": [600], "II": [900]}},
-    "episode": {"horizon_s": 80.0, "warmup_s": 10.0, "drain_max_s": 80.0},
+    "episode": {"horizon_s": 60.0, "warmup_s": 10.0, "drain_max_s": 60.0},
     "ppo": {"max_iterations": 1, "horizon_s": 40.0, "workers": 0, "compile": False},
     "wang": {"max_iterations": 1, "learning_starts": 50, "epsilon_updates": 1},
     "yan": {"max_iterations": 1},

@@ -28,14 +28,16 @@ ROOT = Path(__file__).resolve().parent.parent
 def tiny(tmp_path_factory) -> tuple[config.Config, Path]:
     """A cap of two updates of two 40 s episodes (no plateau: its window is longer), rolled out in
     the training process (`ppo.workers` 0: no worker start-up; the subprocess rollout is checked
-    against it below), written as a params file too (the plateau's minimum and Wang's exploration
-    within the cap, as `load` wants)."""
+    against it below) and eager (`ppo.compile` off: a clean clone compiles from a cold inductor
+    cache, over a minute; the compiled update and acting are tests/test_ppo.py's and
+    tests/test_model.py's), written as a params file too (the plateau's minimum and Wang's
+    exploration within the cap, as `load` wants)."""
     cfg = config.load(ROOT / "params.yaml")
     cfg = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
     cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
     cfg = cfg.replace(
         "ppo", max_iterations=2, workers=0, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
-    )
+    ).replace("ppo", compile=False)
     cfg = cfg.replace("train", min_updates=2).replace("wang", epsilon_updates=2)
     path = tmp_path_factory.mktemp("params") / "params.yaml"
     path.write_text(yaml.safe_dump(cfg.to_dict()))
