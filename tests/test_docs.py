@@ -384,11 +384,14 @@ def test_stage_names_expand_as_dvc_names_them():
         text=True,
         check=True,
     ).stdout.split()
-    assert len(files) > 1 and "dvc.yaml" in files
+    by_file: dict[str, set[str]] = {}
+    for n in every:
+        file, _, name = n.rpartition(":")
+        by_file.setdefault(file or "dvc.yaml", set()).add(name)
+    assert len(files) > 1 and sorted(by_file) == sorted(files)
     for dvc_yaml, file in zip(stage_files(), files, strict=True):
         names = stage_names(dvc_yaml)
-        prefix = "" if file == "dvc.yaml" else f"{file}:"
-        listed = {n.removeprefix(prefix) for n in every if (":" in n) == bool(prefix) and n.startswith(prefix)}
+        listed = by_file[file]
         groups = {n.split("@")[0] for n in listed if "@" in n}
         assert names - groups == listed, (
             f"{dvc_yaml}: expanded {sorted(names - groups - listed)}, not {sorted(listed - names)}"

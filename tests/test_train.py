@@ -12,6 +12,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import torch
+import torch_geometric
 import yaml
 
 from hgrl import checkpoint, config
@@ -35,9 +36,8 @@ def tiny(tmp_path_factory) -> tuple[config.Config, Path]:
     cfg = config.load(ROOT / "params.yaml")
     cfg = cfg.replace("episode", warmup_s=10.0, drain_max_s=60.0)
     cfg = cfg.replace("scenario", demand_vph={"I": (600.0, 900.0), "II": (900.0,)})
-    cfg = cfg.replace(
-        "ppo", max_iterations=2, workers=0, episodes_per_update=2, horizon_s=40.0, update_epochs=2, minibatches=2
-    ).replace("ppo", compile=False)
+    cfg = cfg.replace("ppo", max_iterations=2, workers=0, episodes_per_update=2, horizon_s=40.0)
+    cfg = cfg.replace("ppo", update_epochs=2, minibatches=2, compile=False)
     cfg = cfg.replace("train", min_updates=2).replace("wang", epsilon_updates=2)
     path = tmp_path_factory.mktemp("params") / "params.yaml"
     path.write_text(yaml.safe_dump(cfg.to_dict()))
@@ -107,9 +107,7 @@ def test_training_writes_checkpoint_and_log(trained, tiny):
     assert payload["meta"]["config"] == trained_with.for_site("I").to_dict()
     assert "networks" not in payload["meta"]["config"]["scenario"] and "network_study" not in payload["meta"]["config"]
     assert payload["meta"]["versions"]["sumo"] == "1.28.0" and "torch" in payload["meta"]["versions"]
-    import torch_geometric  # the installed version, as the committed policies name it
-
-    assert payload["meta"]["versions"]["torch_geometric"] == torch_geometric.__version__
+    assert payload["meta"]["versions"]["torch_geometric"] == torch_geometric.__version__  # the installed one
     assert payload["meta"]["obs_dim"] == 28
 
 
@@ -287,10 +285,10 @@ def test_the_worker_count_changes_no_result(trained, tiny, tmp_path):
     training process running both itself."""
     cfg, _ = tiny
     assert cfg.ppo.workers == 0
-    one = tmp_path / "two"
-    train(cfg.replace("ppo", workers=2), "I", 1.0, "hgrl", 0, one, scenario_dir=tmp_path / "scn", log=lambda s: None)
-    assert pd.read_csv(one / checkpoint.LOG_FILE).equals(pd.read_csv(trained / checkpoint.LOG_FILE))
-    a, b = checkpoint.load_policy(one)["weights"], checkpoint.load_policy(trained)["weights"]
+    two = tmp_path / "two"
+    train(cfg.replace("ppo", workers=2), "I", 1.0, "hgrl", 0, two, scenario_dir=tmp_path / "scn", log=lambda s: None)
+    assert pd.read_csv(two / checkpoint.LOG_FILE).equals(pd.read_csv(trained / checkpoint.LOG_FILE))
+    a, b = checkpoint.load_policy(two)["weights"], checkpoint.load_policy(trained)["weights"]
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
